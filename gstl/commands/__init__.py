@@ -1,0 +1,1 @@
+"""Subcommands of the ``gstl`` CLI, one module each (see :mod:`gstl.cli`)."""

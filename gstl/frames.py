@@ -1,0 +1,159 @@
+"""The frame table: the boundary between perception and logic.
+
+CSV, one row per object per frame: ``frame,object,type,x0,x1,y0,y1,z0,z1`` (``object`` an instance
+id such as ``cup_1``, ``type`` its class). Held in memory as a dense array ``boxes[frame, object]``
+with NaN where an object is absent, so the monitor and the miner can work on whole time axes.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from gstl.errors import GstlError, atomic_output
+
+COLUMNS = ("frame", "object", "type", "x0", "x1", "y0", "y1", "z0", "z1")
+BOX_COLUMNS = COLUMNS[3:]
+
+
+@dataclass(frozen=True, eq=False)
+class FrameTable:
+    """Boxes of every object over contiguous frames ``first_frame … first_frame+n-1``."""
+
+    first_frame: int
+    objects: tuple[str, ...]
+    types: tuple[str, ...]
+    boxes: np.ndarray  # shape (n_frames, n_objects, 6), NaN where the object is not seen
+    source: str | None = None
+
+    @property
+    def n_frames(self) -> int:
+        return int(self.boxes.shape[0])
+
+    @property
+    def frames(self) -> np.ndarray:
+        return np.arange(self.first_frame, self.first_frame + self.n_frames)
+
+    @property
+    def present(self) -> np.ndarray:
+        """``present[t, k]``: object k is seen at frame index t."""
+        return ~np.isnan(self.boxes[:, :, 0])
+
+    def type_of(self, obj: str) -> str:
+        return self.types[self.objects.index(obj)]
+
+    def rows(self) -> Iterable[tuple]:
+        for t in range(self.n_frames):
+            for k, obj in enumerate(self.objects):
+                box = self.boxes[t, k]
+                if not math.isnan(box[0]):
+                    yield (self.first_frame + t, obj, self.types[k], *map(float, box))
+
+    def slice(self, start: int, stop: int) -> FrameTable:
+        """Frames with index in [start, stop)."""
+        return FrameTable(self.first_frame + start, self.objects, self.types,
+                          self.boxes[start:stop], self.source)
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, FrameTable) and self.first_frame == other.first_frame
+                and self.objects == other.objects and self.types == other.types
+                and np.array_equal(self.boxes, other.boxes, equal_nan=True))
+
+
+def from_rows(rows: Sequence[tuple], source: str | None = None) -> FrameTable:
+    """Build a table from ``(frame, object, type, x0, x1, y0, y1, z0, z1)`` tuples (validated)."""
+    return _build(((i + 1, row) for i, row in enumerate(rows)), source, line_offset=0)
+
+
+def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
+    """Read and validate a frame-table CSV; every problem names the file and line."""
+    name = str(path)
+    try:
+        handle = open(path, newline="")
+    except OSError as error:
+        raise GstlError(f"cannot read frame table ({error.strerror})", file=name) from None
+    with handle:
+        reader = csv.reader(handle)
+        try:
+            header = next(reader)
+        except StopIteration:
+            raise GstlError("empty frame table (expected a header line)", file=name) from None
+        header = [h.strip() for h in header]
+        missing = [c for c in COLUMNS if c not in header]
+        if missing:
+            raise GstlError(
+                f"missing column(s) {', '.join(missing)}; expected {','.join(COLUMNS)}",
+                file=name, line=1)
+        index = [header.index(c) for c in COLUMNS]
+        records = []
+        for row in reader:
+            if not row or all(not cell.strip() for cell in row):
+                continue
+            if len(row) < len(header):
+                raise GstlError(f"expected {len(header)} fields, found {len(row)}",
+                                file=name, line=reader.line_num)
+            records.append((reader.line_num, tuple(row[i].strip() for i in index)))
+    return _build(records, name, line_offset=0)
+
+
+def _build(records: Iterable[tuple[int, tuple]], source: str | None, line_offset: int) -> FrameTable:
+    frames: list[int] = []
+    objs: list[str] = []
+    boxes: list[list[float]] = []
+    types: dict[str, str] = {}
+    seen: set[tuple[int, str]] = set()
+    last = None
+    for line, row in records:
+        where = {"file": source, "line": line + line_offset}
+        try:
+            frame = int(row[0])
+        except (TypeError, ValueError):
+            raise GstlError(f"frame {row[0]!r} is not an integer", **where) from None
+        obj, typ = str(row[1]), str(row[2])
+        if not obj or not typ:
+            raise GstlError("object and type must not be empty", **where)
+        try:
+            box = [float(v) for v in row[3:9]]
+        except (TypeError, ValueError):
+            raise GstlError(f"box of {obj} is not numeric: {list(row[3:9])}", **where) from None
+        if any(math.isnan(v) or math.isinf(v) for v in box):
+            raise GstlError(f"box of {obj} has a non-finite value", **where)
+        for k, axis in enumerate("xyz"):
+            if box[2 * k] > box[2 * k + 1]:
+                raise GstlError(f"box of {obj} has {axis}0 > {axis}1", **where)
+        if last is not None and frame < last:
+            raise GstlError(f"frames out of order: frame {frame} after frame {last}", **where)
+        if last is not None and frame > last + 1:
+            raise GstlError(f"gap in frames: frame {frame} follows frame {last}", **where)
+        last = frame
+        if (frame, obj) in seen:
+            raise GstlError(f"duplicate row for object {obj} in frame {frame}", **where)
+        seen.add((frame, obj))
+        if types.setdefault(obj, typ) != typ:
+            raise GstlError(f"object {obj} changes type from {types[obj]} to {typ}", **where)
+        frames.append(frame)
+        objs.append(obj)
+        boxes.append(box)
+    if not frames:
+        raise GstlError("empty frame table (no rows)", file=source)
+    objects = tuple(sorted(types))
+    first = frames[0]
+    dense = np.full((frames[-1] - first + 1, len(objects), 6), np.nan)
+    col = {o: k for k, o in enumerate(objects)}
+    dense[np.asarray(frames) - first, [col[o] for o in objs]] = np.asarray(boxes)
+    return FrameTable(first, objects, tuple(types[o] for o in objects), dense, source)
+
+
+def write_frame_table(table: FrameTable, path: str | os.PathLike[str], digits: int = 4) -> None:
+    """Write whole or not at all."""
+    with atomic_output(Path(path), "w") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(COLUMNS)
+        for frame, obj, typ, *box in table.rows():
+            writer.writerow([frame, obj, typ, *(f"{v:.{digits}f}" for v in box)])
