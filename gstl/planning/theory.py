@@ -115,6 +115,8 @@ def load_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False) 
         except OSError as error:
             raise GstlError(f"cannot read fact file ({error.strerror})", file=path) from None
         check_safe(path, text, trust)
+        if not trust:
+            _check_facts_only(path)
         try:
             ctl.load(str(path))
         except RuntimeError:
@@ -123,11 +125,33 @@ def load_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False) 
         ctl.ground([("base", [])])
     except RuntimeError:
         raise clingo_error(messages, "grounding failed") from None
-    atoms = [sa.symbol for sa in ctl.symbolic_atoms if sa.is_fact]
-    if len(atoms) != len(list(ctl.symbolic_atoms)):
-        raise GstlError("fact files must contain facts only (found rules with non-fact heads); "
-                        f"files: {', '.join(map(str, paths))}")
-    return atoms
+    return [sa.symbol for sa in ctl.symbolic_atoms if sa.is_fact]
+
+
+def _check_facts_only(path: Path) -> None:
+    """Fact files hold facts: a rule, constraint or choice would make planning depend on data."""
+    from clingo import ast
+
+    problems: list[tuple[int, str]] = []
+
+    def visit(statement: ast.AST) -> None:
+        kind = statement.ast_type
+        if kind in (ast.ASTType.Program, ast.ASTType.Comment, ast.ASTType.Definition):
+            return
+        if (kind == ast.ASTType.Rule and not statement.body
+                and statement.head.ast_type == ast.ASTType.Literal
+                and statement.head.sign == ast.Sign.NoSign):
+            return
+        problems.append((statement.location.begin.line, str(statement).split("\n")[0]))
+
+    try:
+        ast.parse_files([str(path)], visit, logger=lambda *_: None)
+    except RuntimeError:
+        return  # syntax errors are reported by the grounding pass with clingo's message
+    if problems:
+        line, text = problems[0]
+        raise GstlError(f"fact files hold facts only; found {text!r} (move rules to an "
+                        "encoding and pass it with --encoding)", file=path, line=line)
 
 
 def _name(sym: clingo.Symbol) -> str:
@@ -305,6 +329,24 @@ def write_theory(theory: DomainTheory, path: str | os.PathLike[str], header: str
 def write_problem(problem: Problem, path: str | os.PathLike[str], header: str | None = None) -> None:
     with atomic_output(path) as handle:
         handle.write(problem_to_facts(problem, header))
+
+
+def load_durations(path: str | os.PathLike[str], *, trust: bool = False,
+                   ) -> dict[str, tuple[Number, Number]]:
+    """A durations file: ``duration(Action, Min, Max).`` facts only."""
+    out: dict[str, tuple[Number, Number]] = {}
+    for atom in load_facts([path], trust=trust):
+        if atom.name != "duration" or len(atom.arguments) != 3:
+            raise GstlError(f"a durations file holds duration(Action, Min, Max) facts only; "
+                            f"found {atom}", file=path)
+        name = _name(atom.arguments[0])
+        lo = _number(atom.arguments[1], f"duration of {name}", str(path))
+        hi = _number(atom.arguments[2], f"duration of {name}", str(path))
+        if lo < 0 or hi < lo:
+            raise GstlError(f"duration of {name} must satisfy 0 <= min <= max, found ({lo}, {hi})",
+                            file=path)
+        out[name] = (lo, hi)
+    return out
 
 
 def with_durations(theory: DomainTheory, durations: Mapping[str, tuple[Number, Number]]) -> DomainTheory:
