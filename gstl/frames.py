@@ -102,7 +102,8 @@ def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
     return _build(records, name, line_offset=0)
 
 
-def _build(records: Iterable[tuple[int, tuple]], source: str | None, line_offset: int) -> FrameTable:
+def _build(records: Iterable[tuple[int, tuple]], source: str | None,
+           line_offset: int) -> FrameTable:
     frames: list[int] = []
     objs: list[str] = []
     boxes: list[list[float]] = []

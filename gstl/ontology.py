@@ -65,7 +65,8 @@ def parse_ontology(text: str, source: str | None = None) -> Ontology:
         child, par = (part.strip() for part in line.split(":"))
         for name in (child, par):
             if not name.replace("_", "").isalnum() or not name[0].isalpha() or name != name.lower():
-                raise GstlError(f"{name!r} is not a lower-case identifier", file=source, line=number)
+                raise GstlError(f"{name!r} is not a lower-case identifier",
+                                file=source, line=number)
         if child in parent and parent[child] != par:
             raise GstlError(f"{child} already has parent {parent[child]} (line {lines[child]})",
                             file=source, line=number)

@@ -20,11 +20,11 @@ R = TypeVar("R")
 
 
 def run_all(func: Callable[[T], R], items: Iterable[T], *, jobs: int = 1,
-            scheduler: str | None = None) -> list[R]:
+            scheduler: str | None = None, connect_timeout: float = 10.0) -> list[R]:
     """``[func(x) for x in items]``, possibly in parallel; ``func`` must be picklable."""
     work: Sequence[T] = list(items)
     if scheduler:
-        return _on_dask(func, work, scheduler)
+        return _on_dask(func, work, scheduler, connect_timeout)
     if jobs < 1:
         raise GstlError(f"--jobs must be at least 1, found {jobs}")
     jobs = min(jobs, len(work), os.cpu_count() or 1)
@@ -34,13 +34,14 @@ def run_all(func: Callable[[T], R], items: Iterable[T], *, jobs: int = 1,
         return list(pool.map(func, work))
 
 
-def _on_dask(func: Callable[[T], R], work: Sequence[T], scheduler: str) -> list[R]:
+def _on_dask(func: Callable[[T], R], work: Sequence[T], scheduler: str,
+             connect_timeout: float) -> list[R]:
     try:
         from distributed import Client
     except ImportError:
         raise GstlError("--scheduler needs Dask: pip install 'gstl[dask]'") from None
     try:
-        client = Client(scheduler, timeout="10s", set_as_default=False)
+        client = Client(scheduler, timeout=f"{connect_timeout}s", set_as_default=False)
     except (OSError, TimeoutError) as error:
         raise GstlError(f"cannot reach the Dask scheduler at {scheduler} ({error})") from None
     with client:

@@ -16,14 +16,13 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 from fractions import Fraction
-from typing import Union
 
 from gstl.space.allen import Allen
 from gstl.space.directions import ANY, DIRECTIONS, Direction
 
-Number = Union[int, Fraction]
+Number = int | Fraction
 
 
 def _num(value: float | int | Fraction) -> Number:
@@ -136,7 +135,7 @@ class Interval:
 # --------------------------------------------------------------------------- spatial operators
 
 
-class Quant(str, Enum):
+class Quant(StrEnum):
     """The ∃/∀ readings of P_A, C_A, N_A: over all related nodes, some or every one."""
 
     EXISTS = "E"
@@ -155,7 +154,7 @@ class NodeSet:
             raise ValueError("an explicit node set needs at least one node")
 
 
-Scope = Union[Quant, NodeSet]
+Scope = Quant | NodeSet
 
 
 @dataclass(frozen=True)

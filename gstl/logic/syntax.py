@@ -254,6 +254,8 @@ _ORDER = list(_DESCRIBE)
 def _expected(names: set[str]) -> str:
     names = {n for n in names if n in _DESCRIBE}
     words: list[str] = []
+    if names == {"NAME", "LANGLE"}:
+        return f"a direction ({', '.join(DIRECTIONS)}) or '<'"
     if _TERM_START <= names and "NUMBER" not in names:
         words.append("a formula")
         names -= _TERM_START
@@ -274,12 +276,20 @@ def _found(token: Token) -> str:
     return repr(str(token))
 
 
-def _accepts(err: UnexpectedToken) -> set[str]:
-    """The tokens the parser truly accepts here (LALR's merged states over-report)."""
+def _accepts_at(text: str, pos: int) -> set[str]:
+    """The terminals the parser accepts just before offset ``pos``.
+
+    LALR's merged states over-report what an error state expects (``(a & b`` would seem to
+    accept end of input), so the tokens before the error are replayed and the parser asked.
+    """
+    ip = _parser().parse_interactive(text)
     try:
-        return set(err.interactive_parser.accepts())
-    except Exception:  # noqa: BLE001 - fall back to lark's own (wider) expectation
-        return set(err.expected)
+        for token in ip.iter_parse():
+            if token.start_pos >= pos:
+                break
+    except UnexpectedInput:
+        pass
+    return set(ip.accepts())
 
 
 def parse(text: str, *, source: str | None = None) -> Formula:
@@ -309,14 +319,14 @@ def parse(text: str, *, source: str | None = None) -> Formula:
         if tok.type == "$END" or line in (None, -1):
             line, column = _end_position(text)
         raise GstlError(
-            f"unexpected {_found(tok)}; expected {_expected(_accepts(err))}",
+            f"unexpected {_found(tok)}; expected {_expected(_accepts_at(text, _pos(tok, text)))}",
             file=source,
             line=line,
             column=column,
         ) from None
     except UnexpectedCharacters as err:
         char = text[err.pos_in_stream] if err.pos_in_stream < len(text) else ""
-        allowed = set(err.allowed or ())
+        allowed = _accepts_at(text, err.pos_in_stream)
         raise GstlError(
             f"unexpected character {char!r}; expected {_expected(allowed)}",
             file=source,
@@ -335,6 +345,11 @@ def parse(text: str, *, source: str | None = None) -> Formula:
         raise GstlError(f"malformed formula: {err}".splitlines()[0], file=source,
                         line=getattr(err, "line", None),
                         column=getattr(err, "column", None)) from None
+
+
+def _pos(token: Token, text: str) -> int:
+    start = getattr(token, "start_pos", None)
+    return len(text) if token.type == "$END" or start is None else start
 
 
 def _end_position(text: str) -> tuple[int, int]:
@@ -517,7 +532,10 @@ def _param_latex(name: str) -> str:
     head, sub = _split_param(name)
     head = _GREEK[head][1] if head in _GREEK else (head if len(head) == 1 else
                                                      r"\mathit{" + _latex_escape(head) + "}")
-    return head if not sub else f"{head}_{{{_latex_escape(sub)}}}"
+    if not sub:
+        return head
+    sub = _latex_escape(sub)
+    return f"{head}_{sub}" if len(sub) == 1 else f"{head}_{{{sub}}}"
 
 
 def _latex_escape(s: str) -> str:
@@ -594,7 +612,7 @@ def _render_bare(f: Formula, st: _Style) -> str:
         n, rest = _power_run(f)
         letter = "P" if isinstance(f, Parent) else "C"
         if L:
-            power = f"^{{{n}}}" if n > 1 else ""
+            power = "" if n == 1 else f"^{n}" if n < 10 else f"^{{{n}}}"
             head = rf"\mathbf{{{letter}}}{power}_{{{st.scope(f.scope)}}}"
         else:
             power = str(n).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")) if n > 1 else ""

@@ -100,7 +100,8 @@ def clingo_error(messages: list[str], fallback: str) -> GstlError:
     return GstlError(detail)
 
 
-def load_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False) -> list[clingo.Symbol]:
+def load_facts(paths: Iterable[str | os.PathLike[str]], *,
+               trust: bool = False) -> list[clingo.Symbol]:
     """Ground the files with clingo and return every atom of the (unique) answer."""
     messages: list[str] = []
 
@@ -321,12 +322,14 @@ def problem_to_facts(problem: Problem, header: str | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_theory(theory: DomainTheory, path: str | os.PathLike[str], header: str | None = None) -> None:
+def write_theory(theory: DomainTheory, path: str | os.PathLike[str],
+                 header: str | None = None) -> None:
     with atomic_output(path) as handle:
         handle.write(theory_to_facts(theory, header))
 
 
-def write_problem(problem: Problem, path: str | os.PathLike[str], header: str | None = None) -> None:
+def write_problem(problem: Problem, path: str | os.PathLike[str],
+                  header: str | None = None) -> None:
     with atomic_output(path) as handle:
         handle.write(problem_to_facts(problem, header))
 
@@ -343,16 +346,18 @@ def load_durations(path: str | os.PathLike[str], *, trust: bool = False,
         lo = _number(atom.arguments[1], f"duration of {name}", str(path))
         hi = _number(atom.arguments[2], f"duration of {name}", str(path))
         if lo < 0 or hi < lo:
-            raise GstlError(f"duration of {name} must satisfy 0 <= min <= max, found ({lo}, {hi})",
-                            file=path)
+            raise GstlError(
+                f"duration of {name} must satisfy 0 <= min <= max, found ({lo}, {hi})", file=path)
         out[name] = (lo, hi)
     return out
 
 
-def with_durations(theory: DomainTheory, durations: Mapping[str, tuple[Number, Number]]) -> DomainTheory:
+def with_durations(theory: DomainTheory,
+                   durations: Mapping[str, tuple[Number, Number]]) -> DomainTheory:
     """Override action durations (e.g. from ``--durations``)."""
     unknown = sorted(set(durations) - set(theory.actions))
     if unknown:
         raise GstlError(f"durations for unknown action(s) {', '.join(unknown)}")
-    actions = {n: replace(a, duration=durations.get(n, a.duration)) for n, a in theory.actions.items()}
+    actions = {n: replace(a, duration=durations.get(n, a.duration))
+               for n, a in theory.actions.items()}
     return replace(theory, actions=actions)

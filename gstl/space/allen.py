@@ -9,11 +9,11 @@ with a tolerance ``tol``: endpoints closer than ``tol`` count as equal.
 from __future__ import annotations
 
 import itertools
-from enum import Enum
+from enum import StrEnum
 from functools import cache
 
 
-class Allen(str, Enum):
+class Allen(StrEnum):
     """A basic Allen relation, read "X <rel> Y". Values are the ASCII names of the text syntax."""
 
     BEFORE = "b"
