@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Callable
 from fractions import Fraction
 from functools import cache
 from importlib import resources
@@ -26,9 +27,9 @@ from lark.exceptions import (
 
 from gstl.errors import GstlError
 from gstl.logic.ast import (
+    Always,
     And,
     Atom,
-    Always,
     Bound,
     Child,
     Empty,
@@ -47,7 +48,7 @@ from gstl.logic.ast import (
     UntilLink,
 )
 from gstl.space.allen import ALIASES, Allen
-from gstl.space.directions import ANY, DIRECTION_ALIASES, DIRECTIONS
+from gstl.space.directions import DIRECTION_ALIASES, DIRECTIONS
 
 # --------------------------------------------------------------------------- parsing
 
@@ -92,6 +93,9 @@ def _tokens(children: list) -> list[Token]:
     return [c for c in children if isinstance(c, Token)]
 
 
+_MAX_POWER = 100  # deeper than any part-of hierarchy; keeps recursive consumers safe
+
+
 class _Build(Transformer):
     """Parse tree → AST, checking what the grammar cannot (names, intervals, powers)."""
 
@@ -131,8 +135,11 @@ class _Build(Transformer):
         if len(c) == 4:
             token = c[2]
             times = int(token)
-            if times < 1:
-                raise _SyntaxError(f"power ^{token} must be at least 1", token)
+            if not 1 <= times <= _MAX_POWER:
+                raise _SyntaxError(
+                    f"power ^{token} out of range (expected at least 1, at most {_MAX_POWER})",
+                    token,
+                )
         out = c[-1]
         for _ in range(times):
             out = build(scope, out)
@@ -151,7 +158,7 @@ class _Build(Transformer):
         return Quant.EXISTS if str(c[1]) in ("E", "∃") else Quant.FORALL
 
     def nodeset(self, c):
-        return NodeSet(frozenset(_name(t) for t in c[2:-1] if not isinstance(t, Token)))
+        return NodeSet(frozenset(t for t in c[2:-1] if not isinstance(t, Token)))
 
     def node(self, c):
         return _name(c[0])
@@ -318,6 +325,9 @@ def parse(text: str, *, source: str | None = None) -> Formula:
         line, column = err.line, err.column
         if tok.type == "$END" or line in (None, -1):
             line, column = _end_position(text)
+        word = _capitalised_word(text, _pos(tok, text))
+        if word is not None:
+            raise _lower_case_error(text, *word, source) from None
         raise GstlError(
             f"unexpected {_found(tok)}; expected {_expected(_accepts_at(text, _pos(tok, text)))}",
             file=source,
@@ -325,6 +335,9 @@ def parse(text: str, *, source: str | None = None) -> Formula:
             column=column,
         ) from None
     except UnexpectedCharacters as err:
+        word = _capitalised_word(text, err.pos_in_stream)
+        if word is not None:
+            raise _lower_case_error(text, *word, source) from None
         char = text[err.pos_in_stream] if err.pos_in_stream < len(text) else ""
         allowed = _accepts_at(text, err.pos_in_stream)
         raise GstlError(
@@ -341,10 +354,40 @@ def parse(text: str, *, source: str | None = None) -> Formula:
             line=line,
             column=column,
         ) from None
+    except RecursionError:
+        raise GstlError("formula nested too deeply", file=source) from None
     except UnexpectedInput as err:  # any other lark complaint, still one line
         raise GstlError(f"malformed formula: {err}".splitlines()[0], file=source,
                         line=getattr(err, "line", None),
                         column=getattr(err, "column", None)) from None
+
+
+def _capitalised_word(text: str, pos: int) -> tuple[int, str] | None:
+    """``Cup`` lexes as the operator ``C`` then ``up``; name that mistake instead."""
+    if 0 <= pos < len(text) and text[pos].isupper():
+        start = pos  # an upper-case word where no operator letter fits, such as ``Tool``
+    elif 0 < pos < len(text) and text[pos - 1] in "PCNU" and text[pos].isalnum():
+        start = pos - 1
+    else:
+        return None
+    if "STRING" not in _accepts_at(text, start):  # only where a (quotable) name may stand
+        return None
+    end = start + 1
+    while end < len(text) and (text[end].isalnum() or text[end] == "_"):
+        end += 1
+    if start > 0 and (text[start - 1].isalnum() or text[start - 1] == "_"):
+        return None
+    return start, text[start:end]
+
+
+def _lower_case_error(text: str, start: int, name: str, source: str | None) -> GstlError:
+    return GstlError(
+        f"unexpected {name!r}: names start with a lower-case letter "
+        f"(expected {name.lower()!r}, or quoted \"{name}\")",
+        file=source,
+        line=text.count("\n", 0, start) + 1,
+        column=start - (text.rfind("\n", 0, start) + 1) + 1,
+    )
 
 
 def _pos(token: Token, text: str) -> int:
@@ -380,7 +423,7 @@ def _level(f: Formula) -> int:
 def _quote_name(name: str, pattern: re.Pattern[str] = _NAME_RE) -> str:
     if pattern.match(name) and name not in _KEYWORDS:
         return name
-    return json.dumps(name, ensure_ascii=False)
+    return json.dumps(name)  # ASCII escapes keep the text syntax ASCII
 
 
 def number_text(value: int | Fraction) -> str:
@@ -404,9 +447,11 @@ def number_text(value: int | Fraction) -> str:
     return f"{sign}{whole}.{frac:0{digits}d}"
 
 
-def bound_text(b: Bound, name=None) -> str:
-    """``c_i + t_i0 + 5``: parameters in name order, then the constant; ``2*c - 3``."""
-    name = name or (lambda p: _quote_name(p))
+def bound_text(b: Bound, name: Callable[[str], str] | None = None) -> str:
+    """``c_i + t_i0 + 5``: parameters in name order, then the constant; ``2*c - 3``.
+
+    ``name`` renders a parameter (the Unicode and LaTeX printers pass α₁ / ``\\alpha_1``)."""
+    name = name or _quote_name
     parts: list[tuple[bool, str]] = []  # (negative, magnitude text)
     for param, coef in b.terms:
         mag = abs(coef)
@@ -503,8 +548,17 @@ def to_text(f: Formula) -> str:
 _GREEK = {"alpha": ("α", r"\alpha"), "beta": ("β", r"\beta"), "epsilon": ("ε", r"\epsilon"),
           "gamma": ("γ", r"\gamma"), "delta": ("δ", r"\delta"), "tau": ("τ", r"\tau"),
           "mu": ("μ", r"\mu"), "nu": ("ν", r"\nu")}
-_PARAM_RE = re.compile(r"([A-Za-z]+?)_?([0-9]+|[a-z][a-z0-9]*)?\Z")
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+_SUPER_DIGITS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+_SUPER_LETTERS = {"b": "ᵇ", "m": "ᵐ", "o": "ᵒ", "s": "ˢ", "d": "ᵈ", "f": "ᶠ"}
+
+
+def _superscript(symbol: str) -> str:
+    """``o`` → ``ᵒ``, ``b⁻¹`` → ``ᵇ⁻¹``; ``≡`` has no superscript form and stays ``^≡``."""
+    head, inverse = (symbol[:-2], "⁻¹") if symbol.endswith("⁻¹") else (symbol, "")
+    if head in _SUPER_LETTERS:
+        return _SUPER_LETTERS[head] + inverse
+    return "^" + symbol
 
 
 def _split_param(name: str) -> tuple[str, str]:
@@ -577,7 +631,7 @@ class _Style:
         return (r"\{" + ",".join(names) + r"\}") if self.latex else "{" + ",".join(names) + "}"
 
     def direction(self, d: Neighbourhood) -> str:
-        if d.name == "any" or d.relations == ANY and d.name is None:
+        if d.name == "any":
             inner = "*,*,*"
         elif d.name is not None:
             return r"\mathit{" + d.name + "}" if self.latex else d.name
@@ -615,17 +669,17 @@ def _render_bare(f: Formula, st: _Style) -> str:
             power = "" if n == 1 else f"^{n}" if n < 10 else f"^{{{n}}}"
             head = rf"\mathbf{{{letter}}}{power}_{{{st.scope(f.scope)}}}"
         else:
-            power = str(n).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")) if n > 1 else ""
-            scope = st.scope(f.scope)
-            head = f"{letter}{power}{scope if isinstance(f.scope, Quant) else '_' + scope}"
+            power = str(n).translate(_SUPER_DIGITS) if n > 1 else ""
+            head = f"{letter}{power}_{st.scope(f.scope)}"
         return f"{head} {_render(rest, st, _PREFIX)}"
     if isinstance(f, Neighbor):
         if L:
             head = rf"\mathbf{{N}}_{{{st.scope(f.scope)}}}^{{{st.direction(f.direction)}}}"
         else:
-            scope = st.scope(f.scope)
-            scope = scope if isinstance(f.scope, Quant) else "_" + scope
-            head = f"N{scope}^{st.direction(f.direction)}"
+            direction = st.direction(f.direction)
+            if f.direction.name not in (None, "any"):
+                direction = "{" + direction + "}"
+            head = f"N_{st.scope(f.scope)}^{direction}"
         return f"{head} {_render(f.arg, st, _PREFIX)}"
     if isinstance(f, Always | Eventually):
         if L:
@@ -643,7 +697,7 @@ def _render_bare(f: Formula, st: _Style) -> str:
                 op = rf"\sqcup^{{{rel}}}{window}"
             else:
                 window = "" if link.interval is None else "_" + st.interval(link.interval)
-                op = f"⊔^{rel}{window}"
+                op = f"⊔{_superscript(rel)}{window}"
             out += f" {op} {_render(operand, st, _PREFIX)}"
         return out
     raise TypeError(f"not a GSTL formula: {f!r}")

@@ -1,0 +1,44 @@
+"""``gstl export-pddl``: write a domain theory and a problem as PDDL for any STRIPS planner."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+from pathlib import Path
+
+from gstl.pddl.exporter import export_pddl
+from gstl.planning.theory import load
+
+log = logging.getLogger("gstl")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "export-pddl",
+        help="write domain/problem facts as a propositional PDDL domain and task",
+        description=(
+            "Write the theory as one propositional STRIPS domain (each term a 0-ary predicate,\n"
+            "each action a parameterless action) and the problem as its task. Facts PDDL has no\n"
+            "word for (agents, hand terms, durations, GSTL texts, the deadline) go into\n"
+            "'; gstl:' comment lines, which gstl import-pddl reads back.\n\n"
+            "Example: gstl export-pddl asp/table_setting/domain.lp asp/table_setting/problem.lp"
+            " -o out/"),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("domain", help="domain theory fact file")
+    parser.add_argument("problem", help="problem fact file (init, goal)")
+    parser.add_argument("-o", "--output", required=True, metavar="DIR",
+                        help="directory for domain.pddl and problem.pddl")
+    parser.add_argument("--name", help="PDDL domain name (default: the domain file's folder)")
+    parser.add_argument("--trust", action="store_true",
+                        help="allow #script and #include outside the folder in fact files")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    theory, problem = load(args.domain, args.problem, trust=args.trust)
+    name = args.name or Path(args.domain).resolve().parent.name or "gstl"
+    domain_path, task_path = export_pddl(theory, problem, args.output, name=name)
+    log.info("wrote %s and %s (%d predicates, %d actions)", domain_path, task_path,
+             len(theory.terms), len(theory.actions))
+    return 0

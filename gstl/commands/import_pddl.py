@@ -1,0 +1,42 @@
+"""``gstl import-pddl``: ground a STRIPS PDDL task into the fact schema."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+
+from gstl.pddl.importer import header, import_pddl, write_facts
+
+log = logging.getLogger("gstl")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "import-pddl",
+        help="ground a STRIPS PDDL domain and task into domain/problem facts",
+        description=(
+            "Parse and ground a STRIPS PDDL task with unified-planning (typing, constants,\n"
+            "equality and negative preconditions are supported; conditional effects, numeric\n"
+            "fluents, durative actions, quantified or disjunctive conditions and derived\n"
+            "predicates are refused). Each ground atom becomes a term (on a b -> on_a_b), each\n"
+            "ground action an action; pddl_atom/2 and pddl_action/2 facts map names back.\n\n"
+            "Example: gstl import-pddl blocks/domain.pddl blocks/task01.pddl -o facts.lp"),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("domain", help="PDDL domain file")
+    parser.add_argument("task", help="PDDL problem (task) file")
+    parser.add_argument("-o", "--output", required=True,
+                        help="fact file to write (domain theory and problem together)")
+    parser.add_argument("--problem-out", metavar="FILE",
+                        help="write the problem facts (init, goal) here instead of into -o")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    grounded = import_pddl(args.domain, args.task)
+    write_facts(grounded, args.output, args.problem_out,
+                note=header(args.domain, args.task, grounded))
+    log.info("%s: %d terms, %d actions, %d initial, %d goal terms (%s)", args.output,
+             len(grounded.theory.terms), len(grounded.theory.actions), len(grounded.problem.init),
+             len(grounded.problem.goal), grounded.grounder)
+    return 0

@@ -1,0 +1,120 @@
+"""``gstl mine``: frame tables of demonstrations → a parametric GSTL domain theory (ASP facts)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from gstl.errors import GstlError, atomic_output
+from gstl.frames import read_frame_table
+from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
+from gstl.mining.generalise import DEFAULT_FPS, Settings, demo_names, mine, read_fps, replay
+from gstl.mining.report import gstl_text, header, json_text
+from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
+from gstl.ontology import read_ontology
+from gstl.planning.theory import theory_to_facts
+from gstl.resources import data_dir
+
+DESCRIPTION = f"""\
+Mine action primitives from demonstrations (Algorithm 1 of the paper) and generalise them into a
+domain theory: terms with their GSTL text, actions with preconditions, add and delete effects
+(side effects included), agent, duration bounds in seconds, support, and each action's
+parametric formula  []_[t1,t2] pre U^o_[alpha1,beta1] []_[t3,t4] hand U^o_[alpha2,beta2]
+[]_[t5,t6] effect. Every pair of formulas is checked for consistency (Definition 4).
+
+Noise: runs shorter than --min-run frames are dropped (default {DEFAULT_MIN_RUN}) after gaps of
+at most --max-gap frames are bridged (default {DEFAULT_MAX_GAP}). fps: --fps, else "fps" in
+FRAMES.json beside each table, else {DEFAULT_FPS:g}. eps (default {DEFAULT_EPS}) and tol
+(default {DEFAULT_TOL}) are in the frame table's units.
+
+Example:
+  gstl mine demo1.csv demo2.csv --ontology data/ontology.txt -o asp/mined/domain.lp --plot t.png
+"""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "mine", help="mine a domain theory from demonstration frame tables",
+        description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("frames", nargs="+", type=Path, metavar="FRAMES.csv",
+                        help="frame tables, one per demonstration")
+    parser.add_argument("--ontology", type=Path, metavar="FILE",
+                        help="parthood file (default: the bundled data/ontology.txt)")
+    parser.add_argument("-o", "--output", type=Path, metavar="DOMAIN.lp",
+                        help="write the domain theory here (default: standard output)")
+    parser.add_argument("--gstl", type=Path, metavar="FILE",
+                        help="also write the formulas in the GSTL text syntax")
+    parser.add_argument("--json", action="store_true",
+                        help="print a JSON report (terms, actions, Always runs, replay)")
+    parser.add_argument("--plot", type=Path, metavar="PNG",
+                        help="draw the mined Always intervals per demonstration")
+    parser.add_argument("--min-support", type=int, default=1, metavar="N",
+                        help="keep actions seen in at least N demonstrations (default 1)")
+    parser.add_argument("--eps", type=float, default=DEFAULT_EPS,
+                        help=f"neighbour distance (default {DEFAULT_EPS})")
+    parser.add_argument("--tol", type=float, default=DEFAULT_TOL,
+                        help=f"endpoint tolerance (default {DEFAULT_TOL})")
+    parser.add_argument("--fps", type=float, help="frames per second of every table")
+    parser.add_argument("--min-run", type=int, default=DEFAULT_MIN_RUN, metavar="FRAMES",
+                        help=f"drop term runs shorter than this (default {DEFAULT_MIN_RUN})")
+    parser.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES",
+                        help=f"bridge gaps up to this long (default {DEFAULT_MAX_GAP})")
+    parser.add_argument("--agent", action="append", metavar="TYPE",
+                        help="agent type (repeatable; default: hand and body_part's children)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    ontology = read_ontology(args.ontology or data_dir() / "ontology.txt")
+    if args.fps is not None and not args.fps > 0:
+        raise GstlError(f"--fps must be positive, found {args.fps}")
+    tables = [read_frame_table(path) for path in args.frames]
+    fps = []
+    for path in args.frames:
+        rate = args.fps if args.fps is not None else read_fps(path)
+        fps.append(DEFAULT_FPS if rate is None else rate)
+    settings = Settings(eps=args.eps, tol=args.tol, min_run=args.min_run, max_gap=args.max_gap,
+                        min_support=args.min_support,
+                        agents=frozenset(args.agent) if args.agent else None)
+    result = mine(tables, ontology, fps=fps, names=demo_names([str(p) for p in args.frames]),
+                  settings=settings)
+    if not result.actions:
+        raise GstlError("no action found in the demonstrations (no hand term overlaps a scene "
+                        "term ending and one beginning; check --eps, --tol and the agent types)",
+                        file=", ".join(str(p) for p in args.frames))
+    facts = theory_to_facts(result.theory, header(result))
+    texts = {args.gstl: gstl_text(result)} if args.gstl else {}
+    report = json_text(result) if args.json else None
+    if args.output:
+        with atomic_output(args.output) as handle:
+            handle.write(facts)
+    for path, text in texts.items():
+        with atomic_output(path) as handle:
+            handle.write(text)
+    if args.plot:
+        from gstl.mining.timeline import plot_timeline
+
+        plot_timeline(result, args.plot)
+    if report is not None:
+        sys.stdout.write(report)
+    elif not args.output:
+        sys.stdout.write(facts)
+    else:
+        _summary(result)
+    return 0
+
+
+def _summary(result) -> None:
+    for a in result.actions:
+        tag = f" (paper {a.paper})" if a.paper else ""
+        lo, hi = a.action.duration
+        print(f"{a.name}{tag}: {a.key[1]} -> {a.key[2]} by {a.key[0]}, "
+              f"{float(lo):g}-{float(hi):g} s, support {a.action.support}")
+    for demo in result.demos:
+        steps = replay(result, demo)
+        bad = [s for s in steps if not s.ok]
+        state = "explained" if not bad else f"{len(bad)} step(s) not explained"
+        print(f"replay {demo.name}: {len(steps) - 1} action(s), {state}")
+    for x, y, gone in result.inconsistent:
+        print(f"inconsistent pair {x}, {y}: dropped {gone}")

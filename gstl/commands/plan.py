@@ -1,0 +1,125 @@
+"""``gstl plan``: the proposer ⇄ verifier loop, from a task to a timed, verified plan."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from fractions import Fraction
+from pathlib import Path
+
+import clingo
+
+from gstl.errors import GstlError
+
+DESCRIPTION = """\
+Plan for PROBLEM.lp with the actions of DOMAIN.lp: the proposer (clingo) offers candidate
+orders, minimal horizon first; the verifier schedules each one with pySMT (every term
+occurrence's interval, the minimal makespan, deadline psi = <>_[0,deadline] (goals)) and checks
+the spatial layout of every stretch with PySAT. A failed candidate goes back to the proposer as
+a nogood. Prints the timeline (or --json); exit 0 with a plan, 1 infeasible / no plan, 2 on bad
+input.
+
+Example:
+  gstl plan asp/table_setting/domain.lp asp/table_setting/problem.lp \\
+      --durations asp/table_setting/slow_plate.lp --all --gantt plan.png
+"""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "plan", help="plan and verify: timed schedule with pySMT, layout with PySAT",
+        description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("domain", metavar="DOMAIN.lp", help="domain theory facts")
+    parser.add_argument("problem", metavar="PROBLEM.lp", help="problem facts (init, goal, deadline)")
+    parser.add_argument("--deadline", metavar="T", help="deadline (overrides deadline/1)")
+    parser.add_argument("--durations", metavar="FILE",
+                        help="duration(A, Min, Max) facts overriding the domain's")
+    parser.add_argument("--task", metavar="TEXT",
+                        help='task formula psi over term names, e.g. "<>_[0,40] (s1star & s2star)"')
+    parser.add_argument("--max-horizon", type=int, default=20, metavar="N",
+                        help="give up after N action levels (default 20)")
+    parser.add_argument("--encoding", action="append", default=[], metavar="EXTRA.lp",
+                        help="extra proposer rules; repeatable")
+    parser.add_argument("--smt-solver", default="z3", metavar="NAME",
+                        help="pySMT solver (default z3)")
+    parser.add_argument("--sat-solver", default="cadical153", metavar="NAME",
+                        help="PySAT solver (default cadical153)")
+    parser.add_argument("--all", action="store_true",
+                        help="verify every candidate of the minimal horizon; keep the best")
+    parser.add_argument("--sequential", action="store_true", help="one action per step")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--gantt", metavar="FILE.png", help="draw the schedule")
+    parser.add_argument("--trust", action="store_true",
+                        help="allow #script and outside #include in the fact files")
+    parser.set_defaults(func=run)
+
+
+def parse_number(text: str, what: str, file: str | None = None) -> int | Fraction:
+    """A non-negative number from the command line or a fact file."""
+    try:
+        value = Fraction(text.strip())
+    except (ValueError, ZeroDivisionError):
+        raise GstlError(f"{what} must be a number, found {text!r}", file=file) from None
+    if value < 0:
+        raise GstlError(f"{what} must not be negative, found {text}", file=file)
+    return int(value) if value.denominator == 1 else value
+
+
+def read_durations(path: str, trust: bool = False) -> dict[str, tuple]:
+    """``duration(A, Min, Max).`` (or ``duration(A, D).``) facts of a durations file."""
+    from gstl.planning.theory import load_facts
+
+    out: dict[str, tuple] = {}
+    for atom in load_facts([path], trust=trust):
+        if atom.name != "duration" or len(atom.arguments) not in (2, 3):
+            continue
+        name = str(atom.arguments[0])
+        values = []
+        for arg in atom.arguments[1:]:
+            text = arg.string if arg.type == clingo.SymbolType.String else str(arg)
+            values.append(parse_number(text, f"duration of {name}", path))
+        lo, hi = values[0], values[-1]
+        if hi < lo:
+            raise GstlError(f"duration of {name}: min {lo} is above max {hi}", file=path)
+        out[name] = (lo, hi)
+    if not out:
+        raise GstlError("no duration(A, Min, Max) facts found", file=path)
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from gstl.planning.loop import Planner
+    from gstl.planning.theory import load
+
+    if args.max_horizon < 0:
+        raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
+    deadline = None if args.deadline is None else parse_number(args.deadline, "--deadline")
+    if args.gantt and Path(args.gantt).suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise GstlError("--gantt needs a .png, .svg or .pdf file name", file=args.gantt)
+    theory, problem = load(args.domain, args.problem, trust=args.trust)
+    durations = read_durations(args.durations, args.trust) if args.durations else None
+    task = None
+    if args.task:
+        from gstl.logic import parse
+
+        task = parse(args.task, source="--task")
+    planner = Planner(theory, problem, durations=durations, deadline=deadline, task=task,
+                      smt_solver=args.smt_solver, sat_solver=args.sat_solver,
+                      max_horizon=args.max_horizon, extra_encodings=args.encoding,
+                      all_candidates=args.all, sequential=args.sequential, trust=args.trust)
+    result = planner.plan()
+    if args.gantt and result.schedule is not None:
+        from gstl.planning.gantt import draw_gantt
+
+        draw_gantt(result.schedule, args.gantt,
+                   title=", ".join(a["action"] for a in result.plan))
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
+    else:
+        print(result.text())
+    if result.schedule is None:
+        if args.gantt:
+            print(f"gstl plan: no schedule, {args.gantt} not written", file=sys.stderr)
+        return 1
+    return 0

@@ -1,0 +1,141 @@
+"""``gstl preprocess``: RGB-D video → frame table (HSV detection, tracking, depth lifting)."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from gstl.errors import GstlError
+
+log = logging.getLogger("gstl")
+
+DESCRIPTION = """\
+Turn demonstration videos into frame tables (frame,object,type,x0,x1,y0,y1,z0,z1; metres, x
+right, y away from the camera, z up, table surface z = 0). Per frame: HSV threshold of every
+colour of the profile, opening and closing, median filter, connected components, one instance per
+component with ids kept across frames (cup_1, …), the mask's depth back-projected with the
+camera's intrinsics and pose, robust percentiles → a 3D box.
+
+VIDEO is a video file or a folder of images. Depth (16-bit, millimetres; .npz, .npy or a folder
+of PNGs) comes from --depth, else from <stem>_depth.npz beside the video. Without depth,
+front/back cannot be computed; --no-depth-2d then works in x and z only (y = 0). The camera comes
+from --camera, else the profile's 'camera', else the sidecar <stem>.json. --boxes lifts 2D boxes
+(or masks) of another detector instead of running the HSV detector.
+
+Example:
+  gstl preprocess data/table_setting/demo1.mp4 --depth data/table_setting/demo1_depth.npz \\
+      --profile data/table_setting/profile.json -o demo1_frames.csv
+  gstl preprocess data/table_setting/demo?.mp4 --profile data/table_setting/profile.json \\
+      -o frames/ --jobs 2
+"""
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "preprocess", help="detect objects in RGB-D videos and write frame tables",
+        description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("videos", nargs="*", metavar="VIDEO", help="video files or image folders")
+    parser.add_argument("--depth", nargs="+", metavar="PATH", help="depth stack per video")
+    parser.add_argument("--profile", required=True, help="colour profile (JSON or TOML)")
+    parser.add_argument("--camera", help="camera JSON (intrinsics and pose); overrides the profile")
+    parser.add_argument("-o", "--output", required=True,
+                        help="frame table CSV (one video) or folder (several)")
+    parser.add_argument("--no-depth-2d", action="store_true",
+                        help="without depth: work in x and z only (no front/back)")
+    parser.add_argument("--boxes", metavar="CSV",
+                        help="lift these 2D boxes/masks (frame,object,type,u0,v0,u1,v1[,mask]) "
+                             "instead of detecting")
+    parser.add_argument("--save-boxes", metavar="CSV",
+                        help="also write the detected 2D boxes (the --boxes format); one video")
+    parser.add_argument("--overlay", metavar="PATH",
+                        help="video with boxes and labels drawn (a folder with several videos)")
+    parser.add_argument("--jobs", type=int, default=1, help="videos processed in parallel")
+    parser.set_defaults(func=run)
+
+
+def _one(video: str, depth: str | None, profile_path: str, camera_path: str | None,
+         two_d: bool, overlay: str | None, progress: bool):
+    """Worker: returns (frame table, 2D boxes) or the error's one-line text."""
+    import cv2
+
+    from gstl.video.camera import read_camera
+    from gstl.video.preprocess import preprocess_video
+    from gstl.video.profile import read_profile
+
+    if not progress:
+        cv2.setNumThreads(1)
+    try:
+        profile = read_profile(profile_path)
+        camera = read_camera(camera_path) if camera_path else None
+        result = preprocess_video(video, depth, profile, camera=camera, two_d=two_d,
+                                  overlay=overlay, progress=progress)
+        return result.table, result.boxes2d, None
+    except GstlError as error:
+        return None, None, str(error)
+
+
+def run(args: argparse.Namespace) -> int:
+    from gstl.frames import write_frame_table
+    from gstl.video.camera import read_camera
+    from gstl.video.preprocess import find_depth, preprocess_boxes, write_boxes
+    from gstl.video.profile import read_profile
+
+    profile = read_profile(args.profile)  # fail early on a bad profile
+    camera = read_camera(args.camera) if args.camera else None
+    progress = sys.stderr.isatty() and not args.quiet
+    if args.jobs < 1:
+        raise GstlError(f"--jobs {args.jobs}: expected at least 1")
+    if args.boxes:
+        if not args.depth or len(args.depth) != 1:
+            raise GstlError("--boxes needs exactly one --depth PATH")
+        result = preprocess_boxes(args.boxes, args.depth[0], profile, camera,
+                                  args.videos[0] if args.videos else None)
+        write_frame_table(result.table, args.output)
+        return 0
+    if not args.videos:
+        raise GstlError("no VIDEO given (or use --boxes CSV with --depth)")
+    several = len(args.videos) > 1
+    if args.depth is not None and len(args.depth) != len(args.videos):
+        raise GstlError(f"{len(args.videos)} video(s) but {len(args.depth)} --depth path(s)")
+    if several and args.save_boxes:
+        raise GstlError("--save-boxes takes one video")
+    jobs = []
+    for k, video in enumerate(args.videos):
+        depth = args.depth[k] if args.depth else None
+        if depth is None and not args.no_depth_2d:
+            found = find_depth(video)
+            depth = str(found) if found else None
+        stem = Path(video).stem if Path(video).suffix else Path(video).name
+        out = Path(args.output) / f"{stem}.csv" if several else Path(args.output)
+        overlay = None
+        if args.overlay:
+            overlay = str(Path(args.overlay) / f"{stem}_overlay.mp4") if several else args.overlay
+        jobs.append((video, depth, out, overlay))
+    names = [j[2] for j in jobs]
+    if len(set(names)) != len(names):
+        raise GstlError("two videos have the same name; their frame tables would collide")
+    calls = [(v, d, args.profile, args.camera, args.no_depth_2d, o, progress and not several)
+             for v, d, _, o in jobs]
+    if args.jobs > 1 and several:
+        from concurrent.futures import ProcessPoolExecutor
+
+        from tqdm import tqdm
+
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            futures = [pool.submit(_one, *call) for call in calls]
+            results = [f.result() for f in tqdm(futures, desc="videos", unit="video",
+                                                disable=not progress)]
+    else:
+        results = [_one(*call) for call in calls]
+    for _, _, error in results:
+        if error:
+            raise GstlError(error)
+    for (video, _, out, _), (table, boxes2d, _) in zip(jobs, results, strict=True):
+        write_frame_table(table, out)
+        log.info("%s: %d frames, %d objects → %s", video, table.n_frames, len(table.objects),
+                 out)
+        if args.save_boxes:
+            write_boxes(args.save_boxes, boxes2d)
+    return 0

@@ -1,0 +1,112 @@
+"""``gstl scene``: one observed frame as initial or goal facts of a planning problem."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from gstl.errors import GstlError, atomic_output
+from gstl.frames import read_frame_table
+from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN, denoise
+from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL, spatial_terms
+from gstl.ontology import read_ontology
+from gstl.planning.theory import load
+from gstl.resources import data_dir
+
+DESCRIPTION = f"""\
+Turn one frame of a frame table into init(T) or goal(T) facts, with the term/1 and gstl/2 facts
+that declare them, named as `gstl mine` names them (cup_back_plate, fork_left_empty, ...), so
+"the camera shows the current table" becomes a planning problem.
+
+--as init writes the scene state: every relation between objects and every "empty" term.
+--as goal writes only the relations between objects (what must hold, not what must be absent).
+With --domain, only terms that the domain theory knows are written. The term signals are
+noise-filtered as in mining (--min-run {DEFAULT_MIN_RUN}, --max-gap {DEFAULT_MAX_GAP} frames).
+
+Example:
+  gstl scene demo1.csv --frame 1 --as init -o problem.lp
+  gstl scene demo1.csv --frame last --as goal --domain asp/mined/domain.lp >> problem.lp
+"""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "scene", help="turn one observed frame into init or goal facts",
+        description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("frames", type=Path, metavar="FRAMES.csv", help="frame table")
+    parser.add_argument("--frame", required=True, metavar="N",
+                        help="frame number, or 'first' / 'last'")
+    parser.add_argument("--as", dest="role", required=True, choices=("init", "goal"),
+                        help="write init/1 or goal/1 facts")
+    parser.add_argument("-o", "--output", type=Path, metavar="FILE",
+                        help="write here (default: standard output)")
+    parser.add_argument("--domain", type=Path, metavar="DOMAIN.lp",
+                        help="keep only terms this domain theory declares")
+    parser.add_argument("--deadline", type=float, help="also write deadline(D) (goal only)")
+    parser.add_argument("--ontology", type=Path, metavar="FILE",
+                        help="parthood file (default: the bundled data/ontology.txt)")
+    parser.add_argument("--eps", type=float, default=DEFAULT_EPS,
+                        help=f"neighbour distance (default {DEFAULT_EPS})")
+    parser.add_argument("--tol", type=float, default=DEFAULT_TOL,
+                        help=f"endpoint tolerance (default {DEFAULT_TOL})")
+    parser.add_argument("--min-run", type=int, default=DEFAULT_MIN_RUN, metavar="FRAMES")
+    parser.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES")
+    parser.add_argument("--agent", action="append", metavar="TYPE",
+                        help="agent type (repeatable; default: hand and body_part's children)")
+    parser.set_defaults(func=run)
+
+
+def _frame(text: str, first: int, last: int, source: Path) -> int:
+    if text == "first":
+        return first
+    if text == "last":
+        return last
+    try:
+        frame = int(text)
+    except ValueError:
+        raise GstlError(f"--frame expects a frame number, 'first' or 'last', found {text!r}"
+                        ) from None
+    if not first <= frame <= last:
+        raise GstlError(f"frame {frame} is outside the table's frames {first}..{last}",
+                        file=source, frame=frame)
+    return frame
+
+
+def scene_facts(signals, frame: int, role: str, known: set[str] | None = None,
+                deadline: float | None = None) -> str:
+    kinds = ("pair", "empty") if role == "init" else ("pair",)
+    names = sorted(signals.at(frame, kinds))
+    if known is not None:
+        names = [n for n in names if n in known]
+    texts = {t.name: t.text for t in signals.terms}
+    lines = [f"% {role} facts of frame {frame} of {signals.source or 'the frame table'}"]
+    for n in names:
+        lines.append(f"term({n}).  gstl({n}, \"{texts[n]}\").")
+    lines += [f"{role}({n})." for n in names]
+    if deadline is not None:
+        lines.append(f"deadline({int(deadline) if deadline == int(deadline) else repr(str(deadline))}).")
+    return "\n".join(lines) + "\n"
+
+
+def run(args: argparse.Namespace) -> int:
+    ontology = read_ontology(args.ontology or data_dir() / "ontology.txt")
+    table = read_frame_table(args.frames)
+    last = table.first_frame + table.n_frames - 1
+    frame = _frame(args.frame, table.first_frame, last, args.frames)
+    if args.deadline is not None and (args.role != "goal" or args.deadline < 0):
+        raise GstlError("--deadline needs --as goal and a non-negative number")
+    known = None
+    if args.domain is not None:
+        theory, _ = load(args.domain, need_goal=False)
+        known = set(theory.terms)
+    signals = denoise(spatial_terms(table, ontology, eps=args.eps, tol=args.tol,
+                                    agents=frozenset(args.agent) if args.agent else None),
+                      args.min_run, args.max_gap)
+    text = scene_facts(signals, frame, args.role, known, args.deadline)
+    if args.output:
+        with atomic_output(args.output) as handle:
+            handle.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0

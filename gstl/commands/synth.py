@@ -1,0 +1,90 @@
+"""``gstl synth``: render RGB-D table-setting demonstrations with ground truth."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+
+from gstl.errors import GstlError, atomic_output
+
+log = logging.getLogger("gstl")
+
+DESCRIPTION = """\
+Render demonstrations of a hand setting a dinner table, seen by a pinhole camera in front of and
+above the table: colour video (mp4v .mp4 or MJPG .avi), depth (16-bit millimetres, .npz), the
+ground-truth frame table (metres; x right, y away from the camera, z up, table surface z = 0),
+visible 2D boxes, and a JSON sidecar with fps, camera intrinsics and pose, and the script.
+
+Demos 1-3 follow approach A (spoon, fork, cup), 4-6 approach B (cup, plate, spoon); 'unset' is a
+short clip of the unset table without a hand. Rendering is deterministic.
+
+Example:
+  gstl synth --demo all -o data/table_setting
+  gstl synth --demo 2 --size 640x480 -o /tmp/big
+"""
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "synth", help="render synthetic RGB-D table-setting demonstrations",
+        description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    what = parser.add_mutually_exclusive_group(required=True)
+    what.add_argument("--demo", help="1-6, 'unset', or 'all' (the six demos and 'unset')")
+    what.add_argument("--script", help="a script JSON (the 'script' of a demo's sidecar)")
+    parser.add_argument("-o", "--out-dir", required=True, help="output folder")
+    parser.add_argument("--size", default="320x240", help="WIDTHxHEIGHT (default 320x240)")
+    parser.add_argument("--fps", type=float, default=15.0, help="frames per second (15)")
+    parser.add_argument("--frames", type=int, help="render only the first N frames")
+    parser.add_argument("--format", choices=("mp4", "avi"), default="mp4",
+                        help="colour video container: mp4 (mp4v) or avi (MJPG)")
+    parser.set_defaults(func=run)
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise GstlError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 320x240") from None
+    if w < 64 or h < 48 or w * 3 != h * 4:
+        raise GstlError(f"--size {text!r}: expected a 4:3 size of at least 64x48")
+    return w, h
+
+
+def run(args: argparse.Namespace) -> int:
+    from gstl.video.demos import N_DEMOS, demo_script, unset_script
+    from gstl.video.synth import Script, default_camera, write_demo
+
+    width, height = _size(args.size)
+    camera = default_camera(width, height)
+    if args.script:
+        try:
+            data = json.loads(Path(args.script).read_text())
+            scripts = [(Script.from_dict(data.get("script", data)), 7)]
+        except OSError as error:
+            raise GstlError(f"cannot read script ({error.strerror})", file=args.script) from None
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError) as error:
+            raise GstlError(f"not a demo script ({error})", file=args.script) from None
+    elif args.demo == "all":
+        scripts = [(demo_script(n), n) for n in range(1, N_DEMOS + 1)] + [(unset_script(), 0)]
+    elif args.demo == "unset":
+        scripts = [(unset_script(), 0)]
+    elif args.demo.isdigit() and 1 <= int(args.demo) <= N_DEMOS:
+        scripts = [(demo_script(int(args.demo)), int(args.demo))]
+    else:
+        raise GstlError(f"--demo {args.demo!r}: expected 1-{N_DEMOS}, 'unset' or 'all'")
+    progress = sys.stderr.isatty() and not args.quiet
+    out = Path(args.out_dir)
+    for script, seed in scripts:
+        frames = args.frames
+        if script.name == "unset" and frames is None:
+            frames = 5
+        meta = write_demo(script, out, camera, args.fps, seed, "." + args.format, frames,
+                          progress)
+        log.info("%s: %d frames → %s", script.name, meta["frames"], out / meta["video"])
+    with atomic_output(out / "camera.json") as handle:
+        json.dump(camera.to_dict(), handle, indent=1)
+        handle.write("\n")
+    return 0

@@ -1,0 +1,111 @@
+""""Always" formulas: one □[first,last]τ per maximal run of each term (Section 5).
+
+Merging consecutive frames with the same term set and taking, per term, the maximal intervals
+gives the same runs as run-length encoding each term's signal, which is what this module does.
+
+Perception noise is handled before the runs are taken, per term signal:
+
+1. gaps (frames where the term is missing) of at most ``max_gap`` frames between two runs are
+   bridged, so a detection dropout does not split a run;
+2. runs shorter than ``min_run`` frames are dropped, so a flicker does not invent a term.
+
+Defaults (:data:`DEFAULT_MIN_RUN` = 5 frames, :data:`DEFAULT_MAX_GAP` = 3 frames) are meant for
+video at 10–30 fps: a flicker of up to 4 frames and a dropout of up to 3 disappear. Set both to 1
+and 0 to switch the filter off.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from gstl.errors import GstlError
+from gstl.logic.ast import Always, interval
+from gstl.mining.terms import MinedTerm, TermSignals
+
+DEFAULT_MIN_RUN = 5
+DEFAULT_MAX_GAP = 3
+
+
+def runs_of(signal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Start and end indices (inclusive) of the True runs of a Boolean vector."""
+    padded = np.concatenate(([0], signal.astype(np.int8), [0]))
+    change = np.flatnonzero(np.diff(padded))
+    return change[0::2], change[1::2] - 1
+
+
+def clean(signal: np.ndarray, min_run: int = DEFAULT_MIN_RUN,
+          max_gap: int = DEFAULT_MAX_GAP) -> np.ndarray:
+    """Bridge gaps of at most ``max_gap`` frames, then drop runs shorter than ``min_run``."""
+    starts, ends = runs_of(signal)
+    if len(starts) == 0:
+        return signal.copy()
+    if max_gap > 0 and len(starts) > 1:
+        gaps = starts[1:] - ends[:-1] - 1
+        keep = np.concatenate(([True], gaps > max_gap))
+        starts = starts[keep]
+        ends = np.concatenate((ends[:-1][keep[1:]], ends[-1:]))
+    long = ends - starts + 1 >= min_run
+    starts, ends = starts[long], ends[long]
+    marks = np.zeros(len(signal) + 1, dtype=np.int32)
+    np.add.at(marks, starts, 1)
+    np.add.at(marks, ends + 1, -1)
+    return np.cumsum(marks[:-1]) > 0
+
+
+def check_filter(min_run: int, max_gap: int) -> None:
+    if min_run < 1:
+        raise GstlError(f"--min-run must be at least 1 frame, found {min_run}")
+    if max_gap < 0:
+        raise GstlError(f"--max-gap must not be negative, found {max_gap}")
+
+
+def denoise(signals: TermSignals, min_run: int = DEFAULT_MIN_RUN,
+            max_gap: int = DEFAULT_MAX_GAP) -> TermSignals:
+    """The same terms with every signal cleaned (see the module docstring)."""
+    check_filter(min_run, max_gap)
+    out = np.zeros_like(signals.signals)
+    for j in range(signals.signals.shape[1]):
+        column = signals.signals[:, j]
+        if column.any():
+            out[:, j] = clean(column, min_run, max_gap)
+    return signals.with_signals(out)
+
+
+@dataclass(frozen=True)
+class AlwaysRun:
+    """□[first,last] term: the term holds on every frame of the closed interval."""
+
+    term: MinedTerm
+    first: int
+    last: int
+
+    @property
+    def formula(self) -> Always:
+        return Always(interval(self.first, self.last), self.term.formula)
+
+
+def always_runs(signals: TermSignals, kinds: Iterable[str] | None = None) -> list[AlwaysRun]:
+    """Every maximal run of every term, ordered by start frame, then term name."""
+    wanted = None if kinds is None else frozenset(kinds)
+    out: list[AlwaysRun] = []
+    for j, term in enumerate(signals.terms):
+        if wanted is not None and term.kind not in wanted:
+            continue
+        starts, ends = runs_of(signals.signals[:, j])
+        base = signals.first_frame
+        out.extend(AlwaysRun(term, int(s) + base, int(e) + base)
+                   for s, e in zip(starts, ends, strict=True))
+    out.sort(key=lambda r: (r.first, r.term.name, r.last))
+    return out
+
+
+def segments(signals: TermSignals) -> list[tuple[int, int]]:
+    """The paper's merge step: maximal frame ranges with the exact same term set."""
+    change = np.flatnonzero(np.any(signals.signals[1:] != signals.signals[:-1], axis=1)) + 1
+    bounds = np.concatenate(([0], change, [signals.n_frames]))
+    base = signals.first_frame
+    return [(int(a) + base, int(b) - 1 + base) for a, b in zip(bounds[:-1], bounds[1:],
+                                                                strict=True)]

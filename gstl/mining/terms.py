@@ -1,0 +1,487 @@
+"""Per-frame spatial terms of the mining templates (Section 5, eq. "spatial terms templates").
+
+For every frame of a :class:`~gstl.frames.FrameTable` this computes, as Boolean signals over the
+whole time axis at once (no per-frame Python objects):
+
+- ``pair``:     C²∃(ν1 ∧ N∃^dir ν2) for every ordered pair of scene objects closer than ε, one per
+  direction of :data:`~gstl.space.directions.DIRECTIONS` that their 3D relation admits (both
+  orders appear: ``fork_left_cup`` and ``cup_right_fork``);
+- ``empty``:    C²∃(ν ∧ N∃^dir empty) when an object of type ν stands in ``dir`` to no neighbour
+  (the paper's s4 = ``fork_left_empty``: the fork is left of nothing within ε);
+- ``hand``:     C²∃(hand ∧ N∃^⟨*,*,*⟩ ν) when an agent (the hand) is closer than ε to ν;
+- ``parthood``: C²∃(P∃ cat) when an object of category ``cat`` is seen (the paper's r4);
+- ``general``:  the P∃ forms of the templates, ``C_E^2 (fork & N_E^left P_E tool)``,
+  ``C_E^2 (P_E tool & N_E^left P_E tool)``, ``C_E^2 (hand & N_E^<*,*,*> P_E tool)``, … (r5, r6).
+
+Types are the atoms (``cup``, not ``cup_1``): a term holds when *some* object of the type
+satisfies it, as C∃ says. Agents are not scene neighbours: their relations are described only by
+hand terms, so a hand next to the fork does not make ``fork_left_empty`` false. Parthood and
+general terms are reported (Always formulas, timeline) but kept out of action mining, where they
+would only repeat the specific terms at a coarser level.
+
+Relations use the shared Allen table (:func:`gstl.space.allen.relation`, through a sign table
+built from it) and the shared direction table; nothing here restates either.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+
+import numpy as np
+
+from gstl.errors import GstlError
+from gstl.frames import FrameTable
+from gstl.logic.ast import (
+    And,
+    Atom,
+    Child,
+    Empty,
+    Formula,
+    Neighbor,
+    Neighbourhood,
+    Parent,
+    Quant,
+)
+from gstl.ontology import Ontology
+from gstl.space.allen import Allen, relation
+from gstl.space.directions import DIRECTIONS, OPPOSITE
+
+E = Quant.EXISTS
+ANY = "any"
+#: Default agent types (besides every child of ``body_part`` in the ontology).
+DEFAULT_AGENTS = ("hand",)
+#: Defaults for the table-setting domain, in metres (design brief: ε ≈ 0.06, δ ≈ 0.01).
+DEFAULT_EPS = 0.06
+DEFAULT_TOL = 0.01
+
+KINDS = ("pair", "empty", "hand", "parthood", "general")
+#: Kinds that describe the scene state the actions change.
+STATE_KINDS = frozenset({"pair", "empty"})
+
+
+# --------------------------------------------------------------------------- term shapes
+
+
+@dataclass(frozen=True)
+class Shape:
+    """What a mined term says: ``subject`` is ``direction`` of ``obj``.
+
+    ``subject``/``obj`` are type names, or category names when the matching ``*_general`` flag
+    says they stand under P∃. ``obj`` is None for ``empty`` and for parthood terms;
+    ``direction`` is a direction name, ``any`` for hand terms, None for parthood.
+    """
+
+    subject: str
+    direction: str | None
+    obj: str | None
+    depth: int = 2
+    subject_general: bool = False
+    obj_general: bool = False
+
+    @property
+    def is_parthood(self) -> bool:
+        return self.direction is None
+
+    @property
+    def is_empty(self) -> bool:
+        return self.direction is not None and self.obj is None
+
+    @property
+    def is_general(self) -> bool:
+        return self.subject_general or self.obj_general
+
+    @property
+    def objects(self) -> frozenset[str]:
+        """The object types the term is about (``empty`` is none)."""
+        return frozenset(n for n in (self.subject, self.obj) if n is not None)
+
+
+def _node(name: str, general: bool) -> Formula:
+    return Parent(E, Atom(name)) if general else Atom(name)
+
+
+def shape_formula(shape: Shape) -> Formula:
+    """The GSTL term of a shape, C^depth∃( … )."""
+    if shape.is_parthood:
+        body: Formula = Parent(E, Atom(shape.subject))
+    else:
+        target = Empty() if shape.obj is None else _node(shape.obj, shape.obj_general)
+        body = And(_node(shape.subject, shape.subject_general),
+                   Neighbor(E, Neighbourhood(name=shape.direction), target))
+    for _ in range(shape.depth):
+        body = Child(E, body)
+    return body
+
+
+def _read_node(f: Formula) -> tuple[str, bool] | None:
+    if isinstance(f, Atom):
+        return f.name, False
+    if isinstance(f, Parent) and f.scope == E and isinstance(f.arg, Atom):
+        return f.arg.name, True
+    return None
+
+
+def describe(term: Formula) -> Shape | None:
+    """The shape of a term in one of the mined forms, or None for any other term."""
+    depth = 0
+    while isinstance(term, Child) and term.scope == E:
+        term, depth = term.arg, depth + 1
+    if depth == 0:
+        return None
+    if isinstance(term, Parent):
+        node = _read_node(term)
+        return None if node is None or not node[1] else Shape(node[0], None, None, depth, True)
+    if not (isinstance(term, And) and isinstance(term.right, Neighbor)):
+        return None
+    subject = _read_node(term.left)
+    nb = term.right
+    if subject is None or nb.scope != E or nb.direction.name is None:
+        return None
+    if isinstance(nb.arg, Empty):
+        return Shape(subject[0], nb.direction.name, None, depth, subject[1])
+    obj = _read_node(nb.arg)
+    if obj is None:
+        return None
+    return Shape(subject[0], nb.direction.name, obj[0], depth, subject[1], obj[1])
+
+
+def shape_name(shape: Shape) -> str:
+    """A readable, stable name derived from the content (``cup_back_plate``, ``hand_cup``)."""
+
+    def node(name: str, general: bool) -> str:
+        return f"any_{name}" if general else name
+
+    if shape.is_parthood:
+        return f"some_{shape.subject}"
+    subject = node(shape.subject, shape.subject_general)
+    if shape.obj is None:
+        return f"{subject}_{shape.direction}_empty"
+    obj = node(shape.obj, shape.obj_general)
+    if shape.direction == ANY:
+        return f"{subject}_{obj}"
+    return f"{subject}_{shape.direction}_{obj}"
+
+
+def term_name(term: Formula) -> str:
+    """The name of any term: from its shape, else from a digest of its text."""
+    shape = describe(term)
+    if shape is not None:
+        return shape_name(shape)
+    import hashlib
+
+    return "term_" + hashlib.sha1(str(term).encode()).hexdigest()[:10]
+
+
+@dataclass(frozen=True)
+class MinedTerm:
+    name: str
+    formula: Formula
+    kind: str
+    shape: Shape
+
+    @property
+    def text(self) -> str:
+        return str(self.formula)
+
+
+def make_term(shape: Shape, kind: str) -> MinedTerm:
+    return MinedTerm(shape_name(shape), shape_formula(shape), kind, shape)
+
+
+def term_kind(shape: Shape, agents: Iterable[str]) -> str:
+    agents = frozenset(agents)
+    if shape.is_parthood:
+        return "parthood"
+    if shape.is_general:
+        return "general"
+    if shape.direction == ANY and shape.subject in agents:
+        return "hand"
+    return "empty" if shape.obj is None else "pair"
+
+
+# --------------------------------------------------------------------------- the Allen sign table
+
+
+@cache
+def _relation_by_signs() -> np.ndarray:
+    """``table[27(ss+1) + 9(se+1) + 3(es+1) + (ee+1)]`` = index in ``list(Allen)`` of
+    :func:`relation` for the four endpoint comparisons (start/end of x against start/end of y).
+
+    :func:`relation` depends on the inputs only through these comparisons, so the table is filled
+    by calling it on a grid of intervals that realises every reachable sign pattern; a pattern
+    left at -1 is computed on the spot by :func:`relation` (never seen in practice).
+    """
+    order = list(Allen)
+    table = np.full(81, -1, dtype=np.int8)
+    grid = np.arange(0, 6.01, 0.25)
+    xs, xe, ys, ye = np.meshgrid(grid, grid, grid, grid, indexing="ij")
+    ok = (xs <= xe) & (ys <= ye)
+    xs, xe, ys, ye = xs[ok], xe[ok], ys[ok], ye[ok]
+    for tol in (0.0, 1.0):
+        idx = _sign_index(xs, xe, ys, ye, tol)
+        codes, first = np.unique(idx, return_index=True)
+        for code, i in zip(codes, first, strict=True):
+            if table[code] < 0:
+                rel = relation((xs[i], xe[i]), (ys[i], ye[i]), tol)
+                table[code] = order.index(rel)
+    return table
+
+
+def _signs(a: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
+    d = a - b
+    return (d > tol).astype(np.int8) - (d < -tol).astype(np.int8)
+
+
+def _sign_index(xs, xe, ys, ye, tol: float) -> np.ndarray:
+    return (27 * (_signs(xs, ys, tol) + 1) + 9 * (_signs(xs, ye, tol) + 1)
+            + 3 * (_signs(xe, ys, tol) + 1) + (_signs(xe, ye, tol) + 1)).astype(np.int16)
+
+
+def allen_codes(xs, xe, ys, ye, tol: float) -> np.ndarray:
+    """Vectorised :func:`relation`: index into ``list(Allen)`` per element (NaN → arbitrary)."""
+    xs, xe, ys, ye = (np.asarray(v, dtype=float) for v in (xs, xe, ys, ye))
+    idx = _sign_index(xs, xe, ys, ye, tol)
+    codes = _relation_by_signs()[idx]
+    missing = codes < 0
+    if missing.any():  # a sign pattern the grid did not reach: ask relation() directly
+        order = list(Allen)
+        for pos in zip(*np.nonzero(missing), strict=True):
+            codes[pos] = order.index(relation((xs[pos], xe[pos]), (ys[pos], ye[pos]), tol))
+    return codes
+
+
+@cache
+def _admits_by_sign() -> dict[str, np.ndarray]:
+    """direction → bool[3, 81]: the axis relation of that sign pattern is admitted."""
+    order = list(Allen)
+    rel = _relation_by_signs()
+    out: dict[str, np.ndarray] = {}
+    for name, axes in DIRECTIONS.items():
+        table = np.zeros((3, 81), dtype=bool)
+        for k, allowed in enumerate(axes):
+            lut = np.array([r in allowed for r in order])
+            table[k] = np.where(rel >= 0, lut[np.maximum(rel, 0)], False)
+        out[name] = table
+    return out
+
+
+# --------------------------------------------------------------------------- the signals
+
+
+@dataclass
+class TermSignals:
+    """Boolean signals ``signals[t, j]``: term ``terms[j]`` holds at frame ``first_frame + t``."""
+
+    first_frame: int
+    terms: list[MinedTerm]
+    signals: np.ndarray
+    source: str | None = None
+    index: dict[str, int] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.index = {t.name: j for j, t in enumerate(self.terms)}
+
+    @property
+    def n_frames(self) -> int:
+        return int(self.signals.shape[0])
+
+    @property
+    def last_frame(self) -> int:
+        return self.first_frame + self.n_frames - 1
+
+    def at(self, frame: int, kinds: Iterable[str] | None = None) -> frozenset[str]:
+        """Names of the terms that hold at ``frame`` (optionally only some kinds)."""
+        t = frame - self.first_frame
+        if not 0 <= t < self.n_frames:
+            raise GstlError(f"frame {frame} is outside {self.first_frame}..{self.last_frame}",
+                            file=self.source, frame=frame)
+        wanted = None if kinds is None else frozenset(kinds)
+        row = self.signals[t]
+        return frozenset(term.name for j, term in enumerate(self.terms)
+                         if row[j] and (wanted is None or term.kind in wanted))
+
+    def with_signals(self, signals: np.ndarray) -> TermSignals:
+        return TermSignals(self.first_frame, self.terms, signals, self.source)
+
+
+def agent_types(ontology: Ontology, extra: Iterable[str] = DEFAULT_AGENTS) -> frozenset[str]:
+    """The agents: the given types plus every object type under ``body_part``."""
+    agents = set(extra)
+    if "body_part" in ontology.names:
+        agents |= {n for n in ontology.names
+                   if n != "body_part" and ontology.is_a(n, "body_part")
+                   and not ontology.children(n)}
+    return frozenset(agents)
+
+
+def check_types(table: FrameTable, ontology: Ontology) -> int:
+    """Every object type must be a leaf of the ontology, all on one layer; returns that depth."""
+    depths: dict[str, int] = {}
+    for typ in sorted(set(table.types)):
+        if typ not in ontology.names:
+            raise GstlError(f"unknown object type {typ!r} (not in the ontology; known types: "
+                            f"{', '.join(sorted(n for n in ontology.names if not ontology.children(n)))})",
+                            file=table.source, line=_first_line_of_type(table.source, typ))
+        if ontology.children(typ):
+            raise GstlError(f"type {typ!r} is a category of the ontology, not an object type",
+                            file=table.source, line=_first_line_of_type(table.source, typ))
+        depths[typ] = ontology.depth(typ)
+    if len(set(depths.values())) > 1:
+        listing = ", ".join(f"{t} (depth {d})" for t, d in sorted(depths.items()))
+        raise GstlError(f"object types must lie on one layer of the ontology: {listing}",
+                        file=table.source)
+    depth = next(iter(depths.values()))
+    if depth < 1:
+        raise GstlError("an object type cannot be the ontology's root", file=table.source)
+    return depth
+
+
+def _first_line_of_type(source: str | None, typ: str) -> int | None:
+    if source is None:
+        return None
+    import csv
+
+    try:
+        with open(source, newline="") as handle:
+            reader = csv.reader(handle)
+            header = [h.strip() for h in next(reader)]
+            col = header.index("type")
+            for row in reader:
+                if len(row) > col and row[col].strip() == typ:
+                    return reader.line_num
+    except (OSError, StopIteration, ValueError):
+        return None
+    return None
+
+
+def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT_EPS,
+                  tol: float = DEFAULT_TOL, agents: Iterable[str] | None = None,
+                  general: bool = True, chunk: int = 8192) -> TermSignals:
+    """All template terms of every frame as Boolean signals (vectorised over frames)."""
+    if not eps > 0:
+        raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
+    if not tol >= 0:
+        raise GstlError(f"the tolerance tol must not be negative, found {tol}")
+    depth = check_types(table, ontology)
+    agent_set = agent_types(ontology) if agents is None else frozenset(agents)
+    types = table.types
+    scene = [k for k, t in enumerate(types) if t not in agent_set]
+    hands = [k for k, t in enumerate(types) if t in agent_set]
+    cat = {t: ontology.parent.get(t, t) for t in set(types)}
+    dirs = list(DIRECTIONS)
+
+    columns: dict[Shape, int] = {}
+    sources: list[list[tuple[str, tuple]]] = []  # per column: how to compute it
+
+    def column(shape: Shape) -> int:
+        if shape not in columns:
+            columns[shape] = len(columns)
+            sources.append([])
+        return columns[shape]
+
+    def node(name: str, general_: bool) -> str:
+        return cat[name] if general_ else name
+
+    pairs = list(itertools.combinations(scene, 2))
+    pair_cols: list[tuple[int, int, int]] = []  # (pair index, direction index, column), i→j
+    pair_cols_rev: list[tuple[int, int, int]] = []  # j→i (the opposite direction)
+    for p, (i, j) in enumerate(pairs):
+        for d, name in enumerate(dirs):
+            opposite = dirs.index(OPPOSITE[name])
+            for sg, og in ((False, False), (False, True), (True, True)) if general else (
+                    (False, False),):
+                s_ij = Shape(node(types[i], sg), name, node(types[j], og), depth, sg, og)
+                pair_cols.append((p, d, column(s_ij)))
+                s_ji = Shape(node(types[j], sg), name, node(types[i], og), depth, sg, og)
+                pair_cols_rev.append((p, opposite, column(s_ji)))
+    empty_cols: list[tuple[int, int, int]] = []  # (scene position, direction, column)
+    for pos, k in enumerate(scene):
+        for d, name in enumerate(dirs):
+            empty_cols.append((pos, d, column(Shape(types[k], name, None, depth))))
+            if general:
+                empty_cols.append((pos, d, column(Shape(cat[types[k]], name, None, depth, True))))
+    hand_pairs = [(h, k) for h in hands for k in scene]
+    hand_cols: list[tuple[int, int]] = []
+    for q, (h, k) in enumerate(hand_pairs):
+        hand_cols.append((q, column(Shape(types[h], ANY, types[k], depth))))
+        if general:
+            hand_cols.append((q, column(Shape(types[h], ANY, cat[types[k]], depth, False, True))))
+            hand_cols.append((q, column(Shape(cat[types[h]], ANY, cat[types[k]], depth,
+                                              True, True))))
+    part_cols = [(k, column(Shape(cat[types[k]], None, None, depth, True)))
+                 for k in range(len(types))]
+
+    n = table.n_frames
+    out = np.zeros((n, len(columns)), dtype=bool)
+    admits = _admits_by_sign()
+    I = np.array([i for i, _ in pairs], dtype=int)
+    J = np.array([j for _, j in pairs], dtype=int)
+    H = np.array([h for h, _ in hand_pairs], dtype=int)
+    K = np.array([k for _, k in hand_pairs], dtype=int)
+    scene_arr = np.array(scene, dtype=int)
+    eps2 = eps * eps
+    for start in range(0, n, chunk):
+        boxes = table.boxes[start:start + chunk]
+        rows = slice(start, start + boxes.shape[0])
+        present = ~np.isnan(boxes[:, :, 0])
+        for k, c in part_cols:
+            out[rows, c] |= present[:, k]
+        has_nb = np.zeros((boxes.shape[0], len(scene), len(dirs)), dtype=bool)
+        if pairs:
+            a, b = boxes[:, I], boxes[:, J]
+            near = _distance2(a, b) < eps2
+            ok = np.empty((boxes.shape[0], len(pairs), len(dirs)), dtype=bool)
+            idx = [_sign_index(a[..., 2 * k], a[..., 2 * k + 1], b[..., 2 * k],
+                               b[..., 2 * k + 1], tol) for k in range(3)]
+            for d, name in enumerate(dirs):
+                table_d = admits[name]
+                ok[:, :, d] = near & table_d[0][idx[0]] & table_d[1][idx[1]] & table_d[2][idx[2]]
+            for p, d, c in pair_cols:
+                out[rows, c] |= ok[:, p, d]
+            for p, d, c in pair_cols_rev:
+                out[rows, c] |= ok[:, p, d]
+            pos = {k: q for q, k in enumerate(scene)}
+            for p, (i, j) in enumerate(pairs):
+                has_nb[:, pos[i]] |= ok[:, p]
+                has_nb[:, pos[j]] |= ok[:, p][:, [dirs.index(OPPOSITE[d]) for d in dirs]]
+        if scene:
+            empty = present[:, scene_arr][:, :, None] & ~has_nb
+            for q, d, c in empty_cols:
+                out[rows, c] |= empty[:, q, d]
+        if hand_pairs:
+            near_h = _distance2(boxes[:, H], boxes[:, K]) < eps2
+            for q, c in hand_cols:
+                out[rows, c] |= near_h[:, q]
+    terms = []
+    for shape in columns:
+        terms.append(make_term(shape, term_kind(shape, agent_set)))
+    _check_names(terms, table.source)
+    order = sorted(range(len(terms)), key=lambda j: (KINDS.index(terms[j].kind), terms[j].name))
+    return TermSignals(table.first_frame, [terms[j] for j in order], out[:, order], table.source)
+
+
+def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Squared minimal distance between boxes ``a[..., 6]`` and ``b[..., 6]`` (NaN if absent)."""
+    total = np.zeros(a.shape[:-1])
+    for k in range(3):
+        gap = np.maximum(np.maximum(a[..., 2 * k] - b[..., 2 * k + 1],
+                                    b[..., 2 * k] - a[..., 2 * k + 1]), 0.0)
+        total += gap * gap
+    return total
+
+
+def _check_names(terms: Sequence[MinedTerm], source: str | None) -> None:
+    seen: dict[str, MinedTerm] = {}
+    for term in terms:
+        other = seen.setdefault(term.name, term)
+        if other.formula != term.formula:
+            raise GstlError(f"two mined terms get the name {term.name}: {other.text} and "
+                            f"{term.text}; rename a type in the ontology", file=source)
+
+
+def state_at(signals: TermSignals, frame: int) -> frozenset[str]:
+    """The scene state (pair and empty terms) at a frame: what actions change."""
+    return signals.at(frame, STATE_KINDS)

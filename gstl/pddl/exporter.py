@@ -1,0 +1,123 @@
+"""Write a domain theory and a problem (the fact schema) as one propositional PDDL domain + task.
+
+Every term becomes a 0-ary predicate, every action a parameterless action with its preconditions,
+add and delete effects, so any STRIPS planner can take a mined or hand-written theory. What PDDL
+has no word for (agents, hand terms, durations, supports, GSTL texts and formulas, the deadline)
+is written as comment lines ``; gstl: FACT.``: planners ignore them, and
+:func:`gstl.pddl.importer.import_pddl` reads them back, so an exported theory re-imports whole
+(agents matter: they make two actions of one hand mutex in parallel plans).
+
+Names that are already lower-case PDDL names (``s1star``, ``a1``) are kept, so plans read the
+same in both worlds; any other name is rewritten to a unique safe one and the rewrite is noted in
+a comment.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Iterable
+from pathlib import Path
+
+from gstl.errors import atomic_output
+from gstl.planning.theory import DomainTheory, Problem, _num_text, _quote
+
+_PDDL_NAME = re.compile(r"^[a-z][a-z0-9_-]*$")
+_RESERVED = {"and", "not", "or", "either", "object", "number", "at", "over", "start", "end",
+             "all", "when", "forall", "exists", "imply", "define", "domain", "problem"}
+
+
+def _names(names: Iterable[str], taken: set[str]) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for name in names:
+        if _PDDL_NAME.match(name) and name not in _RESERVED and name not in taken:
+            safe = name
+        else:
+            base = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "x"
+            base = base if base[0].isalpha() else "g_" + base
+            safe, n = base, 1
+            while safe in taken or safe in _RESERVED:
+                n += 1
+                safe = f"{base}_{n}"
+        taken.add(safe)
+        out[name] = safe
+    return out
+
+
+def _pddl_name(text: str) -> str:
+    name = re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
+    return name if name and name[0].isalpha() else "gstl-" + (name or "domain")
+
+
+def _annotation(fact: str) -> str:
+    return f"; gstl: {fact}"
+
+
+def domain_text(theory: DomainTheory, name: str = "gstl") -> tuple[str, dict[str, str],
+                                                                   dict[str, str]]:
+    """The PDDL domain; also the term and action renamings (identity for safe names)."""
+    taken: set[str] = set()
+    terms = _names(theory.terms, taken)
+    actions = _names(theory.actions, taken)
+    lines = [f"; Exported by gstl export-pddl from {theory.source or 'a domain theory'}.",
+             "; Terms are 0-ary predicates; '; gstl:' lines carry facts PDDL cannot express."]
+    for original, safe in [*terms.items(), *actions.items()]:
+        if original != safe:
+            lines.append(f"; renamed: {original} -> {safe}")
+    for term, text in theory.terms.items():
+        if text is not None:
+            lines.append(_annotation(f"gstl({terms[term]}, {_quote(text)})."))
+    lines += [f"(define (domain {_pddl_name(name)})", "  (:requirements :strips)", "  (:predicates"]
+    lines += [f"    ({terms[t]})" for t in theory.terms]
+    lines.append("  )")
+    for action in theory.actions.values():
+        a = actions[action.name]
+        lines.append("")
+        if action.agent is not None:
+            lines.append(_annotation(f"agent({a}, {action.agent})."))
+        if action.hand_term is not None:
+            lines.append(_annotation(f"hand_term({a}, {terms[action.hand_term]})."))
+        if action.duration is not None:
+            lo, hi = action.duration
+            lines.append(_annotation(f"duration({a}, {_num_text(lo)}, {_num_text(hi)})."))
+        if action.support is not None:
+            lines.append(_annotation(f"support({a}, {action.support})."))
+        if action.formula is not None:
+            lines.append(_annotation(f"formula({a}, {_quote(action.formula)})."))
+        pre = " ".join(f"({terms[t]})" for t in sorted(action.pre))
+        # PDDL deletes before it adds; the schema's "adding wins" is the same rule.
+        effects = [f"({terms[t]})" for t in sorted(action.add)]
+        effects += [f"(not ({terms[t]}))" for t in sorted(action.delete - action.add)]
+        lines += [f"  (:action {a}",
+                  "    :parameters ()",
+                  f"    :precondition (and {pre})".replace("(and )", "(and)"),
+                  f"    :effect (and {' '.join(effects)}))".replace("(and )", "(and)")]
+    lines.append(")")
+    return "\n".join(lines) + "\n", terms, actions
+
+
+def problem_text(problem: Problem, terms: dict[str, str], domain: str = "gstl",
+                 name: str = "task") -> str:
+    lines = [f"; Exported by gstl export-pddl from {problem.source or 'a problem'}."]
+    if problem.deadline is not None:
+        lines.append(_annotation(f"deadline({_num_text(problem.deadline)})."))
+    lines += [f"(define (problem {_pddl_name(name)})", f"  (:domain {_pddl_name(domain)})",
+              "  (:init"]
+    lines += [f"    ({terms[t]})" for t in sorted(problem.init)]
+    lines.append("  )")
+    goals = " ".join(f"({terms[t]})" for t in sorted(problem.goal))
+    lines += [f"  (:goal (and {goals}))", ")"]
+    return "\n".join(lines) + "\n"
+
+
+def export_pddl(theory: DomainTheory, problem: Problem, directory: str | os.PathLike[str],
+                name: str = "gstl") -> tuple[Path, Path]:
+    """Write ``domain.pddl`` and ``problem.pddl`` into ``directory`` (whole or not at all)."""
+    out = Path(directory)
+    domain, terms, _ = domain_text(theory, name)
+    task = problem_text(problem, terms, name)
+    with atomic_output(out / "domain.pddl") as handle:
+        handle.write(domain)
+    with atomic_output(out / "problem.pddl") as handle:
+        handle.write(task)
+    return out / "domain.pddl", out / "problem.pddl"

@@ -1,0 +1,394 @@
+"""Ground a STRIPS PDDL task into the fact schema of ``asp/README.md``.
+
+Parsing and grounding are unified-planning's (``PDDLReader`` and its grounding compiler; with
+up-fast-downward installed that is Fast Downward's reachability grounder, which keeps only the
+actions reachable in the relaxed task and drops static atoms), so typing, constants, equality and
+negative preconditions come from a maintained library, not from a parser written here.
+
+Each ground atom becomes one term, each ground action one action, with clingo-safe names:
+``(on a b)`` → ``on_a_b``, ``(stack a b)`` → ``stack_a_b``. Extra facts ``pddl_atom(T, "(on a b)")``
+and ``pddl_action(A, "(stack a b)")`` keep the way back to PDDL.
+
+Negative preconditions (and negative goals) are compiled away: an atom p used negatively gets a
+complement term ``not_p`` (``pddl_atom(not_p, "(not (p))")``) that holds initially iff p does not,
+and every action that adds p deletes ``not_p`` and vice versa.
+
+Only STRIPS is accepted; anything else (conditional effects, numeric fluents and action costs,
+durative actions, disjunctive or quantified conditions, derived predicates) is refused naming the
+feature and the file. Comment lines ``; gstl: FACT.`` (written by :mod:`gstl.pddl.exporter`) carry
+the schema facts PDDL has no word for (agents, hand terms, durations, GSTL texts, the deadline),
+so an exported theory comes back whole.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import warnings
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import clingo
+
+from gstl.errors import GstlError, NoPlan, atomic_output
+from gstl.planning.theory import (
+    DomainTheory,
+    Problem,
+    problem_to_facts,
+    theory_from_symbols,
+    theory_to_facts,
+)
+
+#: Problem-kind features of unified-planning that a STRIPS task may have.
+ALLOWED = frozenset({"ACTION_BASED", "FLAT_TYPING", "HIERARCHICAL_TYPING", "NEGATIVE_CONDITIONS",
+                     "EQUALITIES", "PLAN_LENGTH"})
+
+#: The words a user knows for unified-planning's feature names.
+FEATURE_WORDS = {
+    "CONDITIONAL_EFFECTS": "conditional effects (when)",
+    "FORALL_EFFECTS": "universally quantified effects (forall in :effect)",
+    "DISJUNCTIVE_CONDITIONS": "disjunctive conditions (or / imply)",
+    "EXISTENTIAL_CONDITIONS": "existentially quantified conditions (exists)",
+    "UNIVERSAL_CONDITIONS": "universally quantified conditions (forall)",
+    "CONTINUOUS_TIME": "durative actions (:durative-action)",
+    "DISCRETE_TIME": "durative actions (:durative-action)",
+    "TIMED_EFFECTS": "timed initial literals",
+    "TIMED_GOALS": "timed goals",
+    "INCREASE_EFFECTS": "numeric fluents or action costs (increase)",
+    "DECREASE_EFFECTS": "numeric fluents (decrease)",
+    "REAL_FLUENTS": "numeric fluents (:functions)",
+    "INT_FLUENTS": "numeric fluents (:functions)",
+    "NUMERIC_FLUENTS": "numeric fluents (:functions)",
+    "OBJECT_FLUENTS": "object fluents",
+    "SIMPLE_NUMERIC_PLANNING": "numeric fluents (:functions)",
+    "GENERAL_NUMERIC_PLANNING": "numeric fluents (:functions)",
+    "ACTIONS_COST": "action costs (:metric)",
+    "FINAL_VALUE": "a numeric :metric",
+    "MAKESPAN": "a makespan :metric",
+    "HIERARCHICAL": "hierarchical tasks (HDDL)",
+    "TRAJECTORY_CONSTRAINTS": "trajectory constraints (:constraints)",
+    "STATE_INVARIANTS": "state invariants (:constraints)",
+    "FLUENTS_IN_BOOLEAN_ASSIGNMENTS": "effects assigning a fluent's value",
+}
+
+#: Constructs unified-planning cannot even parse; found in the comment-free text first, so the
+#: message names the feature rather than a parse position.
+_UNPARSED = [
+    (re.compile(r"\(\s*:derived\b", re.I), "derived predicates (:derived)"),
+    (re.compile(r"\(\s*:constraints\b", re.I), "trajectory constraints (:constraints)"),
+    (re.compile(r"\(\s*preference\b", re.I), "preferences"),
+    (re.compile(r"\(\s*:durative-action\b", re.I), "durative actions (:durative-action)"),
+]
+
+_ANNOTATION = re.compile(r"^\s*;+\s*gstl:\s*(?P<fact>.*?)\s*\.?\s*$")
+_ANNOTATED = {"term": 1, "gstl": 2, "agent": 2, "hand_term": 2, "duration": 3, "support": 2,
+              "formula": 2, "deadline": 1}
+
+
+@dataclass(frozen=True)
+class GroundTask:
+    """A grounded PDDL task in the fact schema, with the way back to PDDL."""
+
+    theory: DomainTheory
+    problem: Problem
+    atoms: Mapping[str, str]  # term → "(on a b)" (complements: "(not (on a b))")
+    actions: Mapping[str, str]  # action → "(stack a b)"
+    grounder: str
+
+
+def _quiet_environment() -> None:
+    import unified_planning.shortcuts as up
+
+    up.get_environment().credits_stream = None
+
+
+def _strip_comments(text: str) -> str:
+    return "\n".join(line.split(";", 1)[0] for line in text.splitlines())
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text()
+    except OSError as error:
+        raise GstlError(f"cannot read PDDL file ({error.strerror})", file=path) from None
+    except UnicodeDecodeError:
+        raise GstlError("PDDL file is not text (UTF-8)", file=path) from None
+
+
+_POSITION = re.compile(r"line:?\s*(?P<line>\d+),\s*col:?\s*(?P<col>\d+)")
+
+
+def _syntax_error(error: Exception, path: Path) -> GstlError:
+    """unified-planning reports pyparsing positions or 'line: N, col C' in the message."""
+    line = getattr(error, "lineno", None)
+    column = getattr(error, "col", None)
+    message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+    if line is None:
+        match = _POSITION.search(str(error))
+        if match:
+            line, column = int(match["line"]), int(match["col"])
+    message = re.sub(r"\s*\(at char \d+\), \(line:\d+, col:\d+\)", "", message)
+    message = re.sub(r"[.,]?\s*(Error )?from line:.*$", "", message, flags=re.I)
+    return GstlError(f"PDDL syntax error: {message}", file=path, line=line, column=column)
+
+
+def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
+    """Parse with unified-planning; refuse what is not STRIPS. Returns a ``up.model.Problem``."""
+    from unified_planning.io import PDDLReader
+
+    _quiet_environment()
+    domain, task = Path(domain), Path(task)
+    texts = {}
+    for path in (domain, task):
+        texts[path] = _read_text(path)
+        code = _strip_comments(texts[path])
+        for pattern, feature in _UNPARSED:
+            match = pattern.search(code)
+            if match:
+                line = code.count("\n", 0, match.start()) + 1
+                raise GstlError(f"PDDL feature outside STRIPS: {feature}", file=path, line=line)
+    # Parse the domain alone first so that an error is pinned to the right file.
+    for files, blame in (((domain, None), domain), ((domain, task), task)):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                problem = PDDLReader().parse_problem_string(
+                    texts[files[0]], None if files[1] is None else texts[files[1]])
+        except GstlError:
+            raise
+        except Exception as error:  # pyparsing, SyntaxError, UPException: all bad input here
+            raise _syntax_error(error, blame) from None
+    refuse_non_strips(problem, domain)
+    return problem
+
+
+def refuse_non_strips(problem, source: str | os.PathLike[str] | None = None) -> None:
+    """Raise a GstlError naming the first feature of ``problem`` outside (typed) STRIPS."""
+    extra = sorted(set(problem.kind.features) - ALLOWED)
+    if extra:
+        words = sorted({FEATURE_WORDS.get(f, f.lower().replace("_", " ")) for f in extra})
+        raise GstlError(f"PDDL feature outside STRIPS: {', '.join(words)}", file=source)
+
+
+def ground(problem):
+    """Ground with the best grounder unified-planning offers; returns (result, grounder name)."""
+    from unified_planning.engines import CompilationKind
+    from unified_planning.shortcuts import Compiler
+
+    _quiet_environment()
+    last: Exception | None = None
+    for name in ("fast-downward-reachability-grounder", "up_grounder"):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                with Compiler(name=name) as grounder:
+                    return grounder.compile(problem, CompilationKind.GROUNDING), grounder.name
+        except Exception as error:  # engine not installed or not applicable: try the next one
+            last = error
+    raise GstlError(f"cannot ground the PDDL task: {last}")
+
+
+# --------------------------------------------------------------------------- naming
+
+
+_UNSAFE = re.compile(r"[^a-z0-9]+")
+
+
+class Names:
+    """Clingo-safe, unique, readable constants for PDDL ground atoms and actions."""
+
+    def __init__(self) -> None:
+        self.used: set[str] = set()
+
+    def fresh(self, parts: Iterable[str]) -> str:
+        words = [_UNSAFE.sub("_", p.lower()).strip("_") or "x" for p in parts]
+        base = "_".join(words)
+        if not base[0].isalpha():
+            base = "p_" + base
+        name, n = base, 1
+        while name in self.used or name == "not":
+            n += 1
+            name = f"{base}_{n}"
+        self.used.add(name)
+        return name
+
+
+def pddl_text(name: str, args: Iterable[str]) -> str:
+    return "(" + " ".join([name, *args]) + ")"
+
+
+def _atom(node) -> tuple[str, tuple[str, ...]]:
+    return node.fluent().name, tuple(str(a.object().name) for a in node.args)
+
+
+def _literals(node, source) -> Iterable[tuple[bool, tuple[str, tuple[str, ...]]]]:
+    """Flatten a grounded condition into (positive?, atom) pairs."""
+    if node.is_and():
+        for arg in node.args:
+            yield from _literals(arg, source)
+    elif node.is_bool_constant():
+        if not node.bool_constant_value():
+            raise NoPlan("the goal or a precondition is false in every state (after grounding)")
+    elif node.is_fluent_exp():
+        yield True, _atom(node)
+    elif node.is_not() and node.arg(0).is_fluent_exp():
+        yield False, _atom(node.arg(0))
+    else:
+        raise GstlError(f"PDDL feature outside STRIPS: condition {node}", file=source)
+
+
+# --------------------------------------------------------------------------- import
+
+
+def _annotations(paths: Iterable[Path]) -> list[clingo.Symbol]:
+    """The ``; gstl: FACT.`` comment lines, parsed by clingo, schema facts only."""
+    facts = []
+    for path in paths:
+        for number, line in enumerate(_read_text(path).splitlines(), start=1):
+            match = _ANNOTATION.match(line)
+            if not match:
+                continue
+            try:
+                symbol = clingo.parse_term(match["fact"])
+            except RuntimeError:
+                symbol = None
+            if (symbol is None or symbol.type != clingo.SymbolType.Function
+                    or _ANNOTATED.get(symbol.name) != len(symbol.arguments)):
+                raise GstlError(f"bad gstl annotation {match['fact']!r}: expected one of "
+                                + ", ".join(f"{k}/{v}" for k, v in _ANNOTATED.items()),
+                                file=path, line=number)
+            facts.append(symbol)
+    return facts
+
+
+def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) -> GroundTask:
+    """Parse, check and ground a STRIPS task; return it in the fact schema."""
+    from unified_planning.plans import ActionInstance
+
+    domain, task = Path(domain), Path(task)
+    lifted = read_pddl(domain, task)
+    result, grounder = ground(lifted)
+    grounded = result.problem
+
+    ground_actions = []  # (ground name parts, pddl text, pre+, pre-, add, del)
+    for action in grounded.actions:
+        original = result.map_back_action_instance(ActionInstance(action))
+        args = tuple(str(p.object().name) for p in original.actual_parameters)
+        pos, neg, add, delete = set(), set(), set(), set()
+        for condition in action.preconditions:
+            for positive, atom in _literals(condition, domain):
+                (pos if positive else neg).add(atom)
+        for effect in action.effects:
+            if effect.is_conditional() or not effect.value.is_bool_constant():
+                raise GstlError("PDDL feature outside STRIPS: conditional or computed effect "
+                                f"in {pddl_text(original.action.name, args)}", file=domain)
+            (add if effect.value.bool_constant_value() else delete).add(_atom(effect.fluent))
+        delete -= add  # PDDL applies deletes before adds
+        if add or delete:
+            ground_actions.append(((original.action.name, *args),
+                                   pddl_text(original.action.name, args), pos, neg, add, delete))
+
+    goal_pos, goal_neg = set(), set()
+    for goal in grounded.goals:
+        for positive, atom in _literals(goal, task):
+            (goal_pos if positive else goal_neg).add(atom)
+    true_init = {_atom(f) for f, v in grounded.initial_values.items()
+                 if f.is_fluent_exp() and v.is_bool_constant() and v.bool_constant_value()}
+
+    used = set(goal_pos) | goal_neg
+    negated = set(goal_neg)
+    for _, _, pos, neg, add, delete in ground_actions:
+        used |= pos | neg | add | delete
+        negated |= neg
+
+    names = Names()
+    term_of = {atom: names.fresh([atom[0], *atom[1]]) for atom in sorted(used)}
+    complement = {atom: names.fresh(["not", term_of[atom]]) for atom in sorted(negated)}
+    atoms = {term_of[a]: pddl_text(a[0], a[1]) for a in sorted(used)}
+    atoms.update({complement[a]: f"(not {pddl_text(a[0], a[1])})" for a in sorted(negated)})
+
+    symbols: list[clingo.Symbol] = []
+
+    def fact(name: str, *args: str | clingo.Symbol) -> None:
+        symbols.append(clingo.Function(name, [
+            a if isinstance(a, clingo.Symbol) else clingo.Function(a) for a in args]))
+
+    for term, text in atoms.items():
+        fact("term", term)
+        fact("pddl_atom", term, clingo.String(text))
+    actions: dict[str, str] = {}
+    for parts, text, pos, neg, add, delete in sorted(ground_actions, key=lambda g: g[1]):
+        name = names.fresh(parts)
+        actions[name] = text
+        fact("action", name)
+        fact("pddl_action", name, clingo.String(text))
+        for atom in sorted(pos):
+            fact("pre", name, term_of[atom])
+        for atom in sorted(neg):
+            fact("pre", name, complement[atom])
+        for atom in sorted(add):
+            fact("add", name, term_of[atom])
+            if atom in complement:
+                fact("del", name, complement[atom])
+        for atom in sorted(delete):
+            fact("del", name, term_of[atom])
+            if atom in complement:
+                fact("add", name, complement[atom])
+    for atom in sorted(used & true_init):
+        fact("init", term_of[atom])
+    for atom in sorted(negated - true_init):
+        fact("init", complement[atom])
+    for atom in sorted(goal_pos):
+        fact("goal", term_of[atom])
+    for atom in sorted(goal_neg):
+        fact("goal", complement[atom])
+
+    for symbol in _annotations([domain, task]):
+        # Terms that only annotations mention (hand terms) must still be declared.
+        if symbol.name == "hand_term" or symbol.name == "gstl":
+            term = symbol.arguments[-1 if symbol.name == "hand_term" else 0]
+            if str(term) not in atoms:
+                symbols.append(clingo.Function("term", [term]))
+        if symbol.name == "term" and str(symbol.arguments[0]) in atoms:
+            continue
+        if (symbol.name in ("agent", "hand_term", "duration", "support", "formula")
+                and str(symbol.arguments[0]) not in actions):
+            continue  # the grounder pruned the action (unreachable or without effects)
+        symbols.append(symbol)
+
+    theory, problem = theory_from_symbols(symbols, source=f"{domain}, {task}")
+    return GroundTask(theory, problem, atoms, actions, grounder)
+
+
+def header(domain: str | os.PathLike[str], task: str | os.PathLike[str], grounded: GroundTask,
+           ) -> str:
+    return (f"Grounded from {domain} and {task} by gstl import-pddl ({grounded.grounder}).\n"
+            f"{len(grounded.theory.terms)} terms, {len(grounded.theory.actions)} actions; "
+            'pddl_atom/2 and pddl_action/2 give each name\'s PDDL text.')
+
+
+def write_facts(grounded: GroundTask, path: str | os.PathLike[str],
+                problem_path: str | os.PathLike[str] | None = None, *, note: str | None = None,
+                ) -> None:
+    """Write the theory (and the problem, into the same file unless ``problem_path``)."""
+    theory_text = theory_to_facts(grounded.theory, note)
+    problem_text = problem_to_facts(grounded.problem)
+    if problem_path is None:
+        with atomic_output(path) as handle:
+            handle.write(theory_text + "\n% problem\n" + problem_text)
+        return
+    with atomic_output(problem_path) as handle:
+        handle.write(problem_text)
+    with atomic_output(path) as handle:
+        handle.write(theory_text)
+
+
+def pddl_actions(theory: DomainTheory) -> dict[str, str]:
+    """Read the ``pddl_action/2`` facts back from a loaded theory (action → PDDL text)."""
+    found: dict[str, str] = {}
+    for fact in theory.extra:
+        if fact.startswith("pddl_action("):
+            symbol = clingo.parse_term(fact.rstrip("."))
+            found[str(symbol.arguments[0])] = symbol.arguments[1].string
+    return found

@@ -1,0 +1,435 @@
+"""The proposer (Section 6.2.1): planning-graph expansion and backward extraction in clingo.
+
+The logic lives in ``encodings/*.lp``; this driver only grounds, solves and adds program parts,
+in clingo's incremental style: ``base``, then ``step(t)`` and ``check(t)`` for t = 1, 2, ... with
+``#external query(t)`` switched on for the current horizon only. Feedback (a candidate to forbid,
+a partial nogood) becomes facts in a fresh part plus an instance of ``forbid(p, h)`` or
+``nogood(p)`` from ``feedback.lp``, so every later candidate respects it.
+
+    p = Proposer(theory, problem)
+    for cand in p.candidates():        # minimal horizon first, then larger ones
+        ...
+        p.forbid(cand)                 # or p.add_nogood([("a1", 1), ("a4", 2)])
+    p.all_minimal()                    # every candidate at the minimal horizon
+    p.explain()                        # why there is no plan, naming the terms
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import clingo
+
+from gstl.errors import GstlError
+from gstl.planning.theory import DomainTheory, Problem, clingo_error, load
+from gstl.resources import encodings_dir
+
+#: The phases, in the order they are loaded; ``action_mutex`` is replaced by ``sequential``
+#: for sequential plans.
+PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "feedback")
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A proposed plan: the actions of each parallel step, level 1 first."""
+
+    steps: tuple[frozenset[str], ...]
+    horizon: int
+
+    def actions(self) -> tuple[str, ...]:
+        """A linearisation in step order (names sorted inside a step)."""
+        return tuple(a for step in self.steps for a in sorted(step))
+
+    def __str__(self) -> str:
+        return " ; ".join(" | ".join(sorted(step)) for step in self.steps) or "(empty plan)"
+
+
+@dataclass(frozen=True)
+class PlanningGraph:
+    """The expanded graph up to ``horizon``, read back from the grounder's facts (for drawing)."""
+
+    horizon: int
+    terms: tuple[frozenset[str], ...]                    # term levels 0..horizon
+    actions: tuple[frozenset[str], ...]                  # action levels 1..horizon (index 0 = 1)
+    term_mutexes: tuple[frozenset[tuple[str, str]], ...]    # per term level, pairs (a, b), a < b
+    action_mutexes: tuple[frozenset[tuple[str, str]], ...]  # per action level, pairs a < b
+    theory: DomainTheory
+    problem: Problem
+
+
+# --------------------------------------------------------------------------- facts
+
+
+def _symbol_text(name: str) -> str:
+    """A term or action name as clingo text: the name itself when it reads back unchanged."""
+    try:
+        if str(clingo.parse_term(name)) == name:
+            return name
+    except (RuntimeError, ValueError):
+        pass
+    return '"' + name.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _name(sym: clingo.Symbol) -> str:
+    return sym.string if sym.type == clingo.SymbolType.String else str(sym)
+
+
+def planning_facts(theory: DomainTheory, problem: Problem) -> str:
+    """The part of the fact schema the proposer reads, plus the theory's extra facts."""
+    q = _symbol_text
+    lines = [f"term({q(t)})." for t in theory.terms]
+    for action in theory.actions.values():
+        a = q(action.name)
+        lines.append(f"action({a}).")
+        if action.agent is not None:
+            lines.append(f"agent({a}, {q(action.agent)}).")
+        lines += [f"pre({a}, {q(t)})." for t in sorted(action.pre)]
+        lines += [f"add({a}, {q(t)})." for t in sorted(action.add)]
+        lines += [f"del({a}, {q(t)})." for t in sorted(action.delete)]
+    lines += [f"init({q(t)})." for t in sorted(problem.init)]
+    lines += [f"goal({q(t)})." for t in sorted(problem.goal)]
+    lines += list(theory.extra)
+    return "\n".join(lines) + "\n"
+
+
+def validate(theory: DomainTheory, problem: Problem) -> None:
+    """What ``theory.load`` checks, for theories built in Python."""
+    where = problem.source or theory.source
+    if not problem.goal:
+        raise GstlError("the problem has an empty goal (add goal(...) facts)", file=where)
+    if not theory.actions:
+        raise GstlError("the domain has no actions (add action(...) facts)", file=theory.source)
+    for what, names in (("init", problem.init), ("goal", problem.goal)):
+        for term in sorted(names):
+            if term not in theory.terms:
+                raise GstlError(f"{what}({term}) mentions undeclared term {term} "
+                                f"(add term({term}).)", file=where)
+    for action in theory.actions.values():
+        if not (action.pre or action.add or action.delete):
+            raise GstlError(f"action {action.name} has no preconditions and no effects",
+                            file=theory.source)
+        for pred, names in (("pre", action.pre), ("add", action.add), ("del", action.delete)):
+            for term in sorted(names):
+                if term not in theory.terms:
+                    raise GstlError(f"{pred}({action.name}, {term}) mentions undeclared term "
+                                    f"{term} (add term({term}).)", file=theory.source)
+
+
+# --------------------------------------------------------------------------- the driver
+
+
+class Proposer:
+    """Candidate plans for ``problem`` under ``theory``, minimal parallel horizon first.
+
+    ``theory`` and ``problem`` may also be paths of fact files (read with ``theory.load``;
+    ``trust`` lets them contain ``#script`` or outside ``#include``). ``extra_encodings`` are
+    rule files loaded as they are (domain rules such as ``asp/table_setting/plate_first.lp``).
+    ``sequential=True`` allows one action per step. ``mode="regrounding"`` grounds from scratch
+    at every horizon (the baseline of the benchmark); the default is multi-shot.
+    """
+
+    def __init__(self, theory: DomainTheory | str | os.PathLike[str],
+                 problem: Problem | str | os.PathLike[str], max_horizon: int = 20,
+                 extra_encodings: Sequence[str | os.PathLike[str]] = (),
+                 sequential: bool = False, trust: bool = False, *,
+                 mode: str = "multishot", encodings: str | os.PathLike[str] | None = None) -> None:
+        if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
+            if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
+                raise TypeError("pass theory and problem both as objects or both as paths")
+            theory, problem = load(theory, problem, trust=trust)
+        validate(theory, problem)
+        if max_horizon < 0:
+            raise GstlError(f"the maximum horizon must be at least 0, found {max_horizon}")
+        if mode not in ("multishot", "regrounding"):
+            raise ValueError(f"mode must be 'multishot' or 'regrounding', not {mode!r}")
+        self.theory = theory
+        self.problem = problem
+        self.max_horizon = max_horizon
+        self.sequential = sequential
+        self.trust = trust
+        self.mode = mode
+        folder = Path(encodings) if encodings is not None else encodings_dir()
+        phases = [("sequential" if p == "action_mutex" and sequential else p) for p in PHASES]
+        self.encodings = tuple(folder / f"{p}.lp" for p in phases)
+        self.extra_encodings = tuple(Path(e) for e in extra_encodings)
+        for path in self.encodings + self.extra_encodings:
+            if not path.is_file():
+                raise GstlError("encoding file not found", file=path)
+        self._facts = planning_facts(theory, problem)
+        self._ids = itertools.count(1)
+        #: (id, candidate) forbidden and (id, atoms) nogoods, in the order they were given
+        self._forbidden: list[tuple[int, Candidate]] = []
+        self._nogoods: list[tuple[int, tuple[tuple[str, int], ...]]] = []
+        self._last: _Search | None = None
+
+    # ---- feedback
+
+    def forbid(self, cand: Candidate) -> None:
+        """Never propose this exact plan again (nor its padded versions: steps are non-empty)."""
+        self._forbidden.append((next(self._ids), cand))
+
+    def add_nogood(self, atoms: Iterable[tuple[str, int]]) -> None:
+        """No plan may contain all of these (action, step) atoms; steps are 1-based."""
+        atoms = tuple((str(a), int(k)) for a, k in atoms)
+        if not atoms:
+            raise ValueError("a nogood needs at least one (action, step) atom")
+        for action, step in atoms:
+            if action not in self.theory.actions:
+                raise GstlError(f"nogood mentions unknown action {action}")
+            if step < 1:
+                raise GstlError(f"nogood step must be 1 or more, found {step} for {action}")
+        self._nogoods.append((next(self._ids), atoms))
+
+    # ---- queries
+
+    def candidates(self) -> Iterator[Candidate]:
+        """Candidates one by one: all of the minimal horizon, then those of larger horizons.
+
+        Feedback given while the generator is suspended holds for every later candidate."""
+        search = self._last = _Search(self)
+        for _ in search.horizons():
+            if search.goals_ready():
+                yield from search.enumerate()
+
+    def all_minimal(self) -> list[Candidate]:
+        """Every candidate at the minimal horizon (respecting the feedback given so far)."""
+        search = self._last = _Search(self)
+        for _ in search.horizons():
+            if search.goals_ready():
+                found = search.solve_all()
+                if found:
+                    return sorted(found, key=_order)
+        return []
+
+    def first(self) -> Candidate | None:
+        return next(iter(self.candidates()), None)
+
+    def explain(self) -> list[str]:
+        """Why there is no plan, naming the terms; empty when a candidate exists."""
+        search = self._last = _Search(self)
+        for _ in search.horizons():
+            if search.goals_ready() and search.solve_one() is not None:
+                return []
+        return search.reasons()
+
+    def graph(self, horizon: int | None = None) -> PlanningGraph:
+        """The planning graph up to ``horizon`` (default: the minimal horizon of a plan, else
+        where the graph levels off or the maximum horizon)."""
+        search = _Search(self)
+        for h in search.horizons(stop_at_level_off=horizon is None):
+            if horizon is not None:
+                if h == horizon:
+                    break
+            elif search.goals_ready() and search.solve_one() is not None:
+                break
+        return search.read_graph()
+
+
+def _order(cand: Candidate) -> tuple:
+    return (cand.horizon, [sorted(s) for s in cand.steps])
+
+
+class _Search:
+    """One pass over growing horizons on one clingo Control (a fresh one per horizon when
+    regrounding)."""
+
+    def __init__(self, proposer: Proposer) -> None:
+        self.p = proposer
+        self.ctl: clingo.Control | None = None
+        self.horizon = -1
+        self.applied: set[int] = set()
+        self.local: list[tuple[int, Candidate]] = []   # yielded here, to skip after a re-solve
+        self.level_off_at: int | None = None
+        self.ready_from: int | None = None
+        self.messages: list[str] = []
+
+    # ---- grounding
+
+    def _control(self) -> clingo.Control:
+        def logger(_code: clingo.MessageCode, message: str) -> None:
+            self.messages.append(message)
+
+        ctl = clingo.Control(["-Wno-atom-undefined", "--models=0"], logger=logger)
+        ctl.add("base", [], self.p._facts)
+        for path in self.p.encodings + self.p.extra_encodings:
+            try:
+                ctl.load(str(path))
+            except RuntimeError as error:
+                raise clingo_error(self.messages + [str(error)], f"{path}: cannot parse") from None
+        self._ground(ctl, [("base", [])])
+        self._ground(ctl, [("check", [clingo.Number(0)])])
+        return ctl
+
+    def _ground(self, ctl: clingo.Control, parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
+        try:
+            ctl.ground(parts)
+        except RuntimeError as error:
+            raise clingo_error(self.messages + [str(error)], "grounding failed") from None
+
+    def _level(self, ctl: clingo.Control, h: int) -> None:
+        # step(h) and check(h) in separate calls: check(h) hands level h over to step(h+1).
+        self._ground(ctl, [("step", [clingo.Number(h)])])
+        self._ground(ctl, [("check", [clingo.Number(h)])])
+
+    def _advance(self) -> None:
+        h = self.horizon + 1
+        if self.ctl is None or self.p.mode == "regrounding":
+            self.ctl = self._control()
+            self.applied = set()
+            for level in range(1, h + 1):
+                self._level(self.ctl, level)
+        else:
+            self._level(self.ctl, h)
+            self.ctl.release_external(clingo.Function("query", [clingo.Number(h - 1)]))
+        self.ctl.assign_external(clingo.Function("query", [clingo.Number(h)]), True)
+        self.horizon = h
+        self.local = []
+
+    def horizons(self, stop_at_level_off: bool = True) -> Iterator[int]:
+        """Ground horizon 0, 1, ... up to the maximum; stop early once the graph has levelled
+        off without the goals ready (no plan can ever exist)."""
+        while self.horizon < self.p.max_horizon:
+            self._advance()
+            h = self.horizon
+            if self.ready_from is None and self.goals_ready():
+                self.ready_from = h
+            if self.level_off_at is None and self._fact("level_off", h):
+                self.level_off_at = h
+            yield h
+            if stop_at_level_off and self.level_off_at is not None and self.ready_from is None:
+                return
+
+    def _fact(self, name: str, *args: int | str) -> bool:
+        assert self.ctl is not None
+        symbol = clingo.Function(name, [clingo.Number(a) if isinstance(a, int)
+                                        else clingo.Function(a) for a in args])
+        atom = self.ctl.symbolic_atoms[symbol]
+        return atom is not None and atom.is_fact
+
+    def _facts_of(self, name: str, arity: int) -> list[tuple]:
+        assert self.ctl is not None
+        out = []
+        for atom in self.ctl.symbolic_atoms.by_signature(name, arity):
+            if atom.is_fact:
+                out.append(tuple(a.number if a.type == clingo.SymbolType.Number else _name(a)
+                                 for a in atom.symbol.arguments))
+        return out
+
+    def goals_ready(self) -> bool:
+        return self._fact("goals_ready", self.horizon)
+
+    # ---- feedback
+
+    def _sync_feedback(self) -> None:
+        assert self.ctl is not None
+        h = self.horizon
+        q = _symbol_text
+        for pid, cand in self.p._forbidden + self.local:
+            if pid in self.applied or cand.horizon > h:
+                continue
+            facts = " ".join(f"forbidden({pid}, {q(a)}, {k})."
+                             for k, step in enumerate(cand.steps, start=1) for a in sorted(step))
+            self.ctl.add(f"feedback_{pid}", [], facts)
+            self._ground(self.ctl, [(f"feedback_{pid}", []),
+                                    ("forbid", [clingo.Number(pid), clingo.Number(cand.horizon)])])
+            self.applied.add(pid)
+        for pid, atoms in self.p._nogoods:
+            if pid in self.applied or max(k for _, k in atoms) > h:
+                continue
+            facts = " ".join(f"nogood_atom({pid}, {q(a)}, {k})." for a, k in atoms)
+            self.ctl.add(f"feedback_{pid}", [], facts)
+            self._ground(self.ctl, [(f"feedback_{pid}", []), ("nogood", [clingo.Number(pid)])])
+            self.applied.add(pid)
+
+    def _feedback_count(self) -> int:
+        return len(self.p._forbidden) + len(self.p._nogoods)
+
+    # ---- solving
+
+    def _candidate(self, model: clingo.Model) -> Candidate:
+        steps: list[set[str]] = [set() for _ in range(self.horizon)]
+        for sym in model.symbols(shown=True):
+            if sym.name == "do" and len(sym.arguments) == 2:
+                steps[sym.arguments[1].number - 1].add(_name(sym.arguments[0]))
+        return Candidate(tuple(frozenset(s) for s in steps), self.horizon)
+
+    def enumerate(self) -> Iterator[Candidate]:
+        """Every candidate of the current horizon; re-solves when feedback arrives."""
+        assert self.ctl is not None
+        while True:
+            self._sync_feedback()
+            seen = self._feedback_count()
+            interrupted = False
+            with self.ctl.solve(yield_=True) as handle:
+                for model in handle:
+                    cand = self._candidate(model)
+                    self.local.append((next(self.p._ids), cand))
+                    yield cand
+                    if self._feedback_count() != seen:
+                        interrupted = True
+                        break
+            if not interrupted:
+                return
+
+    def solve_all(self) -> list[Candidate]:
+        assert self.ctl is not None
+        self._sync_feedback()
+        found: list[Candidate] = []
+        self.ctl.solve(on_model=lambda m: found.append(self._candidate(m)))
+        return found
+
+    def solve_one(self) -> Candidate | None:
+        assert self.ctl is not None
+        self._sync_feedback()
+        with self.ctl.solve(yield_=True) as handle:
+            for model in handle:
+                return self._candidate(model)
+        return None
+
+    # ---- explanation and drawing
+
+    def reasons(self) -> list[str]:
+        h = self.horizon
+        goals = ", ".join(sorted(self.p.problem.goal))
+        if self.ready_from is not None:
+            out = [f"the goals ({goals}) all appear pairwise non-mutex from level "
+                   f"{self.ready_from}, but backward extraction finds no plan up to the maximum "
+                   f"horizon {self.p.max_horizon}"]
+            if self._feedback_count():
+                out.append(f"{self._feedback_count()} forbidden candidate(s) and nogood(s) "
+                           "given as feedback rule plans out")
+            if self.p.extra_encodings:
+                out.append("extra encodings constrain the plans: "
+                           + ", ".join(str(e) for e in self.p.extra_encodings))
+            return out
+        when = (f"when the graph levels off at level {self.level_off_at}"
+                if self.level_off_at is not None
+                else f"by the maximum horizon {self.p.max_horizon}")
+        out = [f"goal {g} never appears ({when})"
+               for (g, level) in sorted(self._facts_of("goal_missing", 2)) if level == h]
+        out += [f"goals {a} and {b} are still mutex {when}"
+                for (a, b, level) in sorted(self._facts_of("goal_mutex", 3)) if level == h]
+        return out or [f"no plan {when}"]
+
+    def read_graph(self) -> PlanningGraph:
+        h = self.horizon
+        terms = [set() for _ in range(h + 1)]
+        for t, k in self._facts_of("term_at", 2):
+            terms[k].add(t)
+        actions = [set() for _ in range(h)]
+        for a, k in self._facts_of("action_at", 2):
+            actions[k - 1].add(a)
+        tm = [set() for _ in range(h + 1)]
+        for a, b, k in self._facts_of("term_mutex", 3):
+            tm[k].add((a, b))
+        am = [set() for _ in range(h)]
+        for a, b, k in self._facts_of("action_mutex", 3):
+            if a < b:
+                am[k - 1].add((a, b))
+        return PlanningGraph(h, tuple(map(frozenset, terms)), tuple(map(frozenset, actions)),
+                             tuple(map(frozenset, tm)), tuple(map(frozenset, am)),
+                             self.p.theory, self.p.problem)

@@ -1,0 +1,105 @@
+"""An independent plan simulator: apply actions to sets of terms.
+
+It shares nothing with the encodings, so it can check what the proposer returns. A step is a
+set of actions run in parallel; it is executable in a state when every action's preconditions
+hold there and no two of its actions interfere (same agent, or one deletes a precondition or an
+add effect of the other). Then every order of the step gives the same state,
+``(state - deletes) | adds``, where an action's deletes exclude what it also adds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from gstl.planning.theory import Action, DomainTheory, Problem
+
+State = frozenset[str]
+
+
+def deletes(action: Action) -> frozenset[str]:
+    """What the action really removes: adding wins over deleting."""
+    return action.delete - action.add
+
+
+def interference(a: Action, b: Action) -> str | None:
+    """Why ``a`` and ``b`` cannot share a step, or None."""
+    if a.agent is not None and a.agent == b.agent:
+        return f"{a.name} and {b.name} both occupy agent {a.agent}"
+    for x, y in ((a, b), (b, a)):
+        hit = deletes(x) & y.pre
+        if hit:
+            return f"{x.name} deletes {', '.join(sorted(hit))}, a precondition of {y.name}"
+        hit = deletes(x) & y.add
+        if hit:
+            return f"{x.name} deletes {', '.join(sorted(hit))}, which {y.name} adds"
+    return None
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """The states a plan passes through (``states[0]`` the initial one) and what went wrong."""
+
+    states: tuple[State, ...]
+    problems: tuple[str, ...]
+    reached: bool  # the goals hold in the last state
+
+    @property
+    def valid(self) -> bool:
+        return not self.problems and self.reached
+
+
+def step_problems(theory: DomainTheory, state: State, step: Iterable[str], level: int) -> list[str]:
+    """Why ``step`` cannot run in ``state`` (empty when it can)."""
+    out: list[str] = []
+    names = sorted(step)
+    for name in names:
+        if name not in theory.actions:
+            out.append(f"step {level}: unknown action {name}")
+            continue
+        missing = theory.actions[name].pre - state
+        if missing:
+            out.append(f"step {level}: {name} needs {', '.join(sorted(missing))}, "
+                       "which does not hold")
+    known = [theory.actions[n] for n in names if n in theory.actions]
+    for i, a in enumerate(known):
+        for b in known[i + 1:]:
+            why = interference(a, b)
+            if why:
+                out.append(f"step {level}: {why}")
+    return out
+
+
+def apply_step(theory: DomainTheory, state: State, step: Iterable[str]) -> State:
+    """The state after a step (no checks: see ``step_problems``)."""
+    actions = [theory.actions[n] for n in step]
+    removed = frozenset().union(*(deletes(a) for a in actions))
+    added = frozenset().union(*(a.add for a in actions))
+    return frozenset((state - removed) | added)
+
+
+def simulate(theory: DomainTheory, problem: Problem,
+             steps: Sequence[Iterable[str]]) -> Simulation:
+    """Run a parallel plan from the problem's initial terms, step by step."""
+    state: State = frozenset(problem.init)
+    states = [state]
+    problems: list[str] = []
+    for level, step in enumerate(steps, start=1):
+        step = list(step)
+        problems += step_problems(theory, state, step, level)
+        state = apply_step(theory, state, [n for n in step if n in theory.actions])
+        states.append(state)
+    missing = problem.goal - state
+    if missing:
+        problems.append(f"goal(s) {', '.join(sorted(missing))} do not hold at the end")
+    return Simulation(tuple(states), tuple(problems), not missing)
+
+
+def simulate_sequence(theory: DomainTheory, problem: Problem,
+                      actions: Sequence[str]) -> Simulation:
+    """Run a totally ordered plan, one action per step."""
+    return simulate(theory, problem, [[a] for a in actions])
+
+
+def is_valid(theory: DomainTheory, problem: Problem, steps: Sequence[Iterable[str]]) -> bool:
+    return simulate(theory, problem, steps).valid

@@ -1,0 +1,253 @@
+"""Reading and writing colour videos and depth stacks, with errors that name file and frame.
+
+Colour: any video OpenCV reads (the bundled demos are mp4v ``.mp4``), or a folder of images
+(sorted by name). Depth, aligned pixel for pixel with colour, in units of the camera's
+``depth_scale`` (millimetres by default), 0 = no measurement:
+
+* ``.npz`` with ``depth`` (frames, height, width) uint16; or the compact lossless form the
+  renderer writes, ``depth_first`` (height, width) plus ``depth_delta`` (frames-1, height, width),
+  uint16 frame differences modulo 2**16 (the sensor's fixed-pattern noise makes them compress
+  about five times better than the plain stack);
+* ``.npy`` with the plain (frames, height, width) stack;
+* a folder of 16-bit PNG images, one per frame, sorted by name (the TUM RGB-D layout).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Iterable, Iterator
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gstl.errors import GstlError, atomic_path
+
+IMAGE_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}
+
+
+def _natural(path: Path) -> list:
+    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", path.name)]
+
+
+def image_files(folder: Path) -> list[Path]:
+    return sorted((p for p in folder.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES),
+                  key=_natural)
+
+
+class ColorSource:
+    """Frames of a video file or an image folder: ``len()``, size, and iteration (BGR uint8)."""
+
+    def __init__(self, path: str | os.PathLike[str]) -> None:
+        self.path = Path(path)
+        self.name = str(path)
+        if not self.path.exists():
+            raise GstlError("no such video file or image folder", file=self.name)
+        if self.path.is_dir():
+            self.files = image_files(self.path)
+            if not self.files:
+                raise GstlError("image folder holds no images (.png, .jpg, …)", file=self.name)
+            first = self._imread(self.files[0], 1)
+            self.height, self.width = first.shape[:2]
+            self.count = len(self.files)
+            self.fps = None
+        else:
+            self.files = []
+            capture = cv2.VideoCapture(self.name)
+            ok, first = capture.read() if capture.isOpened() else (False, None)
+            if not ok or first is None:
+                capture.release()
+                raise GstlError("cannot read this file as a video (unknown format or damaged)",
+                                file=self.name)
+            self.height, self.width = first.shape[:2]
+            self.count = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
+            fps = capture.get(cv2.CAP_PROP_FPS)
+            self.fps = float(fps) if fps and fps > 0 else None
+            capture.release()
+            if self.count <= 0:
+                self.count = sum(1 for _ in self._video_frames(check=False))
+
+    def __len__(self) -> int:
+        return self.count
+
+    def _imread(self, file: Path, frame: int) -> np.ndarray:
+        image = cv2.imread(str(file), cv2.IMREAD_COLOR)
+        if image is None:
+            raise GstlError("cannot read image", file=str(file), frame=frame)
+        return image
+
+    def _video_frames(self, check: bool = True) -> Iterator[np.ndarray]:
+        capture = cv2.VideoCapture(self.name)
+        n = 0
+        try:
+            while True:
+                ok, image = capture.read()
+                if not ok:
+                    break
+                n += 1
+                yield image
+        finally:
+            capture.release()
+        if check and n < self.count:
+            raise GstlError(f"video is truncated: frame {n + 1} of {self.count} cannot be "
+                            "decoded", file=self.name, frame=n + 1)
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        if not self.files:
+            yield from self._video_frames()
+            return
+        for k, file in enumerate(self.files, 1):
+            image = self._imread(file, k)
+            if image.shape[:2] != (self.height, self.width):
+                raise GstlError(f"image is {image.shape[1]}x{image.shape[0]}, the first is "
+                                f"{self.width}x{self.height}", file=str(file), frame=k)
+            yield image
+
+
+class DepthSource:
+    """A depth stack (see the module docstring); iteration yields uint16 (height, width)."""
+
+    def __init__(self, path: str | os.PathLike[str]) -> None:
+        self.path = Path(path)
+        self.name = str(path)
+        self._stack: np.ndarray | None = None
+        self._first: np.ndarray | None = None
+        self._delta: np.ndarray | None = None
+        self.files: list[Path] = []
+        if not self.path.exists():
+            raise GstlError("no such depth file or folder", file=self.name)
+        if self.path.is_dir():
+            self.files = [p for p in image_files(self.path) if p.suffix.lower() in
+                          {".png", ".tif", ".tiff"}]
+            if not self.files:
+                raise GstlError("depth folder holds no 16-bit PNG images", file=self.name)
+            first = self._imread(self.files[0], 1)
+            self.height, self.width = first.shape
+            self.count = len(self.files)
+            return
+        try:
+            if self.path.suffix == ".npy":
+                self._stack = np.load(self.path, allow_pickle=False)
+            else:
+                with np.load(self.path, allow_pickle=False) as data:
+                    if "depth" in data:
+                        self._stack = data["depth"]
+                    elif "depth_first" in data and "depth_delta" in data:
+                        self._first = data["depth_first"]
+                        self._delta = data["depth_delta"]
+                    else:
+                        raise GstlError("depth .npz needs the array 'depth' (or 'depth_first' "
+                                        f"and 'depth_delta'); found {sorted(data.files)}",
+                                        file=self.name)
+        except GstlError:
+            raise
+        except (OSError, ValueError, EOFError) as error:
+            raise GstlError(f"cannot read depth stack ({error})", file=self.name) from None
+        if self._stack is not None:
+            if self._stack.ndim != 3:
+                raise GstlError(f"depth stack must be (frames, height, width), found shape "
+                                f"{self._stack.shape}", file=self.name)
+            self.count, self.height, self.width = self._stack.shape
+        else:
+            if self._first.ndim != 2 or self._delta.ndim != 3 or (
+                    self._delta.shape[1:] != self._first.shape):
+                raise GstlError("depth_first must be (height, width) and depth_delta "
+                                "(frames-1, height, width)", file=self.name)
+            self.height, self.width = self._first.shape
+            self.count = 1 + self._delta.shape[0]
+
+    def _imread(self, file: Path, frame: int) -> np.ndarray:
+        image = cv2.imread(str(file), cv2.IMREAD_UNCHANGED)
+        if image is None:
+            raise GstlError("cannot read depth image", file=str(file), frame=frame)
+        if image.ndim != 2:
+            raise GstlError("depth image must have one channel (16-bit grey)", file=str(file),
+                            frame=frame)
+        return image
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        if self.files:
+            for k, file in enumerate(self.files, 1):
+                image = self._imread(file, k)
+                if image.shape != (self.height, self.width):
+                    raise GstlError("depth image size differs from the first", file=str(file),
+                                    frame=k)
+                yield image.astype(np.uint16, copy=False)
+        elif self._stack is not None:
+            for image in self._stack:
+                yield image.astype(np.uint16, copy=False)
+        else:
+            current = self._first.astype(np.uint16)
+            yield current
+            for delta in self._delta:
+                current = current + delta.astype(np.uint16, copy=False)  # wraps modulo 2**16
+                yield current
+
+
+def check_aligned(color: ColorSource, depth: DepthSource) -> None:
+    """Depth must have one frame per colour frame, of the same size."""
+    if len(depth) != len(color):
+        raise GstlError(f"depth has {len(depth)} frames but the video {color.name} has "
+                        f"{len(color)}", file=depth.name, frame=min(len(depth), len(color)) + 1)
+    if (depth.width, depth.height) != (color.width, color.height):
+        raise GstlError(f"depth frames are {depth.width}x{depth.height} but video frames are "
+                        f"{color.width}x{color.height}", file=depth.name, frame=1)
+
+
+def fourcc_for(path: Path) -> str:
+    return "MJPG" if path.suffix.lower() == ".avi" else "mp4v"
+
+
+class VideoWriter:
+    """Writes a colour video whole or not at all (``mp4v`` for .mp4, ``MJPG`` for .avi)."""
+
+    def __init__(self, path: str | os.PathLike[str], fps: float) -> None:
+        self.path = Path(path)
+        self.fps = fps
+        self._context = atomic_path(self.path)
+        self._tmp: Path | None = None
+        self._writer = None
+
+    def __enter__(self) -> VideoWriter:
+        self._tmp = self._context.__enter__()
+        return self
+
+    def write(self, image: np.ndarray) -> None:
+        if self._writer is None:
+            h, w = image.shape[:2]
+            fourcc = cv2.VideoWriter_fourcc(*fourcc_for(self.path))
+            self._writer = cv2.VideoWriter(str(self._tmp), fourcc, self.fps, (w, h))
+            if not self._writer.isOpened():
+                raise GstlError(f"OpenCV cannot write {fourcc_for(self.path)} video",
+                                file=str(self.path))
+        self._writer.write(image)
+
+    def __exit__(self, *exc) -> bool:
+        if self._writer is not None:
+            self._writer.release()
+        return bool(self._context.__exit__(*exc))
+
+
+def write_depth(path: str | os.PathLike[str], frames: Iterable[np.ndarray]) -> None:
+    """A depth stack: compact ``.npz`` (first frame + differences), or a folder of 16-bit PNGs
+    when ``path`` has no suffix."""
+    target = Path(path)
+    stack = [np.asarray(f, np.uint16) for f in frames]
+    if not stack:
+        raise GstlError("no depth frames to write", file=str(target))
+    if target.suffix == "":
+        target.mkdir(parents=True, exist_ok=True)
+        for k, image in enumerate(stack, 1):
+            with atomic_path(target / f"{k:06d}.png") as tmp:
+                cv2.imwrite(str(tmp), image)
+        return
+    first = stack[0]
+    delta = np.stack([b - a for a, b in zip(stack, stack[1:], strict=False)]) if len(stack) > 1 \
+        else np.zeros((0, *first.shape), np.uint16)
+    with atomic_path(target) as tmp:
+        with open(tmp, "wb") as handle:
+            np.savez_compressed(handle, depth_first=first, depth_delta=delta)

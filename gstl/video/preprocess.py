@@ -1,0 +1,253 @@
+"""From an RGB-D video to a frame table: detect, track, lift (the ``gstl preprocess`` pipeline).
+
+Also lifts 2D boxes or masks from any other detector (a CSV ``frame,object,type,u0,v0,u1,v1``
+with an optional ``mask`` column naming a mask image), so the frame table does not depend on
+the HSV detector.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gstl.errors import GstlError
+from gstl.frames import FrameTable, from_rows
+from gstl.video.camera import Camera
+from gstl.video.detect import Segmenter, Tracker
+from gstl.video.io import ColorSource, DepthSource, VideoWriter, check_aligned
+from gstl.video.lift import lift_box, lift_mask, lift_mask_2d
+from gstl.video.profile import Profile
+
+BOX_COLUMNS = ("frame", "object", "type", "u0", "v0", "u1", "v1")
+
+
+@dataclass
+class Result:
+    """The frame table and the 2D boxes (full-resolution pixels, end exclusive) per frame."""
+
+    table: FrameTable
+    boxes2d: list[tuple] = field(default_factory=list)
+
+
+def sidecar(video: str | os.PathLike[str]) -> Path:
+    """``demo1.mp4`` → ``demo1.json`` (fps, camera, script), written by ``gstl synth``."""
+    p = Path(video)
+    return p.with_name(p.stem + ".json") if p.is_file() else p.with_name(p.name + ".json")
+
+
+def find_depth(video: str | os.PathLike[str]) -> Path | None:
+    """The depth stack beside a video: ``<stem>_depth.npz``, ``<stem>_depth/`` or
+    ``<stem>.depth.npz``."""
+    p = Path(video)
+    stem = p.stem if p.is_file() else p.name
+    for candidate in (p.with_name(f"{stem}_depth.npz"), p.with_name(f"{stem}_depth"),
+                      p.with_name(f"{stem}.depth.npz")):
+        if candidate.exists():
+            return candidate
+    return None
+
+
+def resolve_camera(video: str | os.PathLike[str], profile: Profile,
+                   camera: Camera | None, width: int, height: int) -> Camera | None:
+    """The explicit camera, else the profile's, else the one in the video's sidecar JSON; its
+    intrinsics rescaled when the video has another resolution of the same aspect."""
+    if camera is None:
+        camera = profile.camera
+    if camera is None:
+        side = sidecar(video)
+        if side.exists():
+            from gstl.video.camera import read_camera
+
+            camera = read_camera(side)
+    if camera is None:
+        return None
+    if (camera.width, camera.height) != (width, height):
+        if abs(camera.width * height - camera.height * width) > max(width, height):
+            raise GstlError(f"camera intrinsics are for {camera.width}x{camera.height} images "
+                            f"but the video is {width}x{height}", file=str(video))
+        camera = camera.scaled(width / camera.width)
+        camera = Camera(width, height, camera.fx, camera.fy, camera.cx, camera.cy,
+                        camera.position, camera.rotation, camera.depth_scale)
+    return camera
+
+
+def _draw(image: np.ndarray, boxes: list[tuple]) -> np.ndarray:
+    out = image.copy()
+    for _, obj, _, u0, v0, u1, v1 in boxes:
+        cv2.rectangle(out, (int(u0), int(v0)), (int(u1) - 1, int(v1) - 1), (255, 255, 255), 1)
+        cv2.putText(out, obj, (int(u0), max(int(v0) - 3, 8)), cv2.FONT_HERSHEY_SIMPLEX, 0.35,
+                    (255, 255, 255), 1, cv2.LINE_AA)
+    return out
+
+
+def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str] | None,
+                     profile: Profile, *, camera: Camera | None = None, two_d: bool = False,
+                     overlay: str | os.PathLike[str] | None = None,
+                     progress: bool = False) -> Result:
+    """Detect, track and lift every frame of ``video``. Without ``depth`` only ``two_d``
+    (x, z from the image) is possible."""
+    color = ColorSource(video)
+    depth_source = None
+    if depth is not None:
+        depth_source = DepthSource(depth)
+        check_aligned(color, depth_source)
+    elif not two_d:
+        raise GstlError("no depth given: front/back cannot be computed without depth "
+                        "(pass --depth PATH, or --no-depth-2d to work in x and z only)",
+                        file=str(video))
+    cam = resolve_camera(video, profile, camera, color.width, color.height)
+    if cam is None and not two_d:
+        raise GstlError("no camera intrinsics and pose: add 'camera' to the profile or a "
+                        f"sidecar {sidecar(video).name} (or pass --camera)", file=str(video))
+    segment = Segmenter(profile)
+    scale = profile.scale_for(color.width)
+    tracker = Tracker(profile.max_gap, round(color.width * scale))
+    rows: list[tuple] = []
+    boxes2d: list[tuple] = []
+    fps = color.fps or 15.0
+    writer = VideoWriter(overlay, fps) if overlay else None
+    depth_iter = iter(depth_source) if depth_source is not None else None
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(color), unit="frame", disable=not progress, desc=Path(video).name,
+               leave=False)
+    try:
+        if writer:
+            writer.__enter__()
+        for k, image in enumerate(color, 1):
+            depth_image = next(depth_iter) if depth_iter is not None else None
+            frame_boxes = []
+            n_rows = len(rows)
+            for inst in tracker.update(k, segment(image)):
+                if depth_image is not None:
+                    box = lift_mask(inst.mask, inst.x, inst.y, scale, depth_image, cam,
+                                    profile.depth_percentiles, profile.erode_depth)
+                else:
+                    box = lift_mask_2d(inst.mask, inst.x, inst.y, scale, cam, color.width,
+                                       color.height)
+                if box is None:
+                    continue
+                rows.append((k, inst.id, inst.type, *map(float, box)))
+                frame_boxes.append((k, inst.id, inst.type,
+                                    int(round(inst.x / scale)), int(round(inst.y / scale)),
+                                    int(round((inst.x + inst.w) / scale)),
+                                    int(round((inst.y + inst.h) / scale))))
+            if len(rows) == n_rows:
+                raise GstlError("no object found in this frame (check the profile's HSV ranges "
+                                "and the depth)", file=str(video), frame=k)
+            boxes2d += frame_boxes
+            if writer:
+                writer.write(_draw(image, frame_boxes))
+            bar.update(1)
+    except BaseException as error:
+        if writer:
+            writer.__exit__(type(error), error, None)
+        raise
+    finally:
+        bar.close()
+    if writer:
+        writer.__exit__(None, None, None)
+    return Result(from_rows(rows, source=str(video)), boxes2d)
+
+
+def read_boxes(path: str | os.PathLike[str]) -> dict[int, list[tuple]]:
+    """2D boxes of another detector: ``frame,object,type,u0,v0,u1,v1[,mask]`` per row."""
+    name = str(path)
+    try:
+        handle = open(path, newline="")
+    except OSError as error:
+        raise GstlError(f"cannot read boxes ({error.strerror})", file=name) from None
+    out: dict[int, list[tuple]] = {}
+    with handle:
+        reader = csv.reader(handle)
+        header = [h.strip() for h in next(reader, [])]
+        missing = [c for c in BOX_COLUMNS if c not in header]
+        if missing:
+            raise GstlError(f"missing column(s) {', '.join(missing)}; expected "
+                            f"{','.join(BOX_COLUMNS)}[,mask]", file=name, line=1)
+        index = [header.index(c) for c in BOX_COLUMNS]
+        mask_col = header.index("mask") if "mask" in header else None
+        for row in reader:
+            if not row or all(not c.strip() for c in row):
+                continue
+            line = reader.line_num
+            try:
+                frame = int(row[index[0]])
+                u0, v0, u1, v1 = (float(row[i]) for i in index[3:])
+            except (ValueError, IndexError):
+                raise GstlError("expected an integer frame and numeric u0,v0,u1,v1", file=name,
+                                line=line) from None
+            if u1 <= u0 or v1 <= v0:
+                raise GstlError("empty box (need u0 < u1 and v0 < v1)", file=name, line=line)
+            mask = row[mask_col].strip() if mask_col is not None and mask_col < len(row) else ""
+            out.setdefault(frame, []).append(
+                (row[index[1]].strip(), row[index[2]].strip(), u0, v0, u1, v1,
+                 str(Path(name).parent / mask) if mask else None, line))
+    if not out:
+        raise GstlError("no boxes", file=name)
+    return out
+
+
+def preprocess_boxes(boxes: str | os.PathLike[str], depth: str | os.PathLike[str],
+                     profile: Profile, camera: Camera | None = None,
+                     video: str | os.PathLike[str] | None = None) -> Result:
+    """Lift another detector's boxes (or masks) with the depth frames."""
+    per_frame = read_boxes(boxes)
+    depth_source = DepthSource(depth)
+    cam = resolve_camera(video or boxes, profile, camera, depth_source.width, depth_source.height)
+    if cam is None:
+        raise GstlError("no camera intrinsics and pose: add 'camera' to the profile or pass "
+                        "--camera", file=str(boxes))
+    last = max(per_frame)
+    if last > len(depth_source):
+        raise GstlError(f"boxes refer to frame {last} but the depth has {len(depth_source)} "
+                        "frames", file=str(boxes), frame=last)
+    rows, boxes2d = [], []
+    first = min(per_frame)
+    for k, depth_image in enumerate(depth_source, 1):
+        if k < first or k > last:
+            continue
+        n_rows = len(rows)
+        for obj, type_, u0, v0, u1, v1, mask_file, line in per_frame.get(k, []):
+            if mask_file:
+                mask = cv2.imread(mask_file, cv2.IMREAD_GRAYSCALE)
+                if mask is None or mask.shape != depth_image.shape:
+                    raise GstlError("mask image missing, unreadable or not the depth's size",
+                                    file=mask_file, frame=k)
+                sub = mask[int(v0):int(v1), int(u0):int(u1)] > 0
+                box = lift_mask(sub, int(u0), int(v0), 1.0, depth_image, cam,
+                                profile.depth_percentiles, profile.erode_depth)
+            else:
+                box = lift_box(u0, v0, u1, v1, depth_image, cam, profile.depth_percentiles,
+                               profile.delta, profile.max_object_depth)
+            if box is not None:
+                rows.append((k, obj, type_, *map(float, box)))
+                boxes2d.append((k, obj, type_, u0, v0, u1, v1))
+        if len(rows) == n_rows:
+            raise GstlError("no box with valid depth in this frame", file=str(boxes), frame=k)
+    return Result(from_rows(rows, source=str(boxes)), boxes2d)
+
+
+def write_boxes(path: str | os.PathLike[str], boxes2d: list[tuple]) -> None:
+    from gstl.errors import atomic_output
+
+    with atomic_output(path) as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(BOX_COLUMNS)
+        writer.writerows(boxes2d)
+
+
+def video_fps(video: str | os.PathLike[str]) -> float | None:
+    side = sidecar(video)
+    if side.exists():
+        try:
+            return float(json.loads(side.read_text()).get("fps"))
+        except (ValueError, TypeError, json.JSONDecodeError):
+            return None
+    return None

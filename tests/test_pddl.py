@@ -1,0 +1,298 @@
+"""The PDDL bridge without the proposer: import, export, external validation, bad input.
+
+A breadth-first search over the imported facts (the simple reference here) must find plans of
+the optimal length that unified-planning's validator accepts on the original PDDL.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gstl.cli import main
+from gstl.errors import NoPlan
+from gstl.pddl.exporter import export_pddl
+from gstl.pddl.importer import import_pddl, pddl_actions, write_facts
+from gstl.pddl.validate import validate_sequence, validate_steps
+from gstl.planning.theory import Action, DomainTheory, Problem, load
+
+BENCH = Path(__file__).resolve().parent.parent.parent / "shared" / "benchmarks" / "pddl"
+if not BENCH.exists():  # the working tree may live elsewhere; the benchmarks stay in /work/shared
+    BENCH = Path("/work/shared/benchmarks/pddl")
+needs_bench = pytest.mark.skipif(not BENCH.exists(), reason="PDDL benchmarks not available")
+
+
+def bfs(theory: DomainTheory, problem: Problem, limit: int = 200_000) -> list[str] | None:
+    """Shortest sequential plan by breadth-first search over states (sets of terms)."""
+    start = frozenset(problem.init)
+    parent: dict[frozenset[str], tuple[frozenset[str], str] | None] = {start: None}
+    queue = deque([start])
+    while queue and len(parent) < limit:
+        state = queue.popleft()
+        if problem.goal <= state:
+            plan = []
+            while parent[state] is not None:
+                state, name = parent[state]
+                plan.append(name)
+            return plan[::-1]
+        for action in theory.actions.values():
+            if action.pre <= state:
+                nxt = (state - action.delete) | action.add
+                if nxt not in parent:
+                    parent[nxt] = (state, action.name)
+                    queue.append(nxt)
+    return None
+
+
+LIGHTS = """(define (domain lights)
+  (:requirements :strips :typing :negative-preconditions :equality)
+  (:types lamp)
+  (:constants master - lamp)
+  (:predicates (on ?l - lamp) (broken ?l - lamp))
+  (:action switch-on :parameters (?l - lamp)
+    :precondition (and (not (on ?l)) (not (broken ?l)) (on master))
+    :effect (on ?l))
+  (:action switch-off :parameters (?l ?m - lamp)
+    :precondition (and (on ?l) (on ?m) (not (= ?l ?m)))
+    :effect (not (on ?l))))
+"""
+LIGHTS_TASK = """(define (problem two) (:domain lights)
+  (:objects l1 l2 l3 - lamp)
+  (:init (on master) (on l2) (broken l3))
+  (:goal (and (on l1) (not (on l2)))))
+"""
+
+
+@pytest.fixture
+def lights(tmp_path):
+    (tmp_path / "domain.pddl").write_text(LIGHTS)
+    (tmp_path / "task.pddl").write_text(LIGHTS_TASK)
+    return tmp_path / "domain.pddl", tmp_path / "task.pddl"
+
+
+# --------------------------------------------------------------------------- import
+
+
+@needs_bench
+def test_gripper_names_and_way_back():
+    domain = BENCH / "gripper" / "domain.pddl"
+    grounded = import_pddl(domain, BENCH / "gripper" / "task01.pddl")
+    assert grounded.atoms["carry_ball1_left"] == "(carry ball1 left)"
+    assert grounded.atoms["at_robby_rooma"] == "(at-robby rooma)"
+    assert grounded.actions["pick_ball1_rooma_left"] == "(pick ball1 rooma left)"
+    pick = grounded.theory.actions["pick_ball1_rooma_left"]
+    # Static type predicates (ball, room, gripper) are gone; the dynamic ones remain.
+    assert pick.pre == {"at_ball1_rooma", "at_robby_rooma", "free_left"}
+    assert pick.add == {"carry_ball1_left"} and pick.delete == {"at_ball1_rooma", "free_left"}
+    assert grounded.problem.goal == {f"at_ball{i}_roomb" for i in range(1, 5)}
+
+
+def fd_optimal(domain: Path, task: Path) -> list[str]:
+    """Fast Downward's optimal plan (A* with LM-cut) as PDDL action texts."""
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner
+
+    problem = PDDLReader().parse_problem(str(domain), str(task))
+    with OneshotPlanner(name="fast-downward-opt") as planner:
+        result = planner.solve(problem)
+    return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
+            for a in result.plan.actions]
+
+
+def simulate(theory: DomainTheory, state: frozenset[str], plan: list[str]) -> frozenset[str]:
+    for name in plan:
+        action = theory.actions[name]
+        assert action.pre <= state, f"{name} is not applicable"
+        state = (state - action.delete) | action.add
+    return state
+
+
+@needs_bench
+@pytest.mark.parametrize("domain", ["blocks", "gripper", "logistics", "miconic"])
+def test_imported_facts_agree_with_original_pddl(domain, tmp_path):
+    """Fast Downward's optimal plan runs on the facts; BFS on the facts finds one as short
+    that the validator accepts on the PDDL (BFS only where the state space is small)."""
+    folder = BENCH / domain
+    task = folder / "task01.pddl"
+    grounded = import_pddl(folder / "domain.pddl", task)
+    write_facts(grounded, tmp_path / "facts.lp")
+    theory, problem = load(tmp_path / "facts.lp")  # the written file reads back through clingo
+    assert set(theory.actions) == set(grounded.theory.actions)
+    name_of = {text: name for name, text in pddl_actions(theory).items()}
+    optimal = [name_of[text] for text in fd_optimal(folder / "domain.pddl", task)]
+    assert problem.goal <= simulate(theory, problem.init, optimal)
+    if domain == "logistics":
+        return
+    plan = bfs(theory, problem)
+    assert plan is not None and len(plan) == len(optimal)
+    texts = [pddl_actions(theory)[a] for a in plan]
+    assert validate_sequence(folder / "domain.pddl", task, texts).valid
+    assert not validate_sequence(folder / "domain.pddl", task, texts[:-1]).valid
+
+
+def test_negative_preconditions_compile_to_complements(lights):
+    grounded = import_pddl(*lights)
+    theory, problem = grounded.theory, grounded.problem
+    assert grounded.atoms["not_on_l1"] == "(not (on l1))"
+    assert {"not_on_l1", "on_l2", "on_master"} <= problem.init
+    assert "not_on_l2" not in problem.init and problem.goal == {"on_l1", "not_on_l2"}
+    on = theory.actions["switch_on_l1"]
+    assert on.pre == {"not_on_l1", "on_master"} and on.add == {"on_l1"}
+    assert on.delete == {"not_on_l1"}
+    assert "switch_on_l3" not in theory.actions  # broken: pruned by the grounder
+    assert "switch_off_l1_l1" not in theory.actions  # (= ?l ?m) excluded
+    plan = bfs(theory, problem)
+    assert len(plan) == 2
+    verdict = validate_steps(*lights, [[a] for a in plan], grounded.actions)
+    assert verdict.valid, verdict.reason
+
+
+def test_cli_import_writes_facts(lights, tmp_path, capsys):
+    out = tmp_path / "facts.lp"
+    assert main(["import-pddl", str(lights[0]), str(lights[1]), "-o", str(out),
+                 "--problem-out", str(tmp_path / "problem.lp")]) == 0
+    theory, problem = load(out, tmp_path / "problem.lp")
+    assert "switch_on_l1" in theory.actions and problem.goal == {"on_l1", "not_on_l2"}
+    assert "init(" not in out.read_text()
+
+
+# --------------------------------------------------------------------------- bad input
+
+BASE = """(define (domain d) (:requirements :strips :typing) (:types x)
+ (:predicates (p ?a - x) (q ?a - x)) {extra}
+ {action})"""
+TASK = "(define (problem t) (:domain d) (:objects a b - x) (:init (p a)) (:goal (q a)))"
+REFUSED = {
+    "conditional effects": ("", "(:action go :parameters (?a - x) :precondition (p ?a)"
+                                " :effect (when (p ?a) (q ?a)))"),
+    "disjunctive conditions": ("", "(:action go :parameters (?a - x)"
+                                   " :precondition (or (p ?a) (q ?a)) :effect (q ?a))"),
+    "universally quantified conditions": ("", "(:action go :parameters (?a - x) :precondition"
+                                              " (forall (?b - x) (p ?b)) :effect (q ?a))"),
+    "existentially quantified conditions": ("", "(:action go :parameters (?a - x) :precondition"
+                                                " (exists (?b - x) (p ?b)) :effect (q ?a))"),
+    "numeric fluents": ("(:functions (f ?a - x))", "(:action go :parameters (?a - x) :precondition"
+                        " (p ?a) :effect (and (q ?a) (increase (f ?a) 1)))"),
+    "durative actions": ("", "(:durative-action go :parameters (?a - x) :duration (= ?duration 2)"
+                             " :condition (at start (p ?a)) :effect (at end (q ?a)))"),
+    "derived predicates": ("", "(:derived (q ?a - x) (p ?a))"),
+}
+
+
+@pytest.mark.parametrize("feature", sorted(REFUSED))
+def test_non_strips_refused_naming_feature(feature, tmp_path, capsys):
+    extra, action = REFUSED[feature]
+    (tmp_path / "d.pddl").write_text(BASE.format(extra=extra, action=action))
+    (tmp_path / "t.pddl").write_text(TASK)
+    out = tmp_path / "facts.lp"
+    code = main(["import-pddl", str(tmp_path / "d.pddl"), str(tmp_path / "t.pddl"), "-o", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2 and feature in err and "d.pddl" in err
+    assert len(err.strip().splitlines()) == 1 and not out.exists()
+
+
+def test_syntax_error_names_file_and_line(tmp_path, capsys):
+    good = BASE.format(extra="", action="(:action go :parameters (?a - x) :precondition (p ?a)"
+                                        " :effect (q ?a))")
+    (tmp_path / "d.pddl").write_text(good)
+    (tmp_path / "t.pddl").write_text(TASK.replace("(:init (p a))", "(:init (p a)\n\n(:goal"))
+    code = main(["import-pddl", str(tmp_path / "d.pddl"), str(tmp_path / "t.pddl"), "-o",
+                 str(tmp_path / "f.lp")])
+    err = capsys.readouterr().err
+    assert code == 2 and "t.pddl, line 3" in err and "syntax error" in err
+    (tmp_path / "d.pddl").write_text(good.replace("(:types x)", "(:types x)\n(:predicates"))
+    code = main(["import-pddl", str(tmp_path / "d.pddl"), str(tmp_path / "t.pddl"), "-o",
+                 str(tmp_path / "f.lp")])
+    err = capsys.readouterr().err
+    assert code == 2 and "d.pddl, line" in err and len(err.strip().splitlines()) == 1
+
+
+def test_missing_file_and_bad_annotation(tmp_path, capsys):
+    code = main(["import-pddl", str(tmp_path / "nope.pddl"), str(tmp_path / "t.pddl"), "-o",
+                 str(tmp_path / "f.lp")])
+    assert code == 2 and "nope.pddl" in capsys.readouterr().err
+    (tmp_path / "d.pddl").write_text("; gstl: agent(go).\n" + BASE.format(
+        extra="", action="(:action go :parameters (?a - x) :precondition (p ?a) :effect (q ?a))"))
+    (tmp_path / "t.pddl").write_text(TASK)
+    code = main(["import-pddl", str(tmp_path / "d.pddl"), str(tmp_path / "t.pddl"), "-o",
+                 str(tmp_path / "f.lp")])
+    err = capsys.readouterr().err
+    assert code == 2 and "d.pddl, line 1" in err and "annotation" in err
+
+
+# --------------------------------------------------------------------------- export
+
+
+def test_table_setting_export_round_trip(table_setting, tmp_path, capsys):
+    assert main(["export-pddl", str(table_setting / "domain.lp"),
+                 str(table_setting / "problem.lp"), "-o", str(tmp_path)]) == 0
+    text = (tmp_path / "domain.pddl").read_text()
+    assert "(:action a1" in text and "; gstl: agent(a1, hand)." in text
+    grounded = import_pddl(tmp_path / "domain.pddl", tmp_path / "problem.pddl")
+    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+    assert grounded.theory.actions == theory.actions
+    assert grounded.theory.terms == theory.terms
+    assert (grounded.problem.init, grounded.problem.goal, grounded.problem.deadline) == (
+        problem.init, problem.goal, problem.deadline)
+
+
+def test_pyperplan_solves_exported_table_setting(table_setting, tmp_path):
+    from pyperplan.planner import search_plan
+    from pyperplan.search import breadth_first_search
+
+    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+    domain, task = export_pddl(theory, problem, tmp_path, name="table-setting")
+    plan = search_plan(str(domain), str(task), breadth_first_search, None)
+    assert plan is not None and len(plan) == len(bfs(theory, problem)) == 3
+    assert validate_sequence(domain, task, [op.name for op in plan]).valid
+
+
+def test_export_error_paths(tmp_path, capsys):
+    (tmp_path / "d.lp").write_text("action(a). pre(a, s).\n")
+    (tmp_path / "p.lp").write_text("goal(s).\n")
+    code = main(["export-pddl", str(tmp_path / "d.lp"), str(tmp_path / "p.lp"), "-o",
+                 str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2 and "undeclared term s" in err and not (tmp_path / "out").exists()
+
+
+NAMES = st.sampled_from(["s1", "s2", "sA", "and", "at", "x_y", "x-y", "on_a_b", "t9", "goal"])
+
+
+@st.composite
+def strips_tasks(draw):
+    terms = draw(st.lists(NAMES, min_size=2, max_size=6, unique=True))
+    subsets = st.frozensets(st.sampled_from(terms), max_size=3)
+    actions = {}
+    for i in range(draw(st.integers(1, 5))):
+        pre, add, delete = draw(subsets), draw(subsets), draw(subsets)
+        if pre or add or delete:
+            actions[f"a{i}"] = Action(f"a{i}", pre, add, delete)
+    if not actions:
+        actions["a0"] = Action("a0", frozenset(), frozenset(terms[:1]), frozenset())
+    init = draw(subsets)
+    goal = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=3))
+    return DomainTheory(dict.fromkeys(terms), actions), Problem(init, goal)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(strips_tasks())
+def test_export_import_keeps_optimal_plans(tmp_path, task):
+    """Export + re-import may prune unreachable actions and static atoms, never plans."""
+    theory, problem = task
+    domain, pddl_task = export_pddl(theory, problem, tmp_path)
+    reference = bfs(theory, problem)
+    try:
+        grounded = import_pddl(domain, pddl_task)
+    except NoPlan:  # the grounder proved a goal unreachable
+        assert reference is None
+        return
+    again = bfs(grounded.theory, grounded.problem)
+    assert (reference is None) == (again is None)
+    if reference is not None:
+        assert len(again) == len(reference)
+        assert validate_sequence(domain, pddl_task, [grounded.actions[a] for a in again]).valid

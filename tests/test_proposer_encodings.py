@@ -1,0 +1,120 @@
+"""Unit tests of the encodings themselves, with plain clingo calls (no Python driver)."""
+
+from __future__ import annotations
+
+import clingo
+import pytest
+
+from gstl.resources import encodings_dir
+
+PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "feedback")
+
+
+def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:
+    """base, then step(t) and check(t) in separate calls, as the driver does."""
+    ctl = clingo.Control(["-Wno-atom-undefined", "0"])
+    ctl.add("base", [], facts)
+    for phase in phases:
+        ctl.load(str(encodings_dir() / f"{phase}.lp"))
+    ctl.ground([("base", [])])
+    ctl.ground([("check", [clingo.Number(0)])])
+    for t in range(1, horizon + 1):
+        ctl.ground([("step", [clingo.Number(t)])])
+        ctl.ground([("check", [clingo.Number(t)])])
+    return ctl
+
+
+def facts(ctl: clingo.Control, name: str, level: int | None = None) -> set[tuple[str, ...]]:
+    """Atoms name(...) that the grounder derived as facts, without their level (the only
+    number among the arguments)."""
+    out = set()
+    for atom in ctl.symbolic_atoms:
+        sym = atom.symbol
+        if sym.name != name:
+            continue
+        at = [i for i, a in enumerate(sym.arguments) if a.type == clingo.SymbolType.Number][0]
+        if level is None or sym.arguments[at].number == level:
+            assert atom.is_fact, f"{sym} should be computed by the grounder, not guessed"
+            out.add(tuple(str(a) for i, a in enumerate(sym.arguments) if i != at))
+    return out
+
+
+@pytest.fixture
+def table(table_setting) -> str:
+    return (table_setting / "domain.lp").read_text() + (table_setting / "problem.lp").read_text()
+
+
+def no_hand(text: str) -> str:
+    return "\n".join(line.replace("agent(", "% agent(") for line in text.splitlines())
+
+
+def test_levels_grow_with_noop_persistence(table):
+    ctl = ground(table, 2)
+    assert facts(ctl, "term_at", 0) == {("s1",), ("s2",), ("s3",)}
+    assert facts(ctl, "action_at", 1) == {("a1",), ("a2",), ("a3",)}     # no s4 yet for a4
+    assert facts(ctl, "action_at", 2) == {("a1",), ("a2",), ("a3",), ("a4",)}
+    assert {("s1",), ("s2",), ("s3",)} <= facts(ctl, "term_at", 2)       # still there: no-ops
+    assert facts(ctl, "new_term", 1) == {("s1star",), ("s2star",), ("s3star",), ("s4",)}
+
+
+def test_action_mutexes_follow_the_definitions(table):
+    ctl = ground(no_hand(table), 2)
+    because = {(a, b, r) for a, b, r in facts(ctl, "action_mutex_because", 2) if a < b}
+    assert because == {("a1", "a2", "interference"),            # a1 deletes s2, a2 needs it
+                       ("a2", "a3", "interference"),            # a2 deletes s3, a3 needs it
+                       ("a1", "a4", "inconsistent_effects"),    # a1 adds s4, a4 deletes it
+                       ("a1", "a4", "competing_needs"),         # s1 and s4 mutex at level 1
+                       ("a2", "a4", "competing_needs")}         # s2 and s4 mutex at level 1
+    # the paper lists a3-a4 as mutex; by the definitions only the shared hand makes it so
+    with_hand = ground(table, 2)
+    assert ("a3", "a4", "same_agent") in facts(with_hand, "action_mutex_because", 2)
+
+
+def test_term_mutexes(table):
+    ctl = ground(table, 2)
+    level1 = facts(ctl, "term_mutex", 1)
+    assert {("s1star", "s2star"), ("s2star", "s3star"), ("s1star", "s3star")} <= level1
+    assert ("s2star", "s3") in level1           # why {a1, noop, a3} fails at level 2
+    assert facts(ctl, "goal_mutex", 1) and not facts(ctl, "goal_mutex", 2)
+    assert facts(ctl, "term_mutex", 2) == {("s1", "s1star"), ("s1", "s4"), ("s1star", "s2"),
+                                           ("s2", "s2star"), ("s2", "s4"), ("s3", "s3star")}
+
+
+def test_level_off(table):
+    ctl = ground(table, 4)
+    assert facts(ctl, "level_off", 3) == {()} and not facts(ctl, "level_off", 2)
+    assert facts(ctl, "goals_ready", 2) == {()}
+
+
+def models(ctl: clingo.Control, horizon: int) -> list[list[str]]:
+    ctl.assign_external(clingo.Function("query", [clingo.Number(horizon)]), True)
+    out: list[list[str]] = []
+    ctl.solve(on_model=lambda m: out.append(sorted(str(s) for s in m.symbols(shown=True))))
+    return sorted(out)
+
+
+def test_extraction_at_horizon_two_and_three(table):
+    assert models(ground(table, 2), 2) == []
+    assert models(ground(table, 3), 3) == sorted([
+        ["do(a1,3)", "do(a2,2)", "do(a3,1)"], ["do(a1,1)", "do(a3,3)", "do(a4,2)"],
+        ["do(a1,1)", "do(a3,2)", "do(a4,3)"], ["do(a1,2)", "do(a3,1)", "do(a4,3)"]])
+    # without the one-hand restriction a1 and a3 share the first step
+    assert ["do(a1,1)", "do(a3,1)", "do(a4,2)"] in models(ground(no_hand(table), 2), 2)
+
+
+def test_sequential_encoding_has_no_action_pairs(table):
+    phases = tuple("sequential" if p == "action_mutex" else p for p in PHASES)
+    ctl = ground(no_hand(table), 3, phases)
+    assert not facts(ctl, "action_mutex")
+    found = models(ctl, 3)
+    assert found and all(len({a.split(",")[1] for a in m}) == 3 for m in found)
+
+
+def test_feedback_parts(table):
+    ctl = ground(table, 3)
+    ctl.add("feedback_1", [], "forbidden(1, a3, 1). forbidden(1, a2, 2). forbidden(1, a1, 3).")
+    ctl.ground([("feedback_1", []), ("forbid", [clingo.Number(1), clingo.Number(3)])])
+    ctl.add("feedback_2", [], "nogood_atom(2, a1, 1). nogood_atom(2, a4, 2).")
+    ctl.ground([("feedback_2", []), ("nogood", [clingo.Number(2)])])
+    assert models(ctl, 3) == sorted([["do(a1,1)", "do(a3,2)", "do(a4,3)"],
+                                     ["do(a1,2)", "do(a3,1)", "do(a4,3)"]])
