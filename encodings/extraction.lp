@@ -47,6 +47,7 @@ acting(t) :- do(_, t).
 #program check(t).
 
 #external query(t).
+:- query(t), not goals_ready(t).                   % level_off.lp: a necessary condition
 :- query(t), goal(G), not needed(G, t).
 :- query(t), needed(T, t), not goal(T).
 

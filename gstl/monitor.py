@@ -49,6 +49,11 @@ The project's reading of Definition 3 (decided here or in the design brief):
   action ``□_[1,117] s1 ⊔^o_[75,117] □_[75,183] a1' ⊔^o_[126,183] □_[126,669] s1*`` holds at 0 on
   its own demonstration: the three Always formulas are the intervals the until relates.
 
+Spatial operators are evaluated over all frames and nodes at once (neighbours over the sparse
+neighbour edges); a spatial term at the root of a long signal is evaluated in chunks of
+:data:`CHUNK` frames, which keeps the arrays in cache. Temporal operators use cumulative sums
+(□, ◇) and shifted arrays (until).
+
 Fallbacks: a link without an interval whose operands are anchored is evaluated per start time
 (O(T²)); an m-link with anchored operands and α < β per meeting point (O(T·W)).
 """
@@ -78,6 +83,7 @@ from gstl.logic.ast import (
     Quant,
     Until,
     UntilLink,
+    atoms,
     is_spatial,
     parameters,
 )
@@ -247,7 +253,6 @@ class Monitor:
         return cached
 
     def _spatial_uncached(self, f: Formula) -> np.ndarray:
-        sig = self.signal
         if isinstance(f, Atom):
             return self._atom(f.name)
         if isinstance(f, Empty):
@@ -375,13 +380,19 @@ class Monitor:
         """A spatial term at the root, frame chunk by frame chunk: spatial operators look at one
         frame only, and chunks keep the per-node arrays in cache (linear time in practice)."""
         terms: dict[str, Formula | np.ndarray] = {}
-        for name, bound in self.terms.items():
-            if isinstance(bound, Formula) and is_spatial(bound):
-                terms[name] = bound
-            elif isinstance(bound, Formula):
-                terms[name] = self._tm(bound)
-            else:
-                terms[name] = np.asarray(bound)
+        todo = [f]
+        while todo:  # the named terms f reaches; temporal ones are evaluated on the whole signal
+            for name in atoms(todo.pop()):
+                if name in terms or name not in self.terms:
+                    continue
+                bound = self.terms[name]
+                if isinstance(bound, Formula) and is_spatial(bound):
+                    terms[name] = bound
+                    todo.append(bound)
+                elif isinstance(bound, Formula):
+                    terms[name] = self._sp(Atom(name))[:, self.signal.root]
+                else:
+                    terms[name] = np.asarray(bound)
         out = np.empty(self.T, dtype=bool)
         for start in range(0, self.T, CHUNK):
             stop = min(start + CHUNK, self.T)

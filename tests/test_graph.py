@@ -12,7 +12,7 @@ from gstl.frames import from_rows, read_frame_table
 from gstl.ontology import parse_ontology, read_ontology
 from gstl.resources import data_dir
 from gstl.space.allen import Allen, relation
-from gstl.space.directions import DIRECTIONS, box_distance
+from gstl.space.directions import DIRECTIONS, box_distance, relation3
 from gstl.space.graph import ALLEN_CODES, build_signal, relations
 
 ONTOLOGY = read_ontology(data_dir() / "ontology.txt")
@@ -104,19 +104,23 @@ def test_vectorised_relations_match_the_allen_table(boxes, tol):
         assert ALLEN_CODES[codes[t, k, l, a]] is relation(x, y, tol)
 
 
-@settings(max_examples=100, deadline=None)
-@given(box_arrays(), st.sampled_from([0.1, 0.5, 1.0]))
-def test_neighbours_match_box_distance(boxes, eps):
+@settings(max_examples=150, deadline=None)
+@given(box_arrays(), st.sampled_from([0.1, 0.5, 1.0, 4.0]), st.sampled_from([0.0, 0.5, 2.0]))
+def test_neighbours_and_their_relations_match_the_tables(boxes, eps, tol):
     rows = [(t, f"cup_{k}", "cup", *map(float, boxes[t, k]))
             for t in range(boxes.shape[0]) for k in range(boxes.shape[1])]
     table = from_rows(rows)
-    signal = build_signal(table, ONTOLOGY, eps=eps, tol=0.0)
+    signal = build_signal(table, ONTOLOGY, eps=eps, tol=tol)
     order = [int(name.split("_")[1]) for name in table.objects]
     for t in range(boxes.shape[0]):
+        graph = signal.frame_graph(t)
         for i, k in enumerate(order):
             for j, l in enumerate(order):
                 expected = k != l and box_distance(boxes[t, k], boxes[t, l]) < eps
                 assert signal.neighbour[t, i, j] == expected
+                if expected:
+                    assert graph.neighbours[table.objects[i], table.objects[j]] == relation3(
+                        boxes[t, k], boxes[t, l], tol)
 
 
 def test_admitted_reads_the_direction_table():

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from unittest.mock import patch
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gstl
+import gstl.monitor as monitor_module
 from gstl.errors import GstlError
 from gstl.frames import from_rows, read_frame_table
 from gstl.logic.ast import (
@@ -256,3 +259,30 @@ def test_named_terms():
 def test_intervals_of_runs():
     assert intervals(np.array([1, 1, 0, 1, 0, 0, 1], dtype=bool)) == [(0, 1), (3, 3), (6, 6)]
     assert intervals(np.zeros(4, dtype=bool)) == []
+
+
+@settings(max_examples=60, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(tables(max_frames=10), formulas(max_leaves=3, parametric=False, max_time=4,
+                                       term_leaves=4))
+def test_chunked_evaluation_agrees_with_reference(data, formula):
+    """Long signals evaluate spatial terms in chunks of frames; force tiny chunks here."""
+    table, eps, tol = data
+    fast, ref, signal = _pair(table, eps, tol)
+    with patch.object(monitor_module, "CHUNK", 2):
+        got = fast.holds(formula)
+    assert [bool(v) for v in got] == [ref.holds(formula, t) for t in range(signal.n_frames)]
+
+
+def test_chunked_evaluation_with_named_terms():
+    table = read_frame_table(data_dir() / "examples" / "table.csv")
+    signal = build_signal(table, ONTOLOGY)
+    s1 = gstl.parse("C_E^2 (cup & N_E^back plate)")
+    moving = np.arange(signal.n_frames) % 3 == 0
+    terms = {"s1": s1, "late": gstl.parse("<>_[0,5] C_E^2 (cup & N_E^top plate)"),
+             "moving": moving}
+    formula = gstl.parse("C_E^2 (s1 | late) & moving")
+    whole = Monitor(signal, terms).holds(formula)
+    with patch.object(monitor_module, "CHUNK", 7):
+        chunked = Monitor(signal, terms).holds(formula)
+    assert (whole == chunked).all() and whole.any()

@@ -26,7 +26,9 @@ def test_no_plan_with_two_levels(table):
     assert proposer.all_minimal() == []
     assert list(proposer.candidates()) == []
     reasons = proposer.explain()
-    assert reasons and "s1star" in reasons[0] and "level 2" in reasons[0]
+    assert reasons == ["3 goal(s) (s1star, s2star, s3star) must be made true, but the agents "
+                       "(hand) make at most 1 per level: 2 level(s) are too few (the maximum "
+                       "horizon)"]
 
 
 def test_three_levels_give_the_papers_plans(table):
@@ -130,6 +132,7 @@ def test_nogood_over_two_steps(table):
 def test_everything_forbidden_explains_itself(table):
     theory, problem = table
     proposer = Proposer(theory, problem, max_horizon=4)
+    assert proposer.explain() == []
     for cand in proposer.all_minimal():
         proposer.forbid(cand)
     assert proposer.all_minimal() == []

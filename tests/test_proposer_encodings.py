@@ -83,7 +83,9 @@ def test_term_mutexes(table):
 def test_level_off(table):
     ctl = ground(table, 4)
     assert facts(ctl, "level_off", 3) == {()} and not facts(ctl, "level_off", 2)
-    assert facts(ctl, "goals_ready", 2) == {()}
+    assert facts(ctl, "goals_nonmutex", 2) == {()}   # the paper's test passes at level 2,
+    assert facts(ctl, "short_of_capacity", 2) == {()}   # but one hand needs three levels
+    assert facts(ctl, "goals_ready", 3) == {()} and not facts(ctl, "goals_ready", 2)
 
 
 def models(ctl: clingo.Control, horizon: int) -> list[list[str]]:

@@ -23,7 +23,7 @@ short clip of the unset table without a hand. Rendering is deterministic.
 
 Example:
   gstl synth --demo all -o data/table_setting
-  gstl synth --demo 2 --size 640x480 -o /tmp/big
+  gstl synth --demo 2 --size 320x240 --depth-step 1 -o /tmp/small
 """
 
 
@@ -35,7 +35,9 @@ def register(subparsers) -> None:
     what.add_argument("--demo", help="1-6, 'unset', or 'all' (the six demos and 'unset')")
     what.add_argument("--script", help="a script JSON (the 'script' of a demo's sidecar)")
     parser.add_argument("-o", "--out-dir", required=True, help="output folder")
-    parser.add_argument("--size", default="320x240", help="WIDTHxHEIGHT (default 320x240)")
+    parser.add_argument("--size", default="640x480", help="colour WIDTHxHEIGHT (640x480)")
+    parser.add_argument("--depth-step", type=int, default=2,
+                        help="depth at 1/N of the colour size (2: 320x240 for 640x480)")
     parser.add_argument("--fps", type=float, default=15.0, help="frames per second (15)")
     parser.add_argument("--frames", type=int, help="render only the first N frames")
     parser.add_argument("--format", choices=("mp4", "avi"), default="mp4",
@@ -58,6 +60,8 @@ def run(args: argparse.Namespace) -> int:
     from gstl.video.synth import Script, default_camera, write_demo
 
     width, height = _size(args.size)
+    if args.depth_step < 1 or width % args.depth_step or height % args.depth_step:
+        raise GstlError(f"--depth-step {args.depth_step}: must divide the width and height")
     camera = default_camera(width, height)
     if args.script:
         try:
@@ -82,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
         if script.name == "unset" and frames is None:
             frames = 5
         meta = write_demo(script, out, camera, args.fps, seed, "." + args.format, frames,
-                          progress)
+                          progress, args.depth_step)
         log.info("%s: %d frames → %s", script.name, meta["frames"], out / meta["video"])
     with atomic_output(out / "camera.json") as handle:
         json.dump(camera.to_dict(), handle, indent=1)

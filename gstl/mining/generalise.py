@@ -188,21 +188,22 @@ def preference(p: Primitive, names: Mapping[Formula, str], agents: Iterable[str]
             names[p.pre.arg], names[p.effect.arg])
 
 
-def _incidental(hand_runs: Sequence[AlwaysRun], agents: frozenset[str]) -> set[AlwaysRun]:
+def _incidental(hand_runs: Sequence[AlwaysRun], first: int, n: int) -> set[AlwaysRun]:
     """Hand runs lying more than half inside a longer run of the same agent."""
     out: set[AlwaysRun] = set()
+    by_agent: dict[str, list[AlwaysRun]] = {}
     for run in hand_runs:
-        length = run.last - run.first + 1
-        for other in hand_runs:
-            if other is run or other.term.shape.subject != run.term.shape.subject:
-                continue
-            other_length = other.last - other.first + 1
-            if (other_length, other.term.name) <= (length, run.term.name):
-                continue
-            inside = min(run.last, other.last) - max(run.first, other.first) + 1
-            if inside * 2 > length:
+        by_agent.setdefault(run.term.shape.subject, []).append(run)
+    for runs in by_agent.values():
+        ranked = sorted(runs, key=lambda r: (r.last - r.first, r.term.name, r.first))
+        top = np.full(n, -1, dtype=np.int64)  # per frame: the highest rank covering it
+        for rank, run in enumerate(ranked):
+            view = top[run.first - first:run.last - first + 1]
+            np.maximum(view, rank, out=view)
+        for rank, run in enumerate(ranked):
+            view = top[run.first - first:run.last - first + 1]
+            if 2 * int(np.count_nonzero(view > rank)) > len(view):
                 out.add(run)
-                break
     return out
 
 
@@ -221,7 +222,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     names = {t.formula: t.name for t in signals.terms}
     run_of = {r.formula: r for r in runs}
     hand_runs = [r for r in runs if r.term.kind == "hand"]
-    skip = _incidental(hand_runs, agents)
+    skip = _incidental(hand_runs, signals.first_frame, signals.n_frames)
     by_hand: dict[Always, list[Primitive]] = {}
     for p in prims:
         if run_of[p.hand] not in skip:

@@ -47,7 +47,7 @@ from gstl.logic.ast import (
 )
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
-from gstl.space.directions import DIRECTIONS, OPPOSITE
+from gstl.space.directions import DIRECTIONS
 
 E = Quant.EXISTS
 ANY = "any"
@@ -240,6 +240,16 @@ def _sign_index(xs, xe, ys, ye, tol: float) -> np.ndarray:
             + 3 * (_signs(xe, ys, tol) + 1) + (_signs(xe, ye, tol) + 1)).astype(np.int16)
 
 
+def _pair_indices(xs, xe, ys, ye, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Sign-pattern indices of x against y and of y against x (from the same comparisons:
+    relation() with a tolerance is not always the converse of the swapped call)."""
+    ss, se = _signs(xs, ys, tol), _signs(xs, ye, tol)
+    es, ee = _signs(xe, ys, tol), _signs(xe, ye, tol)
+    fwd = 27 * (ss + 1) + 9 * (se + 1) + 3 * (es + 1) + (ee + 1)
+    rev = 27 * (1 - ss) + 9 * (1 - es) + 3 * (1 - se) + (1 - ee)
+    return fwd.astype(np.int16), rev.astype(np.int16)
+
+
 def allen_codes(xs, xe, ys, ye, tol: float) -> np.ndarray:
     """Vectorised :func:`relation`: index into ``list(Allen)`` per element (NaN → arbitrary)."""
     xs, xe, ys, ye = (np.asarray(v, dtype=float) for v in (xs, xe, ys, ye))
@@ -359,7 +369,7 @@ def _first_line_of_type(source: str | None, typ: str) -> int | None:
 
 def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT_EPS,
                   tol: float = DEFAULT_TOL, agents: Iterable[str] | None = None,
-                  general: bool = True, chunk: int = 8192) -> TermSignals:
+                  general: bool = True, chunk: int = 16384) -> TermSignals:
     """All template terms of every frame as Boolean signals (vectorised over frames)."""
     if not eps > 0:
         raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
@@ -387,16 +397,15 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
 
     pairs = list(itertools.combinations(scene, 2))
     pair_cols: list[tuple[int, int, int]] = []  # (pair index, direction index, column), i→j
-    pair_cols_rev: list[tuple[int, int, int]] = []  # j→i (the opposite direction)
+    pair_cols_rev: list[tuple[int, int, int]] = []  # the same for j→i
     for p, (i, j) in enumerate(pairs):
         for d, name in enumerate(dirs):
-            opposite = dirs.index(OPPOSITE[name])
             for sg, og in ((False, False), (False, True), (True, True)) if general else (
                     (False, False),):
                 s_ij = Shape(node(types[i], sg), name, node(types[j], og), depth, sg, og)
                 pair_cols.append((p, d, column(s_ij)))
                 s_ji = Shape(node(types[j], sg), name, node(types[i], og), depth, sg, og)
-                pair_cols_rev.append((p, opposite, column(s_ji)))
+                pair_cols_rev.append((p, d, column(s_ji)))
     empty_cols: list[tuple[int, int, int]] = []  # (scene position, direction, column)
     for pos, k in enumerate(scene):
         for d, name in enumerate(dirs):
@@ -415,60 +424,65 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                  for k in range(len(types))]
 
     n = table.n_frames
-    out = np.zeros((n, len(columns)), dtype=bool)
+    out = np.zeros((len(columns), n), dtype=bool)  # one contiguous row per term
     admits = _admits_by_sign()
     I = np.array([i for i, _ in pairs], dtype=int)
     J = np.array([j for _, j in pairs], dtype=int)
     H = np.array([h for h, _ in hand_pairs], dtype=int)
     K = np.array([k for _, k in hand_pairs], dtype=int)
     scene_arr = np.array(scene, dtype=int)
+    pos = {k: q for q, k in enumerate(scene)}
     eps2 = eps * eps
     for start in range(0, n, chunk):
-        boxes = table.boxes[start:start + chunk]
-        rows = slice(start, start + boxes.shape[0])
-        present = ~np.isnan(boxes[:, :, 0])
+        boxes = np.ascontiguousarray(table.boxes[start:start + chunk].transpose(2, 1, 0))
+        steps = boxes.shape[2]  # boxes[coordinate, object, frame]
+        rows = slice(start, start + steps)
+        present = ~np.isnan(boxes[0])
         for k, c in part_cols:
-            out[rows, c] |= present[:, k]
-        has_nb = np.zeros((boxes.shape[0], len(scene), len(dirs)), dtype=bool)
+            out[c, rows] |= present[k]
+        has_nb = np.zeros((len(scene), len(dirs), steps), dtype=bool)
         if pairs:
             a, b = boxes[:, I], boxes[:, J]
             near = _distance2(a, b) < eps2
-            ok = np.empty((boxes.shape[0], len(pairs), len(dirs)), dtype=bool)
-            idx = [_sign_index(a[..., 2 * k], a[..., 2 * k + 1], b[..., 2 * k],
-                               b[..., 2 * k + 1], tol) for k in range(3)]
+            shape = (len(dirs), len(pairs), steps)
+            ok, ok_rev = np.empty(shape, dtype=bool), np.empty(shape, dtype=bool)
+            idx, idx_rev = [], []
+            for k in range(3):
+                fwd, rev = _pair_indices(a[2 * k], a[2 * k + 1], b[2 * k], b[2 * k + 1], tol)
+                idx.append(fwd)
+                idx_rev.append(rev)
             for d, name in enumerate(dirs):
-                table_d = admits[name]
-                ok[:, :, d] = near & table_d[0][idx[0]] & table_d[1][idx[1]] & table_d[2][idx[2]]
+                t_d = admits[name]
+                ok[d] = near & t_d[0][idx[0]] & t_d[1][idx[1]] & t_d[2][idx[2]]
+                ok_rev[d] = near & t_d[0][idx_rev[0]] & t_d[1][idx_rev[1]] & t_d[2][idx_rev[2]]
             for p, d, c in pair_cols:
-                out[rows, c] |= ok[:, p, d]
+                out[c, rows] |= ok[d, p]
             for p, d, c in pair_cols_rev:
-                out[rows, c] |= ok[:, p, d]
-            pos = {k: q for q, k in enumerate(scene)}
+                out[c, rows] |= ok_rev[d, p]
             for p, (i, j) in enumerate(pairs):
-                has_nb[:, pos[i]] |= ok[:, p]
-                has_nb[:, pos[j]] |= ok[:, p][:, [dirs.index(OPPOSITE[d]) for d in dirs]]
+                has_nb[pos[i]] |= ok[:, p]
+                has_nb[pos[j]] |= ok_rev[:, p]
         if scene:
-            empty = present[:, scene_arr][:, :, None] & ~has_nb
+            empty = present[scene_arr][:, None, :] & ~has_nb
             for q, d, c in empty_cols:
-                out[rows, c] |= empty[:, q, d]
+                out[c, rows] |= empty[q, d]
         if hand_pairs:
             near_h = _distance2(boxes[:, H], boxes[:, K]) < eps2
             for q, c in hand_cols:
-                out[rows, c] |= near_h[:, q]
+                out[c, rows] |= near_h[q]
     terms = []
     for shape in columns:
         terms.append(make_term(shape, term_kind(shape, agent_set)))
     _check_names(terms, table.source)
     order = sorted(range(len(terms)), key=lambda j: (KINDS.index(terms[j].kind), terms[j].name))
-    return TermSignals(table.first_frame, [terms[j] for j in order], out[:, order], table.source)
+    return TermSignals(table.first_frame, [terms[j] for j in order], out[order].T, table.source)
 
 
 def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Squared minimal distance between boxes ``a[..., 6]`` and ``b[..., 6]`` (NaN if absent)."""
-    total = np.zeros(a.shape[:-1])
+    """Squared minimal distance between boxes ``a[6, ...]`` and ``b[6, ...]`` (NaN if absent)."""
+    total = np.zeros(a.shape[1:])
     for k in range(3):
-        gap = np.maximum(np.maximum(a[..., 2 * k] - b[..., 2 * k + 1],
-                                    b[..., 2 * k] - a[..., 2 * k + 1]), 0.0)
+        gap = np.maximum(np.maximum(a[2 * k] - b[2 * k + 1], b[2 * k] - a[2 * k + 1]), 0.0)
         total += gap * gap
     return total
 

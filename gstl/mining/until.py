@@ -20,6 +20,7 @@ Given the paper's video-1 "Always" list this yields exactly its three Until form
 
 from __future__ import annotations
 
+from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -94,11 +95,19 @@ def primitives(always: Sequence[Always], agents: Iterable[str] = DEFAULT_AGENTS
             raise ValueError(f"the Until step needs Always formulas with numeric intervals: {f}")
     hands = [(f, s) for f in always if (s := hand_shape(f.arg, agents)) is not None]
     scene = [(f, s) for f in always if (s := scene_shape(f.arg, agents)) is not None]
+    by_end = sorted(scene, key=lambda fs: _hi(fs[0]))
+    ends = [_hi(f) for f, _ in by_end]
+    by_start = sorted(scene, key=lambda fs: _lo(fs[0]))
+    starts = [_lo(f) for f, _ in by_start]
     out: list[Primitive] = []
     for hand, h in hands:
         nu1 = h.obj
-        before = [(f, s) for f, s in scene if relation(_span(f), _span(hand)) is Allen.OVERLAPS]
-        after = [(f, s) for f, s in scene if relation(_span(hand), _span(f)) is Allen.OVERLAPS]
+        lo, hi = _span(hand)
+        # τ1 o τ2 needs lo < end(τ1) < hi, τ2 o τ3 needs lo < start(τ3) < hi
+        before = [(f, s) for f, s in by_end[bisect_right(ends, lo):bisect_left(ends, hi)]
+                  if relation(_span(f), (lo, hi)) is Allen.OVERLAPS]
+        after = [(f, s) for f, s in by_start[bisect_right(starts, lo):bisect_left(starts, hi)]
+                 if relation((lo, hi), _span(f)) is Allen.OVERLAPS]
         for pre, s1 in before:
             for eff, s3 in after:
                 if pre.arg == eff.arg or not (s1.objects & s3.objects):

@@ -133,10 +133,16 @@ def _syntax_error(error: Exception, path: Path) -> GstlError:
     return GstlError(f"PDDL syntax error: {message}", file=path, line=line, column=column)
 
 
-def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
-    """Parse with unified-planning; refuse what is not STRIPS. Returns a ``up.model.Problem``."""
+def _parse(domain_text: str, task_text: str | None):
     from unified_planning.io import PDDLReader
 
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return PDDLReader().parse_problem_string(domain_text, task_text)
+
+
+def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
+    """Parse with unified-planning; refuse what is not STRIPS. Returns a ``up.model.Problem``."""
     _quiet_environment()
     domain, task = Path(domain), Path(task)
     texts = {}
@@ -148,17 +154,14 @@ def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
             if match:
                 line = code.count("\n", 0, match.start()) + 1
                 raise GstlError(f"PDDL feature outside STRIPS: {feature}", file=path, line=line)
-    # Parse the domain alone first so that an error is pinned to the right file.
-    for files, blame in (((domain, None), domain), ((domain, task), task)):
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                problem = PDDLReader().parse_problem_string(
-                    texts[files[0]], None if files[1] is None else texts[files[1]])
-        except GstlError:
-            raise
-        except Exception as error:  # pyparsing, SyntaxError, UPException: all bad input here
-            raise _syntax_error(error, blame) from None
+    try:
+        problem = _parse(texts[domain], texts[task])
+    except Exception as error:  # pyparsing, SyntaxError, UPException: all bad input here
+        try:  # which file is wrong? the domain alone tells
+            _parse(texts[domain], None)
+        except Exception as domain_error:
+            raise _syntax_error(domain_error, domain) from None
+        raise _syntax_error(error, task) from None
     refuse_non_strips(problem, domain)
     return problem
 

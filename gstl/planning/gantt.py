@@ -36,7 +36,7 @@ def draw_gantt(schedule: Schedule, path: str | os.PathLike[str], title: str | No
     fig, ax = plt.subplots(figsize=(10, 0.45 * len(rows) + 1.5))
     try:
         colours = plt.get_cmap("tab10")
-        for y, (name, bars) in enumerate(rows):
+        for y, (_name, bars) in enumerate(rows):
             for lo, hi, label, open_end in bars:
                 colour = colours(y % 10)
                 ax.barh(y, hi - lo, left=lo, height=0.6, color=colour,

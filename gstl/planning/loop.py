@@ -90,7 +90,7 @@ def _durations(values: Mapping[str, object] | None) -> dict[str, tuple[Number, N
     for name, value in (values or {}).items():
         lo, hi = value if isinstance(value, tuple | list) else (value, value)
         for v in (lo, hi):
-            if isinstance(v, bool) or not isinstance(v, int | float) and not hasattr(v, "numerator"):
+            if isinstance(v, bool) or not (isinstance(v, int | float) or hasattr(v, "numerator")):
                 raise GstlError(f"duration of {name} must be a number, found {v!r}")
             if v < 0:
                 raise GstlError(f"duration of {name} must not be negative, found {v}")

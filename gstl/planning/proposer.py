@@ -291,11 +291,11 @@ class _Search:
 
     def horizons(self, stop_at_level_off: bool = True) -> Iterator[int]:
         """Ground horizon 0, 1, ... up to the maximum; stop early once the graph has levelled
-        off without the goals ready (no plan can ever exist)."""
+        off with a goal missing or two goals mutex (no plan can ever exist)."""
         while self.horizon < self.p.max_horizon:
             self._advance()
             h = self.horizon
-            if self.ready_from is None and self.goals_ready():
+            if self.ready_from is None and self._fact("goals_nonmutex", h):
                 self.ready_from = h
             if self.level_off_at is None and self._fact("level_off", h):
                 self.level_off_at = h
@@ -395,6 +395,13 @@ class _Search:
     def reasons(self) -> list[str]:
         h = self.horizon
         goals = ", ".join(sorted(self.p.problem.goal))
+        if self.ready_from is not None and self._fact("short_of_capacity", h):
+            (capacity,), = self._facts_of("capacity", 1)
+            open_goals = sorted(g for (g,) in self._facts_of("open_goal", 1))
+            agents = ", ".join(sorted({g for g, _ in self._facts_of("agent_gain", 2)}))
+            return [f"{len(open_goals)} goal(s) ({', '.join(open_goals)}) must be made true, but "
+                    f"the agents ({agents}) make at most {capacity} per level: {h} level(s) "
+                    "are too few (the maximum horizon)"]
         if self.ready_from is not None:
             out = [f"the goals ({goals}) all appear pairwise non-mutex from level "
                    f"{self.ready_from}, but backward extraction finds no plan up to the maximum "

@@ -338,6 +338,8 @@ class TemporalEncoder:
         self.problem = problem
         self.steps = [sorted(s) for s in steps]
         self.deadline = problem.deadline if deadline is None else deadline
+        if self.deadline is not None:
+            self.deadline = _number_of(self.deadline)
         self.task = task
         self.origin = origin
         self.epsilon = epsilon
@@ -393,7 +395,8 @@ class TemporalEncoder:
                     if occ is None:
                         why = (f"deleted by {deleted_by[term]}" if term in deleted_by
                                else "not in the initial scene and added by no earlier step")
-                        labels = {inst.label} | ({deleted_by[term]} if term in deleted_by else set())
+                        labels = {inst.label} | ({deleted_by[term]} if term in deleted_by
+                                                 else set())
                         self.unsupported.append((
                             f"precondition {term} of {inst.label} is not supported ({why})",
                             term, frozenset(labels)))
@@ -468,12 +471,13 @@ class TemporalEncoder:
     def _instance(self, action: Action, step: int) -> _Inst:
         label = _label(action.name, step)
         if action.duration is not None:
-            lo, hi = action.duration
+            lo, hi = (_number_of(x) for x in action.duration)
             self.constants += [lo, hi]
             d = Lin.of(self.var(f"{label}.d"))
             self.add(f"duration of {action.name}: {_show(lo)}"
                      + ("" if lo == hi else f"..{_show(hi)}") + " per move",
-                     conj(ge(d, lo), ge(hi, d)), {label}, kind="duration")
+                     conj(eq(d, lo)) if lo == hi else conj(ge(d, lo), ge(hi, d)), {label},
+                     kind="duration")
         else:
             d = Lin.of(self.var(f"{label}.d"))
         inst = _Inst(action, step, label, action.agent or label, d)
@@ -562,7 +566,8 @@ class TemporalEncoder:
                 w.occ = pre.get(w.term) or current.get(w.term)  # type: ignore[assignment]
                 if w.occ is None and w.role == "cond":
                     self.unsupported.append((f"{inst.label} needs {w.term}, which does not hold "
-                                             "when its step starts", w.term, frozenset({inst.label})))
+                                             "when its step starts", w.term,
+                                             frozenset({inst.label})))
             elif w.role == "effect" and w.term in current and w.term not in inst.action.delete:
                 w.occ = current[w.term]  # already holds; the add keeps it
 
@@ -698,7 +703,8 @@ class TemporalEncoder:
         if isinstance(f, Not):
             return self._enc(f.arg, t, labels, top, not neg)
         if isinstance(f, And | Or):
-            parts = (self._enc(f.left, t, labels, top, neg), self._enc(f.right, t, labels, top, neg))
+            parts = (self._enc(f.left, t, labels, top, neg),
+                     self._enc(f.right, t, labels, top, neg))
             return conj(*parts) if isinstance(f, And) != neg else disj(*parts)
         if isinstance(f, Eventually | Always) and (isinstance(f, Eventually) != neg):
             lo, hi = (_number_of(f.interval.lo.value()), _number_of(f.interval.hi.value()))
@@ -795,22 +801,22 @@ class _Smt:
         self.mgr = self.env.formula_manager
         self.real = real
         typ = REAL if real else INT
-        self.syms = {v: self.mgr.Symbol(f"v!{v}", typ) for v in sorted(enc.vars | {"makespan"})}
+        prefix = "r!" if real else "i!"  # one pySMT environment: one type per symbol name
+        self.syms = {v: self.mgr.Symbol(prefix + v, typ) for v in sorted(enc.vars | {"makespan"})}
         self.solver = Solver(name=solver_name, logic="QF_LRA" if real else "QF_LIA")
         self.solver_name = solver_name
         self.sels = []
         self.group_of = {}
         m = self.mgr
-        for v, s in self.syms.items():
-            self.solver.add_assertion(m.GE(s, self.num(0)))
+        self.solver.add_assertion(m.And([m.GE(s, self.num(0)) for s in self.syms.values()]))
         mk = self.syms["makespan"]
-        for hi in enc.window_ends:
-            self.solver.add_assertion(self.atom(ge(Lin.of("makespan"), hi)))
+        hard = [self.atom(ge(Lin.of("makespan"), hi)) for hi in enc.window_ends]
         for i, g in enumerate(groups):
             sel = m.Symbol(f"g!{i}", BOOL)
             self.sels.append(sel)
             self.group_of[sel] = i
-            self.solver.add_assertion(m.Implies(sel, self.tree(g.formula)))
+            hard.append(m.Implies(sel, self.tree(g.formula)))
+        self.solver.add_assertion(m.And(hard))  # one conversion walk for the whole encoding
         self.mk = mk
 
     def num(self, x: Number):
@@ -852,10 +858,30 @@ class _Smt:
             self.solver.pop()
 
     def values(self) -> dict[str, Number]:
+        native = getattr(self.solver, "z3", None)
+        if native is not None:  # one model, read natively: pySMT's get_value per symbol is slow
+            try:
+                return self._native_values(native)
+            except Exception:  # pragma: no cover - fall back to the portable path
+                pass
         out: dict[str, Number] = {}
         for v, s in self.syms.items():
             c = self.solver.get_value(s).constant_value()
             out[v] = _number_of(Fraction(c))
+        return out
+
+    def _native_values(self, native) -> dict[str, Number]:
+        model = native.model()
+        if not hasattr(self, "_z3vars"):
+            convert = self.solver.converter.convert
+            self._z3vars = {v: convert(s) for v, s in self.syms.items()}
+        out: dict[str, Number] = {}
+        for v, z in self._z3vars.items():
+            val = model.eval(z, model_completion=True)
+            if self.real:
+                out[v] = _number_of(Fraction(val.as_fraction()))
+            else:
+                out[v] = val.as_long()
         return out
 
     def core(self, active: Sequence[int]) -> list[int]:
@@ -938,6 +964,10 @@ def least_solution(atoms: Sequence[Atom_], variables: Iterable[str]) -> dict[str
         edges.setdefault(src, []).append((dst, w))
 
     for a in atoms:
+        if not a.lin.coefs:
+            if not _true(a, {}):
+                return None
+            continue
         items = _difference(a)
         if items is None:
             return None

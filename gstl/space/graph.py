@@ -11,8 +11,10 @@ monitor can evaluate operators on all frames at once:
 
 * ``present[t, n]``      node n exists at frame index t;
 * ``neighbour[t, k, l]`` instances k and l are neighbours (k ≠ l, both present, distance < ε);
-* ``relation[t, k, l, a]`` the Allen relation (code into :data:`ALLEN_CODES`) of k's extent to
-  l's on axis a, with tolerance δ (endpoints closer than δ are equal).
+* ``edges``, ``edge_relation`` the neighbour pairs as flat indices into ``(T, K, K)`` with, per
+  pair and axis, the Allen relation (code into :data:`ALLEN_CODES`) of k's extent to l's, with
+  tolerance δ (endpoints closer than δ are equal). Only neighbours need relations, so they are
+  kept sparse; :attr:`SpatialSignal.relation` gives the dense ``(T, K, K, 3)`` array.
 
 The relation codes come from :func:`gstl.space.allen.relation` itself (a lookup over the signs of
 the four endpoint comparisons), so the table exists once.
@@ -184,48 +186,52 @@ def build_signal(table: FrameTable, ontology: Ontology, eps: float = DEFAULT_EPS
     T, K = table.n_frames, len(table.objects)
     present = np.ones((T, n_cat + K), dtype=bool)
     present[:, n_cat:] = table.present
-    neighbour = _neighbours(table.boxes, layer[n_cat:], eps)
-    edges = np.flatnonzero(neighbour)
-    t, kl = np.divmod(edges, K * K)
-    k, l = np.divmod(kl, K)
-    edge_relation = _relation_codes(table.boxes[t, k], table.boxes[t, l], tol)
+    edges, edge_relation = _edges(table.boxes, layer[n_cat:], eps, tol)
+    neighbour = np.zeros((T, K, K), dtype=bool)
+    neighbour.reshape(-1)[edges] = True
     return SpatialSignal(table, ontology, float(eps), float(tol), nodes, node_types, parent,
                          layer, n_cat, present, neighbour, edges, edge_relation, index)
 
 
-def _neighbours(boxes: np.ndarray, layers: np.ndarray, eps: float) -> np.ndarray:
-    """Minimal box distance < ε between distinct seen instances of the same layer, computed as
-    :func:`~gstl.space.directions.box_distance` does (per-axis gaps, Euclidean norm)."""
-    T, K = boxes.shape[:2]
-    out = np.zeros((T, K, K), dtype=bool)
-    pairs = [(k, l) for k in range(K) for l in range(k + 1, K) if layers[k] == layers[l]]
-    if not pairs or T == 0:
-        return out
-    first, second = (np.array(side) for side in zip(*pairs, strict=True))
-    for start in range(0, T, _CHUNK):  # chunks of frames keep the work in cache
-        stop = min(start + _CHUNK, T)
-        out[start:stop] = _close_pairs(boxes[start:stop], first, second, eps)
-    return out
-
-
+#: Frames per chunk while building: keeps the work in cache, so the time grows linearly.
 _CHUNK = 4096
 
 
-def _close_pairs(boxes: np.ndarray, first: np.ndarray, second: np.ndarray,
-                 eps: float) -> np.ndarray:
+def _edges(boxes: np.ndarray, layers: np.ndarray, eps: float,
+           tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Neighbour pairs (flat indices into ``(T, K, K)``, sorted) and their relation codes.
+
+    Neighbours: distinct seen instances of one layer whose minimal box distance is below ε,
+    computed as :func:`~gstl.space.directions.box_distance` does (per-axis gaps, Euclidean
+    norm). The relations of (k, l) and (l, k) come from the same endpoint comparisons. (With
+    a tolerance, (l, k) is not always the converse of (k, l): boxes thinner than δ.)
+    """
     T, K = boxes.shape[:2]
-    by_object = np.ascontiguousarray(boxes.transpose(2, 1, 0))  # (6, K, T): rows gather fast
-    total = np.zeros((len(first), T))
-    for axis in range(3):
-        lo, hi = by_object[2 * axis], by_object[2 * axis + 1]
-        gap = np.maximum(np.maximum(lo[first] - hi[second], lo[second] - hi[first]), 0.0)
-        total += gap * gap
-    with np.errstate(invalid="ignore"):
-        close = np.sqrt(total) < eps  # NaN (object not seen) compares False
-    by_pair = np.zeros((K, K, T), dtype=bool)
-    by_pair[first, second] = close
-    by_pair[second, first] = close
-    return by_pair.transpose(2, 0, 1)
+    pairs = [(k, l) for k in range(K) for l in range(k + 1, K) if layers[k] == layers[l]]
+    if not pairs or T == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros((0, 3), dtype=np.int8)
+    first, second = (np.array(side) for side in zip(*pairs, strict=True))
+    all_edges, all_codes = [], []
+    for start in range(0, T, _CHUNK):
+        chunk = boxes[start:start + _CHUNK]
+        by_object = np.ascontiguousarray(chunk.transpose(2, 1, 0))  # (6, K, Tc): rows gather
+        total = np.zeros((len(pairs), chunk.shape[0]))
+        for axis in range(3):
+            lo, hi = by_object[2 * axis], by_object[2 * axis + 1]
+            gap = np.maximum(np.maximum(lo[first] - hi[second], lo[second] - hi[first]), 0.0)
+            total += gap * gap
+        with np.errstate(invalid="ignore"):
+            pair, t = np.nonzero(np.sqrt(total) < eps)  # NaN (object not seen) is not close
+        k, l = first[pair], second[pair]
+        rows = chunk.reshape(-1, 6)
+        forward, backward = _relation_codes(np.take(rows, t * K + k, axis=0),
+                                            np.take(rows, t * K + l, axis=0), tol, both=True)
+        frame = (t + start) * K * K
+        flat = np.concatenate((frame + k * K + l, frame + l * K + k))
+        order = np.argsort(flat, kind="stable")
+        all_edges.append(flat[order])
+        all_codes.append(np.concatenate((forward, backward))[order])
+    return np.concatenate(all_edges), np.concatenate(all_codes)
 
 
 def relations(boxes: np.ndarray, tol: float) -> np.ndarray:
@@ -236,27 +242,46 @@ def relations(boxes: np.ndarray, tol: float) -> np.ndarray:
     return _relation_codes(a, b, tol).reshape(T, K, K, 3)
 
 
-def _relation_codes(a: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
-    """``(E, 3)`` codes of boxes ``a[e]`` to ``b[e]`` (``(E, 6)`` arrays, all seen)."""
-    out = np.empty((len(a), 3), dtype=np.int8)
+def _relation_codes(a: np.ndarray, b: np.ndarray, tol: float, both: bool = False):
+    """``(E, 3)`` codes of boxes ``a[e]`` to ``b[e]`` (``(E, 6)`` arrays, all seen); with
+    ``both``, also the codes of ``b[e]`` to ``a[e]`` from the same comparisons."""
+    xs, xe, ys, ye = a[:, 0::2], a[:, 1::2], b[:, 0::2], b[:, 1::2]  # (E, 3) each
+    key = _sign(xs, ys, tol) * np.uint8(27)
+    key += _sign(xs, ye, tol) * np.uint8(9)
+    key += _sign(xe, ys, tol) * np.uint8(3)
+    key += _sign(xe, ye, tol)
     lut = _sign_table()
-    for axis in range(3):
-        xs, xe = a[:, 2 * axis], a[:, 2 * axis + 1]
-        ys, ye = b[:, 2 * axis], b[:, 2 * axis + 1]
-        key = (_sign(xs, ys, tol) * 27 + _sign(xs, ye, tol) * 9 + _sign(xe, ys, tol) * 3
-               + _sign(xe, ye, tol))
-        codes = lut[key]
-        for e in np.flatnonzero(codes < 0):  # a pattern the lookup never met: ask the table
-            codes[e] = _CODE[relation((xs[e], xe[e]), (ys[e], ye[e]), tol)]
-        out[:, axis] = codes
+    forward = _lookup(lut[key], xs, xe, ys, ye, tol)
+    if not both:
+        return forward
+    return forward, _lookup(lut[_swapped_keys()[key]], ys, ye, xs, xe, tol)
+
+
+def _lookup(codes: np.ndarray, xs, xe, ys, ye, tol: float) -> np.ndarray:
+    for e, axis in zip(*np.nonzero(codes < 0), strict=True):  # a pattern the lookup never met
+        codes[e, axis] = _CODE[relation((xs[e, axis], xe[e, axis]), (ys[e, axis], ye[e, axis]),
+                                        tol)]
+    return codes
+
+
+@cache
+def _swapped_keys() -> np.ndarray:
+    """Key of (y, x) from the key of (x, y): the four comparisons swap roles and signs."""
+    flip = (0, 2, 1)
+    out = np.empty(81, dtype=np.uint8)
+    for key in range(81):
+        ss, se, es, ee = key // 27, key // 9 % 3, key // 3 % 3, key % 3
+        out[key] = flip[ss] * 27 + flip[es] * 9 + flip[se] * 3 + flip[ee]
     return out
 
 
-def _sign(a: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
-    """0, 1, 2 for a≈b, a<b, a>b: the comparison ``allen.relation`` makes, shifted to ≥ 0.
-    (For floats, ``a - b`` has the sign of ``a - b`` exactly, zero only when a == b.)"""
-    d = a - b
-    return (np.abs(d) > tol) * (1 + (d > 0)).astype(np.int16)
+def _sign(p: np.ndarray, q: np.ndarray, tol: float) -> np.ndarray:
+    """0, 1, 2 for p≈q, p<q, p>q: the comparison ``allen.relation`` makes (|p−q| ≤ tol is
+    equal), shifted to ≥ 0. ``|d| > tol`` splits exactly into ``d < −tol`` or ``d > tol``."""
+    d = p - q
+    out = (d < -tol).view(np.uint8)
+    out += (d > tol).view(np.uint8) * np.uint8(2)
+    return out
 
 
 @cache

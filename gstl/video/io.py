@@ -1,7 +1,7 @@
 """Reading and writing colour videos and depth stacks, with errors that name file and frame.
 
 Colour: any video OpenCV reads (the bundled demos are mp4v ``.mp4``), or a folder of images
-(sorted by name). Depth, aligned pixel for pixel with colour, in units of the camera's
+(sorted by name). Depth, registered to the colour camera (the same size, or 1/k of it in both directions), in units of the camera's
 ``depth_scale`` (millimetres by default), 0 = no measurement:
 
 * ``.npz`` with ``depth`` (frames, height, width) uint16; or the compact lossless form the
@@ -189,13 +189,16 @@ class DepthSource:
 
 
 def check_aligned(color: ColorSource, depth: DepthSource) -> None:
-    """Depth must have one frame per colour frame, of the same size."""
+    """Depth must have one frame per colour frame, of the same size or 1/k of it (registered:
+    depth pixel (i, j) measures colour pixel (k·i, k·j))."""
     if len(depth) != len(color):
         raise GstlError(f"depth has {len(depth)} frames but the video {color.name} has "
                         f"{len(color)}", file=depth.name, frame=min(len(depth), len(color)) + 1)
-    if (depth.width, depth.height) != (color.width, color.height):
+    step = color.width // depth.width if depth.width else 0
+    if step < 1 or (depth.width * step, depth.height * step) != (color.width, color.height):
         raise GstlError(f"depth frames are {depth.width}x{depth.height} but video frames are "
-                        f"{color.width}x{color.height}", file=depth.name, frame=1)
+                        f"{color.width}x{color.height} (depth must have the video's size or an "
+                        "integer fraction of it)", file=depth.name, frame=1)
 
 
 def fourcc_for(path: Path) -> str:

@@ -5,6 +5,7 @@ the table frame, give a box from robust percentiles per axis. Invalid (zero) dep
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 
 from gstl.video.camera import Camera
@@ -18,28 +19,37 @@ def _percentile_box(points: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray, camera: Camera,
-              percentiles: tuple[float, float], erode: int = 1) -> np.ndarray | None:
+              percentiles: tuple[float, float], jump: float = 0.012) -> np.ndarray | None:
     """3D box ``x0,x1,y0,y1,z0,z1`` of a mask at detection resolution (origin ``x, y``, ``scale``
-    of the full image); None when it has too few valid depth pixels."""
-    m = mask
-    if erode > 0 and min(m.shape) > 2 * erode + 1:
-        import cv2  # local: only needed here
+    of the full image); None when it has too few valid depth pixels.
 
-        k = np.ones((2 * erode + 1, 2 * erode + 1), np.uint8)
-        eroded = cv2.erode(m.astype(np.uint8), k, borderType=cv2.BORDER_CONSTANT, borderValue=0)
-        if eroded.sum() >= MIN_POINTS:
-            m = eroded > 0
-    rows, cols = np.nonzero(m)
-    u = ((cols + x + 0.5) / scale).astype(np.int64)
-    v = ((rows + y + 0.5) / scale).astype(np.int64)
-    np.clip(u, 0, depth.shape[1] - 1, out=u)
-    np.clip(v, 0, depth.shape[0] - 1, out=v)
-    d = depth[v, u]
-    keep = d > 0
-    if keep.sum() < MIN_POINTS:
+    A mask pixel on the silhouette may see the background behind the object or an occluder in
+    front of it (colours bleed a pixel or two under compression); such a pixel differs from a
+    neighbour in the mask by more than ``jump`` metres and is dropped, as is that neighbour
+    (pixels on one surface differ from their neighbours by a few millimetres).
+    """
+    h, w = mask.shape
+    vv, uu = np.mgrid[0:h, 0:w]
+    u = ((uu + x + 0.5) / scale).astype(np.int64)  # colour pixel
+    v = ((vv + y + 0.5) / scale).astype(np.int64)
+    np.clip(u, 0, camera.width - 1, out=u)
+    np.clip(v, 0, camera.height - 1, out=v)
+    step = max(camera.width // depth.shape[1], 1)  # depth may be 1/step of the colour size
+    du = np.minimum(u // step, depth.shape[1] - 1)
+    dv = np.minimum(v // step, depth.shape[0] - 1)
+    d = depth[dv, du].astype(np.float32) * np.float32(camera.depth_scale)
+    valid = mask & (d > 0)
+    if valid.sum() < MIN_POINTS:
         return None
-    z = d[keep].astype(np.float64) * camera.depth_scale
-    points = camera.backproject(u[keep], v[keep], z)
+    kernel = np.ones((3, 3), np.uint8)
+    nearest = cv2.erode(np.where(valid, d, np.float32(np.inf)), kernel,
+                        borderType=cv2.BORDER_CONSTANT, borderValue=float("inf"))
+    farthest = cv2.dilate(np.where(valid, d, np.float32(0)), kernel,
+                          borderType=cv2.BORDER_CONSTANT, borderValue=0.0)
+    keep = valid & (d <= nearest + jump) & (d >= farthest - jump)
+    if keep.sum() < MIN_POINTS:
+        keep = valid
+    points = camera.backproject(u[keep], v[keep], d[keep].astype(np.float64))
     return _percentile_box(points, *percentiles)
 
 
@@ -51,8 +61,10 @@ def lift_box(u0: int, v0: int, u1: int, v1: int, depth: np.ndarray, camera: Came
     A box also holds background; keep the points above the table surface (z > tolerance / 2)
     and within ``max_object_depth`` of the nearest part of the region.
     """
-    u0, v0 = max(int(u0), 0), max(int(v0), 0)
-    u1, v1 = min(int(u1), depth.shape[1]), min(int(v1), depth.shape[0])
+    step = max(camera.width // depth.shape[1], 1)
+    u0, v0 = max(int(u0) // step, 0), max(int(v0) // step, 0)
+    u1 = min(-(-int(u1) // step), depth.shape[1])
+    v1 = min(-(-int(v1) // step), depth.shape[0])
     if u1 <= u0 or v1 <= v0:
         return None
     patch = depth[v0:v1, u0:u1]
@@ -60,7 +72,8 @@ def lift_box(u0: int, v0: int, u1: int, v1: int, depth: np.ndarray, camera: Came
     if len(uu) < MIN_POINTS:
         return None
     z = patch[vv, uu].astype(np.float64) * camera.depth_scale
-    points = camera.backproject(uu + u0, vv + v0, z)
+    points = camera.backproject((uu + u0) * step + (step - 1) / 2,
+                                (vv + v0) * step + (step - 1) / 2, z)
     keep = points[:, 2] > table_tolerance / 2
     if keep.sum() >= MIN_POINTS:
         points, z = points[keep], z[keep]

@@ -127,7 +127,7 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
             for inst in tracker.update(k, segment(image)):
                 if depth_image is not None:
                     box = lift_mask(inst.mask, inst.x, inst.y, scale, depth_image, cam,
-                                    profile.depth_percentiles, profile.erode_depth)
+                                    profile.depth_percentiles, profile.depth_jump)
                 else:
                     box = lift_mask_2d(inst.mask, inst.x, inst.y, scale, cam, color.width,
                                        color.height)
@@ -222,7 +222,7 @@ def preprocess_boxes(boxes: str | os.PathLike[str], depth: str | os.PathLike[str
                                     file=mask_file, frame=k)
                 sub = mask[int(v0):int(v1), int(u0):int(u1)] > 0
                 box = lift_mask(sub, int(u0), int(v0), 1.0, depth_image, cam,
-                                profile.depth_percentiles, profile.erode_depth)
+                                profile.depth_percentiles, profile.depth_jump)
             else:
                 box = lift_box(u0, v0, u1, v1, depth_image, cam, profile.depth_percentiles,
                                profile.delta, profile.max_object_depth)

@@ -29,7 +29,7 @@ from gstl.video.camera import Camera, read_camera
 HSVRange = tuple[tuple[int, int, int], tuple[int, int, int]]
 
 _TOP = {"objects", "detect_width", "min_area", "kernel", "median", "depth_percentiles",
-        "erode_depth", "max_gap", "camera", "epsilon", "delta", "name", "description",
+        "depth_jump", "max_gap", "camera", "epsilon", "delta", "name", "description",
         "max_object_depth"}
 _OBJECT = {"hsv", "min_area"}
 _LIMITS = (179, 255, 255)
@@ -50,8 +50,8 @@ class Profile:
     min_area: int = 20
     kernel: int = 3
     median: int = 3
-    depth_percentiles: tuple[float, float] = (2.0, 98.0)
-    erode_depth: int = 1
+    depth_percentiles: tuple[float, float] = (0.5, 99.5)
+    depth_jump: float = 0.012
     max_gap: int = 15
     camera: Camera | None = None
     epsilon: float = 0.05
@@ -141,7 +141,7 @@ def profile_from_dict(data: Any, file: str | None = None, base: Path | None = No
             parsed.append((tuple(pair[0]), tuple(pair[1])))
         colors.append(ObjectColor(str(type_), tuple(parsed),
                                   integer(f"{where}.min_area", spec.get("min_area", min_area), 1)))
-    percentiles = data.get("depth_percentiles", [2.0, 98.0])
+    percentiles = data.get("depth_percentiles", [0.5, 99.5])
     if (not isinstance(percentiles, list) or len(percentiles) != 2
             or not all(isinstance(v, int | float) for v in percentiles)
             or not 0 <= percentiles[0] < percentiles[1] <= 100):
@@ -160,7 +160,7 @@ def profile_from_dict(data: Any, file: str | None = None, base: Path | None = No
         kernel=integer("kernel", data.get("kernel", 3), 1, odd=True),
         median=integer("median", data.get("median", 3), 1, odd=True),
         depth_percentiles=(float(percentiles[0]), float(percentiles[1])),
-        erode_depth=integer("erode_depth", data.get("erode_depth", 1), 0),
+        depth_jump=number("depth_jump", data.get("depth_jump", 0.012)),
         max_gap=integer("max_gap", data.get("max_gap", 15), 0),
         camera=camera,
         epsilon=number("epsilon", data.get("epsilon", 0.05)),

@@ -173,8 +173,8 @@ class Sensor:
     seed: int
     color_sigma: float = 4.0
     depth_sigma: float = 0.0015  # metres at 1 m, growing with the square of depth
-    flicker: float = 0.08        # fraction of pixels whose depth flickers by 1 mm each frame
-    holes: float = 0.003         # fraction of pixels without depth each frame
+    flicker: float = 0.03        # fraction of pixels whose depth flickers by 1 mm each frame
+    holes: float = 0.001         # fraction of pixels without depth each frame
     max_range: float = 4.0
     _pattern: np.ndarray | None = field(default=None, repr=False)
 
@@ -185,10 +185,13 @@ class Sensor:
         noisy = frame.color + self.rng.normal(0.0, self.color_sigma, frame.color.shape)
         return np.clip(noisy, 0, 255).astype(np.uint8)
 
-    def depth(self, frame: Frame, depth_scale: float = 0.001) -> np.ndarray:
-        z = frame.depth
+    def depth(self, frame: Frame, depth_scale: float = 0.001, step: int = 1) -> np.ndarray:
+        """Depth image at 1/``step`` of the colour resolution (registered to the colour camera:
+        depth pixel (i, j) measures colour pixel (step·i, step·j))."""
+        z = frame.depth[::step, ::step]
         if self._pattern is None:
             self._pattern = self.rng.normal(0.0, 1.0, z.shape)
+            self._edge_pattern = self.rng.random(z.shape) < 0.5
         valid = np.isfinite(z) & (z < self.max_range)
         zz = np.where(valid, z, 0.0)
         noisy = zz + self._pattern * self.depth_sigma * zz * zz
@@ -200,7 +203,7 @@ class Sensor:
         jump = np.abs(np.diff(zz, axis=1)) > 0.03
         edge[:, 1:] |= jump
         edge[:, :-1] |= jump
-        holes = (edge & (self.rng.random(z.shape) < 0.5)) | (self.rng.random(z.shape) < self.holes)
+        holes = (edge & self._edge_pattern) | (self.rng.random(z.shape) < self.holes)
         units[~valid | holes] = 0
         return np.clip(units, 0, 65535).astype(np.uint16)
 
@@ -419,7 +422,7 @@ class RenderedFrame:
 
 
 def render_script(script: Script, camera: Camera, fps: float, seed: int,
-                  n_frames: int | None = None) -> Iterator[RenderedFrame]:
+                  n_frames: int | None = None, depth_step: int = 1) -> Iterator[RenderedFrame]:
     """Frames 1… of a demonstration with ground truth (3D boxes in metres, visible 2D boxes)."""
     timeline = _Timeline(script)
     renderer = Renderer(camera, scene_background(camera))
@@ -448,7 +451,8 @@ def render_script(script: Script, camera: Camera, fps: float, seed: int,
                                 int(ys.max()) + 1, min(1.0, len(xs) / max(full, 1))))
             else:
                 truth2d.append((solid.name, 0, 0, 0, 0, 0.0))
-        yield RenderedFrame(index + 1, sensor.color(frame), sensor.depth(frame, camera.depth_scale),
+        yield RenderedFrame(index + 1, sensor.color(frame),
+                           sensor.depth(frame, camera.depth_scale, depth_step),
                             truth, truth2d)
 
 
@@ -456,7 +460,7 @@ def render_script(script: Script, camera: Camera, fps: float, seed: int,
 
 def write_demo(script: Script, out_dir, camera: Camera, fps: float, seed: int,
                video_suffix: str = ".mp4", n_frames: int | None = None,
-               progress: bool = False) -> dict:
+               progress: bool = False, depth_step: int = 1) -> dict:
     """Render ``script`` into ``out_dir``: ``<name>.mp4`` (colour), ``<name>_depth.npz``,
     ``<name>_truth.csv`` (frame table, metres), ``<name>_truth2d.csv`` (visible 2D boxes and
     visible fraction) and ``<name>.json`` (fps, camera, script, files). Returns the JSON data."""
@@ -476,7 +480,8 @@ def write_demo(script: Script, out_dir, camera: Camera, fps: float, seed: int,
     total = n_frames if n_frames is not None else int(round(script.duration * fps))
     depth_frames, rows, rows2d = [], [], []
     with VideoWriter(out / f"{name}{video_suffix}", fps) as video:
-        for frame in tqdm(render_script(script, camera, fps, seed, total), total=total,
+        for frame in tqdm(render_script(script, camera, fps, seed, total, depth_step),
+                          total=total,
                           disable=not progress, desc=name, unit="frame", leave=False):
             video.write(frame.color)
             depth_frames.append(frame.depth)
@@ -491,6 +496,7 @@ def write_demo(script: Script, out_dir, camera: Camera, fps: float, seed: int,
             writer.writerow((frame_no, obj, u0, v0, u1, v1, f"{visible:.3f}"))
     meta = {
         "name": name, "fps": fps, "frames": total, "seed": seed,
+        "depth_size": [camera.width // depth_step, camera.height // depth_step],
         "video": f"{name}{video_suffix}", "depth": f"{name}_depth.npz",
         "truth": f"{name}_truth.csv", "truth2d": f"{name}_truth2d.csv",
         "units": "metres; x right, y away from the camera, z up; table surface z = 0",
