@@ -27,7 +27,8 @@ The project's reading of Definition 3 (decided here or in the design brief):
   (□_[α,β]φ at t iff φ at every t' ∈ [t+α, t+β]). Times outside the signal are false (strong
   semantics): a □ whose window leaves the signal is false, a ◇ counts only existing frames.
   Bounds must be whole numbers of frames.
-* **Allen-until** φ ⊔^R_[α,β] ψ at t, with W = [t+α, t+β] and "at s" false outside the signal:
+* **Allen-until** φ ⊔^R_[α,β] ψ at t, with W = [t+α, t+β] and "at s" false outside the signal
+  (for b, read the row with W = [t+α+1, t+β−1], the gap, which may be empty):
 
   ====  =============  ==================  =============
   R     at t+α−1       throughout W        at t+β+1
@@ -40,6 +41,9 @@ The project's reading of Definition 3 (decided here or in the design brief):
   f     ¬φ∧ψ           φ∧ψ                 ¬φ∧¬ψ
   ====  =============  ==================  =============
 
+  b is the design brief's "strictly before with a gap of at least one time step": W spans
+  φ's last point to ψ's first, so [1,75] ⊔^b_[75,76] [76,183] holds, as does the paper's
+  schedule a′₃ ⊔^b_[13,14] a′₂ (a′₃ ends at 13, a′₂ starts at 14); α < β is required.
   m (closed intervals sharing one point, [1,75] m [75,183]): some w ∈ W with φ∧¬ψ at w−1,
   φ∧ψ at w and ¬φ∧ψ at w+1 (W = [t+α, t+α] is the single meeting point when α = β). A link
   without an interval lets W range over every window [t+α, t+β] with 0 ≤ α ≤ β. Inverses swap
@@ -166,9 +170,12 @@ def window_any(x: np.ndarray, a: int, b: int) -> np.ndarray:
 
 
 def _exists_window(before: np.ndarray, block: np.ndarray, after: np.ndarray,
-                   single: bool) -> np.ndarray:
+                   single: bool, gap: bool = False) -> np.ndarray:
     """``out[t]``: some l ≤ h with t ≤ l, ``before`` at l−1, ``block`` on [l, h], ``after`` at
-    h+1 (h = l when ``single``). Linear: per l, the run of ``block`` starting there."""
+    h+1 (h = l when ``single``). Linear: per l, the run of ``block`` starting there.
+
+    With ``gap`` (the b relation) the window is [l−1, h+1] itself, so t ≤ l−1, and the block
+    between ``before`` and ``after`` may be empty."""
     T = len(block)
     at_prev = shift(before, -1)  # before[l-1]
     if single:
@@ -179,6 +186,8 @@ def _exists_window(before: np.ndarray, block: np.ndarray, after: np.ndarray,
         next_after = np.minimum.accumulate(np.where(after, idx, T + 1)[::-1])[::-1]
         after_from = np.concatenate((next_after[1:], [T + 1]))  # first after-index ≥ l+1
         valid = at_prev & block & (after_from <= np.minimum(next_false, T - 1))
+    if gap:
+        valid = shift(valid, 1) | (before & shift(after, 1))
     return np.logical_or.accumulate(valid[::-1])[::-1]
 
 
@@ -425,19 +434,27 @@ class Monitor:
             phi, psi = psi, phi
         before, block, after = UNTIL_PATTERNS[rel]
         single = rel is Allen.MEETS
+        gap = rel is Allen.BEFORE
         anchored = phi.a is not None or psi.a is not None
         T = self.T
         if link.interval is None:
             if not anchored:
                 return _exists_window(_cond(before, phi.signal, psi.signal),
                                       _cond(block, phi.signal, psi.signal),
-                                      _cond(after, phi.signal, psi.signal), single)
-            return self._exists_anchored(phi, psi, before, block, after, single)
+                                      _cond(after, phi.signal, psi.signal), single, gap)
+            return self._exists_anchored(phi, psi, before, block, after, single, gap)
         alpha, beta = bounds(link.interval)
 
         def at(want: tuple[bool, bool], j: int) -> np.ndarray:
             return shift(_cond(want, phi.base(j), psi.base(j)), j)
 
+        if gap:
+            # b: W runs from φ's last point to ψ's first; the gap strictly inside may be empty.
+            if beta <= alpha:
+                return np.zeros(T, dtype=bool)
+            alpha, beta = alpha + 1, beta - 1
+            if alpha > beta:
+                return at(before, alpha - 1) & at(after, beta + 1)
         if single:
             if not anchored:
                 meet = (shift(_cond(before, phi.signal, psi.signal), -1)
@@ -456,7 +473,7 @@ class Monitor:
         return out
 
     def _exists_anchored(self, phi: _Operand, psi: _Operand, before, block, after,
-                         single: bool) -> np.ndarray:
+                         single: bool, gap: bool) -> np.ndarray:
         """No interval, anchored operands: the operands depend on t, so solve per t."""
         T = self.T
         out = np.zeros(T, dtype=bool)
@@ -470,7 +487,7 @@ class Monitor:
         for t in range(T):
             p, q = at_time(phi, t), at_time(psi, t)
             found = _exists_window(_cond(before, p, q), _cond(block, p, q),
-                                   _cond(after, p, q), single)
+                                   _cond(after, p, q), single, gap)
             out[t] = found[t]
         return out
 

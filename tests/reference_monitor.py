@@ -155,6 +155,9 @@ class ReferenceMonitor:
                 map(bool, want))
 
         def window(lo: int, hi: int) -> bool:
+            if rel is Allen.BEFORE:  # W = [φ's last point, ψ's first point]
+                return (lo < hi and cond(before, lo) and cond(after, hi)
+                        and all(cond(block, s) for s in range(lo + 1, hi)))
             if rel is Allen.MEETS:
                 return any(cond(before, w - 1) and cond(block, w) and cond(after, w + 1)
                            for w in range(lo, hi + 1))

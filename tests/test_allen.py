@@ -143,3 +143,9 @@ def test_opposite_directions_are_converse(a, b):
             DIRECTIONS[OPPOSITE[name]], relation3(b, a))
     assert len(directions_of(relation3(a, b))) <= 3
     assert box_distance(a, b) == box_distance(b, a) >= 0
+
+
+@given(proper, proper, st.sampled_from([0.0, 0.01, 0.5, 2.0]))
+def test_converse_holds_with_tolerance(x, y, tol):
+    # thin intervals make several endpoints "equal" at once; the rules stay converse-symmetric
+    assert relation(y, x, tol) is relation(x, y, tol).converse

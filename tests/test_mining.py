@@ -273,13 +273,16 @@ def test_cli_bad_settings(tmp_path, capsys):
 def test_table_setting_demos_if_bundled(tmp_path):
     """The six rendered demonstrations (perception), once bundled, with their ground truth."""
     folder = ROOT / "data" / "table_setting"
-    truth = sorted(folder.glob("**/*truth*.csv")) or sorted(folder.glob("**/frames*.csv"))
+    truth = sorted(folder.glob("*_truth.csv"))
     if len(truth) < 2:
         pytest.skip("data/table_setting has no bundled demonstrations yet")
     tables = [read_frame_table(p) for p in truth]
-    fps = [read_fps(p) or 30.0 for p in truth]
+    fps = [read_fps(p) for p in truth]
+    assert None not in fps
     result = mine(tables, ONTOLOGY, fps=fps)
     assert {"a1", "a3"} <= set(result.legend.values())
+    if len(truth) >= 6:
+        assert set(result.legend.values()) == {"a1", "a2", "a3", "a4"}
     for demo in result.demos:
         assert all(s.ok for s in replay(result, demo)), demo.name
 

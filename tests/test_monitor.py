@@ -151,16 +151,19 @@ def test_mined_action_holds_on_its_demonstration():
 @pytest.mark.parametrize(("text", "expected"), [
     ("p U^o_[75,117] q", True),      # [1,117] o [75,183]
     ("q U^oi_[75,117] p", True),     # inverse swaps the operands
-    ("p U^b_[118,118] r", True),     # [1,117] b [119,200]: frame 118 is the gap
-    ("p U^b y", False),              # [1,117], [118,200]: no gap frame, so not before
+    ("p U^b_[117,119] r", True),     # [1,117] b [119,200]: W spans 117..119, 118 is the gap
+    ("p U^b_[118,118] r", False),    # W must run from φ's last point to ψ's first
+    ("p U^b_[117,118] y", True),     # [1,117] b [118,200]: the brief's gap of one time step
+    ("p U^b y", True),
     ("p U^m y", False),              # ... and no shared frame, so they do not meet
     ("p U^m_[117,117] q", False),
     ("w U^m_[75,75] q", True),       # [1,75] m [75,183]: one shared point
     ("w U^m q", True),
     ("w U^m_[70,80] q", True),       # some meeting point inside the window
-    ("w U^b_[76,76] x", True),
-    ("w U^b_[76,183] z", True),
-    ("w U^b_[76,182] z", False),
+    ("w U^b_[75,77] x", True),
+    ("w U^b_[75,184] z", True),
+    ("w U^b_[76,184] z", False),
+    ("w U^b_[75,183] z", False),
 ])
 def test_allen_until_relations_on_intervals(text, expected):
     m, _ = _props(300, p=(1, 117), q=(75, 183), r=(119, 200), w=(1, 75), x=(77, 183),
@@ -171,7 +174,7 @@ def test_allen_until_relations_on_intervals(text, expected):
 def test_every_until_relation_on_its_model_pair():
     # φ = [10,20]; ψ per relation; W = the stretch the definition names
     cases = {
-        "b": ((10, 20), (25, 30), (21, 24)),
+        "b": ((10, 20), (25, 30), (20, 25)),
         "o": ((10, 20), (15, 30), (15, 20)),
         "d": ((12, 18), (10, 20), (12, 18)),
         "e": ((10, 20), (10, 20), (10, 20)),

@@ -85,7 +85,8 @@ def scene_facts(signals, frame: int, role: str, known: set[str] | None = None,
         lines.append(f"term({n}).  gstl({n}, \"{texts[n]}\").")
     lines += [f"{role}({n})." for n in names]
     if deadline is not None:
-        lines.append(f"deadline({int(deadline) if deadline == int(deadline) else repr(str(deadline))}).")
+        value = str(int(deadline)) if deadline == int(deadline) else f'"{deadline}"'
+        lines.append(f"deadline({value}).")
     return "\n".join(lines) + "\n"
 
 

@@ -36,6 +36,31 @@ def runs_of(signal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return change[0::2], change[1::2] - 1
 
 
+def column_runs(matrix: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    """:func:`runs_of` for every column of a (frames, columns) Boolean matrix in one pass."""
+    n, m = matrix.shape
+    padded = np.zeros((m, n + 2), dtype=np.int8)
+    padded[:, 1:-1] = matrix.T
+    col, pos = np.nonzero(np.diff(padded, axis=1))
+    cuts = np.searchsorted(col, np.arange(m + 1))
+    out = []
+    for j in range(m):
+        change = pos[cuts[j]:cuts[j + 1]]
+        out.append((change[0::2], change[1::2] - 1))
+    return out
+
+
+def _clean_runs(starts: np.ndarray, ends: np.ndarray, min_run: int, max_gap: int
+                ) -> tuple[np.ndarray, np.ndarray]:
+    if max_gap > 0 and len(starts) > 1:
+        gaps = starts[1:] - ends[:-1] - 1
+        keep = np.concatenate(([True], gaps > max_gap))
+        starts = starts[keep]
+        ends = np.concatenate((ends[:-1][keep[1:]], ends[-1:]))
+    long = ends - starts + 1 >= min_run
+    return starts[long], ends[long]
+
+
 def clean(signal: np.ndarray, min_run: int = DEFAULT_MIN_RUN,
           max_gap: int = DEFAULT_MAX_GAP) -> np.ndarray:
     """Bridge gaps of at most ``max_gap`` frames, then drop runs shorter than ``min_run``."""
@@ -66,11 +91,17 @@ def denoise(signals: TermSignals, min_run: int = DEFAULT_MIN_RUN,
             max_gap: int = DEFAULT_MAX_GAP) -> TermSignals:
     """The same terms with every signal cleaned (see the module docstring)."""
     check_filter(min_run, max_gap)
-    out = np.zeros_like(signals.signals)
-    for j in range(signals.signals.shape[1]):
-        column = signals.signals[:, j]
-        if column.any():
-            out[:, j] = clean(column, min_run, max_gap)
+    out = signals.signals.copy(order="K")
+    for j, (starts, ends) in enumerate(column_runs(signals.signals)):
+        if len(starts) == 0:
+            continue
+        new_starts, new_ends = _clean_runs(starts, ends, min_run, max_gap)
+        if len(new_starts) == len(starts) and np.array_equal(new_ends, ends):
+            continue  # nothing bridged, nothing dropped
+        column = np.zeros(signals.n_frames, dtype=bool)
+        for a, b in zip(new_starts, new_ends, strict=True):
+            column[a:b + 1] = True
+        out[:, j] = column
     return signals.with_signals(out)
 
 
@@ -91,10 +122,9 @@ def always_runs(signals: TermSignals, kinds: Iterable[str] | None = None) -> lis
     """Every maximal run of every term, ordered by start frame, then term name."""
     wanted = None if kinds is None else frozenset(kinds)
     out: list[AlwaysRun] = []
-    for j, term in enumerate(signals.terms):
+    for term, (starts, ends) in zip(signals.terms, column_runs(signals.signals), strict=True):
         if wanted is not None and term.kind not in wanted:
             continue
-        starts, ends = runs_of(signals.signals[:, j])
         base = signals.first_frame
         out.extend(AlwaysRun(term, int(s) + base, int(e) + base)
                    for s, e in zip(starts, ends, strict=True))

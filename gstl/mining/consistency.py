@@ -27,7 +27,8 @@ from fractions import Fraction
 from pysmt.shortcuts import GE, LE, LT, And, Equals, Or, Plus, Real, Solver, Symbol, Times
 from pysmt.typing import REAL
 
-from gstl.logic.ast import Always, And as GAnd, Bound, Eventually, Formula, Until, is_spatial
+from gstl.logic.ast import Always, Bound, Eventually, Formula, Until, is_spatial
+from gstl.logic.ast import And as GAnd
 from gstl.mining.terms import ANY, Shape, describe
 from gstl.space.allen import Allen
 from gstl.space.directions import DIRECTIONS

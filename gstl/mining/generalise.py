@@ -465,20 +465,30 @@ def demo_names(sources: Sequence[str | None]) -> list[str]:
 
 
 def read_fps(frames_path: str | os.PathLike[str]) -> float | None:
-    """The fps stored beside a frame table: ``FRAMES.json`` with a top-level ``fps`` key."""
-    path = Path(frames_path).with_suffix(".json")
-    if not path.is_file():
-        return None
-    try:
-        data = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as error:
-        raise GstlError(f"cannot read fps ({error})", file=path) from None
-    value = data.get("fps") if isinstance(data, dict) else None
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0:
-        raise GstlError(f"fps must be a positive number, found {value!r}", file=path)
-    return float(value)
+    """The fps stored beside a frame table: ``FRAMES.json`` with a top-level ``fps`` key, else a
+    JSON file in the same folder with ``fps`` that names the table's file (as the rendered
+    demonstrations' ``demo1.json`` names ``"truth": "demo1_truth.csv"``)."""
+    frames = Path(frames_path)
+    own = frames.with_suffix(".json")
+    candidates = [own] + sorted(p for p in frames.parent.glob("*.json") if p != own)
+    for path in candidates:
+        if not path.is_file():
+            continue
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+            if path == own:
+                raise GstlError(f"cannot read fps ({error})", file=path) from None
+            continue
+        if not isinstance(data, dict) or "fps" not in data:
+            continue
+        if path != own and frames.name not in {v for v in data.values() if isinstance(v, str)}:
+            continue
+        value = data["fps"]
+        if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0:
+            raise GstlError(f"fps must be a positive number, found {value!r}", file=path)
+        return float(value)
+    return None
 
 
 # --------------------------------------------------------------------------- replay

@@ -7,7 +7,7 @@ hand and effect terms).
 
 from __future__ import annotations
 
-from gstl.logic.ast import Atom, And, Empty, Formula, Neighbor, Neighbourhood, Quant, child2, near
+from gstl.logic.ast import And, Atom, Empty, Formula, Neighbor, Neighbourhood, Quant, child2, near
 from gstl.mining.terms import term_name
 
 

@@ -278,6 +278,29 @@ def _admits_by_sign() -> dict[str, np.ndarray]:
     return out
 
 
+@cache
+def _axis_codes() -> tuple[np.ndarray, np.ndarray, int]:
+    """Fewer lookups: per axis, sign patterns with the same admission by every direction share a
+    small code; ``codes[k][pattern]`` and ``admit[d][c0 * m * m + c1 * m + c2]``."""
+    admits = _admits_by_sign()
+    names = list(DIRECTIONS)
+    codes = np.zeros((3, 81), dtype=np.int16)
+    m = 1
+    for k in range(3):
+        signature = [tuple(bool(admits[n][k][i]) for n in names) for i in range(81)]
+        distinct = sorted(set(signature))
+        codes[k] = [distinct.index(sig) for sig in signature]
+        m = max(m, len(distinct))
+    admit = np.zeros((len(names), m ** 3), dtype=bool)
+    for i0 in range(81):
+        for i1 in range(81):
+            c01 = codes[0][i0] * m * m + codes[1][i1] * m
+            for d, n in enumerate(names):
+                if admits[n][0][i0] and admits[n][1][i1]:
+                    admit[d, c01 + codes[2]] |= admits[n][2]
+    return codes, admit, m
+
+
 # --------------------------------------------------------------------------- the signals
 
 
@@ -332,8 +355,9 @@ def check_types(table: FrameTable, ontology: Ontology) -> int:
     depths: dict[str, int] = {}
     for typ in sorted(set(table.types)):
         if typ not in ontology.names:
+            leaves = sorted(n for n in ontology.names if not ontology.children(n))
             raise GstlError(f"unknown object type {typ!r} (not in the ontology; known types: "
-                            f"{', '.join(sorted(n for n in ontology.names if not ontology.children(n)))})",
+                            f"{', '.join(leaves)})",
                             file=table.source, line=_first_line_of_type(table.source, typ))
         if ontology.children(typ):
             raise GstlError(f"type {typ!r} is a category of the ontology, not an object type",
@@ -425,7 +449,6 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
 
     n = table.n_frames
     out = np.zeros((len(columns), n), dtype=bool)  # one contiguous row per term
-    admits = _admits_by_sign()
     I = np.array([i for i, _ in pairs], dtype=int)
     J = np.array([j for _, j in pairs], dtype=int)
     H = np.array([h for h, _ in hand_pairs], dtype=int)
@@ -446,15 +469,16 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             near = _distance2(a, b) < eps2
             shape = (len(dirs), len(pairs), steps)
             ok, ok_rev = np.empty(shape, dtype=bool), np.empty(shape, dtype=bool)
-            idx, idx_rev = [], []
+            codes, admit, m = _axis_codes()
+            code = np.zeros((len(pairs), steps), dtype=np.int16)
+            code_rev = np.zeros((len(pairs), steps), dtype=np.int16)
             for k in range(3):
                 fwd, rev = _pair_indices(a[2 * k], a[2 * k + 1], b[2 * k], b[2 * k + 1], tol)
-                idx.append(fwd)
-                idx_rev.append(rev)
-            for d, name in enumerate(dirs):
-                t_d = admits[name]
-                ok[d] = near & t_d[0][idx[0]] & t_d[1][idx[1]] & t_d[2][idx[2]]
-                ok_rev[d] = near & t_d[0][idx_rev[0]] & t_d[1][idx_rev[1]] & t_d[2][idx_rev[2]]
+                code = code * m + codes[k][fwd]
+                code_rev = code_rev * m + codes[k][rev]
+            for d in range(len(dirs)):
+                ok[d] = near & admit[d][code]
+                ok_rev[d] = near & admit[d][code_rev]
             for p, d, c in pair_cols:
                 out[c, rows] |= ok[d, p]
             for p, d, c in pair_cols_rev:

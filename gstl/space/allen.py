@@ -98,7 +98,12 @@ def _cmp(a: float, b: float, tol: float) -> int:
 
 
 def relation(x: tuple[float, float], y: tuple[float, float], tol: float = 0.0) -> Allen:
-    """The basic relation of closed interval ``x`` to ``y`` (``x[0] <= x[1]``)."""
+    """The basic relation of closed interval ``x`` to ``y`` (``x[0] <= x[1]``).
+
+    With a tolerance several endpoint comparisons can be "equal" at once (intervals thinner
+    than ``tol``); the rules are tried in converse pairs at one priority each, so
+    ``relation(y, x) == relation(x, y).converse`` always holds.
+    """
     xs, xe = x
     ys, ye = y
     ss, se = _cmp(xs, ys, tol), _cmp(xs, ye, tol)
@@ -107,12 +112,12 @@ def relation(x: tuple[float, float], y: tuple[float, float], tol: float = 0.0) -
         return Allen.BEFORE
     if se > 0:
         return Allen.AFTER
-    if es == 0 and ss < 0:
-        return Allen.MEETS
-    if se == 0 and ee > 0:
-        return Allen.MET_BY
     if ss == 0 and ee == 0:
         return Allen.EQUAL
+    if es == 0 and ss < 0 and ee < 0:
+        return Allen.MEETS
+    if se == 0 and ss > 0 and ee > 0:
+        return Allen.MET_BY
     if ss == 0:
         return Allen.STARTS if ee < 0 else Allen.STARTED_BY
     if ee == 0:

@@ -1,8 +1,9 @@
 """Reading and writing colour videos and depth stacks, with errors that name file and frame.
 
 Colour: any video OpenCV reads (the bundled demos are mp4v ``.mp4``), or a folder of images
-(sorted by name). Depth, registered to the colour camera (the same size, or 1/k of it in both directions), in units of the camera's
-``depth_scale`` (millimetres by default), 0 = no measurement:
+(sorted by name). Depth, registered to the colour camera (the same size, or 1/k of it in both
+directions), in units of the camera's ``depth_scale`` (millimetres by default), 0 = no
+measurement:
 
 * ``.npz`` with ``depth`` (frames, height, width) uint16; or the compact lossless form the
   renderer writes, ``depth_first`` (height, width) plus ``depth_delta`` (frames-1, height, width),

@@ -214,7 +214,7 @@ def preprocess_boxes(boxes: str | os.PathLike[str], depth: str | os.PathLike[str
         if k < first or k > last:
             continue
         n_rows = len(rows)
-        for obj, type_, u0, v0, u1, v1, mask_file, line in per_frame.get(k, []):
+        for obj, type_, u0, v0, u1, v1, mask_file, _ in per_frame.get(k, []):
             if mask_file:
                 mask = cv2.imread(mask_file, cv2.IMREAD_GRAYSCALE)
                 if mask is None or mask.shape != depth_image.shape:
