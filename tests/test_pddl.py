@@ -279,7 +279,8 @@ def strips_tasks(draw):
     return DomainTheory(dict.fromkeys(terms), actions), Problem(init, goal)
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=25, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(strips_tasks())
 def test_export_import_keeps_optimal_plans(tmp_path, task):
     """Export + re-import may prune unreachable actions and static atoms, never plans."""

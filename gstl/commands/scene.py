@@ -8,8 +8,10 @@ from pathlib import Path
 
 from gstl.errors import GstlError, atomic_output
 from gstl.frames import read_frame_table
-from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN, denoise
-from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL, spatial_terms
+from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
+from gstl.mining.generalise import Settings
+from gstl.mining.scene import scene_facts, scene_terms, term_signals
+from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
 from gstl.ontology import read_ontology
 from gstl.planning.theory import load
 from gstl.resources import data_dir
@@ -73,23 +75,6 @@ def _frame(text: str, first: int, last: int, source: Path) -> int:
     return frame
 
 
-def scene_facts(signals, frame: int, role: str, known: set[str] | None = None,
-                deadline: float | None = None) -> str:
-    kinds = ("pair", "empty") if role == "init" else ("pair",)
-    names = sorted(signals.at(frame, kinds))
-    if known is not None:
-        names = [n for n in names if n in known]
-    texts = {t.name: t.text for t in signals.terms}
-    lines = [f"% {role} facts of frame {frame} of {signals.source or 'the frame table'}"]
-    for n in names:
-        lines.append(f"term({n}).  gstl({n}, \"{texts[n]}\").")
-    lines += [f"{role}({n})." for n in names]
-    if deadline is not None:
-        value = str(int(deadline)) if deadline == int(deadline) else f'"{deadline}"'
-        lines.append(f"deadline({value}).")
-    return "\n".join(lines) + "\n"
-
-
 def run(args: argparse.Namespace) -> int:
     ontology = read_ontology(args.ontology or data_dir() / "ontology.txt")
     table = read_frame_table(args.frames)
@@ -101,10 +86,12 @@ def run(args: argparse.Namespace) -> int:
     if args.domain is not None:
         theory, _ = load(args.domain, need_goal=False)
         known = set(theory.terms)
-    signals = denoise(spatial_terms(table, ontology, eps=args.eps, tol=args.tol,
-                                    agents=frozenset(args.agent) if args.agent else None),
-                      args.min_run, args.max_gap)
-    text = scene_facts(signals, frame, args.role, known, args.deadline)
+    settings = Settings(eps=args.eps, tol=args.tol, min_run=args.min_run, max_gap=args.max_gap,
+                        agents=frozenset(args.agent) if args.agent else None)
+    signals = term_signals(table, ontology, settings)
+    terms = scene_terms(signals, frame, args.role, known)
+    text = scene_facts(terms, args.role, f"{args.role} facts of frame {frame} of "
+                       f"{signals.source or 'the frame table'}", args.deadline)
     if args.output:
         with atomic_output(args.output) as handle:
             handle.write(text)

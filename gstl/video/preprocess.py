@@ -86,6 +86,57 @@ def _draw(image: np.ndarray, boxes: list[tuple]) -> np.ndarray:
     return out
 
 
+class Amodal:
+    """Occlusion: the hand on a cup hides its back, on a plate's rim hides the rim, and the
+    visible part's box then *meets* the hand's instead of lying under it. An object's metric
+    size does not change with the view, so each track remembers its usual size (a high
+    percentile over its history); in a frame where its 2D box touches another instance and an
+    axis came out shorter by more than the tolerance δ, that axis is extended to the usual size on the occluder's side.
+    """
+
+    def __init__(self, tolerance: float = 0.01, margin: int = 2, keep: int = 600) -> None:
+        self.tolerance = tolerance
+        self.margin = margin
+        self.keep = keep
+        self.history: dict[str, list[np.ndarray]] = {}
+
+    def complete(self, instances: list, boxes: dict[str, np.ndarray]) -> None:
+        m = self.margin
+        for inst in instances:
+            box = boxes.get(inst.id)
+            if box is None:
+                continue
+            size = box[1::2] - box[::2]
+            past = self.history.setdefault(inst.id, [])
+            past.append(size)
+            del past[:-self.keep]
+            if len(past) < 5:
+                continue
+            usual = np.percentile(np.asarray(past), 90, axis=0)
+            short = size < usual - self.tolerance
+            if not short.any():
+                continue
+            x0, y0, x1, y1 = inst.box
+            best, occluder = 0, None
+            for other in instances:
+                if other.id == inst.id or other.type == inst.type or other.id not in boxes:
+                    continue
+                ox0, oy0, ox1, oy1 = other.box
+                w = min(x1, ox1) - max(x0, ox0) + 2 * m
+                h = min(y1, oy1) - max(y0, oy0) + 2 * m
+                if w > 0 and h > 0 and w * h > best:
+                    best, occluder = w * h, boxes[other.id]
+            if occluder is None:
+                continue
+            centre = (box[::2] + box[1::2]) / 2
+            other_centre = (occluder[::2] + occluder[1::2]) / 2
+            for a in np.nonzero(short)[0]:
+                if other_centre[a] >= centre[a]:
+                    box[2 * a + 1] = box[2 * a] + usual[a]
+                else:
+                    box[2 * a] = box[2 * a + 1] - usual[a]
+
+
 def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str] | None,
                      profile: Profile, *, camera: Camera | None = None, two_d: bool = False,
                      overlay: str | os.PathLike[str] | None = None,
@@ -113,6 +164,7 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
     fps = color.fps or 15.0
     writer = VideoWriter(overlay, fps) if overlay else None
     depth_iter = iter(depth_source) if depth_source is not None else None
+    amodal = Amodal(profile.delta)
     from tqdm import tqdm
 
     bar = tqdm(total=len(color), unit="frame", disable=not progress, desc=Path(video).name,
@@ -124,13 +176,21 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
             depth_image = next(depth_iter) if depth_iter is not None else None
             frame_boxes = []
             n_rows = len(rows)
-            for inst in tracker.update(k, segment(image)):
+            instances = tracker.update(k, segment(image))
+            lifted = {}
+            for inst in instances:
                 if depth_image is not None:
                     box = lift_mask(inst.mask, inst.x, inst.y, scale, depth_image, cam,
                                     profile.depth_percentiles, profile.depth_jump)
                 else:
                     box = lift_mask_2d(inst.mask, inst.x, inst.y, scale, cam, color.width,
                                        color.height)
+                if box is not None:
+                    lifted[inst.id] = box
+            if depth_image is not None:
+                amodal.complete(instances, lifted)
+            for inst in instances:
+                box = lifted.get(inst.id)
                 if box is None:
                     continue
                 rows.append((k, inst.id, inst.type, *map(float, box)))

@@ -141,6 +141,9 @@ def main() -> int:
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
+        # Warm up: library imports and engine discovery are not the import's own cost.
+        first = BENCH / args.domains[0]
+        import_task(first / "domain.pddl", sorted(first.glob("task*.pddl"))[0], Path(tmp) / "w.lp")
         for domain in args.domains:
             folder = BENCH / domain
             tasks = sorted(folder.glob("task*.pddl"))[: args.tasks]

@@ -1,0 +1,57 @@
+"""One observed frame as the initial scene or the goal of a planning problem.
+
+"The camera shows the current table" becomes ``init`` facts; "what a set table looks like" (the
+terms that hold in the last frames of every demonstration) becomes ``goal`` facts. Terms are
+named as the miner names them, so they meet the mined theory's terms.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+
+from gstl.frames import FrameTable
+from gstl.mining.always import denoise
+from gstl.mining.generalise import Settings
+from gstl.mining.terms import TermSignals, spatial_terms
+from gstl.ontology import Ontology
+
+#: What a scene states per role: the initial state includes what is absent ("empty" terms),
+#: a goal only the relations that must hold.
+KINDS = {"init": ("pair", "empty"), "goal": ("pair",)}
+
+
+def term_signals(table: FrameTable, ontology: Ontology,
+                 settings: Settings | None = None) -> TermSignals:
+    """The noise-filtered term signals of a table, as mining sees them."""
+    settings = settings or Settings()
+    return denoise(spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol,
+                                 agents=settings.agents), settings.min_run, settings.max_gap)
+
+
+def scene_terms(signals: TermSignals, frame: int, role: str,
+                known: Iterable[str] | None = None) -> dict[str, str]:
+    """Term name → GSTL text of the terms that hold at ``frame`` (only ``known`` ones if given)."""
+    names = signals.at(frame, KINDS[role])
+    if known is not None:
+        names = names & frozenset(known)
+    texts = {t.name: t.text for t in signals.terms}
+    return {name: texts[name] for name in sorted(names)}
+
+
+def common_goal(signals: Sequence[TermSignals]) -> dict[str, str]:
+    """The terms that hold at the last frame of every demonstration: the learned goal."""
+    scenes = [scene_terms(s, s.last_frame, "goal") for s in signals]
+    shared = set(scenes[0]).intersection(*scenes[1:]) if scenes else set()
+    return {name: scenes[0][name] for name in sorted(shared)}
+
+
+def scene_facts(terms: Mapping[str, str], role: str, comment: str | None = None,
+                deadline: float | None = None) -> str:
+    lines = [f"% {comment}"] if comment else []
+    for name, text in terms.items():
+        lines.append(f'term({name}).  gstl({name}, "{text}").')
+    lines += [f"{role}({name})." for name in terms]
+    if deadline is not None:
+        value = str(int(deadline)) if deadline == int(deadline) else f'"{deadline}"'
+        lines.append(f"deadline({value}).")
+    return "\n".join(lines) + "\n"
