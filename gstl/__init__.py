@@ -1,11 +1,22 @@
 """gstl: graph-based spatial temporal logic for robots that learn from demonstration videos.
 
-The public surface: :func:`parse` (GSTL text → formula); the rest is reached through its modules
-(``gstl.space``, ``gstl.monitor``, ``gstl.video``, ``gstl.mining``, ``gstl.planning``).
+The public surface (see :mod:`gstl.api`): :func:`parse` (GSTL text → formula),
+:func:`preprocess` (RGB-D video → frame table), :func:`mine` (frame tables → domain theory),
+:func:`load` (fact files → theory and problem), :class:`Planner` (proposer ⇄ verifier) and
+:func:`monitor`. They load lazily, so ``import gstl`` stays cheap.
 """
 
 from gstl.errors import GstlError, NoPlan
 from gstl.logic import parse
 
 __version__ = "0.1.0"
-__all__ = ["GstlError", "NoPlan", "parse", "__version__"]
+__all__ = ["GstlError", "NoPlan", "parse", "preprocess", "mine", "load", "Planner", "monitor",
+           "__version__"]
+
+
+def __getattr__(name: str):
+    if name in ("preprocess", "mine", "load", "Planner", "monitor"):
+        from gstl import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'gstl' has no attribute {name!r}")

@@ -119,6 +119,7 @@ class Schedule:
     origin: Number = 1
     deadline: Number | None = None
     goal_time: Number | None = None  # the witness of ψ's ◇
+    notes: tuple[str, ...] = ()  # e.g. side effects defeated by a standing contrary term
 
     def ordered(self) -> list[ActionTiming]:
         return sorted(self.actions, key=lambda a: (a.start, a.step, a.action))
@@ -133,7 +134,8 @@ class Schedule:
                 "deadline": None if self.deadline is None else _num(self.deadline),
                 "goal_time": None if self.goal_time is None else _num(self.goal_time),
                 "actions": [a.to_json() for a in self.ordered()],
-                "occurrences": [o.to_json() for o in self.occurrences]}
+                "occurrences": [o.to_json() for o in self.occurrences],
+                "notes": list(self.notes)}
 
     def timeline(self) -> str:
         """Human-readable: one line per action with its windows, then every occurrence."""
@@ -149,6 +151,7 @@ class Schedule:
             end = "…" if occ.end is None else _fmt(occ.end)
             lines.append(f"  {occ.term:<12} [{_fmt(occ.start)}, {end}]  from {occ.source}"
                          + (f", ended by {occ.ended_by}" if occ.ended_by else ""))
+        lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
 
     # ---------------------------------------------------------------- term-level signal

@@ -255,14 +255,16 @@ class SpatialChecker:
         return False, tuple(sorted({lits[x] for x in core if x in lits}))
 
     def check(self, schedule: Schedule, goals: Iterable[str] = ()) -> SpatialOutcome:
-        """Every stretch between consecutive events of the schedule's requirements."""
+        """Every stretch between consecutive events of the schedule: all term occurrences that
+        hold there (hand terms included) must be satisfiable together."""
         reqs = requirements(schedule, goals)
-        events = sorted({r.lo for r in reqs} | {r.hi + 1 for r in reqs})
+        events = sorted({r.lo for r in reqs}
+                        | {r.hi + 1 for r in reqs if r.hi is not None})
         stretches: list[Stretch] = []
         seen: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
-        for i, t in enumerate(events[:-1]):
-            end = events[i + 1] - 1
-            active = [r for r in reqs if r.lo <= t <= r.hi]
+        for i, t in enumerate(events):
+            end = events[i + 1] - 1 if i + 1 < len(events) else None
+            active = [r for r in reqs if r.lo <= t and (r.hi is None or t <= r.hi)]
             key = frozenset(r.term for r in active)
             if not key:
                 continue
@@ -273,8 +275,9 @@ class SpatialChecker:
             if not ok:
                 refs = tuple(r.ref for r in active if r.term in conflict)
                 texts = "; ".join(f"{c} = {self.terms[c]}" for c in conflict if c in self.terms)
+                whence = "; ".join(r.describe() for r in active if r.term in conflict)
                 reason = (f"spatial: at [{_fmt(t)}, {_fmt(end)}] no layout satisfies "
-                          f"{' and '.join(conflict)} together ({texts})")
+                          f"{' and '.join(conflict)} together ({texts}; {whence})")
                 return SpatialOutcome(False, stretches, conflict, (t, end), [reason], refs,
                                       tuple(sorted(self.unchecked)))
         return SpatialOutcome(True, stretches, unchecked=tuple(sorted(self.unchecked)))
@@ -285,26 +288,31 @@ class SpatialChecker:
 
 @dataclass(frozen=True)
 class Requirement:
-    """A term that must hold throughout [lo, hi]; ``ref`` says which window demands it:
-    ``"a1@3/0"`` (window 0 of that action), ``"goal"`` (ψ's witness time), ``"init"``."""
+    """A term that holds throughout [lo, hi] (``hi`` None: to the end of the plan); ``ref``
+    says which: ``"occ:s2#1"`` (a term occurrence of the schedule) or ``"goal"`` (ψ's
+    witness time)."""
 
     term: str
     lo: float
-    hi: float
+    hi: float | None
     ref: str
+    source: str = ""
+    ended_by: str | None = None
+
+    def describe(self) -> str:
+        if self.ref == "goal":
+            return f"{self.term} a goal at ψ's witness time"
+        until = f", ended by {self.ended_by}" if self.ended_by else ", never deleted"
+        return f"{self.ref[4:]} from {self.source}{until}"
 
 
 def requirements(schedule: Schedule, goals: Iterable[str] = ()) -> list[Requirement]:
-    """The terms the plan relies on, with their times (eq. "sat": τ_k on [a_k, b_k]): every
-    window of every action formula, the initial scene at the origin, and the goals at ψ's
-    witness time. A side effect nobody relies on is not required (a1's s4 in a3,a2,a1)."""
-    out: list[Requirement] = []
-    for occ in schedule.occurrences:
-        if occ.source == "init":
-            out.append(Requirement(occ.term, schedule.origin, schedule.origin, "init"))
-    for a in schedule.actions:
-        for k, w in enumerate(a.windows):
-            out.append(Requirement(w.term, w.lo, w.hi, f"{a.label}/{k}"))
+    """The terms that hold, with their times (eq. "sat": τ_k on [a_k, b_k]): every term
+    occurrence of the schedule — initial scene, effects, side effects, hand terms — over its
+    whole interval, not only the windows the action formulas read (each window lies inside its
+    occurrence), and the goals at ψ's witness time."""
+    out = [Requirement(o.term, o.start, o.end, f"occ:{o.id}", o.source, o.ended_by)
+           for o in schedule.occurrences]
     if schedule.goal_time is not None:
         for g in sorted(goals):
             out.append(Requirement(g, schedule.goal_time, schedule.goal_time, "goal"))
@@ -316,6 +324,8 @@ class _Unsupported(Exception):
 
 
 def _fmt(x) -> str:
+    if x is None:
+        return "…"
     return str(int(x)) if float(x).is_integer() else f"{float(x):g}"
 
 

@@ -42,7 +42,7 @@ from __future__ import annotations
 import itertools
 import time
 from collections import deque
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cache
@@ -258,6 +258,22 @@ class _Inst:
 
 
 @dataclass(frozen=True)
+class Defeated:
+    """A side effect that did not happen: ``term`` of instance ``label`` contradicts the
+    standing occurrence ``occurrence`` of ``by``, which the action does not delete."""
+
+    label: str
+    term: str
+    by: str
+    occurrence: str
+
+    def note(self) -> str:
+        return (f"side effect {self.term} of {self.label} not added: no layout has it together "
+                f"with {self.by} (occurrence {self.occurrence}), which {self.label} does not "
+                f"delete; {self.by} persists (frame axiom)")
+
+
+@dataclass(frozen=True)
 class Group:
     """One named constraint of the encoding; the unit of unsat cores."""
 
@@ -332,8 +348,11 @@ class TemporalEncoder:
     def __init__(self, theory: DomainTheory, problem: Problem, steps: Sequence[Iterable[str]], *,
                  deadline: Number | None = None, task: Formula | None = None,
                  origin: Number = ORIGIN, epsilon: Number = EPSILON,
-                 terms: TermIndex | None = None, finish_by_deadline: bool = True) -> None:
+                 terms: TermIndex | None = None, finish_by_deadline: bool = True,
+                 contradicts: Callable[[str, str], bool] | None = None) -> None:
         self.theory = theory
+        self.contradicts = contradicts
+        self.defeated: list[Defeated] = []
         self.finish_by_deadline = finish_by_deadline
         self.problem = problem
         self.steps = [sorted(s) for s in steps]
@@ -383,6 +402,7 @@ class TemporalEncoder:
             current[term] = occ
             last[term] = occ
         deleted_by: dict[str, str] = {}
+        defeated_by: dict[str, Defeated] = {}
         for k, names in enumerate(self.steps, start=1):
             made: list[tuple[_Inst, list[tuple[str, _Occ | None]]]] = []
             for name in names:
@@ -394,9 +414,12 @@ class TemporalEncoder:
                     occ = current.get(term)
                     if occ is None:
                         why = (f"deleted by {deleted_by[term]}" if term in deleted_by
+                               else f"the side effect of {defeated_by[term].label} was "
+                               f"defeated by {defeated_by[term].by}" if term in defeated_by
                                else "not in the initial scene and added by no earlier step")
-                        labels = {inst.label} | ({deleted_by[term]} if term in deleted_by
-                                                 else set())
+                        culprit = deleted_by.get(term) or (
+                            defeated_by[term].label if term in defeated_by else None)
+                        labels = {inst.label} | ({culprit} if culprit else set())
                         self.unsupported.append((
                             f"precondition {term} of {inst.label} is not supported ({why})",
                             term, frozenset(labels)))
@@ -412,11 +435,24 @@ class TemporalEncoder:
                         occ.ended_by = inst.label
                         deleted_by[term] = inst.label
                         self._end_occ(occ, inst)
+            standing = dict(current)  # what holds once the step's deletes are done
             for inst, _ in made:
+                ended = [o for o in self.occs if o.ended_by == inst.label and not o.hand]
                 for term in sorted(inst.action.add):
                     if term in current:
                         continue  # already holds: the add keeps the occurrence
+                    clash = self._defeater(inst, term, standing)
+                    if clash is not None:
+                        d = Defeated(inst.label, term, clash.term, clash.id)
+                        self.defeated.append(d)
+                        defeated_by[term] = d
+                        self.notes.append(d.note())
+                        continue
                     occ = inst_effect = self._effect_occ(inst, term)
+                    for gone in ended:  # the effect starts after what the action ends
+                        self.add(f"{inst.label}: {term} starts after {gone.term} ends "
+                                 f"({inst.label} deletes it)", conj(ge(occ.alpha, gone.beta, 1)),
+                                 {inst.label}, kind="causal")
                     prev = last.get(term)
                     if prev is not None and prev.beta is not None:
                         self.add(f"occurrences of {term} do not overlap",
@@ -430,6 +466,21 @@ class TemporalEncoder:
             self._encode_instance(inst)
         self._agents()
         self._task()
+
+    def _defeater(self, inst: _Inst, term: str, standing: Mapping[str, _Occ]) -> _Occ | None:
+        """The standing occurrence that defeats the side effect ``term`` of ``inst``, if any.
+
+        A side effect (an add without an effect window of the action's formula) that no layout
+        can satisfy together with a term the action leaves standing is not added: the frame axiom
+        keeps what the action does not delete, and the side effect belongs to a context that
+        does not hold here (module docstring). Main effects are never defeated."""
+        if self.contradicts is None or any(w.term == term and w.role == "effect"
+                                           for w in inst.windows):
+            return None
+        for name in sorted(standing):
+            if name != term and self.contradicts(term, name):
+                return standing[name]
+        return None
 
     def _new_occ(self, term: str, source: str, hand: bool = False) -> _Occ:
         idx = len(self.occs)
@@ -1119,7 +1170,8 @@ def _schedule(enc: TemporalEncoder, values: Mapping[str, Number]) -> Schedule:
         actions.append(ActionTiming(inst.action.name, inst.step, inst.action.agent, v(hand.lo),
                                     v(hand.hi), v(inst.duration), windows, tuple(links), params))
     return Schedule(tuple(actions), occs, values["makespan"], enc.origin, enc.deadline,
-                    values.get(enc.goal_var) if enc.goal_var else None)
+                    values.get(enc.goal_var) if enc.goal_var else None,
+                    tuple(d.note() for d in enc.defeated))
 
 
 def _conflict_reason(names: Sequence[str], kinds: frozenset[str], enc: TemporalEncoder) -> str:

@@ -108,6 +108,7 @@ class Verifier:
         self.minimise = minimise
         self.max_refinements = max_refinements
         self._checker: SpatialChecker | None = None
+        self._clash: dict[tuple[str, str], bool] = {}
         if spatial:
             from gstl.planning.spatial import check_sat_solver
 
@@ -123,7 +124,17 @@ class Verifier:
     def encode(self, steps: Sequence[Iterable[str]]) -> TemporalEncoder:
         return TemporalEncoder(self.theory, self.problem, steps, deadline=self.deadline,
                                task=self.task, origin=self.origin, epsilon=self.epsilon,
-                               terms=self.terms)
+                               terms=self.terms,
+                               contradicts=self.contradicts if self.use_spatial else None)
+
+    def contradicts(self, a: str, b: str) -> bool:
+        """No layout has terms ``a`` and ``b`` at once (cached per pair; unreadable terms
+        contradict nothing)."""
+        key = (a, b) if a <= b else (b, a)
+        if key not in self._clash:
+            ok, core = self.checker.check_terms(list(key))
+            self._clash[key] = not ok and len(core) == 2
+        return self._clash[key]
 
     def verify(self, steps: Sequence[Iterable[str]]) -> Verdict:
         """Temporal check, then spatial check (with refinement), for one candidate."""
@@ -175,26 +186,26 @@ class Verifier:
                        [], _pairs(i.label for i in enc.insts), last_spatial, enc.notes, timings)
 
     def _separate(self, enc: TemporalEncoder, sp: SpatialOutcome) -> Group | None:
-        """"Not all of these windows at once": some window ends before another starts."""
-        spans: list[tuple[Lin, Lin, str]] = []
+        """"Not all of these occurrences at once": one of them ends before another starts.
+        None when no timing can separate them (e.g. both persist to the end of the plan)."""
+        spans: list[tuple[Lin, Lin | None, set[str]]] = []
+        by_id = {o.id: o for o in enc.occs}
         labels: set[str] = set()
         for ref in sp.refs:
-            if ref == "init":
-                spans.append((Lin.of(enc.origin), Lin.of(enc.origin), ""))
-            elif ref == "goal":
+            if ref == "goal":
                 if enc.goal_var is None:
                     return None
-                spans.append((Lin.of(enc.goal_var), Lin.of(enc.goal_var), ""))
+                spans.append((Lin.of(enc.goal_var), Lin.of(enc.goal_var), set()))
                 labels |= {i.label for i in enc.insts}
             else:
-                label, _, k = ref.rpartition("/")
-                inst = next(i for i in enc.insts if i.label == label)
-                w = inst.windows[int(k)]
-                spans.append((w.lo, w.hi, label))
-                labels.add(label)
-        if len(spans) < 2:
+                occ = by_id[ref.removeprefix("occ:")]
+                who = {occ.source, occ.ended_by} - {"init", None}
+                spans.append((occ.alpha, occ.beta, who))  # type: ignore[arg-type]
+                labels |= who  # type: ignore[arg-type]
+        apart = [ge(b[0], a[1], 1) for a in spans for b in spans
+                 if a is not b and a[1] is not None]
+        if len(spans) < 2 or not apart:
             return None
-        apart = [ge(b[0], a[1], 1) for a in spans for b in spans if a is not b]
         terms = " and ".join(sp.conflict)
         return Group(f"spatial: {terms} cannot hold at the same time (no layout)",
                      disj(*apart), frozenset(labels), "spatial")

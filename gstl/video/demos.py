@@ -19,8 +19,8 @@ from gstl.video.synth import Move, ObjectSpec, Script
 
 PLATE = ("cylinder", (0.13, 0.02))
 CUP = ("cylinder", (0.045, 0.10))
-FORK = ("box", (0.18, 0.035, 0.012))
-SPOON = ("box", (0.17, 0.035, 0.012))
+FORK = ("box", (0.18, 0.035, 0.02))
+SPOON = ("box", (0.17, 0.035, 0.02))
 
 COLORS = {  # BGR
     "cup": (40, 35, 190),
@@ -77,11 +77,11 @@ def demo_script(number: int) -> Script:
                       None, "spoon right of plate"))
         moves.append(("fork_1", (plate[0] - r - u(0.02, 0.03) - 0.09, plate[1] + u(-.015, .015)),
                       None, "fork left of plate"))
-        moves.append(("cup_1", (plate[0] + u(-.005, .005), plate[1] + u(-.005, .005)),
+        moves.append(("cup_1", (plate[0] - 0.01 + u(-.005, .005), plate[1] + u(-.005, .005)),
                       "plate_1", "cup on top of plate"))
         approach = "A"
     else:
-        moves.append(("cup_1", (plate[0] + u(-.005, .005), plate[1] + u(-.005, .005)),
+        moves.append(("cup_1", (plate[0] - 0.01 + u(-.005, .005), plate[1] + u(-.005, .005)),
                       "plate_1", "cup on top of plate"))
         new_x = fork[0] + 0.09 + u(0.02, 0.03) + r
         new_y = fork[1] + u(-0.01, 0.01)

@@ -313,7 +313,7 @@ def grasp_pose(spec: ObjectSpec, box: np.ndarray) -> np.ndarray:
     """Where the hand's bottom centre goes to hold an object whose box is ``box``."""
     cx, cy = (box[0] + box[1]) / 2, (box[2] + box[3]) / 2
     if spec.type == "plate":  # by the right rim, away from what rests on it
-        return np.array([box[1] + HAND_SIZE[0] / 2 - 0.015, cy, box[5]])
+        return np.array([box[1] + HAND_SIZE[0] / 2 - 0.03, cy, box[5]])
     return np.array([cx, cy, box[5]])
 
 
