@@ -3,19 +3,19 @@
 The public surface (see :mod:`gstl.api`): :func:`parse` (GSTL text → formula),
 :func:`preprocess` (RGB-D video → frame table), :func:`mine` (frame tables → domain theory),
 :func:`load` (fact files → theory and problem), :class:`Planner` (proposer ⇄ verifier) and
-:func:`monitor`. They load lazily, so ``import gstl`` stays cheap.
+:class:`Monitor` over a :func:`spatial_signal`. They load lazily, so ``import gstl`` stays cheap.
 """
 
 from gstl.errors import GstlError, NoPlan
 from gstl.logic import parse
 
 __version__ = "0.1.0"
-__all__ = ["GstlError", "NoPlan", "parse", "preprocess", "mine", "load", "Planner", "monitor",
-           "__version__"]
+_API = ("preprocess", "mine", "load", "Planner", "Monitor", "spatial_signal")
+__all__ = ["GstlError", "NoPlan", "parse", *_API, "__version__"]
 
 
 def __getattr__(name: str):
-    if name in ("preprocess", "mine", "load", "Planner", "monitor"):
+    if name in _API:
         from gstl import api
 
         return getattr(api, name)

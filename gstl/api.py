@@ -2,7 +2,8 @@
 
 ``parse`` (text → formula), ``preprocess`` (RGB-D video → frame table), ``mine`` (frame tables →
 domain theory), ``load`` (fact files → theory and problem), ``Planner`` (proposer ⇄ verifier),
-``Monitor`` (formulas over a spatial-temporal signal). Each is a thin layer over its module.
+``Monitor`` over a ``spatial_signal`` (formulas on the frames of a demonstration). Each is a
+thin layer over its module.
 """
 
 from __future__ import annotations
@@ -13,10 +14,12 @@ from pathlib import Path
 
 from gstl.frames import FrameTable, read_frame_table
 from gstl.logic import parse
+from gstl.monitor import Monitor
 from gstl.ontology import Ontology, read_ontology
 from gstl.planning.loop import Planner
 from gstl.planning.theory import load
 from gstl.resources import data_dir
+from gstl.space.graph import SpatialSignal, build_signal
 
 PathLike = str | os.PathLike[str]
 
@@ -55,15 +58,14 @@ def mine(tables: Sequence[FrameTable | PathLike], *, ontology: Ontology | PathLi
     return _mine(loaded, onto, fps=rates, settings=Settings(**settings))
 
 
-def monitor(table: FrameTable | PathLike, *, ontology: Ontology | PathLike | None = None,
-            eps: float = 0.05, tol: float = 0.01):
-    """A :class:`gstl.monitor.Monitor` over a frame table."""
-    from gstl.monitor import Monitor
-    from gstl.space.graph import build_signal
-
+def spatial_signal(table: FrameTable | PathLike, *,
+                   ontology: Ontology | PathLike | None = None, eps: float = 0.05,
+                   tol: float = 0.01) -> SpatialSignal:
+    """The hierarchical graph of every frame of a frame table, for :class:`Monitor`."""
     frames = table if isinstance(table, FrameTable) else read_frame_table(table)
     onto = ontology if isinstance(ontology, Ontology) else globals()["ontology"](ontology)
-    return Monitor(build_signal(frames, onto, eps=eps, tol=tol))
+    return build_signal(frames, onto, eps=eps, tol=tol)
 
 
-__all__ = ["parse", "preprocess", "mine", "load", "Planner", "monitor", "ontology"]
+__all__ = ["parse", "preprocess", "mine", "load", "Planner", "Monitor", "spatial_signal",
+           "ontology"]

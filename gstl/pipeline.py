@@ -259,8 +259,8 @@ def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str
     """Mined theory (.lp, .gstl), problem, plan JSON, Gantt chart, mined-intervals timeline,
     frame tables and the overlay video; each written whole or not at all."""
     from gstl.mining.report import gstl_text, header
-    from gstl.mining.timeline import plot_timeline
     from gstl.mining.scene import scene_facts
+    from gstl.mining.timeline import plot_timeline
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)

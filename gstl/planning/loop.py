@@ -59,7 +59,8 @@ class PlanResult:
             sched = self.schedule.to_json()
             out.update({"makespan": sched["makespan"], "occurrences": sched["occurrences"],
                         "actions": sched["actions"], "deadline": sched["deadline"],
-                        "goal_time": sched["goal_time"], "origin": sched["origin"]})
+                        "goal_time": sched["goal_time"], "origin": sched["origin"],
+                        "notes": sched["notes"]})
         out["candidates"] = [{"order": [list(s) for s in v.steps], "status": v.status,
                               "makespan": None if v.schedule is None else
                               v.schedule.to_json()["makespan"],

@@ -1,7 +1,11 @@
 """The verifier's spatial check (Section 6.2.2, eq. "sat"): can the layout a schedule demands exist?
 
-For each stretch of time between consecutive events of the schedule, the spatial terms required
-to hold become CNF (design brief, "Spatial SAT check") solved by PySAT (CaDiCaL by default):
+For each stretch of time between consecutive events of the schedule (an occurrence starts or
+ends), the spatial terms that hold there become CNF (design brief, "Spatial SAT check") solved by
+PySAT (CaDiCaL by default). "Hold" means every term occurrence of the schedule over its whole
+interval — the initial scene, main and side effects, hand terms, persisting ones to the end of
+the plan — not only the windows the action formulas read; every window lies inside its
+occurrence, so this is the stronger check. The encoding:
 
 * Boolean variables "pair (u, v) stands in basic relation R on axis k", exactly one per pair and
   axis; only pairs u < v get variables, (v, u) reads the converse, so converses agree by

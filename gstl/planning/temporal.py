@@ -27,6 +27,29 @@ Conventions (they reproduce the paper's worked result exactly, makespan 38):
 * Causal soundness: every precondition is bound to the occurrence that holds when its step
   starts (from the initial scene or the latest earlier effect), and a deleting action's hand term
   ends that occurrence, so nothing uses it after.
+* Effects after deletes: every add effect of an action — the main effect (the effect window of
+  its formula) and every side effect (an add with no window, which starts inside the hand term)
+  — starts at least one step after each occurrence the same action deletes has ended, and a
+  deleted occurrence ends inside the hand term. This is "the effect starts after the
+  precondition ends" applied to everything the action changes: without it cup_to_table's side
+  effect c_behind_plate could start while c_on_plate still holds (asp/clearing_table), a layout
+  no scene has.
+* Side effects and the frame axiom: a term the action does not delete persists through it. A
+  side effect that contradicts such a standing term (no layout has both; the spatial checker
+  decides, pairwise, at encoding time) is *not added*: the older, standing fact wins, and the
+  schedule's notes say so, naming both terms. Side effects describe what a move does to the
+  neighbours in the context of the demonstrations, and the fact schema has no conditional
+  effects to say which context; a standing contrary term is proof that the context is absent.
+  The table-setting domain needs this: a1 (cup onto plate) has the side effect s4 = "fork left
+  of empty", true where the fork stood beside the cup alone (a1 first, approach B); in a3,a2,a1
+  the fork already stands left of the plate (s2star, not deleted by a1), so s4 is false and is
+  not added, and the paper's schedule with makespan 38 stands. The other readings were
+  rejected: "the newer fact wins" would end s2star, which a1 does not delete (moving the cup
+  does not move the fork), and would lose the goal; rejecting the order would contradict the
+  paper. Main effects are never defeated: a main effect that contradicts a standing term is a
+  spatial conflict of the verifier, reported with both terms. A defeated side effect that a
+  later action needs leaves that precondition unsupported, with the defeat as the reason.
+  Without a spatial checker (``contradicts=None``) nothing is defeated.
 * The deadline bounds both ψ's ◇ and the makespan: the task "set the table within 40 s" is
   done when the goals hold *and* the hand has let go (``finish_by_deadline=False`` keeps ψ only).
 * The makespan is the end of the last action window (the effect's ε-window of the last action);

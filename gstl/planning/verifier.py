@@ -2,9 +2,12 @@
 
 First the temporal check (:mod:`gstl.planning.temporal`, pySMT) finds every term occurrence's
 interval and the minimal makespan; then the spatial check (:mod:`gstl.planning.spatial`, PySAT)
-asks whether the layout demanded in each stretch of the schedule can exist. A spatial conflict
-is fed back into the temporal check as "these windows must not all overlap" and the schedule is
-solved again, so an order only fails spatially when no timing separates the conflicting terms.
+asks whether the layout of each stretch of the schedule (every term occurrence that holds there)
+can exist. A spatial conflict is fed back into the temporal check as "these occurrences must not
+all overlap" and the schedule is solved again, so an order only fails spatially when no timing
+separates the conflicting terms (two occurrences that both persist never can). The same SAT
+checker tells the encoder which side effects a standing term defeats (frame axiom, see
+:mod:`gstl.planning.temporal`).
 
 ``Verdict.nogood`` is the conflict as (action, step) pairs — the actions whose constraints are in
 the unsat core — for :meth:`gstl.planning.proposer.Proposer.add_nogood`.

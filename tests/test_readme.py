@@ -1,0 +1,29 @@
+"""The README's Python examples run, so they never rot."""
+
+from __future__ import annotations
+
+import os
+import re
+
+
+def test_readme_python_examples_run(root, capsys):
+    text = (root / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert blocks
+    cwd = os.getcwd()
+    os.chdir(root)
+    try:
+        for block in blocks:
+            exec(compile(block, "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+    out = capsys.readouterr().out
+    assert "feasible ['a3', 'a2', 'a1'] 38" in out
+
+
+def test_readme_names_the_two_commands(root):
+    text = (root / "README.md").read_text()
+    assert "pip install '.[all]' && gstl demo" in text
+    ci = (root / ".ci" / "run").read_text()
+    test_command = re.search(r"^python -m pytest .*$", text, flags=re.M).group(0)
+    assert test_command in ci
