@@ -15,17 +15,17 @@
 #program step(t).
 
 action_mutex_because(A, B, t, inconsistent_effects) :-
-    action_at(A, t), action_at(B, t), A != B, add(A, T), deletes(B, T).
+    action_at(A, t), add(A, T), deletes(B, T), action_at(B, t), A != B.
 action_mutex_because(A, B, t, interference) :-
-    action_at(A, t), action_at(B, t), A != B, deletes(A, T), pre(B, T).
+    action_at(A, t), deletes(A, T), pre(B, T), action_at(B, t), A != B.
 action_mutex_because(A, B, t, competing_needs) :-
-    action_at(A, t), action_at(B, t), A != B, pre(A, P), pre(B, Q), mutex_with_below(P, Q, t).
+    action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q), action_at(B, t), A != B.
 action_mutex_because(A, B, t, same_agent) :-
-    action_at(A, t), action_at(B, t), A != B, agent(A, G), agent(B, G).
+    action_at(A, t), agent(A, G), agent(B, G), action_at(B, t), A != B.
 
 action_mutex(A, B, t) :- action_mutex_because(A, B, t, _).
 action_mutex(B, A, t) :- action_mutex_because(A, B, t, _).
 
 compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
-                         action_at(A, t), add(A, T1), action_at(B, t), add(B, T2), A != B,
+                         add(A, T1), action_at(A, t), add(B, T2), action_at(B, t), A != B,
                          not action_mutex(A, B, t).

@@ -9,7 +9,8 @@
 %                   the terms carried by no-ops.  needed(T, t-1) is exactly required(T, t-1), so
 %                   subgoals flow down from the goals to level 0, where only initial terms exist.
 % Constraints: chosen supporters are pairwise non-mutex (actions with actions, actions with the
-% chosen no-ops), subgoals of one level are pairwise non-mutex, every chosen action adds a subgoal
+% chosen no-ops: a no-op is mutex with a deleter of its term, and by competing needs, which the
+% subgoal constraint one level down already excludes), subgoals of one level are pairwise non-mutex, every chosen action adds a subgoal
 % of its level (no idle actions), and no step is empty (a plan with an empty step is a shorter
 % plan, already found at a smaller horizon).  Given do/2, everything else is determined, so each
 % plan is one answer set.
@@ -35,7 +36,7 @@ required(T, t-1) :- persists(T, t).
 :- needed(T, t-1), not required(T, t-1).
 
 :- do(A, t), do(B, t), A < B, action_mutex(A, B, t).
-:- persists(T, t), do(B, t), noop_mutex(T, B, t).
+:- persists(T, t), do(B, t), deletes(B, T).     % no-op against a deleter
 :- needed(T1, t), needed(T2, t), term_mutex(T1, T2, t).
 
 supports_subgoal(A, t) :- do(A, t), add(A, T), needed(T, t).

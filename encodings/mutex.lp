@@ -1,9 +1,13 @@
 % mutex.lp -- term mutexes and no-op mutexes (Algorithm 2 of the paper, second half).
 %
 % Derives, for level t:
-%   noop_mutex(T, B, t)   the no-op of T (pre T, add T) and action B of level t are mutex:
+%   noop_supports(T1, T2, B, t)  the no-op of T1 and action B (adding T2) support the candidate
+%                         pair T1, T2 (see mutex_candidate below).
+%   noop_mutex(T, B, t)   for those: the no-op of T (pre T, add T) and action B are mutex:
 %                         B deletes T (inconsistent effects / interference), or a precondition
-%                         of B is mutex with T in term level t-1 (competing needs).
+%                         of B is mutex with T in term level t-1 (competing needs). (Extraction
+%                         needs only the first reason; the second is covered there by the
+%                         subgoal mutexes of the level below.)
 %   compatible(T1, T2, t) some pair of supporters of T1 and T2 at level t is not mutex
 %                         (supporters: the no-op of a term present below, actions adding it).
 %   term_mutex(T1, T2, t) with T1 < T2: no such pair; every supporter of T1 is mutex with
@@ -19,23 +23,26 @@
 
 #program step(t).
 
-noop_mutex(T, B, t) :- action_at(B, t), deletes(B, T), term_below(T, t).
-noop_mutex(T, B, t) :- action_at(B, t), pre(B, P), mutex_with_below(P, T, t).
-
 mutex_candidate(T1, T2, t) :- mutex_below(T1, T2, t).
 mutex_candidate(T1, T2, t) :- new_term(T1, t), term_at(T2, t), T1 < T2.
 mutex_candidate(T1, T2, t) :- new_term(T2, t), term_at(T1, t), T1 < T2.
+
+% A no-op of T1 and an action B adding T2 support a candidate pair: is the no-op mutex with B?
+noop_supports(T1, T2, B, t) :- mutex_candidate(T1, T2, t), term_below(T1, t),
+                               add(B, T2), action_at(B, t).
+noop_supports(T2, T1, B, t) :- mutex_candidate(T1, T2, t), term_below(T2, t),
+                               add(B, T1), action_at(B, t).
+noop_mutex(T, B, t) :- noop_supports(T, _, B, t), deletes(B, T).
+noop_mutex(T, B, t) :- noop_supports(T, _, B, t), pre(B, P), mutex_with_below(P, T, t).
 
 % two no-ops
 compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T1, t), term_below(T2, t),
                          not mutex_below(T1, T2, t).
 % one action adds both
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), action_at(A, t), add(A, T1), add(A, T2).
+compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), add(A, T1), add(A, T2), action_at(A, t).
 % a no-op and an action
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T1, t),
-                         action_at(B, t), add(B, T2), not noop_mutex(T1, B, t).
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T2, t),
-                         action_at(B, t), add(B, T1), not noop_mutex(T2, B, t).
+compatible(T1, T2, t) :- noop_supports(T1, T2, B, t), T1 < T2, not noop_mutex(T1, B, t).
+compatible(T1, T2, t) :- noop_supports(T2, T1, B, t), T1 < T2, not noop_mutex(T2, B, t).
 
 term_mutex(T1, T2, t) :- mutex_candidate(T1, T2, t), not compatible(T1, T2, t).
 

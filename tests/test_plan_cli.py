@@ -8,7 +8,19 @@ import pytest
 
 from gstl.cli import main
 from gstl.planning.loop import Planner
+from gstl.planning.spatial import checker_for
 from gstl.planning.theory import load
+from tests.occurrence_checks import assert_sound
+
+
+@pytest.fixture(scope="module")
+def checker():
+    from tests.conftest import ROOT
+
+    d = ROOT / "asp" / "table_setting"
+    checker = checker_for(load(d / "domain.lp", d / "problem.lp")[0])
+    yield checker
+    checker.close()
 
 
 def _args(root, *extra):
@@ -16,9 +28,12 @@ def _args(root, *extra):
     return ["plan", str(d / "domain.lp"), str(d / "problem.lp"), *extra]
 
 
-def test_plan_json_five_seconds(root, capsys):
+def test_plan_json_five_seconds(root, capsys, checker):
     assert main(_args(root, "--json")) == 0
     out = json.loads(capsys.readouterr().out)
+    assert_sound(checker, [out])
+    assert not any(o["term"] == "s4" for o in out["occurrences"])  # defeated by s2star
+    assert any("s4" in n and "s2star" in n for n in out["notes"])
     assert out["status"] == "feasible" and out["makespan"] == 38
     assert out["candidates_tried"] == 1
     assert [p["start"] for p in out["plan"]] == [2, 14, 26]
@@ -26,13 +41,14 @@ def test_plan_json_five_seconds(root, capsys):
     assert any(o["term"] == "s1star" and o["end"] is None for o in out["occurrences"])
 
 
-def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path):
+def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path, checker):
     gantt = tmp_path / "plan.png"
     code = main(_args(root, "--durations", str(root / "asp/table_setting/slow_plate.lp"),
                       "--all", "--json", "--gantt", str(gantt)))
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert [p["action"] for p in out["plan"]] == ["a3", "a2", "a1"] and out["makespan"] == 38
+    assert_sound(checker, [out])
     by_order = {",".join(s[0] for s in c["order"]): c for c in out["candidates"]}
     assert by_order["a1,a4,a3"]["status"] == "temporal"
     assert "deadline 40" in by_order["a1,a4,a3"]["reasons"][0]
@@ -43,6 +59,7 @@ def test_text_timeline_and_infeasible_exit(root, capsys, tmp_path):
     assert main(_args(root)) == 0
     text = capsys.readouterr().out
     assert "makespan 38" in text and "s1star" in text
+    assert "note: side effect s4 of a1@3 not added" in text
     gantt = tmp_path / "none.png"
     assert main(_args(root, "--deadline", "30", "--gantt", str(gantt))) == 1
     captured = capsys.readouterr()
@@ -88,12 +105,13 @@ def test_no_plan(tmp_path, capsys):
     assert out["status"] == "no_plan" and out["candidates_tried"] == 0 and out["reasons"]
 
 
-def test_planner_api(table_setting):
+def test_planner_api(table_setting, checker):
     theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
     result = Planner(theory, problem, durations={"a4": 10}).plan()
     assert result.status == "feasible" and result.makespan == 38
     assert [p["action"] for p in result.plan] == ["a3", "a2", "a1"]
     assert result.to_json()["candidates_tried"] == result.candidates_tried >= 1
     assert all(v.status == "temporal" for v in result.verdicts[:-1])
+    assert_sound(checker, [v.schedule for v in result.verdicts if v.schedule is not None])
     with pytest.raises(Exception, match="negative"):
         Planner(theory, problem, durations={"a4": -1})

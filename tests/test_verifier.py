@@ -16,11 +16,13 @@ from gstl.monitor import Monitor
 from gstl.ontology import read_ontology
 from gstl.planning.schedule import hand_chain_ok, holds
 from gstl.planning.simulator import simulate
+from gstl.planning.spatial import checker_for
 from gstl.planning.temporal import Lin, allen_constraints, eq, ge, least_solution
 from gstl.planning.theory import load, with_durations
 from gstl.planning.verifier import FEASIBLE, TEMPORAL, UNSUPPORTED, Verifier
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
+from tests.occurrence_checks import assert_sound
 
 PAPER = {  # Section 7.2.2, eq. (smt result)
     "a3": [("s3", 1, 7), ("a3p", 2, 13), ("s3star", 8, 14)],
@@ -86,6 +88,24 @@ def recheck(theory, problem, verdict, deadline=None):
     assert monitor.holds(psi)[0]
     assert holds(psi, terms, 0)
     assert sched.makespan <= d
+    assert_sound(_checker(theory), [sched])
+
+
+_CHECKERS: dict[int, object] = {}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _close_checkers():
+    yield
+    for _, checker in _CHECKERS.values():
+        checker.close()
+    _CHECKERS.clear()
+
+
+def _checker(theory):
+    if id(theory) not in _CHECKERS:
+        _CHECKERS[id(theory)] = (theory, checker_for(theory))
+    return _CHECKERS[id(theory)][1]
 
 
 def test_paper_schedule_rechecked_by_monitor_and_simulator(table, paper_verdict):
@@ -103,6 +123,7 @@ def test_slow_plate_makes_a1_a4_a3_infeasible_naming_the_deadline(table):
     assert ("a4", 2) in v.nogood
     again = Verifier(slow, problem).verify([{"a3"}, {"a2"}, {"a1"}])
     assert again.feasible and again.schedule.makespan == 38
+    assert_sound(_checker(theory), [again.schedule])
 
 
 def test_every_minimal_candidate_rechecked(table):
@@ -127,15 +148,19 @@ def test_duration_bounds_and_fractions(table):
     ranged = with_durations(theory, {"a3": (2, 5)})
     v = Verifier(ranged, problem).verify([{"a3"}, {"a2"}, {"a1"}])
     assert v.feasible and v.schedule.makespan == 32  # a3 takes its minimum, 2
+    assert_sound(_checker(theory), [v.schedule])
     half = with_durations(theory, {a: (2.5, 2.5) for a in theory.actions})
     v = Verifier(half, problem).verify([{"a3"}, {"a2"}, {"a1"}])
     assert v.feasible and float(v.schedule.makespan) == pytest.approx(23)
+    assert_sound(_checker(theory), [v.schedule])
 
 
 def test_deadline_override_and_no_deadline(table):
     theory, problem = table
     assert not Verifier(theory, problem, deadline=37).verify([{"a3"}, {"a2"}, {"a1"}]).feasible
-    assert Verifier(theory, problem, deadline=38).verify([{"a3"}, {"a2"}, {"a1"}]).feasible
+    v = Verifier(theory, problem, deadline=38).verify([{"a3"}, {"a2"}, {"a1"}])
+    assert v.feasible
+    assert_sound(_checker(theory), [v.schedule])
     with pytest.raises(GstlError, match="negative"):
         Verifier(theory, problem, deadline=-1)
 
@@ -145,6 +170,7 @@ def test_task_formula(table):
     task = parse("<>_[0,40] (s1star & s3star) & []_[0,5] !s2star")
     v = Verifier(theory, problem, task=task).verify([{"a3"}, {"a2"}, {"a1"}])
     assert v.feasible
+    assert_sound(_checker(theory), [v.schedule])
     with pytest.raises(GstlError, match="unknown term"):
         Verifier(theory, problem, task=parse("<>_[0,40] (s1star & nothere)"))
 
@@ -154,6 +180,7 @@ def test_solvers_by_name(table):
     for sat in ("minisat22", "glucose4"):
         v = Verifier(theory, problem, sat_solver=sat).verify([{"a3"}, {"a2"}, {"a1"}])
         assert v.feasible and v.schedule.makespan == 38
+        assert_sound(_checker(theory), [v.schedule])
     with pytest.raises(GstlError, match="available: z3"):
         Verifier(theory, problem, smt_solver="nosuch")
     with pytest.raises(GstlError, match="cadical153"):
@@ -171,6 +198,7 @@ def test_two_hands_work_in_parallel():
     assert starts["a1_left"] == starts["a3_right"] == 2  # both hands at once
     assert v.schedule.makespan < 38
     assert hand_chain_ok(v.schedule, v.schedule.term_signals()) == []
+    assert_sound(_checker(theory), [v.schedule])
 
 
 # ---------------------------------------------------------------- the pieces, against references

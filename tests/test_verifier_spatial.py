@@ -9,19 +9,18 @@ from hypothesis import strategies as st
 
 from gstl.logic import parse
 from gstl.planning.loop import Planner
-from gstl.planning.spatial import SpatialChecker
+from gstl.planning.spatial import SpatialChecker, checker_for
 from gstl.planning.theory import load
 from gstl.planning.verifier import SPATIAL, Verifier
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
+from tests.occurrence_checks import assert_sound
 
 OBJECTS = ("cup", "fork", "plate")
 
 
 def test_table_terms(table_setting):
     theory, _ = load(table_setting / "domain.lp", table_setting / "problem.lp")
-    from gstl.planning.spatial import checker_for
-
     checker = checker_for(theory)
     assert checker.objects == ("cup", "fork", "hand", "plate", "spoon")
     assert checker.check_terms(["s1", "s2", "s3"]) == (True, ())
@@ -96,3 +95,4 @@ def test_temporal_passes_spatial_fails_and_the_loop_moves_on(tmp_path):
     assert [p["action"] for p in result.plan] == ["prep", "good"]
     assert result.candidates_tried == 2
     assert result.verdicts[0].status == SPATIAL
+    assert_sound(checker_for(theory), [result.schedule])

@@ -2,6 +2,15 @@
 % Terms s1..s4 describe the unset table, s1star..s3star the set one; a1p..a4p are the hand terms.
 % Side effects follow Section 7.2.1: moving the cup (a1) also ends "fork left of cup" (s2) and
 % starts "fork left of empty" (s4); moving the fork (a2) ends "spoon left of fork" (s3).
+%
+% s4 is only true in one context: the fork stood next to the cup alone (s2), as in approach B
+% (a1 first). In a3,a2,a1 the fork already stands left of the plate (s2star) when a1 runs, and
+% "fork left of plate" and "fork left of empty" have no common layout: the unconditional
+% add(a1, s4) is then wrong, an inconsistency of the paper's own domain. The schema has no
+% conditional effects, so the facts stay as the paper has them and the verifier reads side
+% effects by the frame axiom: a side effect that contradicts a term the action does not delete
+% (here s2star) is not added, and the plan's notes say so (gstl/planning/temporal.py). Main
+% effects (the effect window of the formula, s1star for a1) are never dropped this way.
 
 term(s1).      gstl(s1,     "C_E^2 (cup & N_E^back plate)").
 term(s2).      gstl(s2,     "C_E^2 (fork & N_E^left cup)").

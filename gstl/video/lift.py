@@ -14,8 +14,12 @@ MIN_POINTS = 5
 
 
 def _percentile_box(points: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    q = np.percentile(points, [lo, hi], axis=0)  # (2, 3)
-    return np.array([q[0, 0], q[1, 0], q[0, 1], q[1, 1], q[0, 2], q[1, 2]])
+    """Nearest-rank percentiles per axis (one partition for both ends)."""
+    n = len(points)
+    i = min(max(int(round(lo / 100 * (n - 1))), 0), n - 1)
+    j = min(max(int(round(hi / 100 * (n - 1))), 0), n - 1)
+    q = np.partition(points, [i, j] if i != j else [i], axis=0)
+    return np.array([q[i, 0], q[j, 0], q[i, 1], q[j, 1], q[i, 2], q[j, 2]])
 
 
 def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray, camera: Camera,
@@ -29,15 +33,18 @@ def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray,
     (pixels on one surface differ from their neighbours by a few millimetres).
     """
     h, w = mask.shape
-    vv, uu = np.mgrid[0:h, 0:w]
-    u = ((uu + x + 0.5) / scale).astype(np.int64)  # colour pixel
-    v = ((vv + y + 0.5) / scale).astype(np.int64)
-    np.clip(u, 0, camera.width - 1, out=u)
-    np.clip(v, 0, camera.height - 1, out=v)
+    cols = ((np.arange(w) + x + 0.5) / scale).astype(np.int64)  # colour pixels
+    rows = ((np.arange(h) + y + 0.5) / scale).astype(np.int64)
+    np.clip(cols, 0, camera.width - 1, out=cols)
+    np.clip(rows, 0, camera.height - 1, out=rows)
     step = max(camera.width // depth.shape[1], 1)  # depth may be 1/step of the colour size
-    du = np.minimum(u // step, depth.shape[1] - 1)
-    dv = np.minimum(v // step, depth.shape[0] - 1)
-    d = depth[dv, du].astype(np.float32) * np.float32(camera.depth_scale)
+    du = np.minimum(cols // step, depth.shape[1] - 1)
+    dv = np.minimum(rows // step, depth.shape[0] - 1)
+    if (du[-1] - du[0] == w - 1) and (dv[-1] - dv[0] == h - 1):  # one depth pixel per mask pixel
+        patch = depth[dv[0]:dv[-1] + 1, du[0]:du[-1] + 1]
+    else:
+        patch = depth[dv[:, None], du[None, :]]
+    d = patch.astype(np.float32) * np.float32(camera.depth_scale)
     valid = mask & (d > 0)
     if valid.sum() < MIN_POINTS:
         return None
@@ -49,7 +56,8 @@ def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray,
     keep = valid & (d <= nearest + jump) & (d >= farthest - jump)
     if keep.sum() < MIN_POINTS:
         keep = valid
-    points = camera.backproject(u[keep], v[keep], d[keep].astype(np.float64))
+    r, c = np.nonzero(keep)
+    points = camera.backproject(cols[c], rows[r], d[r, c].astype(np.float64))
     return _percentile_box(points, *percentiles)
 
 

@@ -91,14 +91,16 @@ class Amodal:
     visible part's box then *meets* the hand's instead of lying under it. An object's metric
     size does not change with the view, so each track remembers its usual size (a high
     percentile over its history); in a frame where its 2D box touches another instance and an
-    axis came out shorter by more than the tolerance δ, that axis is extended to the usual size on the occluder's side.
+    axis came out shorter by more than the tolerance δ, that axis is extended to the usual size
+    on the occluder's side.
     """
 
-    def __init__(self, tolerance: float = 0.01, margin: int = 2, keep: int = 600) -> None:
+    def __init__(self, tolerance: float = 0.01, margin: int = 2, every: int = 10) -> None:
         self.tolerance = tolerance
         self.margin = margin
-        self.keep = keep
+        self.every = every  # frames between updates of the usual size
         self.history: dict[str, list[np.ndarray]] = {}
+        self.usual: dict[str, np.ndarray] = {}
 
     def complete(self, instances: list, boxes: dict[str, np.ndarray]) -> None:
         m = self.margin
@@ -109,10 +111,11 @@ class Amodal:
             size = box[1::2] - box[::2]
             past = self.history.setdefault(inst.id, [])
             past.append(size)
-            del past[:-self.keep]
             if len(past) < 5:
                 continue
-            usual = np.percentile(np.asarray(past), 90, axis=0)
+            if inst.id not in self.usual or len(past) % self.every == 0:
+                self.usual[inst.id] = np.percentile(np.asarray(past[-600:]), 90, axis=0)
+            usual = self.usual[inst.id]
             short = size < usual - self.tolerance
             if not short.any():
                 continue
