@@ -237,7 +237,8 @@ def plan_lines(run: DemoRun) -> list[str]:
     for step in result.plan:
         name = step["action"]
         paper = f"  = paper's {legend[name]}" if name in legend else ""
-        lines.append(f"  {float(step['start']):5g} – {float(step['end']):<5g} s  {name}{paper}")
+        span = f"{float(step['start']):g}–{float(step['end']):g} s"
+        lines.append(f"  {span:>10}  {name}{paper}")
     names = [legend.get(s["action"], s["action"]) for s in result.plan]
     lines.append("in the paper's names: " + ", ".join(names))
     return lines

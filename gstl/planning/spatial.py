@@ -106,6 +106,7 @@ class SpatialChecker:
         self.solver = Solver(name=solver, bootstrap_with=self.clauses)
         self.clauses = []
         self.literal: dict[str, int | bool | None] = {}
+        self._known: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
         self.unchecked: set[str] = set()
 
     # ------------------------------------------------------------------ variables
@@ -246,6 +247,12 @@ class SpatialChecker:
 
     def check_terms(self, names: Sequence[str]) -> tuple[bool, tuple[str, ...]]:
         """Can all these terms hold at once? (ok, conflicting terms)."""
+        key = frozenset(names)
+        if key not in self._known:
+            self._known[key] = self._check_terms(names)
+        return self._known[key]
+
+    def _check_terms(self, names: Sequence[str]) -> tuple[bool, tuple[str, ...]]:
         lits: dict[int, str] = {}
         for name in names:
             lit = self.term_literal(name)
@@ -265,15 +272,14 @@ class SpatialChecker:
         events = sorted({r.lo for r in reqs}
                         | {r.hi + 1 for r in reqs if r.hi is not None})
         stretches: list[Stretch] = []
-        seen: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
+        spans = []
         for i, t in enumerate(events):
             end = events[i + 1] - 1 if i + 1 < len(events) else None
             active = [r for r in reqs if r.lo <= t and (r.hi is None or t <= r.hi)]
-            key = frozenset(r.term for r in active)
-            if not key:
-                continue
-            if key not in seen:
-                seen[key] = self.check_terms(sorted(key))
+            if active:
+                spans.append((t, end, active, frozenset(r.term for r in active)))
+        seen = self._verdicts({key for *_, key in spans})
+        for t, end, active, key in spans:
             ok, conflict = seen[key]
             stretches.append(Stretch(t, end, tuple(sorted(key)), ok, conflict))
             if not ok:
@@ -285,6 +291,21 @@ class SpatialChecker:
                 return SpatialOutcome(False, stretches, conflict, (t, end), [reason], refs,
                                       tuple(sorted(self.unchecked)))
         return SpatialOutcome(True, stretches, unchecked=tuple(sorted(self.unchecked)))
+
+    def _verdicts(self, keys: Iterable[frozenset[str]]
+                  ) -> dict[frozenset[str], tuple[bool, tuple[str, ...]]]:
+        """check_terms for each set; a subset of a satisfiable set is satisfiable unsolved, so
+        the largest sets go first."""
+        out: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
+        sat: list[frozenset[str]] = []
+        for key in sorted(keys, key=lambda k: (-len(k), sorted(k))):
+            if any(key <= big for big in sat):
+                out[key] = (True, ())
+                continue
+            out[key] = self.check_terms(sorted(key))
+            if out[key][0]:
+                sat.append(key)
+        return out
 
     def close(self) -> None:
         self.solver.delete()
