@@ -20,7 +20,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "fluents, durative actions, quantified or disjunctive conditions and derived\n"
             "predicates are refused). Each ground atom becomes a term (on a b -> on_a_b), each\n"
             "ground action an action; pddl_atom/2 and pddl_action/2 facts map names back.\n\n"
-            "Example: gstl import-pddl blocks/domain.pddl blocks/task01.pddl -o facts.lp"),
+            "Example: gstl import-pddl blocks/domain.pddl blocks/task01.pddl -o facts.lp\n"
+            "Example: gstl import-pddl gripper/domain.pddl gripper/task01.pddl -o domain.lp"
+            " --problem-out problem.lp && gstl propose domain.lp problem.lp --sequential"),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("domain", help="PDDL domain file")

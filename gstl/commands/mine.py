@@ -62,6 +62,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help=f"bridge gaps up to this long (default {DEFAULT_MAX_GAP})")
     parser.add_argument("--agent", action="append", metavar="TYPE",
                         help="agent type (repeatable; default: hand and body_part's children)")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="demonstrations mined in parallel (default 1)")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="mine the demonstrations on a Dask cluster (needs gstl[dask])")
     parser.set_defaults(func=run)
 
 
@@ -78,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
                         min_support=args.min_support,
                         agents=frozenset(args.agent) if args.agent else None)
     result = mine(tables, ontology, fps=fps, names=demo_names([str(p) for p in args.frames]),
-                  settings=settings)
+                  settings=settings, jobs=args.jobs, scheduler=args.scheduler)
     if not result.actions:
         raise GstlError("no action found in the demonstrations (no hand term overlaps a scene "
                         "term ending and one beginning; check --eps, --tol and the agent types)",

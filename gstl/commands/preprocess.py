@@ -52,7 +52,14 @@ def register(subparsers) -> None:
     parser.add_argument("--overlay", metavar="PATH",
                         help="video with boxes and labels drawn (a folder with several videos)")
     parser.add_argument("--jobs", type=int, default=1, help="videos processed in parallel")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="process the videos on a Dask cluster (needs gstl[dask])")
     parser.set_defaults(func=run)
+
+
+def _one_call(call: tuple):
+    """One picklable argument, as :func:`gstl.parallel.run_all` passes it."""
+    return _one(*call)
 
 
 def _one(video: str, depth: str | None, profile_path: str, camera_path: str | None,
@@ -118,17 +125,9 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError("two videos have the same name; their frame tables would collide")
     calls = [(v, d, args.profile, args.camera, args.no_depth_2d, o, progress and not several)
              for v, d, _, o in jobs]
-    if args.jobs > 1 and several:
-        from concurrent.futures import ProcessPoolExecutor
+    from gstl.parallel import run_all
 
-        from tqdm import tqdm
-
-        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-            futures = [pool.submit(_one, *call) for call in calls]
-            results = [f.result() for f in tqdm(futures, desc="videos", unit="video",
-                                                disable=not progress)]
-    else:
-        results = [_one(*call) for call in calls]
+    results = run_all(_one_call, calls, jobs=args.jobs, scheduler=args.scheduler)
     for _, _, error in results:
         if error:
             raise GstlError(error)

@@ -427,9 +427,22 @@ def _num(value: Fraction | int) -> str:
     return str(value) if isinstance(value, int) else f'"{float(value)}"'
 
 
+def _mine_demo_job(job: tuple) -> DemoMining:
+    """Module-level, so local processes and Dask workers can run it."""
+    table, ontology, name, rate, settings, sizes = job
+    return mine_demo(table, ontology, name=name, fps=rate, settings=settings, sizes=sizes)
+
+
 def mine(tables: Sequence[FrameTable], ontology: Ontology, *, fps: Sequence[float] | None = None,
-         names: Sequence[str] | None = None, settings: Settings = Settings()) -> MiningResult:
-    """Algorithm 1 over several demonstrations, then generalisation (the whole pipeline)."""
+         names: Sequence[str] | None = None, settings: Settings = Settings(), jobs: int = 1,
+         scheduler: str | None = None) -> MiningResult:
+    """Algorithm 1 over several demonstrations, then generalisation (the whole pipeline).
+
+    Each demonstration is mined on its own (in parallel with ``jobs`` or on a Dask
+    ``scheduler``); generalisation then reads them in input order, so the result is the serial
+    one."""
+    from gstl.parallel import run_all
+
     if not tables:
         raise GstlError("no frame tables to mine")
     check_filter(settings.min_run, settings.max_gap)
@@ -441,8 +454,9 @@ def mine(tables: Sequence[FrameTable], ontology: Ontology, *, fps: Sequence[floa
             raise GstlError(f"fps must be a positive number, found {rate}", file=table.source)
     names = list(names) if names is not None else demo_names([t.source for t in tables])
     sizes = object_sizes(tables)
-    demos = [mine_demo(t, ontology, name=n, fps=r, settings=settings, sizes=sizes)
-             for t, n, r in zip(tables, names, fps, strict=True)]
+    work = [(t, ontology, n, r, settings, sizes)
+            for t, n, r in zip(tables, names, fps, strict=True)]
+    demos = run_all(_mine_demo_job, work, jobs=jobs, scheduler=scheduler)
     return generalise(demos, settings, sizes, single_instance_types(tables))
 
 

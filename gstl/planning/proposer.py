@@ -416,8 +416,10 @@ class _Search:
         when = (f"when the graph levels off at level {self.level_off_at}"
                 if self.level_off_at is not None
                 else f"by the maximum horizon {self.p.max_horizon}")
+        top = max((k for _, k in self._facts_of("term_at", 2)), default=0)
+        present = {t for t, k in self._facts_of("term_at", 2) if k == top}
         out = [f"goal {g} never appears ({when})"
-               for (g, level) in sorted(self._facts_of("goal_missing", 2)) if level == h]
+               for g in sorted(self.p.problem.goal) if g not in present]
         out += [f"goals {a} and {b} are still mutex {when}"
                 for (a, b, level) in sorted(self._facts_of("goal_mutex", 3)) if level == h]
         return out or [f"no plan {when}"]

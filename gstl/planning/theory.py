@@ -120,12 +120,12 @@ def load_facts(paths: Iterable[str | os.PathLike[str]], *,
             _check_facts_only(path)
         try:
             ctl.load(str(path))
-        except RuntimeError:
-            raise clingo_error(messages, f"{path}: cannot parse") from None
+        except RuntimeError as error:
+            raise clingo_error([*messages, str(error)], f"{path}: cannot parse") from None
     try:
         ctl.ground([("base", [])])
-    except RuntimeError:
-        raise clingo_error(messages, "grounding failed") from None
+    except RuntimeError as error:
+        raise clingo_error([*messages, str(error)], "grounding failed") from None
     return [sa.symbol for sa in ctl.symbolic_atoms if sa.is_fact]
 
 

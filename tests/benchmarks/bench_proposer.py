@@ -25,10 +25,18 @@ from gstl.planning.simulator import simulate  # noqa: E402
 from tests.benchmarks.chain import chain_task  # noqa: E402
 
 
-def timed(fn):
+def timed(fn, *args, **kwargs):
     start = time.perf_counter()
-    value = fn()
+    value = fn(*args, **kwargs)
     return value, time.perf_counter() - start
+
+
+def first_plan(theory, problem, horizon, mode):
+    return Proposer(theory, problem, max_horizon=horizon, mode=mode).first()
+
+
+def every_minimal(theory, problem, horizon, mode):
+    return Proposer(theory, problem, max_horizon=horizon, mode=mode).all_minimal()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -49,9 +57,8 @@ def main(argv: list[str] | None = None) -> int:
     for n in range(args.min_n, args.max_n + 1):
         theory, problem = chain_task(n, args.hands)
         horizon = n + 2
-        first, t_first = timed(lambda: Proposer(theory, problem, max_horizon=horizon).first())
-        first_rg, t_first_rg = timed(
-            lambda: Proposer(theory, problem, max_horizon=horizon, mode="regrounding").first())
+        first, t_first = timed(first_plan, theory, problem, horizon, "multishot")
+        first_rg, t_first_rg = timed(first_plan, theory, problem, horizon, "regrounding")
         assert first is not None and simulate(theory, problem, first.steps).valid
         assert first_rg is not None and first_rg.horizon == first.horizon
         ratios_first.append(t_first_rg / t_first)
@@ -60,10 +67,8 @@ def main(argv: list[str] | None = None) -> int:
         row = f"{n:>3} {first.horizon:>3} {t_first:8.3f} {t_first_rg:9.3f} " \
               f"{t_first_rg / t_first:6.2f} "
         if n <= args.all_up_to:
-            every, t_all = timed(lambda: Proposer(theory, problem,
-                                                  max_horizon=horizon).all_minimal())
-            every_rg, t_all_rg = timed(lambda: Proposer(
-                theory, problem, max_horizon=horizon, mode="regrounding").all_minimal())
+            every, t_all = timed(every_minimal, theory, problem, horizon, "multishot")
+            every_rg, t_all_rg = timed(every_minimal, theory, problem, horizon, "regrounding")
             assert every == every_rg
             assert all(simulate(theory, problem, c.steps).valid for c in every)
             ratios_all.append(t_all_rg / t_all)
@@ -71,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             row += f"{'-':>8} {'-':>8} {'-':>6} {'-':>7} "
         if bfs_on:
-            h, t_bfs = timed(lambda: minimal_horizon(theory, problem, max_horizon=horizon))
+            h, t_bfs = timed(minimal_horizon, theory, problem, max_horizon=horizon)
             assert h == first.horizon, (h, first.horizon)
             row += f"{t_bfs:8.3f} {h:>6}"
             bfs_on = t_bfs < args.bfs_budget
