@@ -56,8 +56,8 @@ def _write(tmp_path, text, name="d.lp"):
         ("term(s).\naction(a).\npre(a, t).\n", "undeclared term t"),
         ("term(s).\npre(a, s).\n", "undeclared action a"),
         ("term(s).\naction(a).\n", "no preconditions and no effects"),
-        ('term(s).\naction(a).\npre(a,s).\nduration(a, "x", 1).\n', "expected a number"),
-        ("term(s).\naction(a).\npre(a,s).\nduration(a, 5, 2).\n", "min <= max"),
+        ('term(s).\naction(a).\npre(a,s).\nduration(a, "x", 1).\n', "must be a number"),
+        ("term(s).\naction(a).\npre(a,s).\nduration(a, 5, 2).\n", "above max"),
         ("term(s).\ngoal(s).\ndeadline(-1).\n", "must not be negative"),
     ],
 )

@@ -8,8 +8,6 @@ import sys
 from fractions import Fraction
 from pathlib import Path
 
-import clingo
-
 from gstl.errors import GstlError
 
 DESCRIPTION = """\
@@ -67,31 +65,9 @@ def parse_number(text: str, what: str, file: str | None = None) -> int | Fractio
     return int(value) if value.denominator == 1 else value
 
 
-def read_durations(path: str, trust: bool = False) -> dict[str, tuple]:
-    """``duration(A, Min, Max).`` (or ``duration(A, D).``) facts of a durations file."""
-    from gstl.planning.theory import load_facts
-
-    out: dict[str, tuple] = {}
-    for atom in load_facts([path], trust=trust):
-        if atom.name != "duration" or len(atom.arguments) not in (2, 3):
-            continue
-        name = str(atom.arguments[0])
-        values = []
-        for arg in atom.arguments[1:]:
-            text = arg.string if arg.type == clingo.SymbolType.String else str(arg)
-            values.append(parse_number(text, f"duration of {name}", path))
-        lo, hi = values[0], values[-1]
-        if hi < lo:
-            raise GstlError(f"duration of {name}: min {lo} is above max {hi}", file=path)
-        out[name] = (lo, hi)
-    if not out:
-        raise GstlError("no duration(A, Min, Max) facts found", file=path)
-    return out
-
-
 def run(args: argparse.Namespace) -> int:
     from gstl.planning.loop import Planner
-    from gstl.planning.theory import load
+    from gstl.planning.theory import load, load_durations
 
     if args.max_horizon < 0:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
@@ -99,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     if args.gantt and Path(args.gantt).suffix.lower() not in (".png", ".svg", ".pdf"):
         raise GstlError("--gantt needs a .png, .svg or .pdf file name", file=args.gantt)
     theory, problem = load(args.domain, args.problem, trust=args.trust)
-    durations = read_durations(args.durations, args.trust) if args.durations else None
+    durations = load_durations(args.durations, trust=args.trust) if args.durations else None
     task = None
     if args.task:
         from gstl.logic import parse

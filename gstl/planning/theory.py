@@ -169,7 +169,15 @@ def _number(sym: clingo.Symbol, what: str, source: str | None) -> Number:
             pass
         else:
             return int(value) if value.denominator == 1 else value
-    raise GstlError(f"{what}: expected a number, found {sym}", file=source)
+    raise GstlError(f"{what} must be a number, found {sym}", file=source)
+
+
+def _check_duration(name: str, lo: Number, hi: Number, source: str | None) -> None:
+    if lo < 0 or hi < 0:
+        raise GstlError(f"duration of {name} must not be negative, found ({lo}, {hi})",
+                        file=source)
+    if hi < lo:
+        raise GstlError(f"duration of {name}: min {lo} is above max {hi}", file=source)
 
 
 _DOMAIN = {"term": 1, "gstl": 2, "action": 1, "agent": 2, "hand_term": 2, "pre": 2, "add": 2,
@@ -228,9 +236,7 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
         elif pred == "duration":
             lo = _number(args[1], f"duration of {names[0]}", source)
             hi = _number(args[2], f"duration of {names[0]}", source)
-            if lo < 0 or hi < lo:
-                raise GstlError(f"duration of {names[0]} must satisfy 0 <= min <= max, "
-                                f"found ({lo}, {hi})", file=source)
+            _check_duration(names[0], lo, hi, source)
             act(names[0], f"duration({names[0]}, …)")["duration"] = (lo, hi)
         elif pred == "support":
             act(names[0], f"support({names[0]}, …)")["support"] = int(
@@ -336,19 +342,19 @@ def write_problem(problem: Problem, path: str | os.PathLike[str],
 
 def load_durations(path: str | os.PathLike[str], *, trust: bool = False,
                    ) -> dict[str, tuple[Number, Number]]:
-    """A durations file: ``duration(Action, Min, Max).`` facts only."""
+    """A durations file: ``duration(Action, Min, Max).`` or ``duration(Action, D).`` facts."""
     out: dict[str, tuple[Number, Number]] = {}
     for atom in load_facts([path], trust=trust):
-        if atom.name != "duration" or len(atom.arguments) != 3:
+        if atom.name != "duration" or len(atom.arguments) not in (2, 3):
             raise GstlError(f"a durations file holds duration(Action, Min, Max) facts only; "
                             f"found {atom}", file=path)
         name = _name(atom.arguments[0])
         lo = _number(atom.arguments[1], f"duration of {name}", str(path))
-        hi = _number(atom.arguments[2], f"duration of {name}", str(path))
-        if lo < 0 or hi < lo:
-            raise GstlError(
-                f"duration of {name} must satisfy 0 <= min <= max, found ({lo}, {hi})", file=path)
+        hi = _number(atom.arguments[-1], f"duration of {name}", str(path))
+        _check_duration(name, lo, hi, str(path))
         out[name] = (lo, hi)
+    if not out:
+        raise GstlError("no duration(A, Min, Max) facts found", file=path)
     return out
 
 
