@@ -270,21 +270,27 @@ def test_cli_bad_settings(tmp_path, capsys):
     assert "frame 999" in capsys.readouterr().err
 
 
-def test_table_setting_demos_if_bundled(tmp_path):
-    """The six rendered demonstrations (perception), once bundled, with their ground truth."""
+def test_table_setting_demos_bundled():
+    """The six rendered demonstrations with their ground truth: the paper's a1..a4, a2 from
+    the first approach (spoon, fork, cup) only and a4 from the second (cup, plate, spoon)."""
     folder = ROOT / "data" / "table_setting"
-    truth = sorted(folder.glob("*_truth.csv"))
-    if len(truth) < 2:
-        pytest.skip("data/table_setting has no bundled demonstrations yet")
+    truth = [folder / f"demo{k}_truth.csv" for k in range(1, 7)]
     tables = [read_frame_table(p) for p in truth]
     fps = [read_fps(p) for p in truth]
     assert None not in fps
     result = mine(tables, ONTOLOGY, fps=fps)
-    assert {"a1", "a3"} <= set(result.legend.values())
-    if len(truth) >= 6:
-        assert set(result.legend.values()) == {"a1", "a2", "a3", "a4"}
+    assert set(result.legend.values()) == {"a1", "a2", "a3", "a4"}
+    demos_of = {}
+    for action in result.actions:
+        if action.paper:
+            demos_of.setdefault(action.paper, set()).update(action.demos)
+    assert demos_of["a2"] == {"demo1_truth", "demo2_truth", "demo3_truth"}
+    assert demos_of["a4"] == {"demo4_truth", "demo5_truth", "demo6_truth"}
+    assert demos_of["a3"] == {f"demo{k}_truth" for k in range(1, 7)}
     for demo in result.demos:
         assert all(s.ok for s in replay(result, demo)), demo.name
+    again = mine(tables, ONTOLOGY, fps=fps)
+    assert theory_to_facts(again.theory) == theory_to_facts(result.theory)
 
 
 def test_write_frame_table_round_trip_keeps_mining(tables, tmp_path, result):
