@@ -29,8 +29,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "plan", help="plan and verify: timed schedule with pySMT, layout with PySAT",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("domain", metavar="DOMAIN.lp", help="domain theory facts")
-    parser.add_argument("problem", metavar="PROBLEM.lp",
-                        help="problem facts (init, goal, deadline)")
+    parser.add_argument("problem", metavar="PROBLEM.lp", nargs="?",
+                        help="problem facts (init, goal, deadline); optional when DOMAIN.lp "
+                             "holds them too")
     parser.add_argument("--deadline", metavar="T", help="deadline (overrides deadline/1)")
     parser.add_argument("--durations", metavar="FILE",
                         help="duration(A, Min, Max) facts overriding the domain's")

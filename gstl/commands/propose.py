@@ -25,7 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "propose", help="propose candidate plans (planning graph + backward extraction)",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("domain", metavar="DOMAIN.lp", help="domain theory facts")
-    parser.add_argument("problem", metavar="PROBLEM.lp", help="problem facts (init, goal)")
+    parser.add_argument("problem", metavar="PROBLEM.lp", nargs="?",
+                        help="problem facts (init, goal); optional when DOMAIN.lp holds them "
+                             "too, as `gstl import-pddl -o` writes")
     parser.add_argument("--max-horizon", type=int, default=20, metavar="N",
                         help="give up after N action levels (default 20)")
     parser.add_argument("--all", action="store_true",

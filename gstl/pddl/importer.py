@@ -98,7 +98,11 @@ class GroundTask:
 
 
 def _quiet_environment() -> None:
-    import unified_planning.shortcuts as up
+    try:
+        import unified_planning.shortcuts as up
+    except ImportError:
+        raise GstlError("the PDDL bridge needs unified-planning and up-fast-downward "
+                        "(pip install 'gstl[pddl]')") from None
 
     up.get_environment().credits_stream = None
 
@@ -134,6 +138,7 @@ def _syntax_error(error: Exception, path: Path) -> GstlError:
 
 
 def _parse(domain_text: str, task_text: str | None):
+    _quiet_environment()
     from unified_planning.io import PDDLReader
 
     with warnings.catch_warnings():
