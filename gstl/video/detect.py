@@ -3,9 +3,9 @@ components, and tracking so that instance ids stay stable across frames.
 
 Two segmenters with identical output. :func:`segment_reference` is the straightforward pipeline,
 one full-image pass per colour. :func:`Segmenter` thresholds every colour at once: HSV ranges are
-boxes, so one 8-bit lookup per channel gives a bit per range and their AND a bit per type (one
-``cv2.LUT`` call for the three channels); the filters and components then run only on the padded
-bounding region of each type, which is small because objects are.
+boxes, so one 8-bit lookup per channel gives a bit per range and their AND a bit per type; the
+bounding region of every type comes from two OR-reductions of that label image, and the filters
+and components then run only on each type's padded region, which is small because objects are.
 """
 
 from __future__ import annotations
@@ -91,10 +91,11 @@ class Segmenter:
             for c in range(3):
                 inside = (values >= lo[c]) & (values <= hi[c])
                 lut[inside, 0, c] |= dtype(1 << bit)
-        self._lut = lut
-        if self._two_bytes:  # cv2.LUT wants 8-bit lookups: split into two 8-bit tables
-            self._luts = [(lut & 0xFF).astype(np.uint8), (lut >> 8).astype(np.uint8)]
-        type_lut = np.zeros((len(self._luts) if self._two_bytes else 1, 256), np.uint8)
+        # cv2.LUT on one channel is much faster than on three: one table per channel
+        self._luts = [[np.ascontiguousarray(((lut[:, 0, c] >> (8 * byte)) & 0xFF)
+                                            .astype(np.uint8)) for c in range(3)]
+                      for byte in range(2 if self._two_bytes else 1)]
+        type_lut = np.zeros((len(self._luts), 256), np.uint8)
         for bit, (t, _, _) in enumerate(ranges):
             byte, b = divmod(bit, 8)
             type_lut[byte, (np.arange(256) >> b) & 1 == 1] |= np.uint8(1 << t)
@@ -105,13 +106,13 @@ class Segmenter:
 
     def labels(self, hsv: np.ndarray) -> np.ndarray:
         """Bit t set where the pixel lies in one of type t's ranges."""
-        if not self._two_bytes:
-            h, s, v = cv2.split(cv2.LUT(hsv, self._lut))
-            return cv2.LUT(cv2.bitwise_and(cv2.bitwise_and(h, s), v), self._type_lut[0])
-        out = np.zeros(hsv.shape[:2], np.uint8)
-        for byte, lut in enumerate(self._luts):
-            h, s, v = cv2.split(cv2.LUT(hsv, lut))
-            out |= cv2.LUT(cv2.bitwise_and(cv2.bitwise_and(h, s), v), self._type_lut[byte])
+        h, s, v = cv2.split(hsv)
+        out = None
+        for (lh, ls, lv), type_lut in zip(self._luts, self._type_lut, strict=True):
+            inside = cv2.bitwise_and(cv2.bitwise_and(cv2.LUT(h, lh), cv2.LUT(s, ls)),
+                                     cv2.LUT(v, lv))
+            bits = cv2.LUT(inside, type_lut)
+            out = bits if out is None else cv2.bitwise_or(out, bits)
         return out
 
     def __call__(self, image: np.ndarray) -> list[Component]:
@@ -119,16 +120,19 @@ class Segmenter:
         hsv = cv2.cvtColor(_small(image, profile), cv2.COLOR_BGR2HSV)
         labels = self.labels(hsv)
         height, width = labels.shape
+        # the bounding box of every type at once: OR of the labels over rows and over columns
+        columns = np.bitwise_or.reduce(labels, axis=0)
+        rows = np.bitwise_or.reduce(labels, axis=1)
         out = []
+        p = self._pad
         for t, color in enumerate(profile.objects):
-            bit = cv2.bitwise_and(labels, 1 << t)
-            x, y, w, h = cv2.boundingRect(bit)
-            if w == 0:
+            xs = np.flatnonzero(columns & (1 << t))
+            if not len(xs):
                 continue
-            p = self._pad
-            x0, y0 = max(x - p, 0), max(y - p, 0)
-            x1, y1 = min(x + w + p, width), min(y + h + p, height)
-            roi = cv2.compare(bit[y0:y1, x0:x1], 0, cv2.CMP_GT)
+            ys = np.flatnonzero(rows & (1 << t))
+            x0, y0 = max(int(xs[0]) - p, 0), max(int(ys[0]) - p, 0)
+            x1, y1 = min(int(xs[-1]) + 1 + p, width), min(int(ys[-1]) + 1 + p, height)
+            roi = cv2.compare(cv2.bitwise_and(labels[y0:y1, x0:x1], 1 << t), 0, cv2.CMP_GT)
             out += _components(_filters(roi, profile), color.type, color.min_area, x0, y0)
         return out
 

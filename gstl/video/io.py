@@ -16,14 +16,21 @@ measurement:
 from __future__ import annotations
 
 import os
+import queue
 import re
+import threading
+import zipfile
+import zlib
 from collections.abc import Iterable, Iterator
 from pathlib import Path
+from typing import TypeVar
 
 import cv2
 import numpy as np
 
 from gstl.errors import GstlError, atomic_path
+
+T = TypeVar("T")
 
 IMAGE_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}
 
@@ -106,6 +113,50 @@ class ColorSource:
             yield image
 
 
+class _Member:
+    """One (frames, height, width) array inside an ``.npz``, read a frame at a time: the
+    decompression then runs as the frames are used (in :func:`prefetch`'s thread when there is
+    one; zlib releases the GIL) and the whole stack is never in memory."""
+
+    def __init__(self, path: Path, name: str) -> None:
+        self.path, self.name = path, name
+        with zipfile.ZipFile(path) as archive, archive.open(name) as stream:
+            self.shape, self.dtype = self._header(stream)
+
+    @staticmethod
+    def _header(stream) -> tuple[tuple[int, ...], np.dtype]:
+        version = np.lib.format.read_magic(stream)
+        if version == (1, 0):
+            shape, fortran, dtype = np.lib.format.read_array_header_1_0(stream)
+        elif version == (2, 0):
+            shape, fortran, dtype = np.lib.format.read_array_header_2_0(stream)
+        else:
+            raise ValueError(f"unsupported .npy version {version}")
+        if fortran or dtype.hasobject:
+            raise ValueError("expected a C-ordered numeric array")
+        return shape, dtype
+
+    def array(self) -> np.ndarray:
+        """The whole array (the 2D first frame)."""
+        with zipfile.ZipFile(self.path) as archive, archive.open(self.name) as stream:
+            self._header(stream)
+            data = stream.read()
+        return np.frombuffer(data, self.dtype).reshape(self.shape)
+
+    def frames(self) -> Iterator[np.ndarray]:
+        size = int(np.prod(self.shape[1:])) * self.dtype.itemsize
+        with zipfile.ZipFile(self.path) as archive, archive.open(self.name) as stream:
+            self._header(stream)
+            for _ in range(self.shape[0]):
+                data = stream.read(size)
+                if len(data) < size:
+                    raise EOFError("the array ends early")
+                yield np.frombuffer(data, self.dtype).reshape(self.shape[1:])
+
+
+_STREAM_ERRORS = (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error)
+
+
 class DepthSource:
     """A depth stack (see the module docstring); iteration yields uint16 (height, width)."""
 
@@ -113,8 +164,7 @@ class DepthSource:
         self.path = Path(path)
         self.name = str(path)
         self._stack: np.ndarray | None = None
-        self._first: np.ndarray | None = None
-        self._delta: np.ndarray | None = None
+        self._members: dict[str, _Member] = {}
         self.files: list[Path] = []
         if not self.path.exists():
             raise GstlError("no such depth file or folder", file=self.name)
@@ -129,34 +179,34 @@ class DepthSource:
             return
         try:
             if self.path.suffix == ".npy":
-                self._stack = np.load(self.path, allow_pickle=False)
+                self._stack = np.load(self.path, mmap_mode="r", allow_pickle=False)
             else:
-                with np.load(self.path, allow_pickle=False) as data:
-                    if "depth" in data:
-                        self._stack = data["depth"]
-                    elif "depth_first" in data and "depth_delta" in data:
-                        self._first = data["depth_first"]
-                        self._delta = data["depth_delta"]
-                    else:
-                        raise GstlError("depth .npz needs the array 'depth' (or 'depth_first' "
-                                        f"and 'depth_delta'); found {sorted(data.files)}",
-                                        file=self.name)
+                with zipfile.ZipFile(self.path) as archive:
+                    names = {n.removesuffix(".npy") for n in archive.namelist()}
+                keys = ["depth"] if "depth" in names else ["depth_first", "depth_delta"]
+                if not set(keys) <= names:
+                    raise GstlError("depth .npz needs the array 'depth' (or 'depth_first' "
+                                    f"and 'depth_delta'); found {sorted(names)}",
+                                    file=self.name)
+                self._members = {k: _Member(self.path, k + ".npy") for k in keys}
         except GstlError:
             raise
-        except (OSError, ValueError, EOFError) as error:
+        except _STREAM_ERRORS as error:
             raise GstlError(f"cannot read depth stack ({error})", file=self.name) from None
-        if self._stack is not None:
-            if self._stack.ndim != 3:
+        if self._stack is not None or "depth" in self._members:
+            shape = self._stack.shape if self._stack is not None else \
+                self._members["depth"].shape
+            if len(shape) != 3:
                 raise GstlError(f"depth stack must be (frames, height, width), found shape "
-                                f"{self._stack.shape}", file=self.name)
-            self.count, self.height, self.width = self._stack.shape
+                                f"{shape}", file=self.name)
+            self.count, self.height, self.width = shape
         else:
-            if self._first.ndim != 2 or self._delta.ndim != 3 or (
-                    self._delta.shape[1:] != self._first.shape):
+            first, delta = self._members["depth_first"].shape, self._members["depth_delta"].shape
+            if len(first) != 2 or len(delta) != 3 or delta[1:] != first:
                 raise GstlError("depth_first must be (height, width) and depth_delta "
                                 "(frames-1, height, width)", file=self.name)
-            self.height, self.width = self._first.shape
-            self.count = 1 + self._delta.shape[0]
+            self.height, self.width = first
+            self.count = 1 + delta[0]
 
     def _imread(self, file: Path, frame: int) -> np.ndarray:
         image = cv2.imread(str(file), cv2.IMREAD_UNCHANGED)
@@ -178,15 +228,76 @@ class DepthSource:
                     raise GstlError("depth image size differs from the first", file=str(file),
                                     frame=k)
                 yield image.astype(np.uint16, copy=False)
-        elif self._stack is not None:
+            return
+        frame = 0
+        try:
+            for image in self._stream():
+                frame += 1
+                yield image
+        except _STREAM_ERRORS as error:
+            raise GstlError(f"cannot read depth stack ({error})", file=self.name,
+                            frame=frame + 1) from None
+
+    def _stream(self) -> Iterator[np.ndarray]:
+        if self._stack is not None:
             for image in self._stack:
+                yield np.array(image, np.uint16)  # read now, not when first used
+        elif "depth" in self._members:
+            for image in self._members["depth"].frames():
                 yield image.astype(np.uint16, copy=False)
         else:
-            current = self._first.astype(np.uint16)
+            current = self._members["depth_first"].array().astype(np.uint16)
             yield current
-            for delta in self._delta:
+            for delta in self._members["depth_delta"].frames():
                 current = current + delta.astype(np.uint16, copy=False)  # wraps modulo 2**16
                 yield current
+
+
+def prefetch(frames: Iterable[T], ahead: int = 4) -> Iterator[T]:
+    """``frames``, produced by a background thread up to ``ahead`` items early: decoding (OpenCV,
+    zlib) releases the GIL, so it overlaps the caller's work on the frames. Errors reach the
+    caller at the frame where they happened; leaving the loop early stops the thread."""
+    items: queue.Queue = queue.Queue(ahead)
+    stop = threading.Event()
+    done = object()
+
+    def put(item) -> bool:
+        while not stop.is_set():
+            try:
+                items.put(item, timeout=0.1)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def produce() -> None:
+        iterator = iter(frames)
+        try:
+            for item in iterator:
+                if not put((item, None)):
+                    return
+        except BaseException as error:  # re-raised in the caller's thread
+            put((done, error))
+            return
+        finally:
+            close = getattr(iterator, "close", None)
+            if close is not None:
+                close()  # release the video or file now, in this thread
+        put((done, None))
+
+    thread = threading.Thread(target=produce, name="gstl-prefetch", daemon=True)
+    thread.start()
+    try:
+        while True:
+            item, error = items.get()
+            if item is done:
+                if error is not None:
+                    raise error
+                return
+            yield item
+    finally:
+        stop.set()
+        thread.join()
 
 
 def check_aligned(color: ColorSource, depth: DepthSource) -> None:

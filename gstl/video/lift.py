@@ -14,12 +14,55 @@ MIN_POINTS = 5
 
 
 def _percentile_box(points: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    """Nearest-rank percentiles per axis (one partition for both ends)."""
-    n = len(points)
+    """Nearest-rank percentiles per axis of points ``(3, n)``. A full sort: NumPy's vectorised
+    sort is about twice as fast as a two-sided partition at these sizes (hundreds to thousands)."""
+    n = points.shape[1]
     i = min(max(int(round(lo / 100 * (n - 1))), 0), n - 1)
     j = min(max(int(round(hi / 100 * (n - 1))), 0), n - 1)
-    q = np.partition(points, [i, j] if i != j else [i], axis=0)
-    return np.array([q[i, 0], q[j, 0], q[i, 1], q[j, 1], q[i, 2], q[j, 2]])
+    return np.sort(points, axis=1)[:, [i, j]].ravel()
+
+
+def rays(camera: Camera, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """World direction per pixel ``(3, ...)``, scaled so that a point at camera depth ``z`` is
+    ``position + z * ray``: back-projection becomes one multiply-add per point."""
+    u, v = np.broadcast_arrays(np.asarray(u, float), np.asarray(v, float))
+    cam = np.stack([(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, np.ones_like(u)])
+    return np.tensordot(camera.R, cam, axes=1)
+
+
+_KERNEL = np.ones((3, 3), np.uint8)
+_INF = np.float32(np.inf)
+
+
+def _lift(d: np.ndarray, mask: np.ndarray, ray: np.ndarray, origin: np.ndarray,
+          percentiles: tuple[float, float], jump: float) -> np.ndarray | None:
+    """The box of the mask's depth ``d`` (metres, float32; 0 = none) along ``ray (3, h, w)``
+    from ``origin (3, 1, 1)``."""
+    valid = mask & (d > 0)
+    if np.count_nonzero(valid) < MIN_POINTS:
+        return None
+    nearest = cv2.erode(np.where(valid, d, _INF), _KERNEL, borderType=cv2.BORDER_CONSTANT,
+                        borderValue=float("inf"))
+    farthest = cv2.dilate(np.where(valid, d, np.float32(0)), _KERNEL,
+                          borderType=cv2.BORDER_CONSTANT, borderValue=0.0)
+    nearest += jump
+    farthest -= jump
+    keep = (d <= nearest) & (d >= farthest)
+    keep &= valid
+    if np.count_nonzero(keep) < MIN_POINTS:
+        keep = valid
+    points = ray * d  # every pixel of the box, then the kept ones: faster than two gathers
+    points += origin
+    points = np.take(points.reshape(3, -1), np.flatnonzero(keep), axis=1)
+    return _percentile_box(points, *percentiles)
+
+
+def _grid(n: int, offset: int, scale: float, limit: int, step: int, size: int):
+    """Colour pixel (clipped to the image) and depth pixel of detection pixels
+    ``offset … offset + n - 1``."""
+    colour = ((np.arange(n) + offset + 0.5) / scale).astype(np.int64)
+    np.clip(colour, 0, limit - 1, out=colour)
+    return colour, np.minimum(colour // step, size - 1)
 
 
 def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray, camera: Camera,
@@ -33,32 +76,47 @@ def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray,
     (pixels on one surface differ from their neighbours by a few millimetres).
     """
     h, w = mask.shape
-    cols = ((np.arange(w) + x + 0.5) / scale).astype(np.int64)  # colour pixels
-    rows = ((np.arange(h) + y + 0.5) / scale).astype(np.int64)
-    np.clip(cols, 0, camera.width - 1, out=cols)
-    np.clip(rows, 0, camera.height - 1, out=rows)
     step = max(camera.width // depth.shape[1], 1)  # depth may be 1/step of the colour size
-    du = np.minimum(cols // step, depth.shape[1] - 1)
-    dv = np.minimum(rows // step, depth.shape[0] - 1)
+    cols, du = _grid(w, x, scale, camera.width, step, depth.shape[1])
+    rows, dv = _grid(h, y, scale, camera.height, step, depth.shape[0])
     if (du[-1] - du[0] == w - 1) and (dv[-1] - dv[0] == h - 1):  # one depth pixel per mask pixel
         patch = depth[dv[0]:dv[-1] + 1, du[0]:du[-1] + 1]
     else:
         patch = depth[dv[:, None], du[None, :]]
     d = patch.astype(np.float32) * np.float32(camera.depth_scale)
-    valid = mask & (d > 0)
-    if valid.sum() < MIN_POINTS:
-        return None
-    kernel = np.ones((3, 3), np.uint8)
-    nearest = cv2.erode(np.where(valid, d, np.float32(np.inf)), kernel,
-                        borderType=cv2.BORDER_CONSTANT, borderValue=float("inf"))
-    farthest = cv2.dilate(np.where(valid, d, np.float32(0)), kernel,
-                          borderType=cv2.BORDER_CONSTANT, borderValue=0.0)
-    keep = valid & (d <= nearest + jump) & (d >= farthest - jump)
-    if keep.sum() < MIN_POINTS:
-        keep = valid
-    r, c = np.nonzero(keep)
-    points = camera.backproject(cols[c], rows[r], d[r, c].astype(np.float64))
-    return _percentile_box(points, *percentiles)
+    return _lift(d, mask, rays(camera, cols[None, :], rows[:, None]), camera.C[:, None, None],
+                 percentiles, jump)
+
+
+class MaskLifter:
+    """:func:`lift_mask` for every instance of a video at one detection resolution, with the
+    rays of every detection pixel computed once and each depth frame converted to metres once
+    (the same numbers as :func:`lift_mask`)."""
+
+    def __init__(self, camera: Camera, scale: float, size: tuple[int, int],
+                 depth_size: tuple[int, int], percentiles: tuple[float, float],
+                 jump: float = 0.012) -> None:
+        width, height = size
+        step = max(camera.width // depth_size[0], 1)
+        cols, self._du = _grid(width, 0, scale, camera.width, step, depth_size[0])
+        rows, self._dv = _grid(height, 0, scale, camera.height, step, depth_size[1])
+        self._direct = (np.array_equal(self._du, np.arange(width))
+                        and np.array_equal(self._dv, np.arange(height)))
+        self._rays = rays(camera, cols[None, :], rows[:, None])
+        self._origin = camera.C[:, None, None]
+        self._scale = np.float32(camera.depth_scale)
+        self.percentiles, self.jump = percentiles, jump
+        self._d: np.ndarray | None = None
+
+    def frame(self, depth: np.ndarray) -> None:
+        """The depth frame the next calls lift with."""
+        grid = depth if self._direct else depth[self._dv[:, None], self._du[None, :]]
+        self._d = grid.astype(np.float32) * self._scale
+
+    def __call__(self, mask: np.ndarray, x: int, y: int) -> np.ndarray | None:
+        h, w = mask.shape
+        return _lift(self._d[y:y + h, x:x + w], mask, self._rays[:, y:y + h, x:x + w],
+                     self._origin, self.percentiles, self.jump)
 
 
 def lift_box(u0: int, v0: int, u1: int, v1: int, depth: np.ndarray, camera: Camera,
@@ -89,7 +147,7 @@ def lift_box(u0: int, v0: int, u1: int, v1: int, depth: np.ndarray, camera: Came
     near = z <= front + max_object_depth
     if near.sum() >= MIN_POINTS:
         points = points[near]
-    return _percentile_box(points, *percentiles)
+    return _percentile_box(points.T, *percentiles)
 
 
 def lift_mask_2d(mask: np.ndarray, x: int, y: int, scale: float, camera: Camera | None,

@@ -20,8 +20,8 @@ from gstl.errors import GstlError
 from gstl.frames import FrameTable, from_rows
 from gstl.video.camera import Camera
 from gstl.video.detect import Segmenter, Tracker
-from gstl.video.io import ColorSource, DepthSource, VideoWriter, check_aligned
-from gstl.video.lift import lift_box, lift_mask, lift_mask_2d
+from gstl.video.io import ColorSource, DepthSource, VideoWriter, check_aligned, prefetch
+from gstl.video.lift import MaskLifter, lift_box, lift_mask, lift_mask_2d
 from gstl.video.profile import Profile
 
 BOX_COLUMNS = ("frame", "object", "type", "u0", "v0", "u1", "v1")
@@ -140,6 +140,20 @@ class Amodal:
                     box[2 * a] = box[2 * a + 1] - usual[a]
 
 
+def _pairs(color: ColorSource, depth: DepthSource | None):
+    """Colour and depth frame ``k`` together (one decoding thread for both: fewer threads
+    competing for the GIL on a busy machine)."""
+    images = iter(color)
+    depths = iter(depth) if depth is not None else None
+    try:
+        for image in images:
+            yield image, next(depths) if depths is not None else None
+    finally:
+        images.close()
+        if depths is not None:
+            depths.close()
+
+
 def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str] | None,
                      profile: Profile, *, camera: Camera | None = None, two_d: bool = False,
                      overlay: str | os.PathLike[str] | None = None,
@@ -161,12 +175,17 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
                         f"sidecar {sidecar(video).name} (or pass --camera)", file=str(video))
     segment = Segmenter(profile)
     scale = profile.scale_for(color.width)
-    tracker = Tracker(profile.max_gap, round(color.width * scale))
+    size = (round(color.width * scale), round(color.height * scale))
+    tracker = Tracker(profile.max_gap, size[0])
+    lifter = None
+    if depth_source is not None:
+        lifter = MaskLifter(cam, scale, size, (depth_source.width, depth_source.height),
+                            profile.depth_percentiles, profile.depth_jump)
     rows: list[tuple] = []
     boxes2d: list[tuple] = []
     fps = color.fps or 15.0
     writer = VideoWriter(overlay, fps) if overlay else None
-    depth_iter = iter(depth_source) if depth_source is not None else None
+    frames = prefetch(_pairs(color, depth_source))
     amodal = Amodal(profile.delta)
     from tqdm import tqdm
 
@@ -175,16 +194,16 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
     try:
         if writer:
             writer.__enter__()
-        for k, image in enumerate(color, 1):
-            depth_image = next(depth_iter) if depth_iter is not None else None
+        for k, (image, depth_image) in enumerate(frames, 1):
             frame_boxes = []
             n_rows = len(rows)
             instances = tracker.update(k, segment(image))
             lifted = {}
+            if lifter is not None:
+                lifter.frame(depth_image)
             for inst in instances:
-                if depth_image is not None:
-                    box = lift_mask(inst.mask, inst.x, inst.y, scale, depth_image, cam,
-                                    profile.depth_percentiles, profile.depth_jump)
+                if lifter is not None:
+                    box = lifter(inst.mask, inst.x, inst.y)
                 else:
                     box = lift_mask_2d(inst.mask, inst.x, inst.y, scale, cam, color.width,
                                        color.height)
@@ -214,6 +233,7 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
         raise
     finally:
         bar.close()
+        frames.close()
     if writer:
         writer.__exit__(None, None, None)
     return Result(from_rows(rows, source=str(video)), boxes2d)
