@@ -8,6 +8,7 @@ import pytest
 from gstl.resources import encodings_dir
 
 PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "feedback")
+SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "sequential", "feedback")
 
 
 def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:
@@ -105,11 +106,35 @@ def test_extraction_at_horizon_two_and_three(table):
 
 
 def test_sequential_encoding_has_no_action_pairs(table):
-    phases = tuple("sequential" if p == "action_mutex" else p for p in PHASES)
-    ctl = ground(no_hand(table), 3, phases)
+    ctl = ground(no_hand(table), 3, SEQUENTIAL_PHASES)
     assert not facts(ctl, "action_mutex")
     found = models(ctl, 3)
     assert found and all(len({a.split(",")[1] for a in m}) == 3 for m in found)
+    # the same plans as backward extraction with one action per level
+    assert found == models(ground(table, 3), 3)
+
+
+def test_sequential_graph_is_computed_not_guessed(table):
+    ctl = ground(no_hand(table), 3, SEQUENTIAL_PHASES)
+    for name in ("term_at", "action_at", "term_mutex", "goals_ready"):
+        assert facts(ctl, name)         # facts() asserts each atom is a fact
+
+
+IDLE = """term(p). term(q). term(r). action(make_p). action(make_q). action(make_r).
+add(make_p, p). add(make_q, q). pre(make_r, p). add(make_r, r). del(make_r, p).
+init(q). goal(r)."""
+
+
+def test_any_plan_switches_relevance_off():
+    """At horizon 3 the only valid plans have an idle action (make_q re-adds q, or make_p
+    after make_r): relevant extraction finds none, any valid plan counts under any_plan."""
+    ctl = ground(IDLE, 3, SEQUENTIAL_PHASES)
+    assert models(ground(IDLE, 2, SEQUENTIAL_PHASES), 2) == [["do(make_p,1)", "do(make_r,2)"]]
+    assert models(ctl, 3) == []
+    ctl.assign_external(clingo.Function("any_plan"), True)
+    with ctl.solve(yield_=True) as handle:
+        plan = sorted(str(s) for s in handle.model().symbols(shown=True))
+    assert len(plan) == 3 and any(a.startswith("do(make_r,") for a in plan)
 
 
 def test_feedback_parts(table):

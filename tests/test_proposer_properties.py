@@ -6,8 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gstl.planning.proposer import Proposer
-from gstl.planning.reference import minimal_plans, prune
-from gstl.planning.simulator import simulate
+from gstl.planning.reference import executable_steps, minimal_plans, prune
+from gstl.planning.simulator import apply_step, simulate
 from gstl.planning.theory import Action, DomainTheory, Problem
 
 TERMS = ("p", "q", "r", "s", "u")
@@ -71,3 +71,38 @@ def test_forbidden_plans_never_return(task, feedback):
             break
     for cand in proposer.all_minimal():
         assert cand not in forbidden
+
+
+def relevant_plans(theory, problem, horizon):
+    """Every valid sequential plan of ``horizon`` steps without idle actions (the reference for
+    extraction beyond the minimal horizon)."""
+    out = set()
+
+    def extend(state, prefix):
+        if len(prefix) == horizon:
+            if problem.goal <= state and prune(theory, problem, prefix) == prefix:
+                out.add(prefix)
+            return
+        for step in executable_steps(theory, state, sequential=True):
+            extend(apply_step(theory, state, step), prefix + (step,))
+
+    extend(frozenset(problem.init), ())
+    return out
+
+
+@SETTINGS
+@given(tasks(max_actions=3))
+def test_sequential_candidates_at_every_horizon(task):
+    """Sequential candidates, minimal horizon and beyond, are exactly the valid plans without
+    idle actions (refutation with relevance off never skips a horizon that has one)."""
+    theory, problem = task
+    found = {}
+    for cand in Proposer(theory, problem, max_horizon=3, sequential=True).candidates():
+        found.setdefault(cand.horizon, set()).add(cand.steps)
+    first = min(found, default=None)
+    for h in range(4):
+        expected = relevant_plans(theory, problem, h)
+        if first is None or h < first:
+            assert not expected
+        else:
+            assert found.get(h, set()) == expected, h

@@ -2,9 +2,10 @@
 
 The logic lives in ``encodings/*.lp``; this driver only grounds, solves and adds program parts,
 in clingo's incremental style: ``base``, then ``step(t)`` and ``check(t)`` for t = 1, 2, ... with
-``#external query(t)`` switched on for the current horizon only. Feedback (a candidate to forbid,
-a partial nogood) becomes facts in a fresh part plus an instance of ``forbid(p, h)`` or
-``nogood(p)`` from ``feedback.lp``, so every later candidate respects it.
+``#external query(t)`` switched on for the current horizon only. In sequential mode, horizons
+below the first plan are first refuted with relevance off (``#external any_plan``). Feedback
+(a candidate to forbid, a partial nogood) becomes facts in a fresh part plus an instance of
+``forbid(p, h)`` or ``nogood(p)`` from ``feedback.lp``, so every later candidate respects it.
 
     p = Proposer(theory, problem)
     for cand in p.candidates():        # minimal horizon first, then larger ones
@@ -28,9 +29,11 @@ from gstl.errors import GstlError
 from gstl.planning.theory import DomainTheory, Problem, clingo_error, load
 from gstl.resources import encodings_dir
 
-#: The phases, in the order they are loaded; ``action_mutex`` is replaced by ``sequential``
-#: for sequential plans.
+#: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
+#: sequential plans, where ``sequential`` (a state-transition extraction) replaces
+#: ``action_mutex`` and ``extraction``.
 PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "feedback")
+SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "sequential", "feedback")
 
 
 @dataclass(frozen=True)
@@ -128,7 +131,8 @@ class Proposer:
     ``theory`` and ``problem`` may also be paths of fact files (read with ``theory.load``;
     ``trust`` lets them contain ``#script`` or outside ``#include``). ``extra_encodings`` are
     rule files loaded as they are (domain rules such as ``asp/table_setting/plate_first.lp``).
-    ``sequential=True`` allows one action per step. ``mode="regrounding"`` grounds from scratch
+    ``sequential=True`` allows one action per step (``encodings/sequential.lp``: a state-transition
+    extraction over the planning graph). ``mode="regrounding"`` grounds from scratch
     at every horizon (the baseline of the benchmark); the default is multi-shot.
     """
 
@@ -153,7 +157,7 @@ class Proposer:
         self.trust = trust
         self.mode = mode
         folder = Path(encodings) if encodings is not None else encodings_dir()
-        phases = [("sequential" if p == "action_mutex" and sequential else p) for p in PHASES]
+        phases = SEQUENTIAL_PHASES if sequential else PHASES
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
         for path in self.encodings + self.extra_encodings:
@@ -192,14 +196,14 @@ class Proposer:
         Feedback given while the generator is suspended holds for every later candidate."""
         search = self._last = _Search(self)
         for _ in search.horizons():
-            if search.goals_ready():
+            if search.goals_ready() and not search.refuted():
                 yield from search.enumerate()
 
     def all_minimal(self) -> list[Candidate]:
         """Every candidate at the minimal horizon (respecting the feedback given so far)."""
         search = self._last = _Search(self)
         for _ in search.horizons():
-            if search.goals_ready():
+            if search.goals_ready() and not search.refuted():
                 found = search.solve_all()
                 if found:
                     return sorted(found, key=_order)
@@ -212,7 +216,7 @@ class Proposer:
         """Why there is no plan, naming the terms; empty when a candidate exists."""
         search = self._last = _Search(self)
         for _ in search.horizons():
-            if search.goals_ready() and search.solve_one() is not None:
+            if search.goals_ready() and not search.refuted() and search.solve_one() is not None:
                 return []
         return search.reasons()
 
@@ -224,7 +228,8 @@ class Proposer:
             if horizon is not None:
                 if h == horizon:
                     break
-            elif search.goals_ready() and search.solve_one() is not None:
+            elif (search.goals_ready() and not search.refuted()
+                  and search.solve_one() is not None):
                 break
         return search.read_graph()
 
@@ -246,6 +251,7 @@ class _Search:
         self.level_off_at: int | None = None
         self.ready_from: int | None = None
         self.messages: list[str] = []
+        self.found = False          # a candidate was found at some horizon of this pass
 
     # ---- grounding
 
@@ -357,6 +363,21 @@ class _Search:
                 steps[sym.arguments[1].number - 1].add(_name(sym.arguments[0]))
         return Candidate(tuple(frozenset(s) for s in steps), self.horizon)
 
+    def refuted(self) -> bool:
+        """Sequential plans, before the first candidate: True when no valid plan at all has
+        this many steps (``any_plan`` switches relevance off, see ``sequential.lp``), so the
+        horizon is skipped without the slower relevant search."""
+        assert self.ctl is not None
+        if not self.p.sequential or self.found:
+            return False
+        self._sync_feedback()
+        any_plan = clingo.Function("any_plan")
+        self.ctl.assign_external(any_plan, True)
+        with self.ctl.solve(yield_=True) as handle:
+            refuted = handle.model() is None
+        self.ctl.assign_external(any_plan, False)
+        return refuted
+
     def enumerate(self) -> Iterator[Candidate]:
         """Every candidate of the current horizon; re-solves when feedback arrives."""
         assert self.ctl is not None
@@ -367,6 +388,7 @@ class _Search:
             with self.ctl.solve(yield_=True) as handle:
                 for model in handle:
                     cand = self._candidate(model)
+                    self.found = True
                     self.local.append((next(self.p._ids), cand))
                     yield cand
                     if self._feedback_count() != seen:
@@ -380,6 +402,7 @@ class _Search:
         self._sync_feedback()
         found: list[Candidate] = []
         self.ctl.solve(on_model=lambda m: found.append(self._candidate(m)))
+        self.found = self.found or bool(found)
         return found
 
     def solve_one(self) -> Candidate | None:
@@ -387,6 +410,7 @@ class _Search:
         self._sync_feedback()
         with self.ctl.solve(yield_=True) as handle:
             for model in handle:
+                self.found = True
                 return self._candidate(model)
         return None
 
