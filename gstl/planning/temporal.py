@@ -867,17 +867,20 @@ class _Smt:
 
     def __init__(self, enc: TemporalEncoder, groups: Sequence[Group], solver_name: str,
                  real: bool) -> None:
-        from pysmt.shortcuts import Solver, get_env
+        from pysmt.environment import Environment
         from pysmt.typing import BOOL, INT, REAL
 
         check_smt_solver(solver_name)
-        self.env = get_env()
+        # A private environment per check: the global one accumulates every formula the process
+        # ever built, and the solver's choices then depend on what ran before (test order).
+        self.env = Environment()
         self.mgr = self.env.formula_manager
         self.real = real
         typ = REAL if real else INT
         prefix = "r!" if real else "i!"  # one pySMT environment: one type per symbol name
         self.syms = {v: self.mgr.Symbol(prefix + v, typ) for v in sorted(enc.vars | {"makespan"})}
-        self.solver = Solver(name=solver_name, logic="QF_LRA" if real else "QF_LIA")
+        self.solver = self.env.factory.Solver(name=solver_name,
+                                              logic="QF_LRA" if real else "QF_LIA")
         self.solver_name = solver_name
         self.sels = []
         self.group_of = {}
