@@ -22,11 +22,12 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from worker import run_worker  # sibling module: benchmarks run as scripts
 
 BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ("blocks", "gripper", "logistics", "miconic")
@@ -94,17 +95,8 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> 
 def run(planner: str, domain: Path, task: Path, facts: Path, limit: float,
         max_horizon: int) -> dict:
     """One planner in a subprocess, killed at the limit."""
-    cmd = [sys.executable, __file__, "--worker", planner, str(domain), str(task), str(facts),
-           str(max_horizon)]
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=limit)
-    except subprocess.TimeoutExpired:
-        return {"status": "timeout"}
-    lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
-    if proc.returncode != 0 or not lines:
-        tail = (proc.stderr.strip().splitlines() or ["?"])[-1]
-        return {"status": "error", "error": tail[:120]}
-    return json.loads(lines[-1])
+    return run_worker(__file__, [planner, str(domain), str(task), str(facts), str(max_horizon)],
+                      limit)
 
 
 def import_task(domain: Path, task: Path, out: Path) -> tuple[float, int, int]:

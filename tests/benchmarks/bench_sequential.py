@@ -22,11 +22,12 @@ import argparse
 import json
 import math
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from worker import run_worker  # sibling module: benchmarks run as scripts
 
 BENCH = Path("/work/shared/benchmarks/pddl")
 DEFAULT = ["blocks:1-8", "gripper:1-3", "logistics:1-3", "miconic:1-6"]
@@ -82,16 +83,8 @@ def work(planner: str, facts: str, domain: str, task: str, encodings: str) -> di
 
 def run(planner: str, facts: Path, domain: Path, task: Path, encodings: Path,
         limit: float) -> dict:
-    cmd = [sys.executable, __file__, "--worker", planner, str(facts), str(domain), str(task),
-           str(encodings)]
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=limit)
-    except subprocess.TimeoutExpired:
-        return {"status": "timeout"}
-    lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
-    if proc.returncode != 0 or not lines:
-        return {"status": "error", "error": (proc.stderr.strip().splitlines() or ["?"])[-1]}
-    return json.loads(lines[-1])
+    return run_worker(__file__, [planner, str(facts), str(domain), str(task), str(encodings)],
+                      limit)
 
 
 def selected(specs: list[str]) -> list[tuple[str, Path]]:
