@@ -1,55 +1,72 @@
-% extraction.lp -- backward solution extraction (Algorithm 3 of the paper), the guessing part.
+% extraction.lp -- solution extraction over the planning graph (Algorithm 3 of the paper), with
+% the state tracked; parallel plans (with action_mutex.lp) and sequential ones (with
+% sequential.lp) alike.
 %
-% At horizon h (the last term level, #external query(h) true) the goals are the subgoals of level
-% h. At each level t the solver chooses supporters of the subgoals:
-%   do(A, t)        action A is chosen in action level t (the plan's parallel step t).
-%   needed(T, t)    T is a subgoal of term level t.
-%   persists(T, t)  subgoal T is supported by its no-op (no chosen action of level t adds it).
-%   required(T, t-1) what level t asks of level t-1: the preconditions of the chosen actions and
-%                   the terms carried by no-ops.  needed(T, t-1) is exactly required(T, t-1), so
-%                   subgoals flow down from the goals to level 0, where only initial terms exist.
-% Constraints: chosen supporters are pairwise non-mutex (actions with actions, actions with the
-% chosen no-ops: a no-op is mutex with a deleter of its term, and by competing needs, which the
-% subgoal constraint one level down already excludes), subgoals of one level are pairwise non-mutex, every chosen action adds a subgoal
-% of its level (no idle actions), and no step is empty (a plan with an empty step is a shorter
-% plan, already found at a smaller horizon).  Given do/2, everything else is determined, so each
-% plan is one answer set.
+% At horizon h (the last term level, #external query(h) true) the solver chooses the steps:
+%   do(A, t)          action A is in the plan's step t, chosen among the actions of level t.
+%                     Every step acts (an empty step is a shorter plan, found at a smaller
+%                     horizon); chosen actions are pairwise non-mutex in their level.
+%   added(T, t)       a chosen action of step t adds T.  deleted(T, t)  one deletes T.
+%   holds(T, t)       T is true after step t: holds(T, 0) for the initial terms; then added, or
+%                     true before and not deleted (the frame axiom: no-op persistence). Only
+%                     terms of level t can hold (term_at/2 bounds persistence).
+% Constraints: every chosen action's preconditions hold at t-1; no state holds two terms that
+% are mutex in its level (term_mutex/3: redundant for valid plans, but it refutes short horizons
+% at once); the goals hold at the horizon.
+% Relevance, the paper's backward extraction:
+%   needed(T, t)      T is a subgoal of term level t: the goals at the horizon; below, the
+%                     preconditions of the chosen actions and the subgoals no chosen action adds
+%                     (they persist by their no-ops).
+%   supports_subgoal(A, t)   A adds a subgoal of its level; every chosen action must (no idle
+%                     actions, so padded versions of a forbidden plan never come back at larger
+%                     horizons). Given do/2, needed/2 is determined: one plan, one answer set.
+% Backward extraction alone tracks only subgoals, so to refute a horizon the solver would have to
+% rediscover, for every choice of actions, which terms are true; tracking the state is what makes
+% refutation fast (gripper task03, parallel: 2.9 s instead of 6.5 s).
+% #external any_plan (base): while true, relevance is off (needed/2 all false) and every valid
+% plan counts. The driver sets it only to refute horizons below the first plan: a horizon
+% without a valid plan has no relevant one either, and at the first horizon with a valid plan a
+% relevant one exists (dropping the idle actions of a plan leaves a valid plan, and no step can
+% become empty, or a shorter horizon would have had a plan).
 % needed/2 is a choice constrained from the level above rather than derived from it: clingo's
 % incremental grounding needs every atom of level t to be defined in step(t), and the level
 % above is grounded later (or never, when t is the horizon).
 
 #program base.
 
-{ needed(T, 0) : term_at(T, 0) }.
+#external any_plan.
+holds(T, 0) :- init(T).
+{ needed(T, 0) : term_at(T, 0) } :- not any_plan.
 
 #program step(t).
 
 { do(A, t) : action_at(A, t) }.
-{ needed(T, t) : term_at(T, t) }.
-
-added(T, t) :- do(A, t), add(A, T).
-persists(T, t) :- needed(T, t), not added(T, t).
-
-required(T, t-1) :- do(A, t), pre(A, T).
-required(T, t-1) :- persists(T, t).
-:- required(T, t-1), not needed(T, t-1).
-:- needed(T, t-1), not required(T, t-1).
-
-:- do(A, t), do(B, t), A < B, action_mutex(A, B, t).
-:- persists(T, t), do(B, t), deletes(B, T).     % no-op against a deleter
-:- needed(T1, t), needed(T2, t), term_mutex(T1, T2, t).
-
-supports_subgoal(A, t) :- do(A, t), add(A, T), needed(T, t).
-:- do(A, t), not supports_subgoal(A, t).
-
 acting(t) :- do(_, t).
 :- not acting(t).
+:- do(A, t), do(B, t), A < B, action_mutex(A, B, t).
+:- do(A, t), pre(A, T), not holds(T, t-1).
+
+added(T, t) :- do(A, t), add(A, T).
+deleted(T, t) :- do(A, t), deletes(A, T).
+holds(T, t) :- added(T, t).
+holds(T, t) :- holds(T, t-1), term_at(T, t), not deleted(T, t).
+
+:- holds(T1, t), holds(T2, t), term_mutex(T1, T2, t).
+
+{ needed(T, t) : term_at(T, t) } :- not any_plan.
+required(T, t-1) :- do(A, t), pre(A, T).
+required(T, t-1) :- needed(T, t), not added(T, t).
+:- required(T, t-1), not needed(T, t-1), not any_plan.
+:- needed(T, t-1), not required(T, t-1), not any_plan.
+supports_subgoal(A, t) :- do(A, t), add(A, T), needed(T, t).
+:- do(A, t), not supports_subgoal(A, t), not any_plan.
 
 #program check(t).
 
 #external query(t).
 :- query(t), not goals_ready(t).                   % level_off.lp: a necessary condition
-:- query(t), goal(G), not needed(G, t).
-:- query(t), needed(T, t), not goal(T).
+:- query(t), goal(G), not holds(G, t).
+:- query(t), goal(G), not needed(G, t), not any_plan.
+:- query(t), needed(T, t), not goal(T), not any_plan.
 
 #show do/2.

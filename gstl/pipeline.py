@@ -125,17 +125,21 @@ def demonstrated_orders(mining) -> list[tuple[str, ...]]:
 def choose_plan(result, demonstrated: Sequence[tuple[str, ...]]):
     """Among the feasible candidates of least makespan, prefer an order a person performed:
     the demonstrations carry constraints the theory could not observe (the fork was never
-    moved while the spoon lay left of it)."""
+    moved while the spoon lay left of it). Among those, the order of the earliest demonstration
+    wins, and the order's names break what is left: the choice must not depend on the order in
+    which the solver happened to enumerate the candidates."""
     from gstl.planning.loop import PlanResult
 
     feasible = [v for v in result.verdicts if v.feasible]
     if not feasible:
         return result
-    shown = set(demonstrated)
+    first_shown = {}
+    for index, order in enumerate(demonstrated):
+        first_shown.setdefault(tuple(order), index)
 
     def rank(verdict) -> tuple:
         order = tuple(a for step in verdict.steps for a in step)
-        return (verdict.schedule.makespan, order not in shown)
+        return (verdict.schedule.makespan, first_shown.get(order, len(demonstrated)), order)
 
     best = min(feasible, key=rank)
     return PlanResult(result.status, best.schedule, result.candidates_tried, result.reasons,

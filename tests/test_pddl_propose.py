@@ -23,10 +23,9 @@ pytestmark = needs_bench
 #: The two smallest tasks of each domain.
 SAMPLE = [(d, t) for d in ("blocks", "gripper", "logistics", "miconic")
           for t in ("task01", "task02")]
-#: Sequential mode is slower (one action per level); these keep the test time low (logistics
-#: task03 has the same ground size as task01 and task02 but a shorter optimal plan).
-SEQUENTIAL = [("blocks", "task01"), ("blocks", "task02"), ("gripper", "task01"),
-              ("logistics", "task03"), ("miconic", "task01"), ("miconic", "task02")]
+#: Sequential mode: the same sample plus the third task of gripper (23 steps, ten
+#: interchangeable objects), logistics and miconic.
+SEQUENTIAL = SAMPLE + [("gripper", "task03"), ("logistics", "task03"), ("miconic", "task03")]
 #: The breadth-first reference enumerates every executable step: tiny tasks only.
 TINY = {("blocks", "task01"), ("blocks", "task02"), ("gripper", "task01"), ("gripper", "task02"),
         ("miconic", "task01"), ("miconic", "task02")}

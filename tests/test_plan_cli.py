@@ -28,10 +28,26 @@ def _args(root, *extra):
     return ["plan", str(d / "domain.lp"), str(d / "problem.lp"), *extra]
 
 
-def test_plan_json_five_seconds(root, capsys, checker):
+PAPER_ORDERS = {("a3", "a2", "a1"), ("a1", "a4", "a3"), ("a1", "a3", "a4"), ("a3", "a1", "a4")}
+
+
+@pytest.fixture
+def fork_path(tmp_path):
+    """A domain rule leaving only the paper's a3, a2, a1 (the plate is never moved)."""
+    rule = tmp_path / "fork_path.lp"
+    rule.write_text("#program step(t).\n:- do(a4, t).\n")
+    return str(rule)
+
+
+def test_plan_json_five_seconds(root, capsys, checker, fork_path):
     assert main(_args(root, "--json")) == 0
     out = json.loads(capsys.readouterr().out)
     assert_sound(checker, [out])
+    assert tuple(p["action"] for p in out["plan"]) in PAPER_ORDERS   # whichever comes first
+    assert out["status"] == "feasible" and out["makespan"] == 38
+    assert main(_args(root, "--json", "--encoding", fork_path)) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [p["action"] for p in out["plan"]] == ["a3", "a2", "a1"]
     assert not any(o["term"] == "s4" for o in out["occurrences"])  # defeated by s2star
     assert any("s4" in n and "s2star" in n for n in out["notes"])
     assert out["status"] == "feasible" and out["makespan"] == 38
@@ -55,8 +71,8 @@ def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path, checker):
     assert gantt.read_bytes()[:4] == b"\x89PNG"
 
 
-def test_text_timeline_and_infeasible_exit(root, capsys, tmp_path):
-    assert main(_args(root)) == 0
+def test_text_timeline_and_infeasible_exit(root, capsys, tmp_path, fork_path):
+    assert main(_args(root, "--encoding", fork_path)) == 0
     text = capsys.readouterr().out
     assert "makespan 38" in text and "s1star" in text
     assert "note: side effect s4 of a1@3 not added" in text

@@ -5,10 +5,8 @@ from __future__ import annotations
 import clingo
 import pytest
 
+from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES
 from gstl.resources import encodings_dir
-
-PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "feedback")
-SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "sequential", "feedback")
 
 
 def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:

@@ -32,6 +32,7 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError, NoPlan, atomic_output
+from gstl.planning.structure import pddl_texts
 from gstl.planning.theory import (
     DomainTheory,
     Problem,
@@ -394,9 +395,4 @@ def write_facts(grounded: GroundTask, path: str | os.PathLike[str],
 
 def pddl_actions(theory: DomainTheory) -> dict[str, str]:
     """Read the ``pddl_action/2`` facts back from a loaded theory (action → PDDL text)."""
-    found: dict[str, str] = {}
-    for fact in theory.extra:
-        if fact.startswith("pddl_action("):
-            symbol = clingo.parse_term(fact.rstrip("."))
-            found[str(symbol.arguments[0])] = symbol.arguments[1].string
-    return found
+    return pddl_texts(theory.extra, "pddl_action")

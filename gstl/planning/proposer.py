@@ -2,10 +2,12 @@
 
 The logic lives in ``encodings/*.lp``; this driver only grounds, solves and adds program parts,
 in clingo's incremental style: ``base``, then ``step(t)`` and ``check(t)`` for t = 1, 2, ... with
-``#external query(t)`` switched on for the current horizon only. In sequential mode, horizons
-below the first plan are first refuted with relevance off (``#external any_plan``). Feedback
-(a candidate to forbid, a partial nogood) becomes facts in a fresh part plus an instance of
-``forbid(p, h)`` or ``nogood(p)`` from ``feedback.lp``, so every later candidate respects it.
+``#external query(t)`` switched on for the current horizon only. Horizons below the first plan
+are first refuted with relevance off (``#external any_plan``) and, when the task has
+interchangeable objects and nothing names them (no feedback, no extra encodings), with their
+symmetry broken (``#external break_symmetry``). Feedback (a candidate to forbid, a partial nogood)
+becomes facts in a fresh part plus an instance of ``forbid(p, h)`` or ``nogood(p)`` from
+``feedback.lp``, so every later candidate respects it.
 
     p = Proposer(theory, problem)
     for cand in p.candidates():        # minimal horizon first, then larger ones
@@ -26,14 +28,16 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError
+from gstl.planning.structure import predicate_facts
+from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
 from gstl.planning.theory import DomainTheory, Problem, clingo_error, load
 from gstl.resources import encodings_dir
 
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
-#: sequential plans, where ``sequential`` (a state-transition extraction) replaces
-#: ``action_mutex`` and ``extraction``.
-PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "feedback")
-SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "sequential", "feedback")
+#: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.
+PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "symmetry", "feedback")
+SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
+                     "symmetry", "feedback")
 
 
 @dataclass(frozen=True)
@@ -131,16 +135,18 @@ class Proposer:
     ``theory`` and ``problem`` may also be paths of fact files (read with ``theory.load``;
     ``trust`` lets them contain ``#script`` or outside ``#include``). ``extra_encodings`` are
     rule files loaded as they are (domain rules such as ``asp/table_setting/plate_first.lp``).
-    ``sequential=True`` allows one action per step (``encodings/sequential.lp``: a state-transition
-    extraction over the planning graph). ``mode="regrounding"`` grounds from scratch
-    at every horizon (the baseline of the benchmark); the default is multi-shot.
+    ``sequential=True`` allows one action per step (``encodings/sequential.lp``).
+    ``symmetry=False`` never breaks object symmetry (``encodings/symmetry.lp``; it is off anyway
+    with extra encodings). ``mode="regrounding"`` grounds from scratch at every horizon (the
+    baseline of the benchmark); the default is multi-shot.
     """
 
     def __init__(self, theory: DomainTheory | str | os.PathLike[str],
                  problem: Problem | str | os.PathLike[str], max_horizon: int = 20,
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  sequential: bool = False, trust: bool = False, *,
-                 mode: str = "multishot", encodings: str | os.PathLike[str] | None = None) -> None:
+                 mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
+                 symmetry: bool = True) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -164,6 +170,10 @@ class Proposer:
             if not path.is_file():
                 raise GstlError("encoding file not found", file=path)
         self._facts = planning_facts(theory, problem)
+        #: interchangeable objects (none with extra encodings: their rules may name objects)
+        self.symmetry = (object_symmetry(theory, problem) if symmetry and not extra_encodings
+                         else ObjectSymmetry())
+        self._facts += self.symmetry.facts(_symbol_text) + predicate_facts(theory, _symbol_text)
         self._ids = itertools.count(1)
         #: (id, candidate) forbidden and (id, atoms) nogoods, in the order they were given
         self._forbidden: list[tuple[int, Candidate]] = []
@@ -252,6 +262,7 @@ class _Search:
         self.ready_from: int | None = None
         self.messages: list[str] = []
         self.found = False          # a candidate was found at some horizon of this pass
+        self.witness: frozenset[clingo.Symbol] | None = None  # do/2 of refuted()'s valid plan
 
     # ---- grounding
 
@@ -294,6 +305,7 @@ class _Search:
         self.ctl.assign_external(clingo.Function("query", [clingo.Number(h)]), True)
         self.horizon = h
         self.local = []
+        self.witness = None
 
     def horizons(self, stop_at_level_off: bool = True) -> Iterator[int]:
         """Ground horizon 0, 1, ... up to the maximum; stop early once the graph has levelled
@@ -364,23 +376,57 @@ class _Search:
         return Candidate(tuple(frozenset(s) for s in steps), self.horizon)
 
     def refuted(self) -> bool:
-        """Sequential plans, before the first candidate: True when no valid plan at all has
-        this many steps (``any_plan`` switches relevance off, see ``sequential.lp``), so the
-        horizon is skipped without the slower relevant search."""
+        """Before the first candidate: True when no valid plan at all has this many steps, so
+        the horizon is skipped without the slower relevant search (``any_plan`` switches
+        relevance off, see ``extraction.lp``; ``break_symmetry`` orders interchangeable objects,
+        see ``symmetry.lp``, and is used only while no feedback names actions)."""
         assert self.ctl is not None
-        if not self.p.sequential or self.found:
+        if self.found:
             return False
         self._sync_feedback()
-        any_plan = clingo.Function("any_plan")
-        self.ctl.assign_external(any_plan, True)
+        switches = [clingo.Function("any_plan")]
+        if self.p.symmetry and not self._feedback_count():
+            switches.append(clingo.Function("break_symmetry"))
+        for switch in switches:
+            self.ctl.assign_external(switch, True)
         with self.ctl.solve(yield_=True) as handle:
-            refuted = handle.model() is None
-        self.ctl.assign_external(any_plan, False)
+            model = handle.model()
+            refuted = model is None
+            if model is not None and len(switches) > 1:
+                self.witness = frozenset(sym for sym in model.symbols(shown=True)
+                                         if sym.name == "do")
+        for switch in switches:
+            self.ctl.assign_external(switch, False)
         return refuted
+
+    def _from_witness(self) -> Candidate | None:
+        """The relevant part of the valid plan that ``refuted()`` found with symmetry broken:
+        solving with every other do/2 atom assumed false leaves only its idle actions to drop.
+        The relevant search does not break symmetry (every candidate must come), and on a
+        symmetric task it can take longer to find its first plan than refuting took (gripper
+        task05: 24 s against 8 s). Without symmetry it is as fast, and its first plan is kept."""
+        assert self.ctl is not None
+        witness, self.witness = self.witness, None
+        if witness is None:
+            return None
+        self._sync_feedback()
+        atoms = self.ctl.symbolic_atoms.by_signature("do", 2)
+        assumptions = [(atom.symbol, False) for atom in atoms if atom.symbol not in witness]
+        with self.ctl.solve(yield_=True, assumptions=assumptions) as handle:
+            model = handle.model()
+            if model is None:
+                return None
+            cand = self._candidate(model)
+        self.found = True
+        self.local.append((next(self.p._ids), cand))
+        return cand
 
     def enumerate(self) -> Iterator[Candidate]:
         """Every candidate of the current horizon; re-solves when feedback arrives."""
         assert self.ctl is not None
+        first = self._from_witness()
+        if first is not None:
+            yield first
         while True:
             self._sync_feedback()
             seen = self._feedback_count()
@@ -407,6 +453,9 @@ class _Search:
 
     def solve_one(self) -> Candidate | None:
         assert self.ctl is not None
+        first = self._from_witness()
+        if first is not None:
+            return first
         self._sync_feedback()
         with self.ctl.solve(yield_=True) as handle:
             for model in handle:

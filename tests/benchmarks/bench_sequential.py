@@ -1,18 +1,18 @@
-"""Sequential mode (one action per step) on IPC STRIPS tasks: the state-transition extraction
-against backward extraction, and against Fast Downward's optimal search, in the same run.
+"""Sequential mode (one action per step) on IPC STRIPS tasks: the proposer with its refutation
+aids against the proposer without them, and against Fast Downward's optimal search, same run.
 
     /tmp/venv/bin/python tests/benchmarks/bench_sequential.py [--limit 60] [--no-fd]
         [--tasks blocks:1-8 gripper:1-3 logistics:1-3 miconic:1-6]
 
 Per task, each planner runs in its own subprocess with a wall-clock limit (times from reading
 the facts to the first plan; interpreter start-up and imports excluded):
-  state   ``Proposer(sequential=True)``: ``encodings/sequential.lp``, horizons below the first
-          plan refuted with relevance off (``any_plan``);
-  extr    the baseline: backward extraction (``extraction.lp``) with at most one action per
-          level, the sequential mode before ``sequential.lp`` (built in a temporary encodings
-          folder: ``action_mutex.lp`` replaced by that one constraint);
+  state   ``Proposer(sequential=True)``: state-transition extraction, horizons below the first
+          plan refuted with relevance off, object symmetry broken (``symmetry.lp``) and the
+          landmark count (``landmarks.lp``);
+  plain   the baseline: the same without symmetry breaking and without the landmark count
+          (``symmetry=False``; a temporary encodings folder with ``landmarks.lp`` emptied);
   fd-opt  Fast Downward A* with LM-cut through up-fast-downward (its translation included).
-Printed: ground actions, optimal length, seconds, extr/state and state/fd-opt ratios; lengths
+Printed: ground actions, optimal length, seconds, plain/state and state/fd-opt ratios; lengths
 must agree (optimal planners). Goal (issue 8): state within 3x of fd-opt.
 """
 
@@ -31,25 +31,19 @@ from worker import run_worker  # sibling module: benchmarks run as scripts
 
 BENCH = Path("/work/shared/benchmarks/pddl")
 DEFAULT = ["blocks:1-8", "gripper:1-3", "logistics:1-3", "miconic:1-6"]
-ONE_PER_LEVEL = """% one action per level, for backward extraction (the baseline)
-#program step(t).
-:- 2 { do(A, t) : action_at(A, t) }.
-"""
-
-
 def baseline_encodings(folder: Path) -> Path:
-    """The encodings with action_mutex.lp replaced by 'one action per level'."""
+    """The encodings without the landmark count."""
     from gstl.resources import encodings_dir
 
-    out = folder / "extraction_baseline"
+    out = folder / "plain_baseline"
     shutil.copytree(encodings_dir(), out)
-    (out / "action_mutex.lp").write_text(ONE_PER_LEVEL)
+    (out / "landmarks.lp").write_text("% no landmark count (the baseline)\n")
     return out
 
 
 def work(planner: str, facts: str, domain: str, task: str, encodings: str) -> dict:
     """One planner on one task, in this (sub)process."""
-    if planner in ("state", "extr"):
+    if planner in ("state", "plain"):
         from gstl.planning.proposer import Proposer
         from gstl.planning.simulator import simulate
         from gstl.planning.theory import load
@@ -59,7 +53,8 @@ def work(planner: str, facts: str, domain: str, task: str, encodings: str) -> di
         if planner == "state":
             proposer = Proposer(theory, problem, max_horizon=200, sequential=True)
         else:
-            proposer = Proposer(theory, problem, max_horizon=200, encodings=encodings)
+            proposer = Proposer(theory, problem, max_horizon=200, sequential=True,
+                                encodings=encodings, symmetry=False)
         cand = proposer.first()
         elapsed = time.perf_counter() - start
         if cand is None:
@@ -117,9 +112,9 @@ def main() -> int:
     args = parser.parse_args()
     from gstl.pddl.importer import import_pddl, write_facts
 
-    planners = ["state", "extr"] + ([] if args.no_fd else ["fd-opt"])
+    planners = ["state", "plain"] + ([] if args.no_fd else ["fd-opt"])
     print(f"{'task':<18}{'actions':>8}{'length':>7}" + "".join(f"{p:>9}" for p in planners)
-          + f"{'extr/state':>11}{'state/fd':>9}")
+          + f"{'plain/state':>12}{'state/fd':>9}")
     speedups, to_fd = [], []
     with tempfile.TemporaryDirectory() as tmp:
         encodings = baseline_encodings(Path(tmp))
@@ -130,20 +125,20 @@ def main() -> int:
             results = {p: run(p, facts, task.parent / "domain.pddl", task, encodings, args.limit)
                        for p in planners}
             lengths = {r["length"] for r in results.values() if r["status"] == "ok"}
-            up = ratio(results["extr"], results["state"])
+            up = ratio(results["plain"], results["state"])
             fd = ratio(results["state"], results["fd-opt"]) if "fd-opt" in results else None
             speedups += [up] if up else []
             to_fd += [fd] if fd else []
             print(f"{domain + '/' + task.stem:<18}{len(grounded.theory.actions):>8}"
                   f"{'/'.join(map(str, sorted(lengths))) or '-':>7}"
                   + "".join(f"{cell(results[p]):>9}" for p in planners)
-                  + (f"{up:>11.2f}" if up else f"{'-':>11}") + (f"{fd:>9.2f}" if fd else "")
+                  + (f"{up:>12.2f}" if up else f"{'-':>12}") + (f"{fd:>9.2f}" if fd else "")
                   + ("   <- lengths differ!" if len(lengths) > 1 else ""), flush=True)
 
     def geo(xs: list[float]) -> float:
         return math.exp(sum(map(math.log, xs)) / len(xs)) if xs else float("nan")
 
-    print(f"geometric means: extr/state {geo(speedups):.2f} (> 1: state is faster); "
+    print(f"geometric means: plain/state {geo(speedups):.2f} (> 1: state is faster); "
           f"state/fd-opt {geo(to_fd):.2f} (goal <= 3)")
     return 0
 

@@ -1,0 +1,82 @@
+"""The landmark count of sequential mode (encodings/landmarks.lp): what it derives on a one-lift
+task, and that it never cuts a horizon that has a plan (random tasks, random predicates)."""
+
+from __future__ import annotations
+
+import clingo
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gstl.planning.proposer import SEQUENTIAL_PHASES, Proposer
+from gstl.planning.reference import minimal_horizon
+from gstl.planning.theory import DomainTheory, load
+from gstl.resources import encodings_dir
+from tests.test_proposer_properties import tasks
+
+#: One passenger from floor f1 to floor f2, the lift at f0: move, board, move, depart.
+LIFT = """
+term(lift_f0). term(lift_f1). term(lift_f2). term(boarded). term(served).
+action(board). pre(board, lift_f1). add(board, boarded).
+action(depart). pre(depart, lift_f2). pre(depart, boarded). add(depart, served).
+del(depart, boarded).
+action(up_f0_f1). pre(up_f0_f1, lift_f0). add(up_f0_f1, lift_f1). del(up_f0_f1, lift_f0).
+action(up_f0_f2). pre(up_f0_f2, lift_f0). add(up_f0_f2, lift_f2). del(up_f0_f2, lift_f0).
+action(up_f1_f2). pre(up_f1_f2, lift_f1). add(up_f1_f2, lift_f2). del(up_f1_f2, lift_f1).
+action(down_f2_f1). pre(down_f2_f1, lift_f2). add(down_f2_f1, lift_f1). del(down_f2_f1, lift_f2).
+init(lift_f0). goal(served).
+"""
+
+
+def grounded(facts: str, horizon: int) -> clingo.Control:
+    ctl = clingo.Control(["-Wno-atom-undefined", "0"])
+    ctl.add("base", [], facts)
+    for phase in SEQUENTIAL_PHASES:
+        ctl.load(str(encodings_dir() / f"{phase}.lp"))
+    ctl.ground([("base", [])])
+    ctl.ground([("check", [clingo.Number(0)])])
+    for t in range(1, horizon + 1):
+        ctl.ground([("step", [clingo.Number(t)])])
+        ctl.ground([("check", [clingo.Number(t)])])
+    return ctl
+
+
+def fact_args(ctl: clingo.Control, name: str, arity: int) -> set[str]:
+    return {",".join(str(a) for a in atom.symbol.arguments)
+            for atom in ctl.symbolic_atoms.by_signature(name, arity) if atom.is_fact}
+
+
+def test_the_lift_must_reach_both_floors_and_board_first():
+    ctl = grounded(LIFT, 3)
+    assert fact_args(ctl, "need", 2) == {"served,root", "boarded,served", "lift_f2,served",
+                                         "lift_f1,boarded"}
+    assert fact_args(ctl, "share", 2) == {"served,60", "boarded,60", "lift_f2,60", "lift_f1,60"}
+    # four open landmarks in the initial state: three steps are too few, decided by the grounder
+    assert fact_args(ctl, "open_term", 2) >= {"served,0", "boarded,0", "lift_f2,0", "lift_f1,0"}
+    ctl.assign_external(clingo.Function("query", [clingo.Number(3)]), True)
+    assert ctl.solve().unsatisfiable
+    assert ctl.statistics["solving"]["solvers"]["choices"] == 0
+
+
+def test_the_lift_plan_has_four_steps(tmp_path):
+    facts = tmp_path / "lift.lp"
+    facts.write_text(LIFT)
+    cand = Proposer(*load(facts), sequential=True).first()
+    assert cand is not None and cand.actions() == ("up_f0_f1", "board", "up_f1_f2", "depart")
+
+
+@st.composite
+def labelled_tasks(draw):
+    """A random task whose terms carry random PDDL predicates, so groups form at random."""
+    theory, problem = draw(tasks(max_actions=5))
+    heads = {t: draw(st.sampled_from(["p", "q"])) for t in theory.terms}
+    extra = tuple(f'pddl_atom({t}, "({heads[t]} {t})").' for t in sorted(theory.terms))
+    return DomainTheory(theory.terms, theory.actions, extra=extra), problem
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(labelled_tasks())
+def test_the_count_never_cuts_a_horizon_with_a_plan(task):
+    theory, problem = task
+    expected = minimal_horizon(theory, problem, max_horizon=6, sequential=True)
+    cand = Proposer(theory, problem, max_horizon=6, sequential=True).first()
+    assert (cand.horizon if cand else None) == expected
