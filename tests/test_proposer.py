@@ -203,3 +203,11 @@ def test_syntax_error_in_extra_encoding(table, tmp_path):
     with pytest.raises(GstlError) as info:
         Proposer(theory, problem, extra_encodings=[bad]).first()
     assert info.value.file == str(bad) and info.value.line == 2
+
+
+def test_competing_solvers_find_the_same_candidates(table):
+    theory, problem = table
+    single = Proposer(theory, problem).all_minimal()
+    assert Proposer(theory, problem, threads=2).all_minimal() == single
+    with pytest.raises(GstlError, match="at least 1"):
+        Proposer(theory, problem, threads=0)

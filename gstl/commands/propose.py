@@ -33,6 +33,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--all", action="store_true",
                         help="every candidate at the minimal horizon")
     parser.add_argument("--sequential", action="store_true", help="one action per step")
+    parser.add_argument("--threads", type=int, default=1, metavar="N",
+                        help="N competing clasp solvers (faster on hard tasks; the first "
+                             "candidate may then vary from run to run)")
     parser.add_argument("--encoding", action="append", default=[], metavar="EXTRA.lp",
                         help="extra rules (domain rules, constraints); repeatable")
     parser.add_argument("--graph", metavar="FILE.png",
@@ -54,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     proposer = Proposer(theory, problem, max_horizon=args.max_horizon,
                         extra_encodings=args.encoding, sequential=args.sequential,
-                        trust=args.trust)
+                        trust=args.trust, threads=args.threads)
     if args.all:
         found = proposer.all_minimal()
     else:

@@ -137,7 +137,9 @@ class Proposer:
     rule files loaded as they are (domain rules such as ``asp/table_setting/plate_first.lp``).
     ``sequential=True`` allows one action per step (``encodings/sequential.lp``).
     ``symmetry=False`` never breaks object symmetry (``encodings/symmetry.lp``; it is off anyway
-    with extra encodings). ``mode="regrounding"`` grounds from scratch at every horizon (the
+    with extra encodings). ``threads=N`` runs N clasp solvers in competition (each with its own
+    configuration): faster on the hard horizons, but which candidate comes first may then vary
+    from run to run. ``mode="regrounding"`` grounds from scratch at every horizon (the
     baseline of the benchmark); the default is multi-shot.
     """
 
@@ -146,7 +148,7 @@ class Proposer:
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  sequential: bool = False, trust: bool = False, *,
                  mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
-                 symmetry: bool = True) -> None:
+                 symmetry: bool = True, threads: int = 1) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -154,6 +156,8 @@ class Proposer:
         validate(theory, problem)
         if max_horizon < 0:
             raise GstlError(f"the maximum horizon must be at least 0, found {max_horizon}")
+        if threads < 1:
+            raise GstlError(f"the number of threads must be at least 1, found {threads}")
         if mode not in ("multishot", "regrounding"):
             raise ValueError(f"mode must be 'multishot' or 'regrounding', not {mode!r}")
         self.theory = theory
@@ -162,6 +166,7 @@ class Proposer:
         self.sequential = sequential
         self.trust = trust
         self.mode = mode
+        self.threads = threads
         folder = Path(encodings) if encodings is not None else encodings_dir()
         phases = SEQUENTIAL_PHASES if sequential else PHASES
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
@@ -270,7 +275,10 @@ class _Search:
         def logger(_code: clingo.MessageCode, message: str) -> None:
             self.messages.append(message)
 
-        ctl = clingo.Control(["-Wno-atom-undefined", "--models=0"], logger=logger)
+        options = ["-Wno-atom-undefined", "--models=0"]
+        if self.p.threads > 1:
+            options.append(f"--parallel-mode={self.p.threads},compete")
+        ctl = clingo.Control(options, logger=logger)
         ctl.add("base", [], self.p._facts)
         for path in self.p.encodings + self.p.extra_encodings:
             try:

@@ -13,7 +13,8 @@ domain, its larger tasks are skipped (marked ``skip``).
 
 Printed: one row per task (plan length / seconds; parallel mode as steps:actions), then per
 domain the coverage of each planner and the time ratio of sequential mode to FD-optimal on the
-tasks both solve, against the goals (coverage >= pyperplan BFS; ratio <= 3).
+tasks both solve, against the goals (coverage >= pyperplan BFS; ratio <= 3). ``gstl-seq-t2`` is
+sequential mode with two competing clasp solvers (``threads=2``); FD and pyperplan use one core.
 """
 
 from __future__ import annotations
@@ -31,8 +32,9 @@ from worker import run_worker  # sibling module: benchmarks run as scripts
 
 BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ("blocks", "gripper", "logistics", "miconic")
-PLANNERS = ("gstl-par", "gstl-seq", "fd-opt", "fd-sat", "pp-bfs", "pp-gbf")
-OPTIMAL = ("gstl-seq", "fd-opt", "pp-bfs")  # sequential-optimal planners: lengths must agree
+PLANNERS = ("gstl-par", "gstl-seq", "gstl-seq-t2", "fd-opt", "fd-sat", "pp-bfs", "pp-gbf")
+#: sequential-optimal planners: their lengths must agree
+OPTIMAL = ("gstl-seq", "gstl-seq-t2", "fd-opt", "pp-bfs")
 
 
 # --------------------------------------------------------------------------- workers
@@ -52,7 +54,8 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> 
         start = time.perf_counter()
         theory, problem = load(facts)
         cand = Proposer(theory, problem, max_horizon=max_horizon,
-                        sequential=planner == "gstl-seq").first()
+                        sequential=planner.startswith("gstl-seq"),
+                        threads=2 if planner.endswith("-t2") else 1).first()
         elapsed = time.perf_counter() - start
         if cand is None:
             return {"status": "noplan", "time": elapsed}
@@ -187,25 +190,35 @@ def format_row(row: dict, planners: list[str]) -> str:
 
 
 def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
-    out = ["coverage (solved/tasks) and time ratio gstl-seq / fd-opt (geometric mean over tasks "
-           "both solve; goal <= 3)", f"{'domain':<12}" + "".join(f"{p:>10}" for p in planners)
-           + f"{'seq/opt':>10}{'goal':>28}"]
+    seq = [p for p in ("gstl-seq", "gstl-seq-t2") if p in planners]
+    out = ["coverage (solved/tasks); time ratio gstl-seq / fd-opt over the tasks both solve "
+           "(geometric mean, worst, tasks over 3x; goal <= 3); -t2: two competing solvers",
+           f"{'domain':<12}" + "".join(f"{p:>12}" for p in planners)
+           + "".join(f"{p + '/opt':>26}" for p in seq) + f"{'goal':>24}"]
     for domain in domains:
         mine = [r for r in rows if r["domain"] == domain]
         solved = {p: sum(r["results"][p]["status"] == "ok" for r in mine) for p in planners}
-        ratios = [r["results"]["gstl-seq"]["time"] / r["results"]["fd-opt"]["time"]
-                  for r in mine if "gstl-seq" in planners and "fd-opt" in planners
-                  and r["results"]["gstl-seq"]["status"] == "ok"
-                  and r["results"]["fd-opt"]["status"] == "ok"]
-        ratio = math.exp(sum(map(math.log, ratios)) / len(ratios)) if ratios else float("nan")
+        cells, verdict_ratio = [], None
+        for p in seq:
+            ratios = [r["results"][p]["time"] / r["results"]["fd-opt"]["time"]
+                      for r in mine if "fd-opt" in planners
+                      and r["results"][p]["status"] == "ok"
+                      and r["results"]["fd-opt"]["status"] == "ok"]
+            if ratios:
+                geo = math.exp(sum(map(math.log, ratios)) / len(ratios))
+                cells.append(f"{geo:>10.2f} {max(ratios):>7.2f} {sum(x > 3 for x in ratios):>3}"
+                             f"/{len(ratios):<3}")
+                verdict_ratio = geo if verdict_ratio is None else verdict_ratio
+            else:
+                cells.append(f"{'-':>26}")
         goals = []
         if "pp-bfs" in planners:
-            best = max(solved.get("gstl-par", 0), solved.get("gstl-seq", 0))
+            best = max(solved.get(p, 0) for p in ("gstl-par", *seq) if p in planners)
             goals.append("cov ok" if best >= solved["pp-bfs"] else "cov SHORT")
-        if ratios:
-            goals.append("time ok" if ratio <= 3 else "time SHORT")
-        out.append(f"{domain:<12}" + "".join(f"{solved[p]:>7}/{len(mine):<2}" for p in planners)
-                   + f"{ratio:>10.2f}{', '.join(goals):>28}")
+        if verdict_ratio is not None:
+            goals.append("time ok" if verdict_ratio <= 3 else "time SHORT")
+        out.append(f"{domain:<12}" + "".join(f"{solved[p]:>9}/{len(mine):<2}" for p in planners)
+                   + "".join(cells) + f"{', '.join(goals):>24}")
     return "\n".join(out)
 
 
