@@ -7,6 +7,7 @@ import clingo
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from gstl.planning.landmarks import landmarks
 from gstl.planning.proposer import SEQUENTIAL_PHASES, Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.theory import DomainTheory, load
@@ -28,8 +29,9 @@ init(lift_f0). goal(served).
 
 
 def grounded(facts: str, horizon: int) -> clingo.Control:
+    theory, problem = load_text(facts)
     ctl = clingo.Control(["-Wno-atom-undefined", "0"])
-    ctl.add("base", [], facts)
+    ctl.add("base", [], facts + landmarks(theory, problem).facts(str))
     for phase in SEQUENTIAL_PHASES:
         ctl.load(str(encodings_dir() / f"{phase}.lp"))
     ctl.ground([("base", [])])
@@ -40,21 +42,65 @@ def grounded(facts: str, horizon: int) -> clingo.Control:
     return ctl
 
 
+def load_text(facts: str):
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "task.lp"
+        path.write_text(facts)
+        return load(path)
+
+
 def fact_args(ctl: clingo.Control, name: str, arity: int) -> set[str]:
     return {",".join(str(a) for a in atom.symbol.arguments)
             for atom in ctl.symbolic_atoms.by_signature(name, arity) if atom.is_fact}
 
 
 def test_the_lift_must_reach_both_floors_and_board_first():
+    theory, problem = load_text(LIFT)
+    found = landmarks(theory, problem)
+    assert found.edges == {("boarded", "served", "root"), ("lift_f2", "served", "root"),
+                           ("lift_f1", "boarded", "served")}
+    assert found.shares == {"served": 60, "boarded": 60, "lift_f2": 60, "lift_f1": 60}
+    assert found.initial == {"served", "boarded", "lift_f2", "lift_f1"}
     ctl = grounded(LIFT, 3)
-    assert fact_args(ctl, "need", 2) == {"served,root", "boarded,served", "lift_f2,served",
-                                         "lift_f1,boarded"}
-    assert fact_args(ctl, "share", 2) == {"served,60", "boarded,60", "lift_f2,60", "lift_f1,60"}
     # four open landmarks in the initial state: three steps are too few, decided by the grounder
     assert fact_args(ctl, "open_term", 2) >= {"served,0", "boarded,0", "lift_f2,0", "lift_f1,0"}
     ctl.assign_external(clingo.Function("query", [clingo.Number(3)]), True)
     assert ctl.solve().unsatisfiable
     assert ctl.statistics["solving"]["solvers"]["choices"] == 0
+
+
+def test_first_achievers_and_a_truck_that_must_come_back():
+    """A truck at p fetches a package from q and brings it to p: from the start the truck must
+    be at q and then at p again, though it is at p now (the count without that: 3 of 4)."""
+    task = """
+    term(truck_p). term(truck_q). term(pkg_q). term(pkg_in). term(pkg_p).
+    action(go_pq). pre(go_pq, truck_p). add(go_pq, truck_q). del(go_pq, truck_p).
+    action(go_qp). pre(go_qp, truck_q). add(go_qp, truck_p). del(go_qp, truck_q).
+    action(load_q). pre(load_q, truck_q). pre(load_q, pkg_q). add(load_q, pkg_in).
+    del(load_q, pkg_q).
+    action(load_p). pre(load_p, truck_p). pre(load_p, pkg_p). add(load_p, pkg_in).
+    del(load_p, pkg_p).
+    action(unload_p). pre(unload_p, truck_p). pre(unload_p, pkg_in). add(unload_p, pkg_p).
+    del(unload_p, pkg_in).
+    action(unload_q). pre(unload_q, truck_q). pre(unload_q, pkg_in). add(unload_q, pkg_q).
+    del(unload_q, pkg_in).
+    init(truck_p). init(pkg_q). goal(pkg_p).
+    """
+    theory, problem = load_text(task)
+    found = landmarks(theory, problem)
+    # loading at p needs the package at p already: only loading at q comes first
+    assert found.initial == {"pkg_p", "pkg_in", "truck_q"}
+    assert ("truck_p", "truck_q") in found.again
+    ctl = grounded(task, 3)
+    assert "truck_p,3" in fact_args(ctl, "again", 2)
+    ctl.assign_external(clingo.Function("query", [clingo.Number(3)]), True)
+    assert ctl.solve().unsatisfiable
+    assert ctl.statistics["solving"]["solvers"]["choices"] == 0
+    cand = Proposer(theory, problem, sequential=True).first()
+    assert cand.actions() == ("go_pq", "load_q", "go_qp", "unload_p")
 
 
 def test_the_lift_plan_has_four_steps(tmp_path):

@@ -24,8 +24,11 @@ pytestmark = needs_bench
 SAMPLE = [(d, t) for d in ("blocks", "gripper", "logistics", "miconic")
           for t in ("task01", "task02")]
 #: Sequential mode: the same sample plus the third task of gripper (23 steps, ten
-#: interchangeable objects), logistics and miconic.
-SEQUENTIAL = SAMPLE + [("gripper", "task03"), ("logistics", "task03"), ("miconic", "task03")]
+#: interchangeable objects), logistics and miconic, and logistics task04 (27 steps: every
+#: shorter horizon is ruled out by the initial landmarks, and the plan comes from a parallel
+#: plan within the action budget).
+SEQUENTIAL = SAMPLE + [("gripper", "task03"), ("logistics", "task03"), ("miconic", "task03"),
+                       ("logistics", "task04")]
 #: The breadth-first reference enumerates every executable step: tiny tasks only.
 TINY = {("blocks", "task01"), ("blocks", "task02"), ("gripper", "task01"), ("gripper", "task02"),
         ("miconic", "task01"), ("miconic", "task02")}

@@ -28,7 +28,8 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError
-from gstl.planning.structure import predicate_facts
+from gstl.planning.landmarks import landmarks as find_landmarks
+from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
 from gstl.planning.theory import DomainTheory, Problem, clingo_error, load
 from gstl.resources import encodings_dir
@@ -36,6 +37,11 @@ from gstl.resources import encodings_dir
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
 #: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.
 PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "symmetry", "feedback")
+#: Sequential mode: conflicts before a horizon's search makes way for a parallel plan within the
+#: action budget, and conflicts per solve of that parallel search (both deterministic limits).
+SEQUENTIAL_CONFLICTS = 10_000
+PARALLEL_CONFLICTS = 10_000
+PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
                      "symmetry", "feedback")
 
@@ -148,7 +154,8 @@ class Proposer:
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  sequential: bool = False, trust: bool = False, *,
                  mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
-                 symmetry: bool = True, threads: int = 1) -> None:
+                 symmetry: bool = True, threads: int = 1,
+                 _budget: int | None = None, _conflicts: int | None = None) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -167,8 +174,12 @@ class Proposer:
         self.trust = trust
         self.mode = mode
         self.threads = threads
+        #: internal: a parallel search for at most _budget actions, each solve stopped after
+        #: _conflicts conflicts (used by sequential mode to find an optimal plan, see budget.lp)
+        self._budget, self._conflicts = _budget, _conflicts
         folder = Path(encodings) if encodings is not None else encodings_dir()
         phases = SEQUENTIAL_PHASES if sequential else PHASES
+        phases += ("budget",) if _budget is not None else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
         for path in self.encodings + self.extra_encodings:
@@ -178,7 +189,12 @@ class Proposer:
         #: interchangeable objects (none with extra encodings: their rules may name objects)
         self.symmetry = (object_symmetry(theory, problem) if symmetry and not extra_encodings
                          else ObjectSymmetry())
-        self._facts += self.symmetry.facts(_symbol_text) + predicate_facts(theory, _symbol_text)
+        self._facts += self.symmetry.facts(_symbol_text)
+        if sequential:
+            self._facts += find_landmarks(theory, problem, term_predicates(theory)).facts(
+                _symbol_text)
+        if _budget is not None:
+            self._facts += f"action_budget({_budget}).\n"
         self._ids = itertools.count(1)
         #: (id, candidate) forbidden and (id, atoms) nogoods, in the order they were given
         self._forbidden: list[tuple[int, Candidate]] = []
@@ -268,6 +284,7 @@ class _Search:
         self.messages: list[str] = []
         self.found = False          # a candidate was found at some horizon of this pass
         self.witness: frozenset[clingo.Symbol] | None = None  # do/2 of refuted()'s valid plan
+        self.tried_parallel = False  # sequential mode: _parallel_plan is tried once per pass
 
     # ---- grounding
 
@@ -278,6 +295,8 @@ class _Search:
         options = ["-Wno-atom-undefined", "--models=0"]
         if self.p.threads > 1:
             options.append(f"--parallel-mode={self.p.threads},compete")
+        if self.p._conflicts is not None:
+            options.append(f"--solve-limit={self.p._conflicts}")
         ctl = clingo.Control(options, logger=logger)
         ctl.add("base", [], self.p._facts)
         for path in self.p.encodings + self.p.extra_encodings:
@@ -387,7 +406,8 @@ class _Search:
         """Before the first candidate: True when no valid plan at all has this many steps, so
         the horizon is skipped without the slower relevant search (``any_plan`` switches
         relevance off, see ``extraction.lp``; ``break_symmetry`` orders interchangeable objects,
-        see ``symmetry.lp``, and is used only while no feedback names actions)."""
+        see ``symmetry.lp``, and is used only while no feedback names actions). In sequential
+        mode a search that runs long first makes way for a parallel plan (``_parallel_plan``)."""
         assert self.ctl is not None
         if self.found:
             return False
@@ -397,15 +417,65 @@ class _Search:
             switches.append(clingo.Function("break_symmetry"))
         for switch in switches:
             self.ctl.assign_external(switch, True)
-        with self.ctl.solve(yield_=True) as handle:
-            model = handle.model()
-            refuted = model is None
-            if model is not None and len(switches) > 1:
-                self.witness = frozenset(sym for sym in model.symbols(shown=True)
-                                         if sym.name == "do")
+        hybrid = self.p.sequential and self.p._budget is None and not self.tried_parallel
+        if hybrid:
+            self.ctl.configuration.solve.solve_limit = str(SEQUENTIAL_CONFLICTS)
+        result, model = self._solve_once()
+        if hybrid:
+            self.ctl.configuration.solve.solve_limit = "umax,umax"
+            if result.unknown:
+                self.tried_parallel = True
+                model = self._parallel_plan(switches[1:])
+                if model is None:
+                    result, model = self._solve_once()
+        refuted = model is None
+        if model is not None and (len(switches) > 1 or hybrid):
+            self.witness = model
         for switch in switches:
             self.ctl.assign_external(switch, False)
         return refuted
+
+    def _solve_once(self) -> tuple[clingo.SolveResult, frozenset[clingo.Symbol] | None]:
+        """One solve; the do/2 atoms of its first model, if any."""
+        assert self.ctl is not None
+        with self.ctl.solve(yield_=True) as handle:
+            model = handle.model()
+            plan = None if model is None else frozenset(
+                sym for sym in model.symbols(shown=True) if sym.name == "do")
+            return handle.get(), plan
+
+    def _parallel_plan(self, symmetry: list[clingo.Symbol]) -> frozenset[clingo.Symbol] | None:
+        """Sequential mode, horizon h, every shorter horizon refuted: a parallel plan with at
+        most h actions (``budget.lp``), one action per step, is an optimal sequential plan, and
+        parallel plans are found much faster (logistics task04: 0.1 s instead of 40 s). Tried
+        once per pass, on the first PARALLEL_HORIZONS horizons where the goals appear, each solve
+        stopped after PARALLEL_CONFLICTS conflicts (on gripper such plans are as hard to find);
+        the plan is confirmed here, under this program's rules and feedback, before it counts."""
+        assert self.ctl is not None
+        h = self.horizon
+        helper = Proposer(self.p.theory, self.p.problem, max_horizon=h,
+                          symmetry=self.p.symmetry, encodings=self.p.encodings[0].parent,
+                          _budget=h, _conflicts=PARALLEL_CONFLICTS)
+        search, tries, cand = _Search(helper), 0, None
+        for _ in search.horizons():
+            if not search.goals_ready():
+                continue
+            if not search.refuted():
+                cand = search.solve_one()
+            tries += 1
+            if cand is not None or tries == PARALLEL_HORIZONS:
+                break
+        if cand is None or len(cand.actions()) != h:
+            return None
+        atoms = [clingo.Function("do", [clingo.parse_term(_symbol_text(a)), clingo.Number(k)])
+                 for k, a in enumerate(cand.actions(), start=1)]
+        for switch in symmetry:   # a linearised parallel plan need not be in symmetric order
+            self.ctl.assign_external(switch, False)
+        with self.ctl.solve(yield_=True, assumptions=[(a, True) for a in atoms]) as handle:
+            confirmed = handle.model() is not None
+        for switch in symmetry:
+            self.ctl.assign_external(switch, True)
+        return frozenset(atoms) if confirmed else None
 
     def _from_witness(self) -> Candidate | None:
         """The relevant part of the valid plan that ``refuted()`` found with symmetry broken:

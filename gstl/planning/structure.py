@@ -11,7 +11,7 @@ nothing here applies.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 
 import clingo
 
@@ -52,11 +52,11 @@ def swap_objects(text: str, o: str, p: str) -> str:
     return _TOKEN.sub(swap, text)
 
 
-def predicate_facts(theory: DomainTheory, quote: Callable[[str], str]) -> str:
-    """``predicate(T, "at").`` for every term with a PDDL text ("not at" for complements)."""
-    lines = []
-    for term, text in sorted(pddl_texts(theory.extra, "pddl_atom").items()):
+def term_predicates(theory: DomainTheory) -> dict[str, str]:
+    """Each term's PDDL predicate ("at"; "not at" for a complement), where it has a text."""
+    out = {}
+    for term, text in pddl_texts(theory.extra, "pddl_atom").items():
         names = heads(text)
         if term in theory.terms and names:
-            lines.append(f"predicate({quote(term)}, \"{' '.join(names)}\").")
-    return "\n".join(lines) + ("\n" if lines else "")
+            out[term] = " ".join(names)
+    return out
