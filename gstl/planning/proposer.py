@@ -39,8 +39,8 @@ from gstl.resources import encodings_dir
 PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "symmetry", "feedback")
 #: Sequential mode: conflicts before a horizon's search makes way for a parallel plan within the
 #: action budget, and conflicts per solve of that parallel search (both deterministic limits).
-SEQUENTIAL_CONFLICTS = 10_000
-PARALLEL_CONFLICTS = 10_000
+SEQUENTIAL_CONFLICTS = 2000
+PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
                      "symmetry", "feedback")

@@ -10,7 +10,8 @@ the facts to the first plan; interpreter start-up and imports excluded):
           plan refuted with relevance off, object symmetry broken (``symmetry.lp``) and the
           landmark count (``landmarks.lp``);
   plain   the baseline: the same without symmetry breaking and without the landmark count
-          (``symmetry=False``; a temporary encodings folder with ``landmarks.lp`` emptied);
+          (``symmetry=False``; a temporary encodings folder with ``landmarks.lp`` emptied; the
+          parallel plan within the action budget stays);
   fd-opt  Fast Downward A* with LM-cut through up-fast-downward (its translation included).
 Printed: ground actions, optimal length, seconds, plain/state and state/fd-opt ratios; lengths
 must agree (optimal planners). Goal (issue 8): state within 3x of fd-opt.
