@@ -35,6 +35,8 @@ SCALE = 60
 
 @dataclass(frozen=True)
 class Landmarks:
+    """What ``encodings/landmarks.lp`` reads, as facts (see its header for their meaning)."""
+
     edges: frozenset[tuple[str, str, str]]              # (Y, X, P)
     groups: tuple[frozenset[str], ...]                  # disjunctive landmarks, by index
     group_for: frozenset[tuple[int, str, str]]          # (group, X, P)
@@ -105,6 +107,8 @@ def _reachable_without(theory: DomainTheory, init: frozenset[str], goal: str,
 
 def landmarks(theory: DomainTheory, problem: Problem,
               predicates: Mapping[str, str] | None = None) -> Landmarks:
+    """The landmark graph from the goals, its groups (when ``predicates`` gives each term's PDDL
+    predicate), the shares, and the initial landmarks with the terms that may be needed again."""
     predicates = predicates or {}
     adders: dict[str, list[Action]] = defaultdict(list)
     for action in theory.actions.values():

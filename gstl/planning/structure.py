@@ -2,8 +2,8 @@
 
 ``gstl import-pddl`` keeps each name's PDDL text: ``pddl_atom(at_ball1_rooma, "(at ball1
 rooma)")``, ``pddl_action(pick_ball1_rooma_left, "(pick ball1 rooma left)")``. A term's predicate
-(``at``) lets ``encodings/landmarks.lp`` group preconditions into disjunctive landmarks ("the ball
-is in one of the grippers"); an action's arguments are the objects it acts on, which
+(``at``) lets :mod:`gstl.planning.landmarks` group preconditions into disjunctive landmarks ("the
+ball is in one of the grippers"); an action's arguments are the objects it acts on, which
 :mod:`gstl.planning.symmetry` needs. Theories written by hand have no such texts, and then
 nothing here applies.
 """
