@@ -30,6 +30,7 @@ from pysmt.typing import REAL
 from gstl.logic.ast import Always, Bound, Eventually, Formula, Until, is_spatial
 from gstl.logic.ast import And as GAnd
 from gstl.mining.terms import ANY, Shape, describe
+from gstl.smt import z3_section
 from gstl.space.allen import Allen
 from gstl.space.directions import DIRECTIONS
 
@@ -181,6 +182,11 @@ def _bounds_constraints(f: Formula, bounds: Bounds | None, tag: str) -> list[obj
 def satisfiable(formulas: Sequence[Formula], bounds: Sequence[Bounds | None] | None = None,
                 single: Iterable[str] = (), solver: str = "z3") -> bool:
     """Can all ``formulas`` hold together (each with its own parameters)?"""
+    return z3_section(_satisfiable, formulas, bounds, single, solver)
+
+
+def _satisfiable(formulas: Sequence[Formula], bounds: Sequence[Bounds | None] | None,
+                 single: Iterable[str], solver: str) -> bool:
     bounds = list(bounds) if bounds is not None else [None] * len(formulas)
     single = frozenset(single)
     enc = _Encoding()

@@ -85,6 +85,7 @@ from gstl.logic.ast import (
 )
 from gstl.planning.schedule import ActionTiming, Link, Occurrence, Schedule, Window
 from gstl.planning.theory import Action, DomainTheory, Problem
+from gstl.smt import z3_section
 from gstl.space.allen import Allen, relation
 
 Number = int | Fraction
@@ -1083,6 +1084,11 @@ def least_solution(atoms: Sequence[Atom_], variables: Iterable[str]) -> dict[str
 def solve_temporal(enc: TemporalEncoder, solver_name: str = DEFAULT_SMT, *,
                    minimise: bool = True, extra: Sequence[Group] = ()) -> TemporalOutcome:
     """Solve the encoding; minimal makespan and earliest schedule, or a minimal conflict."""
+    return z3_section(_solve_temporal, enc, solver_name, minimise, extra)
+
+
+def _solve_temporal(enc: TemporalEncoder, solver_name: str, minimise: bool,
+                    extra: Sequence[Group]) -> TemporalOutcome:
     if enc.unsupported:
         labels = frozenset().union(*(u[2] for u in enc.unsupported))
         return TemporalOutcome(False, reasons=[u[0] for u in enc.unsupported], conflict=labels,
