@@ -11,7 +11,7 @@ from gstl.planning.landmarks import landmarks
 from gstl.planning.proposer import SEQUENTIAL_PHASES, Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.theory import DomainTheory, load
-from gstl.resources import encodings_dir
+from tests.test_proposer_encodings import ground
 from tests.test_proposer_properties import tasks
 
 #: One passenger from floor f1 to floor f2, the lift at f0: move, board, move, depart.
@@ -29,17 +29,9 @@ init(lift_f0). goal(served).
 
 
 def grounded(facts: str, horizon: int) -> clingo.Control:
+    """The sequential encodings with the driver's landmark facts, grounded as the driver does."""
     theory, problem = load_text(facts)
-    ctl = clingo.Control(["-Wno-atom-undefined", "0"])
-    ctl.add("base", [], facts + landmarks(theory, problem).facts(str))
-    for phase in SEQUENTIAL_PHASES:
-        ctl.load(str(encodings_dir() / f"{phase}.lp"))
-    ctl.ground([("base", [])])
-    ctl.ground([("check", [clingo.Number(0)])])
-    for t in range(1, horizon + 1):
-        ctl.ground([("step", [clingo.Number(t)])])
-        ctl.ground([("check", [clingo.Number(t)])])
-    return ctl
+    return ground(facts + landmarks(theory, problem).facts(str), horizon, SEQUENTIAL_PHASES)
 
 
 def load_text(facts: str):

@@ -67,13 +67,7 @@ def clean(signal: np.ndarray, min_run: int = DEFAULT_MIN_RUN,
     starts, ends = runs_of(signal)
     if len(starts) == 0:
         return signal.copy()
-    if max_gap > 0 and len(starts) > 1:
-        gaps = starts[1:] - ends[:-1] - 1
-        keep = np.concatenate(([True], gaps > max_gap))
-        starts = starts[keep]
-        ends = np.concatenate((ends[:-1][keep[1:]], ends[-1:]))
-    long = ends - starts + 1 >= min_run
-    starts, ends = starts[long], ends[long]
+    starts, ends = _clean_runs(starts, ends, min_run, max_gap)
     marks = np.zeros(len(signal) + 1, dtype=np.int32)
     np.add.at(marks, starts, 1)
     np.add.at(marks, ends + 1, -1)

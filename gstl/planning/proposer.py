@@ -478,11 +478,12 @@ class _Search:
         return frozenset(atoms) if confirmed else None
 
     def _from_witness(self) -> Candidate | None:
-        """The relevant part of the valid plan that ``refuted()`` found with symmetry broken:
-        solving with every other do/2 atom assumed false leaves only its idle actions to drop.
-        The relevant search does not break symmetry (every candidate must come), and on a
-        symmetric task it can take longer to find its first plan than refuting took (gripper
-        task05: 24 s against 8 s). Without symmetry it is as fast, and its first plan is kept."""
+        """The relevant part of the valid plan that ``refuted()`` found (with symmetry broken, in
+        sequential mode, or from ``_parallel_plan``): solving with every other do/2 atom assumed
+        false leaves only its idle actions to drop. The relevant search does not break symmetry
+        (every candidate must come), and on a symmetric task it can take longer to find its
+        first plan than refuting took (gripper task05: 24 s against 8 s). In parallel mode
+        without symmetry it is as fast, and its first plan is kept."""
         assert self.ctl is not None
         witness, self.witness = self.witness, None
         if witness is None:
