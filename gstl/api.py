@@ -17,9 +17,9 @@ from gstl.logic import parse
 from gstl.monitor import Monitor
 from gstl.ontology import Ontology, read_ontology
 from gstl.planning.loop import Planner
-from gstl.planning.theory import load
 from gstl.resources import data_dir
 from gstl.space.graph import SpatialSignal, build_signal
+from gstl.theory import load
 
 PathLike = str | os.PathLike[str]
 

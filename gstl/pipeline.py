@@ -21,8 +21,8 @@ from pathlib import Path
 from gstl.errors import GstlError, atomic_output
 from gstl.frames import FrameTable, write_frame_table
 from gstl.ontology import Ontology, read_ontology
-from gstl.planning.theory import Problem, theory_to_facts
 from gstl.resources import data_dir
+from gstl.theory import Problem, theory_to_facts
 
 Progress = Callable[[str], None]
 

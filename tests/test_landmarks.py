@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from gstl.planning.landmarks import landmarks
 from gstl.planning.proposer import SEQUENTIAL_PHASES, Proposer
 from gstl.planning.reference import minimal_horizon
-from gstl.planning.theory import DomainTheory, load
+from gstl.theory import DomainTheory, load
 from tests.test_proposer_encodings import ground
 from tests.test_proposer_properties import tasks
 

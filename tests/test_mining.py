@@ -16,7 +16,7 @@ from gstl.mining.consistency import inconsistent_pairs, satisfiable
 from gstl.mining.generalise import Settings, mine, read_fps, replay
 from gstl.mining.paper import TERMS
 from gstl.ontology import read_ontology
-from gstl.planning.theory import load, theory_to_facts
+from gstl.theory import load, theory_to_facts
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data" / "mining"

@@ -18,7 +18,7 @@ from gstl.errors import NoPlan
 from gstl.pddl.exporter import export_pddl
 from gstl.pddl.importer import import_pddl, pddl_actions, write_facts
 from gstl.pddl.validate import validate_sequence, validate_steps
-from gstl.planning.theory import Action, DomainTheory, Problem, load
+from gstl.theory import Action, DomainTheory, Problem, load
 
 BENCH = Path(__file__).resolve().parent.parent.parent / "shared" / "benchmarks" / "pddl"
 if not BENCH.exists():  # the working tree may live elsewhere; the benchmarks stay in /work/shared

@@ -9,7 +9,7 @@ import pytest
 from gstl.cli import main
 from gstl.planning.loop import Planner
 from gstl.planning.spatial import checker_for
-from gstl.planning.theory import load
+from gstl.theory import load
 from tests.occurrence_checks import assert_sound
 
 

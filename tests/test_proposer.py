@@ -8,7 +8,7 @@ from gstl.errors import GstlError
 from gstl.planning.proposer import Candidate, Proposer
 from gstl.planning.reference import minimal_plans, prune
 from gstl.planning.simulator import simulate
-from gstl.planning.theory import DomainTheory, Problem, load
+from gstl.theory import DomainTheory, Problem, load
 
 
 @pytest.fixture
@@ -141,7 +141,7 @@ def test_everything_forbidden_explains_itself(table):
 
 
 def _theory(actions, terms):
-    from gstl.planning.theory import Action
+    from gstl.theory import Action
     acts = {n: Action(n, frozenset(p), frozenset(a), frozenset(d), agent=g)
             for n, (p, a, d, g) in actions.items()}
     return DomainTheory({t: None for t in terms}, acts)

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from gstl.planning.proposer import Proposer
 from gstl.planning.reference import executable_steps, minimal_plans, prune
 from gstl.planning.simulator import apply_step, simulate
-from gstl.planning.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, DomainTheory, Problem
 
 TERMS = ("p", "q", "r", "s", "u")
 

@@ -20,7 +20,7 @@ from gstl.cli import main
 from gstl.logic.ast import Always, Until, atoms
 from gstl.ontology import read_ontology
 from gstl.planning.simulator import simulate, simulate_sequence
-from gstl.planning.theory import load
+from gstl.theory import load
 
 ROOT = Path(__file__).resolve().parent.parent
 DOMAIN_DIR = ROOT / "asp" / "clearing_table"

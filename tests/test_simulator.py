@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from gstl.planning.simulator import interference, simulate, simulate_sequence, step_problems
-from gstl.planning.theory import load
+from gstl.theory import load
 
 
 def _table(table_setting):

@@ -10,7 +10,7 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.simulator import simulate
 from gstl.planning.symmetry import object_symmetry
-from gstl.planning.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, DomainTheory, Problem
 
 
 def gripper(balls: dict[str, tuple[str, str]], grippers: int = 2, robot: str = "ra",
@@ -72,7 +72,7 @@ def test_an_edited_action_breaks_the_class():
 
 
 def test_no_pddl_texts_no_symmetry(table_setting):
-    from gstl.planning.theory import load
+    from gstl.theory import load
 
     theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
     assert not object_symmetry(theory, problem)

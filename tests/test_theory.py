@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from gstl.errors import GstlError
-from gstl.planning.theory import (
+from gstl.theory import (
     load,
     load_durations,
     load_facts,

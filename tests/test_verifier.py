@@ -18,10 +18,10 @@ from gstl.planning.schedule import hand_chain_ok, holds
 from gstl.planning.simulator import simulate
 from gstl.planning.spatial import checker_for
 from gstl.planning.temporal import Lin, allen_constraints, eq, ge, least_solution
-from gstl.planning.theory import load, with_durations
 from gstl.planning.verifier import FEASIBLE, TEMPORAL, UNSUPPORTED, Verifier
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
+from gstl.theory import load, with_durations
 from tests.occurrence_checks import assert_sound
 
 PAPER = {  # Section 7.2.2, eq. (smt result)

@@ -10,10 +10,10 @@ from hypothesis import strategies as st
 from gstl.logic import parse
 from gstl.planning.loop import Planner
 from gstl.planning.spatial import SpatialChecker, checker_for
-from gstl.planning.theory import load
 from gstl.planning.verifier import SPATIAL, Verifier
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
+from gstl.theory import load
 from tests.occurrence_checks import assert_sound
 
 OBJECTS = ("cup", "fork", "plate")

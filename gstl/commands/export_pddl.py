@@ -7,7 +7,7 @@ import logging
 from pathlib import Path
 
 from gstl.pddl.exporter import export_pddl
-from gstl.planning.theory import load
+from gstl.theory import load
 
 log = logging.getLogger("gstl")
 

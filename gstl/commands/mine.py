@@ -13,8 +13,8 @@ from gstl.mining.generalise import DEFAULT_FPS, Settings, demo_names, mine, read
 from gstl.mining.report import gstl_text, header, json_text
 from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
 from gstl.ontology import read_ontology
-from gstl.planning.theory import theory_to_facts
 from gstl.resources import data_dir
+from gstl.theory import theory_to_facts
 
 DESCRIPTION = f"""\
 Mine action primitives from demonstrations (Algorithm 1 of the paper) and generalise them into a

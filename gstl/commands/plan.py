@@ -68,7 +68,7 @@ def parse_number(text: str, what: str, file: str | None = None) -> int | Fractio
 
 def run(args: argparse.Namespace) -> int:
     from gstl.planning.loop import Planner
-    from gstl.planning.theory import load, load_durations
+    from gstl.theory import load, load_durations
 
     if args.max_horizon < 0:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")

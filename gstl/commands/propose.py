@@ -7,7 +7,7 @@ import json
 
 from gstl.errors import GstlError, NoPlan
 from gstl.planning.proposer import Candidate, Proposer
-from gstl.planning.theory import load
+from gstl.theory import load
 
 DESCRIPTION = """\
 Expand the planning graph of DOMAIN.lp for PROBLEM.lp level by level (term and action mutexes,

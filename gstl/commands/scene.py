@@ -13,8 +13,8 @@ from gstl.mining.generalise import Settings
 from gstl.mining.scene import scene_facts, scene_terms, term_signals
 from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
 from gstl.ontology import read_ontology
-from gstl.planning.theory import load
 from gstl.resources import data_dir
+from gstl.theory import load
 
 DESCRIPTION = f"""\
 Turn one frame of a frame table into init(T) or goal(T) facts, with the term/1 and gstl/2 facts

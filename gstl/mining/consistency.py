@@ -33,8 +33,7 @@ from gstl.mining.terms import ANY, Shape, describe
 from gstl.smt import z3_section
 from gstl.space.allen import Allen
 from gstl.space.directions import DIRECTIONS
-
-Number = int | Fraction
+from gstl.theory import Number
 
 
 @dataclass(frozen=True)

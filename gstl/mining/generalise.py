@@ -71,8 +71,8 @@ from gstl.mining.terms import (
 )
 from gstl.mining.until import Primitive, primitives, scene_shape
 from gstl.ontology import Ontology
-from gstl.planning.theory import Action, DomainTheory
 from gstl.space.allen import Allen
+from gstl.theory import Action, DomainTheory
 
 log = logging.getLogger("gstl.mining")
 

@@ -20,7 +20,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from gstl.errors import atomic_output
-from gstl.planning.theory import DomainTheory, Problem, _num_text, _quote
+from gstl.theory import DomainTheory, Problem, _num_text, _quote
 
 _PDDL_NAME = re.compile(r"^[a-z][a-z0-9_-]*$")
 _RESERVED = {"and", "not", "or", "either", "object", "number", "at", "over", "start", "end",

@@ -33,7 +33,7 @@ import clingo
 
 from gstl.errors import GstlError, NoPlan, atomic_output
 from gstl.planning.structure import pddl_texts
-from gstl.planning.theory import (
+from gstl.theory import (
     DomainTheory,
     Problem,
     problem_to_facts,

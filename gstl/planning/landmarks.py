@@ -26,7 +26,7 @@ from collections import defaultdict, deque
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
-from gstl.planning.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, DomainTheory, Problem
 
 ROOT = "root"
 #: Shares are in 1/SCALE of an action, so that fractions stay integers in the encoding.

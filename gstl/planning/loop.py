@@ -24,8 +24,8 @@ from gstl.logic.ast import Formula
 from gstl.planning.schedule import Schedule
 from gstl.planning.spatial import DEFAULT_SAT
 from gstl.planning.temporal import DEFAULT_SMT, Number
-from gstl.planning.theory import DomainTheory, Problem, with_durations
 from gstl.planning.verifier import FEASIBLE, Verdict, Verifier
+from gstl.theory import DomainTheory, Problem, with_durations
 
 FEASIBLE_STATUS = "feasible"
 INFEASIBLE = "infeasible"

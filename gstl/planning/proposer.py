@@ -31,8 +31,8 @@ from gstl.errors import GstlError
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
-from gstl.planning.theory import DomainTheory, Problem, clingo_error, load
 from gstl.resources import encodings_dir
+from gstl.theory import DomainTheory, Problem, clingo_error, load
 
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
 #: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.

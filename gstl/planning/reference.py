@@ -13,7 +13,7 @@ from collections.abc import Iterator, Sequence
 from itertools import combinations
 
 from gstl.planning.simulator import State, apply_step, interference
-from gstl.planning.theory import DomainTheory, Problem
+from gstl.theory import DomainTheory, Problem
 
 Plan = tuple[frozenset[str], ...]
 

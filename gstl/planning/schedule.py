@@ -19,8 +19,7 @@ import numpy as np
 
 from gstl.logic.ast import Always, And, Atom, Eventually, Formula, Not, Or, Until
 from gstl.space.allen import Allen, relation
-
-Number = int | Fraction
+from gstl.theory import Number
 
 
 def _num(value: Number) -> int | float:

@@ -15,7 +15,7 @@ from collections.abc import Iterable
 
 import clingo
 
-from gstl.planning.theory import DomainTheory
+from gstl.theory import DomainTheory
 
 _TOKEN = re.compile(r"\(\s*[^\s()]+|[^\s()]+")
 

@@ -20,7 +20,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 
 from gstl.planning.structure import arguments, heads, pddl_texts, swap_objects
-from gstl.planning.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, DomainTheory, Problem
 
 
 @dataclass(frozen=True)

@@ -84,11 +84,9 @@ from gstl.logic.ast import (
     is_spatial,
 )
 from gstl.planning.schedule import ActionTiming, Link, Occurrence, Schedule, Window
-from gstl.planning.theory import Action, DomainTheory, Problem
 from gstl.smt import z3_section
 from gstl.space.allen import Allen, relation
-
-Number = int | Fraction
+from gstl.theory import Action, DomainTheory, Number, Problem
 
 ORIGIN = 1
 EPSILON = 1

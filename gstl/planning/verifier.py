@@ -38,7 +38,7 @@ from gstl.planning.temporal import (
     ge,
     solve_temporal,
 )
-from gstl.planning.theory import DomainTheory, Problem
+from gstl.theory import DomainTheory, Problem
 
 FEASIBLE = "feasible"
 TEMPORAL = "temporal"  # no schedule meets the timing constraints

@@ -49,7 +49,7 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> 
     """Run one planner on one task in this (sub)process; return length, steps and time."""
     if planner.startswith("gstl"):
         from gstl.planning.proposer import Proposer
-        from gstl.planning.theory import load
+        from gstl.theory import load
 
         start = time.perf_counter()
         theory, problem = load(facts)

@@ -47,7 +47,7 @@ def work(planner: str, facts: str, domain: str, task: str, encodings: str) -> di
     if planner in ("state", "plain"):
         from gstl.planning.proposer import Proposer
         from gstl.planning.simulator import simulate
-        from gstl.planning.theory import load
+        from gstl.theory import load
 
         start = time.perf_counter()
         theory, problem = load(facts)

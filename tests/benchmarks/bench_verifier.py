@@ -18,8 +18,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from gstl.planning.theory import load
 from gstl.planning.verifier import Verifier
+from gstl.theory import load
 
 RELATIONS = ["C_E^2 (cup & N_E^back plate)", "C_E^2 (fork & N_E^left plate)",
              "C_E^2 (spoon & N_E^right plate)", "C_E^2 (cup & N_E^top plate)"]

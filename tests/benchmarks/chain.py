@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gstl.planning.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, DomainTheory, Problem
 
 
 def chain_task(n: int, hands: int = 1) -> tuple[DomainTheory, Problem]:

@@ -29,6 +29,16 @@ Number = int | Fraction
 
 
 @dataclass(frozen=True)
+class ConditionalEffect:
+    """``term`` is added (or deleted) by the action when every term of ``condition`` held just
+    before it started: ``add_if(A, T, C)`` / ``del_if(A, T, C)``, C a term or a tuple of terms."""
+
+    term: str
+    condition: frozenset[str]
+    positive: bool = True  # add (True) or delete (False)
+
+
+@dataclass(frozen=True)
 class Action:
     name: str
     pre: frozenset[str]
@@ -39,6 +49,28 @@ class Action:
     duration: tuple[Number, Number] | None = None  # (min, max) in the domain's time unit
     support: int | None = None
     formula: str | None = None
+    conditional: frozenset[ConditionalEffect] = frozenset()
+
+    def effects_in(self, state: frozenset[str]) -> tuple[frozenset[str], frozenset[str]]:
+        """What the action adds and really removes when it starts in ``state`` (its
+        unconditional effects plus the conditional ones whose condition holds there); adding
+        wins over deleting, as in ``(state - deletes) | adds``."""
+        adds = set(self.add)
+        dels = set(self.delete)
+        for effect in self.conditional:
+            if effect.condition <= state:
+                (adds if effect.positive else dels).add(effect.term)
+        return frozenset(adds), frozenset(dels - adds)
+
+    @property
+    def may_add(self) -> frozenset[str]:
+        """Every term some execution of the action adds."""
+        return self.add | {e.term for e in self.conditional if e.positive}
+
+    @property
+    def may_delete(self) -> frozenset[str]:
+        """Every term some execution of the action may remove (over-approximation for mutexes)."""
+        return (self.delete | {e.term for e in self.conditional if not e.positive}) - self.add
 
 
 @dataclass(frozen=True)
@@ -181,7 +213,7 @@ def _check_duration(name: str, lo: Number, hi: Number, source: str | None) -> No
 
 
 _DOMAIN = {"term": 1, "gstl": 2, "action": 1, "agent": 2, "hand_term": 2, "pre": 2, "add": 2,
-           "del": 2, "duration": 3, "support": 2, "formula": 2}
+           "del": 2, "add_if": 3, "del_if": 3, "duration": 3, "support": 2, "formula": 2}
 _PROBLEM = {"init": 1, "goal": 1, "deadline": 1}
 
 
@@ -221,13 +253,20 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
         if pred == "term":
             terms.setdefault(names[0], None)
         elif pred == "action":
-            acts.setdefault(names[0], {"pre": set(), "add": set(), "del": set()})
+            acts.setdefault(names[0], {"pre": set(), "add": set(), "del": set(), "cond": set()})
         elif pred == "gstl":
             known(names[0], f"gstl({names[0]}, …)")
             terms[names[0]] = names[1]
         elif pred in ("pre", "add", "del"):
             act(names[0], f"{pred}({names[0]}, {names[1]})")[pred].add(
                 known(names[1], f"{pred}({names[0]}, {names[1]})"))
+        elif pred in ("add_if", "del_if"):
+            what = f"{pred}({names[0]}, {names[1]}, {args[2]})"
+            parts = args[2].arguments if (args[2].type == clingo.SymbolType.Function
+                                          and args[2].name == "") else [args[2]]
+            condition = frozenset(known(_name(c), what) for c in parts)
+            act(names[0], what)["cond"].add(ConditionalEffect(
+                known(names[1], what), condition, pred == "add_if"))
         elif pred == "agent":
             act(names[0], f"agent({names[0]}, …)")["agent"] = names[1]
         elif pred == "hand_term":
@@ -253,13 +292,14 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
                 raise GstlError(f"deadline must not be negative, found {deadline}", file=source)
     actions: dict[str, Action] = {}
     for name, info in sorted(acts.items()):
-        if not info["pre"] and not info["add"] and not info["del"]:
+        if not info["pre"] and not info["add"] and not info["del"] and not info["cond"]:
             raise GstlError(f"action {name} has no preconditions and no effects", file=source)
         actions[name] = Action(
             name=name, pre=frozenset(info["pre"]), add=frozenset(info["add"]),
             delete=frozenset(info["del"]), agent=info.get("agent"),
             hand_term=info.get("hand_term"), duration=info.get("duration"),
-            support=info.get("support"), formula=info.get("formula"))
+            support=info.get("support"), formula=info.get("formula"),
+            conditional=frozenset(info["cond"]))
     theory = DomainTheory(dict(sorted(terms.items())), actions, source, tuple(sorted(extra)))
     problem = Problem(frozenset(init), frozenset(goal), deadline, source)
     return theory, problem
@@ -288,6 +328,16 @@ def _num_text(value: Number) -> str:
     return str(value) if isinstance(value, int) else _quote(str(float(value)))
 
 
+def effect_key(effect: ConditionalEffect) -> tuple:
+    return (effect.term, sorted(effect.condition), not effect.positive)
+
+
+def condition_text(effect: ConditionalEffect) -> str:
+    """The third argument of ``add_if``/``del_if``: one term, or a tuple for a conjunction."""
+    names = sorted(effect.condition)
+    return names[0] if len(names) == 1 else "(" + ", ".join(names) + ")"
+
+
 def theory_to_facts(theory: DomainTheory, header: str | None = None) -> str:
     lines: list[str] = []
     if header:
@@ -307,6 +357,9 @@ def theory_to_facts(theory: DomainTheory, header: str | None = None) -> str:
         lines += [f"pre({action.name}, {t})." for t in sorted(action.pre)]
         lines += [f"add({action.name}, {t})." for t in sorted(action.add)]
         lines += [f"del({action.name}, {t})." for t in sorted(action.delete)]
+        for effect in sorted(action.conditional, key=effect_key):
+            pred = "add_if" if effect.positive else "del_if"
+            lines.append(f"{pred}({action.name}, {effect.term}, {condition_text(effect)}).")
         if action.duration is not None:
             lo, hi = action.duration
             lines.append(f"duration({action.name}, {_num_text(lo)}, {_num_text(hi)}).")
