@@ -50,6 +50,15 @@ class Action:
     support: int | None = None
     formula: str | None = None
     conditional: frozenset[ConditionalEffect] = frozenset()
+    #: Mined theories: the learned bounds of the two overlap windows of the formula, the
+    #: precondition with the hand term (α1, β1) and the hand term with the effect (α2, β2), and
+    #: of the hand term's own length, in the domain's time unit. None where not stated: the
+    #: verifier then reads ``duration`` as both overlaps (the paper's timing model).
+    overlap_pre: tuple[Number, Number] | None = None
+    overlap_effect: tuple[Number, Number] | None = None
+    hand_duration: tuple[Number, Number] | None = None
+    #: The type of agent that performs the action (``hand``) when ``agent`` names an instance.
+    agent_type: str | None = None
 
     def effects_in(self, state: frozenset[str]) -> tuple[frozenset[str], frozenset[str]]:
         """What the action adds and really removes when it starts in ``state`` (its
@@ -213,7 +222,8 @@ def _check_duration(name: str, lo: Number, hi: Number, source: str | None) -> No
 
 
 _DOMAIN = {"term": 1, "gstl": 2, "action": 1, "agent": 2, "hand_term": 2, "pre": 2, "add": 2,
-           "del": 2, "add_if": 3, "del_if": 3, "duration": 3, "support": 2, "formula": 2}
+           "del": 2, "add_if": 3, "del_if": 3, "duration": 3, "support": 2, "formula": 2,
+           "overlap": 4, "hand_duration": 3, "agent_type": 2}
 _PROBLEM = {"init": 1, "goal": 1, "deadline": 1}
 
 
@@ -277,6 +287,22 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
             hi = _number(args[2], f"duration of {names[0]}", source)
             _check_duration(names[0], lo, hi, source)
             act(names[0], f"duration({names[0]}, …)")["duration"] = (lo, hi)
+        elif pred == "overlap":
+            part = names[1]
+            if part not in ("pre", "effect"):
+                raise GstlError(f"overlap({names[0]}, {part}, …): the window is pre or effect",
+                                file=source)
+            lo = _number(args[2], f"overlap of {names[0]}", source)
+            hi = _number(args[3], f"overlap of {names[0]}", source)
+            _check_duration(names[0], lo, hi, source)
+            act(names[0], f"overlap({names[0]}, …)")[f"overlap_{part}"] = (lo, hi)
+        elif pred == "hand_duration":
+            lo = _number(args[1], f"hand duration of {names[0]}", source)
+            hi = _number(args[2], f"hand duration of {names[0]}", source)
+            _check_duration(names[0], lo, hi, source)
+            act(names[0], f"hand_duration({names[0]}, …)")["hand_duration"] = (lo, hi)
+        elif pred == "agent_type":
+            act(names[0], f"agent_type({names[0]}, …)")["agent_type"] = names[1]
         elif pred == "support":
             act(names[0], f"support({names[0]}, …)")["support"] = int(
                 _number(args[1], f"support of {names[0]}", source))
@@ -299,7 +325,9 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
             delete=frozenset(info["del"]), agent=info.get("agent"),
             hand_term=info.get("hand_term"), duration=info.get("duration"),
             support=info.get("support"), formula=info.get("formula"),
-            conditional=frozenset(info["cond"]))
+            conditional=frozenset(info["cond"]), overlap_pre=info.get("overlap_pre"),
+            overlap_effect=info.get("overlap_effect"), hand_duration=info.get("hand_duration"),
+            agent_type=info.get("agent_type"))
     theory = DomainTheory(dict(sorted(terms.items())), actions, source, tuple(sorted(extra)))
     problem = Problem(frozenset(init), frozenset(goal), deadline, source)
     return theory, problem
@@ -363,6 +391,15 @@ def theory_to_facts(theory: DomainTheory, header: str | None = None) -> str:
         if action.duration is not None:
             lo, hi = action.duration
             lines.append(f"duration({action.name}, {_num_text(lo)}, {_num_text(hi)}).")
+        for part, bounds in (("pre", action.overlap_pre), ("effect", action.overlap_effect)):
+            if bounds is not None:
+                lines.append(f"overlap({action.name}, {part}, {_num_text(bounds[0])}, "
+                             f"{_num_text(bounds[1])}).")
+        if action.hand_duration is not None:
+            lo, hi = action.hand_duration
+            lines.append(f"hand_duration({action.name}, {_num_text(lo)}, {_num_text(hi)}).")
+        if action.agent_type is not None:
+            lines.append(f"agent_type({action.name}, {action.agent_type}).")
         if action.support is not None:
             lines.append(f"support({action.name}, {action.support}).")
         if action.formula is not None:
