@@ -13,14 +13,18 @@ from gstl.errors import GstlError
 DESCRIPTION = """\
 Plan for PROBLEM.lp with the actions of DOMAIN.lp: the proposer (clingo) offers candidate
 orders, minimal horizon first; the verifier schedules each one with pySMT (every term
-occurrence's interval, the minimal makespan, deadline psi = <>_[0,deadline] (goals)) and checks
-the spatial layout of every stretch with PySAT. A failed candidate goes back to the proposer as
-a nogood. Prints the timeline (or --json); exit 0 with a plan, 1 infeasible / no plan, 2 on bad
-input.
+occurrence's interval, the minimal makespan) and checks the spatial layout of every stretch with
+PySAT. A failed candidate goes back to the proposer as a nogood. The task psi (--task, or a
+task("psi") fact of PROBLEM.lp; default <>_[0,deadline] (goals)) gives the proposer its goals and
+the verifier its deadline. Prints a one-line answer, then the timeline or one line per
+candidate (-v: each candidate's reasons; --json: everything); exit 0 with a plan, 1 infeasible
+/ no plan, 2 on bad input.
 
 Example:
   gstl plan asp/table_setting/domain.lp asp/table_setting/problem.lp \\
       --durations asp/table_setting/slow_plate.lp --all --gantt plan.png
+  gstl plan asp/table_setting/domain.lp asp/table_setting/problem.lp \\
+      --task "<>_[0,30] (s1star & s3star) & []_[0,30] !s2star"
 """
 
 
@@ -36,7 +40,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--durations", metavar="FILE",
                         help="duration(A, Min, Max) facts overriding the domain's")
     parser.add_argument("--task", metavar="TEXT",
-                        help='task formula psi over term names, e.g. "<>_[0,40] (s1star & s2star)"')
+                        help='task psi over term names: <>_[a,b] (goals), optionally & '
+                             '[]_[c,d] s (maintain s) or & []_[c,d] !s, e.g. '
+                             '"<>_[0,40] (s1star & s2star)"; its goals and deadline replace '
+                             "the problem's")
+    parser.add_argument("--deadline-reading", choices=("makespan", "psi"), default="makespan",
+                        help="what the deadline bounds: makespan (default: the goals hold and "
+                             "every action has ended by it) or psi (only the goals, as in the "
+                             "paper's psi = <>_[0,40] (goals))")
+    parser.add_argument("-v", "--verbose", action="store_true",
+                        help="print every failed candidate's reasons")
     parser.add_argument("--max-horizon", type=int, default=20, metavar="N",
                         help="give up after N action levels (default 20)")
     parser.add_argument("--encoding", action="append", default=[], metavar="EXTRA.lp",
@@ -85,7 +98,8 @@ def run(args: argparse.Namespace) -> int:
     planner = Planner(theory, problem, durations=durations, deadline=deadline, task=task,
                       smt_solver=args.smt_solver, sat_solver=args.sat_solver,
                       max_horizon=args.max_horizon, extra_encodings=args.encoding,
-                      all_candidates=args.all, sequential=args.sequential, trust=args.trust)
+                      all_candidates=args.all, sequential=args.sequential, trust=args.trust,
+                      deadline_reading=args.deadline_reading)
     result = planner.plan()
     if args.gantt and result.schedule is not None:
         from gstl.planning.gantt import draw_gantt
@@ -95,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     else:
-        print(result.text())
+        print(result.text(verbose=args.verbose))
     if result.schedule is None:
         if args.gantt:
             print(f"gstl plan: no schedule, {args.gantt} not written", file=sys.stderr)

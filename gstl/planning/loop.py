@@ -1,47 +1,61 @@
 """The proposer ⇄ verifier loop (Section 6.2, Fig. "framework"): from a vague task to a timed plan.
 
-    planner = Planner(theory, problem)          # durations, deadline, solvers by name
+    planner = Planner(theory, problem)          # durations, task, deadline, solvers by name
     result = planner.plan()                     # PlanResult: feasible | infeasible | no_plan
     result.to_json()
 
-The proposer (clingo) offers candidate orders, minimal horizon first; each goes to the verifier
-(pySMT for time, PySAT for space). A failed candidate goes back as feedback: the exact order is
-forbidden, and the actions in the conflict core become a nogood (when the conflict does not
-depend on which occurrence supports a precondition, it holds for every plan with those actions
-at those steps). The loop ends at the first verified plan, or — with ``all_candidates`` — after
-verifying every candidate of the minimal horizon, returning the one with the smallest makespan.
+The task ψ drives both halves: the proposer (clingo) plans for ψ's goals and never deletes a
+term ψ maintains throughout the plan (``encodings/task.lp``), the verifier (pySMT for time,
+PySAT for space) schedules against ψ's window. Candidate orders come minimal horizon first. A
+failed candidate goes back as feedback: the exact order is forbidden, and the actions in the
+conflict core become a nogood (when no group of the core hinges on which occurrence supports a
+precondition, the conflict holds for every plan with those actions at those steps). The loop
+ends at the first verified plan, or — with ``all_candidates`` — after verifying every candidate
+of the minimal horizon, returning the one with the smallest makespan.
 """
 
 from __future__ import annotations
 
+import enum
 import os
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from gstl.errors import GstlError
 from gstl.logic.ast import Formula
 from gstl.planning.schedule import Schedule
 from gstl.planning.spatial import DEFAULT_SAT
-from gstl.planning.temporal import DEFAULT_SMT, Number
-from gstl.planning.verifier import FEASIBLE, Verdict, Verifier
-from gstl.theory import DomainTheory, Problem, with_durations
+from gstl.planning.task import Task, default_task, goals_of, read_task, task_fact
+from gstl.planning.temporal import DEFAULT_SMT, DeadlineReading, TermIndex
+from gstl.planning.temporal.constraints import show
+from gstl.planning.verifier import Status, Verdict, Verifier
+from gstl.resources import encodings_dir
+from gstl.theory import DomainTheory, Number, Problem, with_durations
 
-FEASIBLE_STATUS = "feasible"
-INFEASIBLE = "infeasible"
-NO_PLAN = "no_plan"
+
+class PlanStatus(enum.StrEnum):
+    FEASIBLE = "feasible"
+    INFEASIBLE = "infeasible"
+    NO_PLAN = "no_plan"
+
+
+FEASIBLE = PlanStatus.FEASIBLE
+INFEASIBLE = PlanStatus.INFEASIBLE
+NO_PLAN = PlanStatus.NO_PLAN
 
 
 @dataclass
 class PlanResult:
     """What ``gstl plan`` prints: the plan, its occurrences and makespan, or the reasons."""
 
-    status: str
+    status: PlanStatus
     schedule: Schedule | None = None
     candidates_tried: int = 0
     reasons: list[str] = field(default_factory=list)
     verdicts: list[Verdict] = field(default_factory=list)
     seconds: float = 0.0
+    deadline: Number | None = None
 
     @property
     def plan(self) -> list[dict]:
@@ -51,8 +65,28 @@ class PlanResult:
     def makespan(self) -> Number | None:
         return self.schedule.makespan if self.schedule is not None else None
 
+    def summary(self) -> str:
+        """The answer in one line. For an infeasible task: the least makespan any candidate
+        reaches with the deadline relaxed, and every order that reaches it (ties are all
+        named, in the order they were verified)."""
+        if self.schedule is not None:
+            return (f"feasible plan ({self.candidates_tried} candidate(s) tried): "
+                    + ", ".join(a["action"] for a in self.plan))
+        if self.status is PlanStatus.NO_PLAN:
+            return "no plan: " + (self.reasons[0] if self.reasons else "no candidate")
+        relaxed = [v for v in self.verdicts if v.relaxed_makespan is not None]
+        if relaxed and self.deadline is not None:
+            best = min(v.relaxed_makespan for v in relaxed)
+            orders = "; ".join(", ".join(a for s in v.steps for a in s) for v in relaxed
+                               if v.relaxed_makespan == best)
+            return (f"infeasible: best makespan {show(best)} s ({orders}) > deadline "
+                    f"{show(self.deadline)} s")
+        rules = sorted({v.rule.value for v in self.verdicts if v.rule is not None})
+        return (f"infeasible: none of {len(self.verdicts)} candidate(s) has a schedule "
+                f"(rules: {', '.join(rules)})")
+
     def to_json(self) -> dict:
-        out: dict = {"status": self.status, "plan": self.plan,
+        out: dict = {"status": self.status.value, "summary": self.summary(), "plan": self.plan,
                      "makespan": None, "candidates_tried": self.candidates_tried,
                      "occurrences": [], "reasons": self.reasons}
         if self.schedule is not None:
@@ -61,28 +95,32 @@ class PlanResult:
                         "actions": sched["actions"], "deadline": sched["deadline"],
                         "goal_time": sched["goal_time"], "origin": sched["origin"],
                         "notes": sched["notes"]})
-        out["candidates"] = [{"order": [list(s) for s in v.steps], "status": v.status,
+        out["candidates"] = [{"order": [list(s) for s in v.steps], "status": v.status.value,
+                              "rule": None if v.rule is None else v.rule.value,
                               "makespan": None if v.schedule is None else
                               v.schedule.to_json()["makespan"],
-                              "reasons": v.reasons} for v in self.verdicts]
+                              "relaxed_makespan": v.to_json()["relaxed_makespan"],
+                              "relaxed_rule": v.to_json()["relaxed_rule"],
+                              "reasons": v.reasons, "core": v.core} for v in self.verdicts]
         out["seconds"] = round(self.seconds, 4)
         return out
 
-    def text(self) -> str:
-        lines = []
+    def text(self, verbose: bool = False) -> str:
+        """The summary first; the timeline of a plan; one line per candidate; the reasons of
+        each failed candidate only when ``verbose``."""
+        lines = [self.summary()]
         if self.schedule is not None:
-            lines.append(f"feasible plan ({self.candidates_tried} candidate(s) tried): "
-                         + ", ".join(a["action"] for a in self.plan))
             lines.append(self.schedule.timeline())
-        else:
-            lines.append(f"{self.status.replace('_', ' ')} after {self.candidates_tried} "
-                         "candidate(s)")
-            lines += [f"  - {r}" for r in self.reasons]
+        elif self.status is PlanStatus.NO_PLAN:
+            lines += [f"  - {r}" for r in self.reasons[1:]]
         if len(self.verdicts) > 1 or (self.verdicts and self.schedule is None):
             lines.append("candidates:")
             for v in self.verdicts:
-                span = f" makespan {v.schedule.to_json()['makespan']}" if v.schedule else ""
-                lines.append(f"  {v.order}: {v.status}{span}")
+                lines.append(f"  {v.summary()}")
+                if verbose:
+                    lines += [f"      - {r}" for r in v.reasons]
+            if not verbose and self.schedule is None:
+                lines.append("(-v gives each candidate's reasons)")
         return "\n".join(lines)
 
 
@@ -101,24 +139,52 @@ def _durations(values: Mapping[str, object] | None) -> dict[str, tuple[Number, N
     return out
 
 
+def resolve_task(theory: DomainTheory, problem: Problem, task: Task | Formula | None,
+                 deadline: Number | None) -> Task:
+    """ψ from the argument, else from the problem's ``task("ψ")`` fact, else the problem's
+    goals and deadline; a deadline given beside a task must agree with it."""
+    from gstl.logic import parse
+
+    source = "--task"
+    if task is None:
+        fact = task_fact(theory, problem)
+        if fact is not None:
+            text, source = fact
+            task = parse(text, source=source)
+    if task is None:
+        return default_task(problem, deadline)
+    if not isinstance(task, Task):
+        task = read_task(task, TermIndex(theory).name_of, source=source)
+    if deadline is not None and task.hi is not None and task.hi != deadline:
+        raise GstlError(f"the deadline {show(deadline)} and the task's deadline {show(task.hi)} "
+                        "differ (give one of them)")
+    if deadline is not None and task.hi is None:
+        task = replace(task, hi=deadline)
+    return task
+
+
 class Planner:
     """Proposer candidate → temporal check → spatial check → plan or feedback."""
 
     def __init__(self, theory: DomainTheory, problem: Problem, *,
                  durations: Mapping[str, object] | None = None, deadline: Number | None = None,
-                 task: Formula | None = None, smt_solver: str = DEFAULT_SMT,
+                 task: Task | Formula | None = None, smt_solver: str = DEFAULT_SMT,
                  sat_solver: str = DEFAULT_SAT, max_horizon: int = 20,
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  all_candidates: bool = False, sequential: bool = False,
-                 trust: bool = False) -> None:
+                 trust: bool = False,
+                 deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN) -> None:
         merged = dict(problem.durations)
         merged.update(_durations(durations))
         if merged:
             theory = with_durations(theory, merged)
+        if deadline is not None and deadline < 0:
+            raise GstlError(f"the deadline must not be negative, found {deadline}")
+        self.task = resolve_task(theory, problem, task, deadline)
         self.theory = theory
         self.problem = problem
-        self.verifier = Verifier(theory, problem, deadline=deadline, task=task,
-                                 smt_solver=smt_solver, sat_solver=sat_solver)
+        self.verifier = Verifier(theory, problem, task=self.task, smt_solver=smt_solver,
+                                 sat_solver=sat_solver, deadline_reading=deadline_reading)
         self.max_horizon = max_horizon
         self.extra_encodings = tuple(extra_encodings)
         self.all_candidates = all_candidates
@@ -126,11 +192,20 @@ class Planner:
         self.trust = trust
 
     def proposer(self):
+        """The proposer for ψ's goals; ψ's □ conditions over the whole plan go in as
+        ``maintain/1`` and ``avoid/1`` facts read by ``encodings/task.lp``."""
         from gstl.planning.proposer import Proposer
 
-        return Proposer(self.theory, self.problem, max_horizon=self.max_horizon,
-                        extra_encodings=self.extra_encodings, sequential=self.sequential,
-                        trust=self.trust)
+        reading = self.verifier.deadline_reading
+        until = self.task.hi if reading is DeadlineReading.MAKESPAN else None
+        keep, avoid = self.task.maintained(self.verifier.origin, until)
+        theory, encodings = self.theory, self.extra_encodings
+        if keep or avoid:
+            facts = [f"maintain({t})." for t in keep] + [f"avoid({t})." for t in avoid]
+            theory = replace(theory, extra=tuple(theory.extra) + tuple(facts))
+            encodings = (*encodings, encodings_dir() / "task.lp")
+        return Proposer(theory, goals_of(self.task, self.problem), max_horizon=self.max_horizon,
+                        extra_encodings=encodings, sequential=self.sequential, trust=self.trust)
 
     def plan(self) -> PlanResult:
         started = time.perf_counter()
@@ -158,23 +233,27 @@ class Planner:
 
     def _feedback(self, proposer, cand, verdict: Verdict) -> None:
         """Forbid the order; the core's actions become a nogood when it is a proper subset and
-        does not hinge on causal support (which other actions could change)."""
+        no group of the core hinges on causal support (which other actions could change)."""
         proposer.forbid(cand)
-        if verdict.nogood and not self.all_candidates and verdict.status != "unsupported":
+        if verdict.nogood and not self.all_candidates and verdict.status is not Status.UNSUPPORTED:
             total = sum(len(s) for s in cand.steps)
-            causal = any("occurrence" in c or "deletes" in c or "adds" in c for c in verdict.core)
+            causal = any(kind.causal for kind in verdict.kinds)
             if len(verdict.nogood) < total and not causal:
                 proposer.add_nogood(verdict.nogood)
 
     def _result(self, proposer, verdicts: list[Verdict], best: Verdict | None) -> PlanResult:
+        deadline = self.task.hi
         if best is not None:
-            return PlanResult(FEASIBLE_STATUS, best.schedule, len(verdicts), [], verdicts)
+            return PlanResult(FEASIBLE, best.schedule, len(verdicts), [], verdicts,
+                              deadline=deadline)
         if verdicts:
             reasons = [f"{v.order}: {r}" for v in verdicts for r in v.reasons]
-            return PlanResult(INFEASIBLE, None, len(verdicts), reasons, verdicts)
+            return PlanResult(INFEASIBLE, None, len(verdicts), reasons, verdicts,
+                              deadline=deadline)
         reasons = list(proposer.explain()) or [
             f"the proposer found no candidate within {self.max_horizon} step(s)"]
-        return PlanResult(NO_PLAN, None, 0, reasons, verdicts)
+        return PlanResult(NO_PLAN, None, 0, reasons, verdicts, deadline=deadline)
 
 
-__all__ = ["FEASIBLE", "INFEASIBLE", "NO_PLAN", "PlanResult", "Planner"]
+__all__ = ["FEASIBLE", "INFEASIBLE", "NO_PLAN", "PlanResult", "PlanStatus", "Planner",
+           "resolve_task"]

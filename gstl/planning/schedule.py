@@ -5,7 +5,7 @@ the text timeline, the Gantt chart, and the *term-level signal* (one Boolean arr
 integer time) on which tests re-check φ and ψ independently of the SMT encoding.
 
 Times are the domain's unit (seconds), closed intervals, origin 1 (the first time step, as in the
-mined signals; see :mod:`gstl.planning.temporal`). An occurrence that nothing deletes persists to
+mined signals; see the README, "Timing model"). An occurrence that nothing deletes persists to
 the end of the plan: ``end`` is ``None``.
 """
 
@@ -94,6 +94,11 @@ class ActionTiming:
     windows: tuple[Window, ...] = ()
     links: tuple[Link, ...] = ()
     parameters: Mapping[str, Number] = field(default_factory=dict)
+    #: the effects that fired in the state just before the action's step (unconditional ones
+    #: and conditional ones whose condition held): every add has an occurrence from this action
+    #: unless the term already held, every delete ends one
+    adds: tuple[str, ...] = ()
+    deletes: tuple[str, ...] = ()
 
     @property
     def label(self) -> str:
@@ -105,7 +110,8 @@ class ActionTiming:
                 "duration": None if self.duration is None else _num(self.duration),
                 "windows": [w.to_json() for w in self.windows],
                 "links": [link.to_json() for link in self.links],
-                "parameters": {k: _num(v) for k, v in sorted(self.parameters.items())}}
+                "parameters": {k: _num(v) for k, v in sorted(self.parameters.items())},
+                "effects": {"add": list(self.adds), "del": list(self.deletes)}}
 
 
 @dataclass(frozen=True)
@@ -118,7 +124,7 @@ class Schedule:
     origin: Number = 1
     deadline: Number | None = None
     goal_time: Number | None = None  # the witness of ψ's ◇
-    notes: tuple[str, ...] = ()  # e.g. side effects defeated by a standing contrary term
+    notes: tuple[str, ...] = ()  # what the verifier read differently, e.g. an unread duration
 
     def ordered(self) -> list[ActionTiming]:
         return sorted(self.actions, key=lambda a: (a.start, a.step, a.action))

@@ -5,9 +5,13 @@ interval and the minimal makespan; then the spatial check (:mod:`gstl.planning.s
 asks whether the layout of each stretch of the schedule (every term occurrence that holds there)
 can exist. A spatial conflict is fed back into the temporal check as "these occurrences must not
 all overlap" and the schedule is solved again, so an order only fails spatially when no timing
-separates the conflicting terms (two occurrences that both persist never can). The same SAT
-checker tells the encoder which side effects a standing term defeats (frame axiom, see
-:mod:`gstl.planning.temporal`).
+separates the conflicting terms (two occurrences that both persist never can). No effect is
+ever dropped to make an order consistent: a side effect that contradicts a standing term is a
+spatial conflict naming both.
+
+Every verdict names the check (``status``) and the rule that decided (``rule``). An order that
+only the deadline blocks is verified again with the deadline relaxed, so the verdict can say
+how long it would take (``relaxed_makespan``).
 
 ``Verdict.nogood`` is the conflict as (action, step) pairs — the actions whose constraints are in
 the unsat core — for :meth:`gstl.planning.proposer.Proposer.add_nogood`.
@@ -15,42 +19,65 @@ the unsat core — for :meth:`gstl.planning.proposer.Proposer.add_nogood`.
 
 from __future__ import annotations
 
+import enum
 import time
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from gstl.errors import GstlError
 from gstl.logic.ast import Formula
 from gstl.planning.schedule import Schedule
 from gstl.planning.spatial import DEFAULT_SAT, SpatialChecker, SpatialOutcome, checker_for
+from gstl.planning.task import Task, default_task, read_task
 from gstl.planning.temporal import (
     DEFAULT_SMT,
     EPSILON,
     ORIGIN,
+    DeadlineReading,
     Group,
-    Lin,
-    Number,
+    Kind,
     TemporalEncoder,
     TermIndex,
     check_smt_solver,
-    check_task,
-    disj,
-    ge,
     solve_temporal,
 )
-from gstl.theory import DomainTheory, Problem
+from gstl.planning.temporal.constraints import number_of, show
+from gstl.theory import DomainTheory, Number, Problem
 
-FEASIBLE = "feasible"
-TEMPORAL = "temporal"  # no schedule meets the timing constraints
-SPATIAL = "spatial"  # every schedule demands an impossible layout
-UNSUPPORTED = "unsupported"  # a precondition is not supported (the order is not executable)
+
+class Status(enum.StrEnum):
+    """Which check a candidate passed or failed."""
+
+    FEASIBLE = "feasible"
+    TEMPORAL = "temporal"  # no schedule meets the timing constraints
+    SPATIAL = "spatial"  # every schedule demands an impossible layout
+    METRIC = "metric"  # reserved: the replay of mined displacements (issue 12)
+    UNSUPPORTED = "unsupported"  # a precondition is not supported (the order is not executable)
+
+
+class Rule(enum.StrEnum):
+    """The rule that decided an infeasible candidate."""
+
+    PSI = "psi"  # the task ψ: its ◇ window (the goals too late) or a □ condition
+    MAKESPAN = "makespan"  # every action completes by the deadline
+    SPATIAL = "spatial"  # no layout has the terms that must hold together
+    METRIC = "metric"  # reserved for the metric check
+    TEMPORAL = "temporal"  # an action's own formula, durations, or one agent's order
+    UNSUPPORTED = "unsupported"  # a precondition or an effect window has nothing to read
+
+
+FEASIBLE = Status.FEASIBLE
+TEMPORAL = Status.TEMPORAL
+SPATIAL = Status.SPATIAL
+UNSUPPORTED = Status.UNSUPPORTED
+_RULE_OF = {Kind.PSI: Rule.PSI, Kind.MAKESPAN: Rule.MAKESPAN}
 
 
 @dataclass
 class Verdict:
     """The verifier's answer for one candidate."""
 
-    status: str
+    status: Status
     steps: tuple[tuple[str, ...], ...]
     schedule: Schedule | None = None
     reasons: list[str] = field(default_factory=list)
@@ -59,22 +86,49 @@ class Verdict:
     spatial: SpatialOutcome | None = None
     notes: list[str] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+    rule: Rule | None = None  # None when feasible
+    kinds: frozenset[Kind] = frozenset()  # the kinds of the groups in the core
+    #: with the deadline relaxed (only for orders the deadline blocked): the minimal makespan
+    #: of a fully verified schedule, or None when there is none even then
+    relaxed_makespan: Number | None = None
+    relaxed_rule: Rule | None = None  # what blocks the order even without the deadline
 
     @property
     def feasible(self) -> bool:
-        return self.status == FEASIBLE
+        return self.status is Status.FEASIBLE
 
     @property
     def order(self) -> str:
         return ",".join("+".join(s) for s in self.steps)
 
+    def summary(self) -> str:
+        """One line: the order, the check and rule, the relaxed makespan when known."""
+        if self.feasible:
+            span = f" makespan {show(self.schedule.makespan)}" if self.schedule else ""
+            return f"{self.order}: feasible{span}"
+        extra = ""
+        if self.relaxed_makespan is not None:
+            extra = f", makespan {show(self.relaxed_makespan)} without the deadline"
+        elif self.relaxed_rule is not None:
+            extra = f"; without the deadline still rule {self.relaxed_rule.value}"
+        return f"{self.order}: {self.status.value} (rule {self.rule.value}{extra})"
+
     def to_json(self) -> dict:
-        out = {"status": self.status, "order": [list(s) for s in self.steps],
-               "reasons": self.reasons, "core": self.core,
-               "nogood": [[a, k] for a, k in self.nogood], "notes": self.notes}
+        out = {"status": self.status.value, "rule": None if self.rule is None else self.rule.value,
+               "order": [list(s) for s in self.steps], "reasons": self.reasons,
+               "core": self.core, "nogood": [[a, k] for a, k in self.nogood],
+               "notes": self.notes,
+               "relaxed_makespan": None if self.relaxed_makespan is None
+               else _json_number(self.relaxed_makespan),
+               "relaxed_rule": None if self.relaxed_rule is None else self.relaxed_rule.value}
         if self.schedule is not None:
             out.update(self.schedule.to_json())
         return out
+
+
+def _json_number(x: Number) -> int | float:
+    x = number_of(x)
+    return x if isinstance(x, int) else float(x)
 
 
 def _pairs(labels: Iterable[str]) -> list[tuple[str, int]]:
@@ -87,23 +141,40 @@ def _pairs(labels: Iterable[str]) -> list[tuple[str, int]]:
 
 
 class Verifier:
-    """Checks candidates of one problem; the SAT instance and term index are built once."""
+    """Checks candidates of one problem; the SAT instance and term index are built once.
+
+    ``task`` is ψ (a :class:`Task` or a formula of its fragment); without it, the problem's
+    ``◇[0, deadline] (goals)``. ``deadline`` overrides the problem's deadline (not a task's).
+    ``deadline_reading`` says what the deadline bounds (:class:`DeadlineReading`)."""
 
     def __init__(self, theory: DomainTheory, problem: Problem, *,
-                 deadline: Number | None = None, task: Formula | None = None,
+                 deadline: Number | None = None, task: Task | Formula | None = None,
                  smt_solver: str = DEFAULT_SMT, sat_solver: str = DEFAULT_SAT,
                  origin: Number = ORIGIN, epsilon: Number = EPSILON, minimise: bool = True,
-                 spatial: bool = True, max_refinements: int = 20) -> None:
+                 spatial: bool = True, max_refinements: int = 20,
+                 deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN) -> None:
         if deadline is not None and deadline < 0:
             raise GstlError(f"the deadline must not be negative, found {deadline}")
         check_smt_solver(smt_solver)
+        try:
+            self.deadline_reading = DeadlineReading(deadline_reading)
+        except ValueError:
+            raise GstlError(f"the deadline reading is psi or makespan, found "
+                            f"{deadline_reading!r}") from None
         self.theory = theory
         self.problem = problem
-        self.deadline = problem.deadline if deadline is None else deadline
         self.terms = TermIndex(theory)
-        if task is not None:
-            check_task(task, theory, self.terms)
+        if task is None:
+            task = default_task(problem, deadline)
+        elif not isinstance(task, Task):
+            task = read_task(task, self.terms.name_of)
+        if deadline is not None and task.hi is not None and number_of(task.hi) != deadline:
+            raise GstlError(f"the deadline {show(deadline)} and the task's deadline "
+                            f"{show(task.hi)} differ (give one of them)")
+        if deadline is not None and task.hi is None:
+            task = replace(task, hi=deadline)
         self.task = task
+        self.deadline = task.hi
         self.smt_solver = smt_solver
         self.sat_solver = sat_solver
         self.origin = origin
@@ -111,7 +182,6 @@ class Verifier:
         self.minimise = minimise
         self.max_refinements = max_refinements
         self._checker: SpatialChecker | None = None
-        self._clash: dict[tuple[str, str], bool] = {}
         if spatial:
             from gstl.planning.spatial import check_sat_solver
 
@@ -124,26 +194,31 @@ class Verifier:
             self._checker = checker_for(self.theory, self.sat_solver)
         return self._checker
 
-    def encode(self, steps: Sequence[Iterable[str]]) -> TemporalEncoder:
-        return TemporalEncoder(self.theory, self.problem, steps, deadline=self.deadline,
-                               task=self.task, origin=self.origin, epsilon=self.epsilon,
-                               terms=self.terms,
-                               contradicts=self.contradicts if self.use_spatial else None)
-
-    def contradicts(self, a: str, b: str) -> bool:
-        """No layout has terms ``a`` and ``b`` at once (cached per pair; unreadable terms
-        contradict nothing)."""
-        key = (a, b) if a <= b else (b, a)
-        if key not in self._clash:
-            ok, core = self.checker.check_terms(list(key))
-            self._clash[key] = not ok and len(core) == 2
-        return self._clash[key]
+    def encode(self, steps: Sequence[Iterable[str]], task: Task | None = None,
+               ) -> TemporalEncoder:
+        return TemporalEncoder(self.theory, self.problem, steps, task=task or self.task,
+                               origin=self.origin, epsilon=self.epsilon, terms=self.terms,
+                               deadline_reading=self.deadline_reading)
 
     def verify(self, steps: Sequence[Iterable[str]]) -> Verdict:
-        """Temporal check, then spatial check (with refinement), for one candidate."""
+        """Temporal check, then spatial check (with refinement), for one candidate; an order
+        the deadline blocks is checked again without it (``relaxed_makespan``)."""
+        verdict = self._verify(steps, self.task)
+        if verdict.rule in (Rule.PSI, Rule.MAKESPAN) and self.task.hi is not None:
+            t0 = time.perf_counter()
+            relaxed = self._verify(steps, self.task.relaxed())
+            verdict.timings["relaxed"] = time.perf_counter() - t0
+            if relaxed.feasible:
+                verdict.relaxed_makespan = relaxed.schedule.makespan
+            else:
+                verdict.relaxed_rule = relaxed.rule
+                verdict.reasons += [f"without the deadline: {r}" for r in relaxed.reasons]
+        return verdict
+
+    def _verify(self, steps: Sequence[Iterable[str]], task: Task) -> Verdict:
         steps_t = tuple(tuple(sorted(s)) for s in steps)
         t0 = time.perf_counter()
-        enc = self.encode(steps_t)
+        enc = self.encode(steps_t, task)
         timings = {"encode": time.perf_counter() - t0, "temporal": 0.0, "optimise": 0.0,
                    "spatial": 0.0}
         extra: list[Group] = []
@@ -155,20 +230,24 @@ class Verifier:
             timings["temporal"] += out.timings.get("solve", time.perf_counter() - t1)
             timings["optimise"] += out.timings.get("optimise", 0.0)
             if not out.feasible:
-                status = UNSUPPORTED if enc.unsupported else TEMPORAL
+                status, rule = Status.TEMPORAL, _RULE_OF.get(out.decided_by, Rule.TEMPORAL)
                 reasons = list(out.reasons)
-                if extra:
-                    status = SPATIAL
+                if enc.unsupported:
+                    status, rule = Status.UNSUPPORTED, Rule.UNSUPPORTED
+                elif extra:
+                    status = Status.SPATIAL
+                    if out.decided_by is None:
+                        rule = Rule.SPATIAL
                     reasons = spatial_reasons + [
                         "no schedule keeps those terms apart in time: " + out.reasons[0]]
                 return Verdict(status, steps_t, None, reasons, out.core, _pairs(out.conflict),
-                               last_spatial, enc.notes, timings)
+                               last_spatial, enc.notes, timings, rule, out.kinds)
             schedule = out.schedule
             assert schedule is not None
             if not self.use_spatial:
                 return Verdict(FEASIBLE, steps_t, schedule, [], notes=enc.notes, timings=timings)
             t2 = time.perf_counter()
-            sp = self.checker.check(schedule, self.problem.goal if self.task is None else ())
+            sp = self.checker.check(schedule, task.goals)
             timings["spatial"] += time.perf_counter() - t2
             last_spatial = sp
             if sp.feasible:
@@ -179,39 +258,16 @@ class Verifier:
                 return Verdict(FEASIBLE, steps_t, schedule, [], spatial=sp, notes=notes,
                                timings=timings)
             spatial_reasons += sp.reasons
-            group = self._separate(enc, sp)
+            group = enc.separation(sp.refs, sp.conflict)
             if group is None:
                 return Verdict(SPATIAL, steps_t, None, spatial_reasons, [],
-                               _pairs(i.label for i in enc.insts), sp, enc.notes, timings)
+                               _pairs(i.label for i in enc.insts), sp, enc.notes, timings,
+                               Rule.SPATIAL, frozenset({Kind.SPATIAL}))
             extra.append(group)
         return Verdict(SPATIAL, steps_t, None,
                        spatial_reasons + ["gave up separating spatial conflicts in time"],
-                       [], _pairs(i.label for i in enc.insts), last_spatial, enc.notes, timings)
-
-    def _separate(self, enc: TemporalEncoder, sp: SpatialOutcome) -> Group | None:
-        """"Not all of these occurrences at once": one of them ends before another starts.
-        None when no timing can separate them (e.g. both persist to the end of the plan)."""
-        spans: list[tuple[Lin, Lin | None, set[str]]] = []
-        by_id = {o.id: o for o in enc.occs}
-        labels: set[str] = set()
-        for ref in sp.refs:
-            if ref == "goal":
-                if enc.goal_var is None:
-                    return None
-                spans.append((Lin.of(enc.goal_var), Lin.of(enc.goal_var), set()))
-                labels |= {i.label for i in enc.insts}
-            else:
-                occ = by_id[ref.removeprefix("occ:")]
-                who = {occ.source, occ.ended_by} - {"init", None}
-                spans.append((occ.alpha, occ.beta, who))  # type: ignore[arg-type]
-                labels |= who  # type: ignore[arg-type]
-        apart = [ge(b[0], a[1], 1) for a in spans for b in spans
-                 if a is not b and a[1] is not None]
-        if len(spans) < 2 or not apart:
-            return None
-        terms = " and ".join(sp.conflict)
-        return Group(f"spatial: {terms} cannot hold at the same time (no layout)",
-                     disj(*apart), frozenset(labels), "spatial")
+                       [], _pairs(i.label for i in enc.insts), last_spatial, enc.notes, timings,
+                       Rule.SPATIAL, frozenset({Kind.SPATIAL}))
 
     def close(self) -> None:
         if self._checker is not None:
