@@ -1,4 +1,9 @@
-"""The verifier on the paper's table-setting example: exact numbers, cores, re-checks."""
+"""The verifier on the paper's table-setting example: exact numbers, cores, re-checks.
+
+The domain is the paper's with a1's side effect s4 conditional on s2 (``add_if(a1, s4, s2)``,
+tests/data/table_setting/conditional.lp): the paper's numbers come out with every effect that
+fires encoded.
+"""
 
 from __future__ import annotations
 
@@ -15,10 +20,10 @@ from gstl.logic.ast import Always, Until, instantiate
 from gstl.monitor import Monitor
 from gstl.ontology import read_ontology
 from gstl.planning.schedule import hand_chain_ok, holds
-from gstl.planning.simulator import simulate
 from gstl.planning.spatial import checker_for
-from gstl.planning.temporal import Lin, allen_constraints, eq, ge, least_solution
-from gstl.planning.verifier import FEASIBLE, TEMPORAL, UNSUPPORTED, Verifier
+from gstl.planning.temporal.constraints import Lin, allen_constraints, eq, ge
+from gstl.planning.temporal.solve import least_solution
+from gstl.planning.verifier import FEASIBLE, TEMPORAL, UNSUPPORTED, Rule, Verifier
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
 from gstl.theory import load, with_durations
@@ -35,7 +40,47 @@ PAPER = {  # Section 7.2.2, eq. (smt result)
 def table():
     from tests.conftest import ROOT
 
-    return load(ROOT / "asp/table_setting/domain.lp", ROOT / "asp/table_setting/problem.lp")
+    return load(ROOT / "tests/data/table_setting/conditional.lp",
+                ROOT / "asp/table_setting/problem.lp")
+
+
+def fired_states(theory, problem, steps):
+    """Reference simulation with conditional effects: the state before each step, and per
+    instance label the (adds, deletes) that fire there; None when a precondition fails."""
+    state = frozenset(problem.init)
+    states, fired = [state], {}
+    for k, step in enumerate(steps, start=1):
+        acts = [theory.actions[n] for n in sorted(step)]
+        if any(not a.pre <= state for a in acts):
+            return None
+        effects = {f"{a.name}@{k}": a.effects_in(state) for a in acts}
+        fired.update(effects)
+        removed = frozenset().union(*(d for _, d in effects.values()))
+        added = frozenset().union(*(ad for ad, _ in effects.values()))
+        state = (state - removed) | added
+        states.append(state)
+    return states, fired
+
+
+def assert_every_effect_encoded(theory, problem, verdict):
+    """The schedule's occurrences carry every effect the state simulation says fires."""
+    states, fired = fired_states(theory, problem, verdict.steps)
+    sched = verdict.schedule
+    for a in sched.actions:
+        adds, dels = fired[a.label]
+        assert (set(a.adds), set(a.deletes)) == (set(adds), set(dels)), a.label
+        before = states[a.step - 1]
+        removed = set().union(*(d for lab, (_, d) in fired.items()
+                                if lab.endswith(f"@{a.step}")))
+        for t in adds:
+            mine = [o for o in sched.occurrences if o.term == t and o.source == a.label]
+            if t in before and t not in removed:  # already held: the occurrence persists
+                assert any(o.term == t and o.covers(a.end) for o in sched.occurrences)
+            else:
+                assert len(mine) == 1, (a.label, t)
+        for t in dels:
+            if t in before:
+                assert [o for o in sched.occurrences if o.term == t and o.ended_by == a.label]
 
 
 @pytest.fixture(scope="module")
@@ -57,6 +102,8 @@ def test_paper_schedule_is_reproduced_exactly(paper_verdict):
                      "a1": [(26, 31), (32, 37)]}
     occ = {o.term: (o.start, o.end) for o in sched.occurrences if not o.hand}
     assert occ["s2"] == (1, 19) and occ["s3star"] == (8, None)
+    assert "s4" not in occ  # s2 was gone before a1: its conditional effect does not fire
+    assert not paper_verdict.notes and not sched.notes
 
 
 def _signal(schedule):
@@ -71,7 +118,9 @@ def _signal(schedule):
 def recheck(theory, problem, verdict, deadline=None):
     """Independent of the SMT encoding: simulate the order, monitor φ and ψ on term signals."""
     sched = verdict.schedule
-    assert simulate(theory, problem, verdict.steps).valid
+    states, _ = fired_states(theory, problem, verdict.steps)
+    assert problem.goal <= states[-1]
+    assert_every_effect_encoded(theory, problem, verdict)
     signal, terms = _signal(sched)
     monitor = Monitor(signal, terms=terms)
     assert hand_chain_ok(sched, terms) == []
@@ -117,10 +166,16 @@ def test_slow_plate_makes_a1_a4_a3_infeasible_naming_the_deadline(table):
     slow = with_durations(theory, {"a4": (10, 10)})
     v = Verifier(slow, problem).verify([{"a1"}, {"a4"}, {"a3"}])
     assert v.status == TEMPORAL and v.schedule is None
-    assert "deadline 40" in v.reasons[0]
+    assert v.rule is Rule.PSI  # the goals cannot all hold by 40: ψ itself decides
+    assert v.reasons[0].startswith("no schedule satisfies the task ψ = <>_[0,40]")
+    assert any(c.startswith("task ψ = <>_[0,40]") for c in v.core)
+    assert not any("makespan ≤ deadline" in c for c in v.core)
     assert any("duration of a4: 10" in c for c in v.core)
     assert any("a4@2" in c and "move duration" in c for c in v.core)
     assert ("a4", 2) in v.nogood
+    # without the deadline: a1 [2,13], a4 [14,35] (10 + 1 + 10), a3 [36,47], s3star to 48
+    assert v.relaxed_makespan == 48 and v.relaxed_rule is None
+    assert v.summary() == "a1,a4,a3: temporal (rule psi, makespan 48 without the deadline)"
     again = Verifier(slow, problem).verify([{"a3"}, {"a2"}, {"a1"}])
     assert again.feasible and again.schedule.makespan == 38
     assert_sound(_checker(theory), [again.schedule])
@@ -157,7 +212,20 @@ def test_duration_bounds_and_fractions(table):
 
 def test_deadline_override_and_no_deadline(table):
     theory, problem = table
-    assert not Verifier(theory, problem, deadline=37).verify([{"a3"}, {"a2"}, {"a1"}]).feasible
+    late = Verifier(theory, problem, deadline=37).verify([{"a3"}, {"a2"}, {"a1"}])
+    # the goals hold from 32 <= 37, but the hand lets go at 38: the makespan rule decides
+    assert not late.feasible and late.rule is Rule.MAKESPAN
+    assert any("makespan ≤ deadline" in c for c in late.core)
+    assert not any(c.startswith("task ψ") for c in late.core)
+    assert late.relaxed_makespan == 38
+    paper = Verifier(theory, problem, deadline=37, deadline_reading="psi")
+    v = paper.verify([{"a3"}, {"a2"}, {"a1"}])  # the paper's reading: ψ only
+    assert v.feasible and v.schedule.makespan == 38 and v.schedule.goal_time <= 37
+    assert not paper.verify([{"a3"}, {"a2"}, {"a1"}]).core
+    assert Verifier(theory, problem, deadline=31,
+                    deadline_reading="psi").verify([{"a3"}, {"a2"}, {"a1"}]).rule is Rule.PSI
+    with pytest.raises(GstlError, match="psi or makespan"):
+        Verifier(theory, problem, deadline_reading="soon")
     v = Verifier(theory, problem, deadline=38).verify([{"a3"}, {"a2"}, {"a1"}])
     assert v.feasible
     assert_sound(_checker(theory), [v.schedule])
@@ -173,6 +241,98 @@ def test_task_formula(table):
     assert_sound(_checker(theory), [v.schedule])
     with pytest.raises(GstlError, match="unknown term"):
         Verifier(theory, problem, task=parse("<>_[0,40] (s1star & nothere)"))
+    for outside in ("<>_[0,40] (s1star | s3star)", "[]_[0,40] s1", "<>_[0,a] s1star",
+                    "<>_[0,40] s1star & <>_[0,30] s3star", "<>_[0,40] s1star & !s2"):
+        with pytest.raises(GstlError, match="supported: <>_"):
+            Verifier(theory, problem, task=parse(outside))
+    with pytest.raises(GstlError, match="differ"):
+        Verifier(theory, problem, deadline=30, task=parse("<>_[0,40] s1star"))
+
+
+def test_maintained_term_checked_on_the_schedule(table):
+    """□[0,40] s3 (the spoon stays left of the fork): a3 deletes s3, so no schedule; the
+    verdict's rule is ψ and the core cites the condition."""
+    theory, problem = table
+    task = parse("<>_[0,40] (s1star) & []_[0,40] s3")
+    keep = Verifier(theory, problem, task=task)
+    assert keep.verify([{"a1"}]).feasible
+    v = keep.verify([{"a3"}, {"a1"}])
+    assert v.rule is Rule.PSI and any("[]_[0,40] s3" in c for c in v.core)
+    avoid = Verifier(theory, problem, task=parse("<>_[0,40] s1star & []_[0,40] !s3star"))
+    assert avoid.verify([{"a3"}, {"a1"}]).rule is Rule.PSI
+    alone = Verifier(theory, problem, task=parse("<>_[0,40] s3star")).verify([{"a3"}])
+    assert alone.schedule.makespan == 14  # s3 [1,7], a3p [2,13], s3star [8,14]
+    held = Verifier(theory, problem, task=parse("<>_[0,40] s3star & []_[0,9] s3")).verify(
+        [{"a3"}])
+    s3 = next(o for o in held.schedule.occurrences if o.term == "s3")
+    assert (s3.start, s3.end) == (1, 9) and held.schedule.makespan == 16  # a3 waits for 9
+
+
+def test_no_effect_is_ever_dropped():
+    from gstl.planning import temporal, verifier
+    from gstl.planning.temporal import encoder
+
+    for module in (temporal, encoder, verifier):
+        assert not hasattr(module, "Defeated")
+    assert not hasattr(encoder.TemporalEncoder, "_defeater")
+    assert not hasattr(verifier.Verifier, "contradicts")
+
+
+def test_the_unconditional_s4_makes_the_paper_order_spatially_infeasible():
+    """As the paper writes it, a1 adds s4 (fork left of empty) in every state: in a3,a2,a1 it
+    stands beside s2star (fork left of plate), which nothing deletes. True reasons, both named."""
+    from tests.conftest import ROOT
+
+    theory, problem = load(ROOT / "tests/data/table_setting/unconditional.lp",
+                           ROOT / "asp/table_setting/problem.lp")
+    v = Verifier(theory, problem).verify([{"a3"}, {"a2"}, {"a1"}])
+    assert v.status == "spatial" and v.rule is Rule.SPATIAL and v.schedule is None
+    assert "no layout satisfies s2star and s4 together" in v.reasons[0]
+    assert "s4#1 from a1@3, never deleted" in v.reasons[0]
+    assert "s2star#1 from a2@2, never deleted" in v.reasons[0]
+    timed = Verifier(theory, problem, spatial=False).verify([{"a3"}, {"a2"}, {"a1"}])
+    assert timed.feasible and any(o.term == "s4" and o.source == "a1@3"
+                                  for o in timed.schedule.occurrences)
+
+
+def test_a_conditional_effect_that_did_not_fire_supports_nothing(table):
+    theory, problem = table
+    v = Verifier(theory, problem).verify([{"a3"}, {"a2"}, {"a1"}, {"a4"}])
+    assert v.status == UNSUPPORTED and v.rule is Rule.UNSUPPORTED
+    assert v.reasons == ["precondition s4 of a4@4 is not supported (a1@3 adds it only when s2 "
+                         "held just before it, which was not so)"]
+    assert set(v.nogood) == {("a1", 3), ("a4", 4)}
+
+
+def _random_order(theory, problem, data, max_len=5):
+    steps = []
+    for _ in range(data.draw(st.integers(1, max_len))):
+        states = fired_states(theory, problem, steps)
+        ready = sorted(n for n, a in theory.actions.items() if a.pre <= states[0][-1])
+        if not ready:
+            break
+        steps.append({data.draw(st.sampled_from(ready))})
+    return steps
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.data())
+def test_every_fired_effect_has_its_occurrence(table, data):
+    """Random executable orders (no deadline, no goal): a returned schedule carries every
+    effect that fires, conditional ones included; a rejection is spatial with the terms."""
+    from gstl.theory import Problem
+
+    theory, problem = table
+    free = Problem(problem.init, frozenset(), None)
+    steps = _random_order(theory, free, data)
+    if not steps:
+        return
+    v = Verifier(theory, free).verify(steps)
+    if v.schedule is not None:
+        assert_every_effect_encoded(theory, free, v)
+        assert_sound(_checker(theory), [v.schedule])
+    else:
+        assert v.rule is Rule.SPATIAL and "no layout satisfies" in v.reasons[0], v.reasons
 
 
 def test_solvers_by_name(table):

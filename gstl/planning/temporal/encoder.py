@@ -198,6 +198,7 @@ class TemporalEncoder:
             current[term] = occ
             last[term] = occ
         deleted_by: dict[str, str] = {}
+        unfired: dict[str, tuple[str, str]] = {}  # term → (instance, its unmet condition)
         for k, names in enumerate(self.steps, start=1):
             state = frozenset(current)  # what holds just before the step
             made: list[tuple[_Inst, list[tuple[str, _Occ | None]]]] = []
@@ -206,13 +207,19 @@ class TemporalEncoder:
                     raise GstlError(f"candidate step {k} names unknown action {name}")
                 inst = self._instance(self.theory.actions[name], k)
                 inst.adds, inst.deletes = inst.action.effects_in(state)
+                for effect in sorted(inst.action.conditional, key=lambda e: e.term):
+                    if effect.positive and effect.term not in inst.adds:
+                        unfired[effect.term] = (inst.label, " & ".join(sorted(effect.condition)))
                 bound: list[tuple[str, _Occ | None]] = []
                 for term in sorted(inst.action.pre):
                     occ = current.get(term)
                     if occ is None:
                         why = (f"deleted by {deleted_by[term]}" if term in deleted_by
+                               else "{} adds it only when {} held just before it, which was "
+                               "not so".format(*unfired[term]) if term in unfired
                                else "not in the initial scene and added by no earlier step")
-                        culprit = deleted_by.get(term)
+                        culprit = deleted_by.get(term) or (
+                            unfired[term][0] if term in unfired else None)
                         labels = {inst.label} | ({culprit} if culprit else set())
                         self.unsupported.append((
                             f"precondition {term} of {inst.label} is not supported ({why})",
@@ -247,6 +254,7 @@ class TemporalEncoder:
                                  kind=Kind.CAUSAL)
                     current[term] = occ
                     last[term] = occ
+                    unfired.pop(term, None)
             for inst, _ in made:
                 self._unfired_windows(inst, state)
             self.insts.extend(inst for inst, _ in made)

@@ -1,0 +1,39 @@
+% The paper's table-setting domain as the paper writes it: a1 adds s4 ("fork left of empty")
+% unconditionally. In a3,a2,a1 that contradicts s2star ("fork left of plate"), which a2 made and
+% nothing deletes: a spatial conflict of the order, reported with both terms.
+
+term(s1).      gstl(s1,     "C_E^2 (cup & N_E^back plate)").
+term(s2).      gstl(s2,     "C_E^2 (fork & N_E^left cup)").
+term(s3).      gstl(s3,     "C_E^2 (spoon & N_E^left fork)").
+term(s4).      gstl(s4,     "C_E^2 (fork & N_E^left empty)").
+term(s1star).  gstl(s1star, "C_E^2 (cup & N_E^top plate)").
+term(s2star).  gstl(s2star, "C_E^2 (fork & N_E^left plate)").
+term(s3star).  gstl(s3star, "C_E^2 (spoon & N_E^right plate)").
+term(a1p).     gstl(a1p,    "C_E^2 (hand & N_E^<*,*,*> cup)").
+term(a2p).     gstl(a2p,    "C_E^2 (hand & N_E^<*,*,*> fork)").
+term(a3p).     gstl(a3p,    "C_E^2 (hand & N_E^<*,*,*> spoon)").
+term(a4p).     gstl(a4p,    "C_E^2 (hand & N_E^<*,*,*> plate)").
+
+% a1: the hand puts the cup on the plate.
+action(a1).  agent(a1, hand).  hand_term(a1, a1p).
+pre(a1, s1).  add(a1, s1star).  add(a1, s4).  del(a1, s1).  del(a1, s2).
+duration(a1, 5, 5).
+formula(a1, "[]_[t1,t2] C_E^2 (cup & N_E^back plate) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> cup) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (cup & N_E^top plate)").
+
+% a2: the hand moves the fork to the left of the plate.
+action(a2).  agent(a2, hand).  hand_term(a2, a2p).
+pre(a2, s2).  add(a2, s2star).  del(a2, s2).  del(a2, s3).
+duration(a2, 5, 5).
+formula(a2, "[]_[t1,t2] C_E^2 (fork & N_E^left cup) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> fork) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (fork & N_E^left plate)").
+
+% a3: the hand moves the spoon to the right of the plate.
+action(a3).  agent(a3, hand).  hand_term(a3, a3p).
+pre(a3, s3).  add(a3, s3star).  del(a3, s3).
+duration(a3, 5, 5).
+formula(a3, "[]_[t1,t2] C_E^2 (spoon & N_E^left fork) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> spoon) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (spoon & N_E^right plate)").
+
+% a4: the hand moves the plate (with what is on it) so that the fork ends up left of it.
+action(a4).  agent(a4, hand).  hand_term(a4, a4p).
+pre(a4, s4).  add(a4, s2star).  del(a4, s4).
+duration(a4, 5, 5).
+formula(a4, "[]_[t1,t2] C_E^2 (fork & N_E^left empty) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> plate) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (fork & N_E^left plate)").
