@@ -1,4 +1,8 @@
-"""``gstl plan`` end to end: the paper's story, JSON, Gantt, exit codes, bad input."""
+"""``gstl plan`` end to end: the paper's story, JSON, Gantt, exit codes, bad input, the task.
+
+The domain is the paper's with a1's side effect s4 conditional on s2
+(tests/data/table_setting/conditional.lp); the problem is asp/table_setting/problem.lp.
+"""
 
 from __future__ import annotations
 
@@ -7,25 +11,27 @@ import json
 import pytest
 
 from gstl.cli import main
-from gstl.planning.loop import Planner
+from gstl.planning.loop import PlanStatus, Planner
+from gstl.planning.reference import minimal_plans
 from gstl.planning.spatial import checker_for
-from gstl.theory import load
+from gstl.planning.verifier import Rule
+from gstl.theory import Problem, load
+from tests.conftest import ROOT
 from tests.occurrence_checks import assert_sound
+
+DOMAIN = ROOT / "tests" / "data" / "table_setting" / "conditional.lp"
+PROBLEM = ROOT / "asp" / "table_setting" / "problem.lp"
 
 
 @pytest.fixture(scope="module")
 def checker():
-    from tests.conftest import ROOT
-
-    d = ROOT / "asp" / "table_setting"
-    checker = checker_for(load(d / "domain.lp", d / "problem.lp")[0])
+    checker = checker_for(load(DOMAIN, PROBLEM)[0])
     yield checker
     checker.close()
 
 
-def _args(root, *extra):
-    d = root / "asp" / "table_setting"
-    return ["plan", str(d / "domain.lp"), str(d / "problem.lp"), *extra]
+def _args(root, *extra, domain=DOMAIN, problem=PROBLEM):
+    return ["plan", str(domain), str(problem), *extra]
 
 
 PAPER_ORDERS = {("a3", "a2", "a1"), ("a1", "a4", "a3"), ("a1", "a3", "a4"), ("a3", "a1", "a4")}
@@ -48,8 +54,9 @@ def test_plan_json_five_seconds(root, capsys, checker, fork_path):
     assert main(_args(root, "--json", "--encoding", fork_path)) == 0
     out = json.loads(capsys.readouterr().out)
     assert [p["action"] for p in out["plan"]] == ["a3", "a2", "a1"]
-    assert not any(o["term"] == "s4" for o in out["occurrences"])  # defeated by s2star
-    assert any("s4" in n and "s2star" in n for n in out["notes"])
+    assert not any(o["term"] == "s4" for o in out["occurrences"])  # its condition s2 is gone
+    assert out["notes"] == []
+    assert out["summary"] == "feasible plan (1 candidate(s) tried): a3, a2, a1"
     assert out["status"] == "feasible" and out["makespan"] == 38
     assert out["candidates_tried"] == 1
     assert [p["start"] for p in out["plan"]] == [2, 14, 26]
@@ -65,22 +72,92 @@ def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path, checker):
     out = json.loads(capsys.readouterr().out)
     assert [p["action"] for p in out["plan"]] == ["a3", "a2", "a1"] and out["makespan"] == 38
     assert_sound(checker, [out])
-    by_order = {",".join(s[0] for s in c["order"]): c for c in out["candidates"]}
-    assert by_order["a1,a4,a3"]["status"] == "temporal"
-    assert "deadline 40" in by_order["a1,a4,a3"]["reasons"][0]
+    for c in out["candidates"]:  # every order that moves the plate misses the deadline
+        if ["a4"] in c["order"]:
+            assert c["status"] == "temporal" and c["rule"] == "psi"
+            assert "ψ = <>_[0,40]" in c["reasons"][0] and c["relaxed_makespan"] == 48
     assert gantt.read_bytes()[:4] == b"\x89PNG"
 
 
 def test_text_timeline_and_infeasible_exit(root, capsys, tmp_path, fork_path):
     assert main(_args(root, "--encoding", fork_path)) == 0
     text = capsys.readouterr().out
-    assert "makespan 38" in text and "s1star" in text
-    assert "note: side effect s4 of a1@3 not added" in text
+    assert "makespan 38" in text and "s1star" in text and "note:" not in text
     gantt = tmp_path / "none.png"
     assert main(_args(root, "--deadline", "30", "--gantt", str(gantt))) == 1
     captured = capsys.readouterr()
-    assert "infeasible" in captured.out and "deadline 30" in captured.out
     assert not gantt.exists()
+    assert main(_args(root, "--deadline", "30", "--json")) == 1
+    out = json.loads(capsys.readouterr().out)
+    relaxed = {", ".join(s[0] for s in c["order"]): c["relaxed_makespan"]
+               for c in out["candidates"]}
+    best = min(m for m in relaxed.values() if m is not None)
+    tied = "; ".join(o for o, m in relaxed.items() if m == best)
+    assert best == 38 and "a3, a2, a1" in tied
+    line = f"infeasible: best makespan 38 s ({tied}) > deadline 30 s"
+    assert out["summary"] == line
+    first, *rest = captured.out.splitlines()
+    assert first == line  # the answer in one line first
+    assert all(c["rule"] == "psi" for c in out["candidates"])
+    for c in out["candidates"]:
+        order = ",".join(s[0] for s in c["order"])
+        assert f"  {order}: temporal (rule psi, makespan 38 without the deadline)" in rest
+    assert "constraints in conflict" not in captured.out  # the cores only under -v
+    assert main(_args(root, "--deadline", "30", "-v")) == 1
+    verbose = capsys.readouterr().out
+    assert verbose.splitlines()[0] == line and "constraints in conflict" in verbose
+
+
+def test_the_task_drives_the_proposer(root, capsys, checker):
+    """--task plans for ψ's goals only: every candidate tried is a shortest plan for s1star and
+    s3star (the BFS reference), never one for all three goals."""
+    theory, problem = load(DOMAIN, PROBLEM)
+    horizon, plans = minimal_plans(theory, Problem(problem.init, frozenset({"s1star", "s3star"})))
+    shortest = {tuple(a for step in p for a in sorted(step)) for p in plans}
+    assert horizon == 2 and shortest
+    assert main(_args(root, "--task", "<>_[0,30] (s1star & s3star)", "--all", "--json")) == 0
+    out = json.loads(capsys.readouterr().out)
+    tried = {tuple(a for s in c["order"] for a in s) for c in out["candidates"]}
+    assert tried <= shortest and tuple(p["action"] for p in out["plan"]) in shortest
+    assert out["makespan"] == 26 and out["deadline"] == 30 and out["goal_time"] <= 30
+    assert_sound(checker, [out])
+
+
+def test_a_task_fact_in_the_problem_file(root, capsys, tmp_path):
+    problem = tmp_path / "problem.lp"
+    problem.write_text(PROBLEM.read_text() + '\ntask("<>_[0,30] (s1star & s3star)").\n')
+    assert main(_args(root, "--json", problem=problem)) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert {p["action"] for p in out["plan"]} == {"a1", "a3"} and out["deadline"] == 30
+    problem.write_text(PROBLEM.read_text() + "\ntask(42).\n")
+    assert main(_args(root, problem=problem)) == 2
+    assert 'task("<the task formula>")' in capsys.readouterr().err
+
+
+def test_maintained_terms_constrain_the_proposer(root, capsys):
+    """□[0,40] s3 (the spoon stays where it is) forbids a2, which deletes s3: the fork must come
+    to the plate by a1, a4 (the paper's domain as written, where a1 always adds s4)."""
+    plain = ROOT / "tests" / "data" / "table_setting" / "unconditional.lp"
+    assert main(_args(root, "--task", "<>_[0,40] s2star", "--json", domain=plain)) == 0
+    assert [p["action"] for p in json.loads(capsys.readouterr().out)["plan"]] == ["a2"]
+    task = "<>_[0,40] s2star & []_[0,40] s3"
+    assert main(_args(root, "--task", task, "--json", domain=plain)) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [p["action"] for p in out["plan"]] == ["a1", "a4"]
+    assert all("a2" not in [a for s in c["order"] for a in s] for c in out["candidates"])
+    assert main(_args(root, "--task", "<>_[0,40] s2star & []_[0,40] s2", domain=plain)) == 1
+    assert capsys.readouterr().out.startswith("no plan")
+
+
+def test_deadline_reading_option(root, capsys, fork_path):
+    assert main(_args(root, "--deadline", "37", "--encoding", fork_path, "--json")) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out["candidates"][0]["rule"] == "makespan"
+    assert out["summary"] == "infeasible: best makespan 38 s (a3, a2, a1) > deadline 37 s"
+    assert main(_args(root, "--deadline", "37", "--encoding", fork_path, "--json",
+                      "--deadline-reading", "psi")) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["makespan"] == 38 and out["goal_time"] <= 37
 
 
 @pytest.mark.parametrize("extra, message", [
@@ -89,6 +166,9 @@ def test_text_timeline_and_infeasible_exit(root, capsys, tmp_path, fork_path):
     (["--smt-solver", "nosuch"], "available: z3"),
     (["--sat-solver", "nosuch"], "cadical153"),
     (["--task", "<>_[0,40] (s1star & teapot)"], "unknown term(s) teapot"),
+    (["--task", "<>_[0,40] (s1star | s3star)"], "supported: <>_[a,b] (g1 & ... & gn)"),
+    (["--task", "[]_[0,40] s1"], "supported: <>_[a,b]"),
+    (["--task", "<>_[0,40] s1star", "--deadline", "30"], "differ"),
     (["--max-horizon", "-1"], "--max-horizon"),
     (["--gantt", "plan.txt"], ".png"),
 ])
@@ -121,13 +201,14 @@ def test_no_plan(tmp_path, capsys):
     assert out["status"] == "no_plan" and out["candidates_tried"] == 0 and out["reasons"]
 
 
-def test_planner_api(table_setting, checker):
-    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+def test_planner_api(checker):
+    theory, problem = load(DOMAIN, PROBLEM)
     result = Planner(theory, problem, durations={"a4": 10}).plan()
-    assert result.status == "feasible" and result.makespan == 38
+    assert result.status is PlanStatus.FEASIBLE and result.makespan == 38
     assert [p["action"] for p in result.plan] == ["a3", "a2", "a1"]
     assert result.to_json()["candidates_tried"] == result.candidates_tried >= 1
-    assert all(v.status == "temporal" for v in result.verdicts[:-1])
+    assert result.to_json()["status"] == "feasible"
+    assert all(v.status == "temporal" and v.rule is Rule.PSI for v in result.verdicts[:-1])
     assert_sound(checker, [v.schedule for v in result.verdicts if v.schedule is not None])
     with pytest.raises(Exception, match="negative"):
         Planner(theory, problem, durations={"a4": -1})

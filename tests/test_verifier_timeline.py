@@ -1,5 +1,6 @@
-"""The timeline is physically possible: effects start after what their action ends, side effects
-defeated by standing contrary terms, and the spatial check over every occurrence of a stretch.
+"""The timeline is physically possible: effects start after what their action ends, conditional
+side effects only where their condition held, and the spatial check over every occurrence of a
+stretch.
 
 The property of every schedule here (``tests/occurrence_checks.py``): no two occurrences that
 the spatial checker finds jointly unsatisfiable overlap, and every add of an action starts after
@@ -24,6 +25,7 @@ from tests.occurrence_checks import assert_sound, contradicting_overlaps, occurr
 ROOT = Path(__file__).resolve().parent.parent
 CLEARING = ROOT / "asp" / "clearing_table"
 TABLE = ROOT / "asp" / "table_setting"
+CONDITIONAL = ROOT / "tests" / "data" / "table_setting" / "conditional.lp"
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +38,7 @@ def clearing():
 
 @pytest.fixture(scope="module")
 def table():
-    theory, problem = load(TABLE / "domain.lp", TABLE / "problem.lp")
+    theory, problem = load(CONDITIONAL, TABLE / "problem.lp")
     checker = checker_for(theory)
     yield theory, problem, checker
     checker.close()
@@ -128,43 +130,41 @@ def _domains(clearing, table):
 # --------------------------------------------------------------------------- table setting
 
 
-def test_paper_order_drops_the_side_effect_s4(table):
-    """a1's side effect s4 (fork left of empty) contradicts s2star (fork left of plate), which
-    holds and a1 does not delete: s4 is not added, the paper's 38 stands, the note says why."""
+def test_paper_order_does_not_fire_s4(table):
+    """a1's side effect s4 (fork left of empty) needs s2 (fork left of cup) just before a1; in
+    a3,a2,a1 a2 has ended s2, so s4 does not happen and the paper's 38 stands, with nothing
+    dropped and nothing to note."""
     theory, problem, checker = table
     assert not checker.check_terms(["s2star", "s4"])[0]
     v = Verifier(theory, problem).verify([{"a3"}, {"a2"}, {"a1"}])
     assert v.status == FEASIBLE and v.schedule.makespan == 38
     assert "s4" not in {o.term for o in occurrences(v.schedule)}
-    note = next(n for n in v.schedule.notes if "s4" in n)
-    assert "s2star" in note and "a1@3" in note and note in v.notes
+    a1 = next(a for a in v.schedule.actions if a.action == "a1")
+    assert a1.adds == ("s1star",) and a1.deletes == ("s1", "s2")
+    assert not v.notes and not v.schedule.notes
     assert_sound(checker, [v.schedule])
 
 
-def test_approach_b_keeps_s4_after_what_a1_ends(table):
+def test_approach_b_fires_s4_after_what_a1_ends(table):
     theory, problem, checker = table
     v = Verifier(theory, problem).verify([{"a1"}, {"a4"}, {"a3"}])
     assert v.feasible and v.schedule.makespan == 38 and not v.schedule.notes
+    a1 = next(a for a in v.schedule.actions if a.action == "a1")
+    assert a1.adds == ("s1star", "s4")
     s4 = _occ(v.schedule, "s4")
     assert s4.source == "a1@1" and s4.ended_by == "a4@2"
+    assert a1.start <= s4.start <= a1.end  # a side effect: it starts inside the hand term
     for gone in ("s1", "s2"):
         assert _occ(v.schedule, gone).end < s4.start  # a1 deletes them
     assert_sound(checker, [v.schedule])
 
 
-def test_a_defeated_side_effect_supports_nothing(table):
+def test_schedule_json_lists_the_fired_effects(table):
     theory, problem, _ = table
-    v = Verifier(theory, problem).verify([{"a3"}, {"a2"}, {"a1"}, {"a4"}])
-    assert v.status == UNSUPPORTED
-    assert "s4" in v.reasons[0] and "defeated by s2star" in v.reasons[0]
-    assert set(v.nogood) == {("a1", 3), ("a4", 4)}
-
-
-def test_without_the_spatial_check_nothing_is_defeated(table):
-    theory, problem, _ = table
-    v = Verifier(theory, problem, spatial=False).verify([{"a3"}, {"a2"}, {"a1"}])
-    assert v.feasible and v.schedule.makespan == 38
-    assert not v.schedule.notes and "s4" in {o.term for o in occurrences(v.schedule)}
+    v = Verifier(theory, problem).verify([{"a1"}, {"a4"}, {"a3"}])
+    effects = {a["action"]: a["effects"] for a in v.to_json()["actions"]}
+    assert effects["a1"] == {"add": ["s1star", "s4"], "del": ["s1", "s2"]}
+    assert effects["a4"] == {"add": ["s2star"], "del": ["s4"]}
 
 
 # --------------------------------------------------------------------------- the stretch check
@@ -216,7 +216,7 @@ def test_stretch_check_covers_occurrences_outside_windows(tmp_path):
 
 
 def test_a_main_effect_against_a_standing_term_is_a_named_conflict(tmp_path):
-    """Main effects are never defeated: pl against an fl that nothing deletes."""
+    """No effect is ever dropped: pl against an fl that nothing deletes is a conflict."""
     text = STANDING.replace("del(clear_spoon, fl).", "").replace("goal(g).", "")
     path = tmp_path / "standing.lp"
     path.write_text(text)
