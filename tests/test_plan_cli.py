@@ -11,7 +11,7 @@ import json
 import pytest
 
 from gstl.cli import main
-from gstl.planning.loop import PlanStatus, Planner
+from gstl.planning.loop import Planner, PlanStatus
 from gstl.planning.reference import minimal_plans
 from gstl.planning.spatial import checker_for
 from gstl.planning.verifier import Rule

@@ -397,3 +397,52 @@ def test_least_solution_is_pointwise_least(cons):
 def test_least_solution_substitutes_fixed_values():
     atoms = [eq("d", 5), eq(Lin.of("h") - Lin.of("l"), "d"), ge("l", 2)]
     assert least_solution(atoms, ["d", "h", "l"]) == {"d": 5, "h": 7, "l": 2}
+
+
+# ---------------------------------------------------------------- learned timing bounds
+
+bounds = st.tuples(st.integers(0, 4), st.integers(0, 4)).map(sorted).map(tuple)
+
+
+@settings(max_examples=40, deadline=None)
+@given(bounds, bounds, st.tuples(st.integers(1, 9), st.integers(1, 9)).map(sorted).map(tuple))
+def test_overlap_and_hand_duration_bounds_are_read(table, pre, effect, hand):
+    """overlap(a3, pre|effect, …) and hand_duration(a3, …) bound the two overlap windows and the
+    hand term's length (hi - lo), read back from the schedule; feasible exactly when the
+    reference says so: each overlap is at least one step, and the hand term spans both
+    overlaps and the step between precondition and effect."""
+    from dataclasses import replace
+
+    theory, problem = table
+    a3 = replace(theory.actions["a3"], overlap_pre=pre, overlap_effect=effect,
+                 hand_duration=hand)
+    mined = replace(theory, actions={**theory.actions, "a3": a3})
+    v = Verifier(mined, problem, task=parse("<>_[0,100] s3star")).verify([{"a3"}])
+    op, oe = max(pre[0], 1), max(effect[0], 1)
+    expected = op <= pre[1] and oe <= effect[1] and op + oe + 1 <= hand[1]
+    assert v.feasible == expected, v.reasons
+    if v.feasible:
+        (a,) = v.schedule.actions
+        p, h, e = a.windows
+        assert (p.role, h.role, e.role) == ("pre", "hand", "effect")
+        assert pre[0] <= p.hi - h.lo <= pre[1]
+        assert effect[0] <= h.hi - e.lo <= effect[1]
+        assert hand[0] <= h.hi - h.lo <= hand[1]
+        assert a.duration is None  # duration(a3, 5, 5) is not read, and the verdict says so
+        assert v.notes == ["duration of a3 not read: overlap/4 facts bound both of its overlap "
+                           "windows"]
+    else:
+        assert v.rule is Rule.TEMPORAL
+
+
+def test_one_learned_overlap_leaves_duration_for_the_other(table):
+    from dataclasses import replace
+
+    theory, problem = table
+    a3 = replace(theory.actions["a3"], overlap_pre=(2, 2))
+    mined = replace(theory, actions={**theory.actions, "a3": a3})
+    v = Verifier(mined, problem, task=parse("<>_[0,100] s3star")).verify([{"a3"}])
+    (a,) = v.schedule.actions
+    p, h, e = a.windows
+    assert (p.hi - h.lo, h.hi - e.lo, a.duration) == (2, 5, 5)
+    assert v.schedule.makespan == 11 and not v.notes  # s3 [1,4], a3p [2,10], s3star [5,11]
