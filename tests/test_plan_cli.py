@@ -212,3 +212,20 @@ def test_planner_api(checker):
     assert_sound(checker, [v.schedule for v in result.verdicts if v.schedule is not None])
     with pytest.raises(Exception, match="negative"):
         Planner(theory, problem, durations={"a4": -1})
+
+
+def test_durations_override_learned_timing_bounds(tmp_path):
+    """A duration given for the plan replaces an action's learned overlap and hand-term bounds
+    (the paper's model for that action); without it the learned bounds are read."""
+    text = DOMAIN.read_text() + "overlap(a3, pre, 2, 2). overlap(a3, effect, 2, 2).\n"
+    path = tmp_path / "mined.lp"
+    path.write_text(text)
+    theory, problem = load(path, PROBLEM)
+    learned = Planner(theory, problem, task=None).verifier.verify([{"a3"}, {"a2"}, {"a1"}])
+    a3 = next(a for a in learned.schedule.actions if a.action == "a3")
+    assert (a3.start, a3.end) == (2, 7) and a3.duration is None  # 2 + 1 + 2
+    assert any("duration of a3 not read" in n for n in learned.notes)
+    given = Planner(theory, problem, durations={"a3": 5}).verifier.verify(
+        [{"a3"}, {"a2"}, {"a1"}])
+    a3 = next(a for a in given.schedule.actions if a.action == "a3")
+    assert (a3.start, a3.end, a3.duration) == (2, 13, 5) and given.schedule.makespan == 38

@@ -38,7 +38,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                              "holds them too")
     parser.add_argument("--deadline", metavar="T", help="deadline (overrides deadline/1)")
     parser.add_argument("--durations", metavar="FILE",
-                        help="duration(A, Min, Max) facts overriding the domain's")
+                        help="duration(A, Min, Max) facts overriding the domain's; a duration "
+                             "given here is both overlaps of A (the paper's timing model) and "
+                             "replaces A's learned overlap/hand_duration bounds")
     parser.add_argument("--task", metavar="TEXT",
                         help='task psi over term names: <>_[a,b] (goals), optionally & '
                              '[]_[c,d] s (maintain s) or & []_[c,d] !s, e.g. '

@@ -139,6 +139,15 @@ def _durations(values: Mapping[str, object] | None) -> dict[str, tuple[Number, N
     return out
 
 
+def _timed(theory: DomainTheory, durations: Mapping[str, object]) -> DomainTheory:
+    """A duration given for a plan is the paper's timing model for that action (the move's
+    duration is both overlaps): it replaces the action's learned overlap and hand-term bounds,
+    which the verifier would otherwise read instead of ``duration``."""
+    actions = {n: replace(a, overlap_pre=None, overlap_effect=None, hand_duration=None)
+               if n in durations else a for n, a in theory.actions.items()}
+    return replace(theory, actions=actions)
+
+
 def resolve_task(theory: DomainTheory, problem: Problem, task: Task | Formula | None,
                  deadline: Number | None) -> Task:
     """ψ from the argument, else from the problem's ``task("ψ")`` fact, else the problem's
@@ -177,7 +186,7 @@ class Planner:
         merged = dict(problem.durations)
         merged.update(_durations(durations))
         if merged:
-            theory = with_durations(theory, merged)
+            theory = _timed(with_durations(theory, merged), merged)
         if deadline is not None and deadline < 0:
             raise GstlError(f"the deadline must not be negative, found {deadline}")
         self.task = resolve_task(theory, problem, task, deadline)
