@@ -169,6 +169,8 @@ def test_deadline_reading_option(root, capsys, fork_path):
     (["--task", "<>_[0,40] (s1star | s3star)"], "supported: <>_[a,b] (g1 & ... & gn)"),
     (["--task", "[]_[0,40] s1"], "supported: <>_[a,b]"),
     (["--task", "<>_[0,40] s1star", "--deadline", "30"], "differ"),
+    (["--time-step", "0"], "--time-step must be positive"),
+    (["--time-step", "fast"], "--time-step must be a number"),
     (["--max-horizon", "-1"], "--max-horizon"),
     (["--gantt", "plan.txt"], ".png"),
 ])

@@ -446,3 +446,29 @@ def test_one_learned_overlap_leaves_duration_for_the_other(table):
     p, h, e = a.windows
     assert (p.hi - h.lo, h.hi - e.lo, a.duration) == (2, 5, 5)
     assert v.schedule.makespan == 11 and not v.notes  # s3 [1,4], a3p [2,10], s3star [5,11]
+
+
+def test_time_step_below_one_unit(table):
+    """Overlaps learned in seconds (0.4..0.8 s) need a step finer than the default one unit:
+    with a tenth of a second the windows and the ε extension keep to it."""
+    from dataclasses import replace
+    from fractions import Fraction
+
+    theory, problem = table
+    a3 = replace(theory.actions["a3"], overlap_pre=(Fraction(2, 5), Fraction(4, 5)),
+                 overlap_effect=(Fraction(2, 5), Fraction(4, 5)))
+    mined = replace(theory, actions={**theory.actions, "a3": a3})
+    task = parse("<>_[0,40] s3star")
+    coarse = Verifier(mined, problem, task=task).verify([{"a3"}])
+    assert coarse.rule is Rule.TEMPORAL  # an overlap of at least one whole step is needed
+    assert any("overlap(a3, pre, …)): 0.4..0.8" in c for c in coarse.core)
+    tenth = Fraction(1, 10)
+    v = Verifier(mined, problem, task=task, time_step=tenth).verify([{"a3"}])
+    (a,) = v.schedule.actions
+    p, h, e = a.windows
+    assert Fraction(2, 5) <= p.hi - h.lo <= Fraction(4, 5)
+    assert Fraction(2, 5) <= h.hi - e.lo <= Fraction(4, 5)
+    assert e.lo - p.hi == tenth and e.hi - h.hi == tenth and h.lo - p.lo == tenth
+    assert v.schedule.makespan == Fraction(21, 10)  # s3 from 1, a3p [1.1, 2], s3star to 2.1
+    with pytest.raises(GstlError, match="positive"):
+        Verifier(mined, problem, time_step=0)

@@ -50,6 +50,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="what the deadline bounds: makespan (default: the goals hold and "
                              "every action has ended by it) or psi (only the goals, as in the "
                              "paper's psi = <>_[0,40] (goals))")
+    parser.add_argument("--time-step", metavar="S", default="1",
+                        help="the timing model's step: strict < and the effect's extension "
+                             "beyond the hand term (default 1 time unit; e.g. 1/30 for a theory "
+                             "mined in seconds from 30 fps video)")
     parser.add_argument("-v", "--verbose", action="store_true",
                         help="print every failed candidate's reasons")
     parser.add_argument("--max-horizon", type=int, default=20, metavar="N",
@@ -88,6 +92,9 @@ def run(args: argparse.Namespace) -> int:
     if args.max_horizon < 0:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
     deadline = None if args.deadline is None else parse_number(args.deadline, "--deadline")
+    time_step = parse_number(args.time_step, "--time-step")
+    if time_step == 0:
+        raise GstlError("--time-step must be positive, found 0")
     if args.gantt and Path(args.gantt).suffix.lower() not in (".png", ".svg", ".pdf"):
         raise GstlError("--gantt needs a .png, .svg or .pdf file name", file=args.gantt)
     theory, problem = load(args.domain, args.problem, trust=args.trust)
@@ -101,7 +108,7 @@ def run(args: argparse.Namespace) -> int:
                       smt_solver=args.smt_solver, sat_solver=args.sat_solver,
                       max_horizon=args.max_horizon, extra_encodings=args.encoding,
                       all_candidates=args.all, sequential=args.sequential, trust=args.trust,
-                      deadline_reading=args.deadline_reading)
+                      deadline_reading=args.deadline_reading, time_step=time_step)
     result = planner.plan()
     if args.gantt and result.schedule is not None:
         from gstl.planning.gantt import draw_gantt

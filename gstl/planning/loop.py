@@ -182,7 +182,8 @@ class Planner:
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  all_candidates: bool = False, sequential: bool = False,
                  trust: bool = False,
-                 deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN) -> None:
+                 deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN,
+                 time_step: Number = 1) -> None:
         merged = dict(problem.durations)
         merged.update(_durations(durations))
         if merged:
@@ -193,7 +194,8 @@ class Planner:
         self.theory = theory
         self.problem = problem
         self.verifier = Verifier(theory, problem, task=self.task, smt_solver=smt_solver,
-                                 sat_solver=sat_solver, deadline_reading=deadline_reading)
+                                 sat_solver=sat_solver, deadline_reading=deadline_reading,
+                                 time_step=time_step)
         self.max_horizon = max_horizon
         self.extra_encodings = tuple(extra_encodings)
         self.all_candidates = all_candidates

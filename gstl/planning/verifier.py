@@ -145,16 +145,21 @@ class Verifier:
 
     ``task`` is ψ (a :class:`Task` or a formula of its fragment); without it, the problem's
     ``◇[0, deadline] (goals)``. ``deadline`` overrides the problem's deadline (not a task's).
-    ``deadline_reading`` says what the deadline bounds (:class:`DeadlineReading`)."""
+    ``deadline_reading`` says what the deadline bounds (:class:`DeadlineReading`).
+    ``time_step`` is the discrete model's step (strict < and the ε extension; one time unit by
+    default): a mined theory in seconds needs it as fine as its overlaps, e.g. one frame."""
 
     def __init__(self, theory: DomainTheory, problem: Problem, *,
                  deadline: Number | None = None, task: Task | Formula | None = None,
                  smt_solver: str = DEFAULT_SMT, sat_solver: str = DEFAULT_SAT,
-                 origin: Number = ORIGIN, epsilon: Number = EPSILON, minimise: bool = True,
+                 origin: Number = ORIGIN, epsilon: Number | None = None, minimise: bool = True,
                  spatial: bool = True, max_refinements: int = 20,
-                 deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN) -> None:
+                 deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN,
+                 time_step: Number = 1) -> None:
         if deadline is not None and deadline < 0:
             raise GstlError(f"the deadline must not be negative, found {deadline}")
+        if time_step <= 0:
+            raise GstlError(f"the time step must be positive, found {time_step}")
         check_smt_solver(smt_solver)
         try:
             self.deadline_reading = DeadlineReading(deadline_reading)
@@ -178,7 +183,8 @@ class Verifier:
         self.smt_solver = smt_solver
         self.sat_solver = sat_solver
         self.origin = origin
-        self.epsilon = epsilon
+        self.time_step = number_of(time_step)
+        self.epsilon = EPSILON * self.time_step if epsilon is None else epsilon
         self.minimise = minimise
         self.max_refinements = max_refinements
         self._checker: SpatialChecker | None = None
@@ -198,7 +204,7 @@ class Verifier:
                ) -> TemporalEncoder:
         return TemporalEncoder(self.theory, self.problem, steps, task=task or self.task,
                                origin=self.origin, epsilon=self.epsilon, terms=self.terms,
-                               deadline_reading=self.deadline_reading)
+                               deadline_reading=self.deadline_reading, tick=self.time_step)
 
     def verify(self, steps: Sequence[Iterable[str]]) -> Verdict:
         """Temporal check, then spatial check (with refinement), for one candidate; an order

@@ -13,7 +13,8 @@ one occurrence of a term τ (β None: the occurrence persists)::
     π = □[t1,t2] τ      ⇔  α ≤ t1 ∧ t2 ≤ β
     π = □[t1,t2] ¬τ     ⇔  t2 < α ∨ t1 > β
 
-Time is discrete: strict ``<`` means a gap of one time step.
+Time is discrete: strict ``<`` means a gap of one time step (``tick``, one time unit unless the
+verifier is given another).
 """
 
 from __future__ import annotations
@@ -132,11 +133,11 @@ def holds_at(alpha: Lin, beta: Lin | None, t: Lin) -> Conj:
     return conj(ge(t, alpha)) if beta is None else conj(ge(t, alpha), ge(beta, t))
 
 
-def not_at(alpha: Lin, beta: Lin | None, t: Lin) -> Disj:
-    """π = ¬τ at t ⇔ t < α ∨ t > β (corrected form; strict = one time step)."""
+def not_at(alpha: Lin, beta: Lin | None, t: Lin, tick: Number = 1) -> Disj:
+    """π = ¬τ at t ⇔ t < α ∨ t > β (corrected form; strict = one time step ``tick``)."""
     if beta is None:
-        return disj(ge(alpha, t, 1))
-    return disj(ge(alpha, t, 1), ge(t, beta, 1))
+        return disj(ge(alpha, t, tick))
+    return disj(ge(alpha, t, tick), ge(t, beta, tick))
 
 
 def always(alpha: Lin, beta: Lin | None, t1: Lin, t2: Lin) -> Conj:
@@ -144,11 +145,11 @@ def always(alpha: Lin, beta: Lin | None, t1: Lin, t2: Lin) -> Conj:
     return conj(ge(t1, alpha)) if beta is None else conj(ge(t1, alpha), ge(beta, t2))
 
 
-def always_not(alpha: Lin, beta: Lin | None, t1: Lin, t2: Lin) -> Disj:
+def always_not(alpha: Lin, beta: Lin | None, t1: Lin, t2: Lin, tick: Number = 1) -> Disj:
     """π = □[t1,t2] ¬τ ⇔ t2 < α ∨ t1 > β (corrected form)."""
     if beta is None:
-        return disj(ge(alpha, t2, 1))
-    return disj(ge(alpha, t2, 1), ge(t1, beta, 1))
+        return disj(ge(alpha, t2, tick))
+    return disj(ge(alpha, t2, tick), ge(t1, beta, tick))
 
 
 # --------------------------------------------------------------------------- Allen as inequalities
@@ -168,14 +169,15 @@ def _sign(a: int, b: int) -> int:
     return (a > b) - (a < b)
 
 
-def allen_constraints(rel: Allen, w1: tuple[Lin, Lin], w2: tuple[Lin, Lin]) -> list[Atom_]:
+def allen_constraints(rel: Allen, w1: tuple[Lin, Lin], w2: tuple[Lin, Lin],
+                      tick: Number = 1) -> list[Atom_]:
     """The endpoint (in)equalities of ``w1 rel w2`` in discrete time (< means one step)."""
     (l1, h1), (l2, h2) = _sample(rel)
     out: list[Atom_] = []
     for (p, q), (sp, sq) in (((w1[0], w2[0]), (l1, l2)), ((w1[0], w2[1]), (l1, h2)),
                              ((w1[1], w2[0]), (h1, l2)), ((w1[1], w2[1]), (h1, h2))):
         s = _sign(sp, sq)
-        out.append(eq(p, q) if s == 0 else ge(q, p, 1) if s < 0 else ge(p, q, 1))
+        out.append(eq(p, q) if s == 0 else ge(q, p, tick) if s < 0 else ge(p, q, tick))
     return out
 
 
@@ -215,11 +217,11 @@ class Group:
 
 
 def separation(name: str, spans: Iterable[tuple[Lin, Lin | None]], labels: Iterable[str],
-               ) -> Group | None:
+               tick: Number = 1) -> Group | None:
     """"Not all of these intervals at once": one of them ends before another starts. None when
     no timing can separate them (fewer than two, or none of them ever ends)."""
     spans = list(spans)
-    apart = [ge(b[0], a[1], 1) for a in spans for b in spans
+    apart = [ge(b[0], a[1], tick) for a in spans for b in spans
              if a is not b and a[1] is not None]
     if len(spans) < 2 or not apart:
         return None

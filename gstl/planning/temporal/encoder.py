@@ -148,7 +148,8 @@ class TemporalEncoder:
     def __init__(self, theory: DomainTheory, problem: Problem, steps: Sequence[Iterable[str]], *,
                  task: Task | None = None, origin: Number = ORIGIN, epsilon: Number = EPSILON,
                  terms: TermIndex | None = None,
-                 deadline_reading: DeadlineReading = DeadlineReading.MAKESPAN) -> None:
+                 deadline_reading: DeadlineReading = DeadlineReading.MAKESPAN,
+                 tick: Number = 1) -> None:
         self.theory = theory
         self.problem = problem
         self.steps = [sorted(s) for s in steps]
@@ -157,6 +158,7 @@ class TemporalEncoder:
         self.deadline_reading = DeadlineReading(deadline_reading)
         self.origin = origin
         self.epsilon = epsilon
+        self.tick = number_of(tick)
         self.terms = terms or TermIndex(theory)
         self.groups: list[Group] = []
         self.vars: set[str] = set()
@@ -166,7 +168,7 @@ class TemporalEncoder:
         self.unsupported: list[tuple[str, str, frozenset[str]]] = []
         self.goal_var: str | None = None
         self.notes: list[str] = []
-        self.constants: list[Number] = [origin, epsilon]
+        self.constants: list[Number] = [origin, epsilon, self.tick]
         if self.deadline is not None:
             self.constants.append(self.deadline)
         self._build()
@@ -244,12 +246,13 @@ class TemporalEncoder:
                     occ = self._effect_occ(inst, term)
                     for gone in ended:  # the effect starts after what the action ends
                         self.add(f"{inst.label}: {term} starts after {gone.term} ends "
-                                 f"({inst.label} deletes it)", conj(ge(occ.alpha, gone.beta, 1)),
-                                 {inst.label}, kind=Kind.CAUSAL)
+                                 f"({inst.label} deletes it)",
+                                 conj(ge(occ.alpha, gone.beta, self.tick)), {inst.label},
+                                 kind=Kind.CAUSAL)
                     prev = last.get(term)
                     if prev is not None and prev.beta is not None:
                         self.add(f"occurrences of {term} do not overlap",
-                                 conj(ge(occ.alpha, prev.beta, 1)),
+                                 conj(ge(occ.alpha, prev.beta, self.tick)),
                                  {inst.label} | ({prev.ended_by} if prev.ended_by else set()),
                                  kind=Kind.CAUSAL)
                     current[term] = occ
@@ -477,7 +480,7 @@ class TemporalEncoder:
         for i, rel, j, alo, ahi in inst.links:
             w1, w2 = inst.windows[i], inst.windows[j]
             self.add(f"{L}: window of {w1.term} {rel.value} window of {w2.term} (⊔{rel.value})",
-                     conj(*allen_constraints(rel, (w1.lo, w1.hi), (w2.lo, w2.hi))), {L},
+                     conj(*allen_constraints(rel, (w1.lo, w1.hi), (w2.lo, w2.hi), self.tick)), {L},
                      kind=Kind.ALLEN)
             ulo, uhi = until_window(rel, (w1.lo, w1.hi), (w2.lo, w2.hi))
             for b, target in ((alo, ulo), (ahi, uhi)):
@@ -492,11 +495,13 @@ class TemporalEncoder:
                 if starts and id(w.occ) in fresh:
                     self.add(f"{L}: {w.term} starts with its window (boundary of ⊔{rel.value}: "
                              f"¬{w.term} just before)",
-                             not_at(w.occ.alpha, w.occ.beta, w.lo - 1), {L}, kind=Kind.BOUNDARY)
+                             not_at(w.occ.alpha, w.occ.beta, w.lo - self.tick, self.tick), {L},
+                             kind=Kind.BOUNDARY)
                 if ends and id(w.occ) in ends_here:
                     self.add(f"{L}: {w.term} ends with its window (boundary of ⊔{rel.value}: "
                              f"¬{w.term} just after)",
-                             not_at(w.occ.alpha, w.occ.beta, w.hi + 1), {L}, kind=Kind.BOUNDARY)
+                             not_at(w.occ.alpha, w.occ.beta, w.hi + self.tick, self.tick), {L},
+                             kind=Kind.BOUNDARY)
             if rel is Allen.OVERLAPS and (w1.role == "hand" or w2.role == "hand"):
                 self._overlap(inst, w1, w2)
             if w1.role == "hand" and w2.role == "effect":
@@ -505,7 +510,7 @@ class TemporalEncoder:
         for p in pre:
             for e in eff:
                 self.add(f"{L}: effect {e.term} starts after precondition {p.term} ends",
-                         conj(ge(e.lo, p.hi, 1)), {L}, kind=Kind.MODEL)
+                         conj(ge(e.lo, p.hi, self.tick)), {L}, kind=Kind.MODEL)
 
     def _agents(self) -> None:
         """φ: one agent's hand terms in step order, each ⊔ᵇ the next."""
@@ -518,7 +523,7 @@ class TemporalEncoder:
                 hy = y.windows[self._hand_index(y)]
                 self.add(f"agent {agent}: {x.label} ⊔ᵇ {y.label} (one hand does one thing at a "
                          "time)", conj(*allen_constraints(Allen.BEFORE, (hx.lo, hx.hi),
-                                                          (hy.lo, hy.hi))),
+                                                          (hy.lo, hy.hi), self.tick)),
                          {x.label, y.label}, kind=Kind.AGENT)
 
     # ---------------------------------------------------------------- the task ψ
@@ -557,7 +562,8 @@ class TemporalEncoder:
             occs = self._occs_of(c.term)
             f = (disj(*(always(o.alpha, o.beta, Lin.of(t1), Lin.of(t2)) for o in occs))
                  if c.positive else
-                 conj(*(always_not(o.alpha, o.beta, Lin.of(t1), Lin.of(t2)) for o in occs)))
+                 conj(*(always_not(o.alpha, o.beta, Lin.of(t1), Lin.of(t2), self.tick)
+                        for o in occs)))
             self.add(f"task ψ: {c.text()} (from the origin {show(self.origin)})", f, labels,
                      kind=Kind.PSI)
 
@@ -584,4 +590,4 @@ class TemporalEncoder:
                 spans.append((occ.alpha, occ.beta))
                 labels |= who  # type: ignore[arg-type]
         return separation(f"spatial: {' and '.join(terms)} cannot hold at the same time "
-                          "(no layout)", spans, labels)
+                          "(no layout)", spans, labels, self.tick)

@@ -327,7 +327,7 @@ def _solve_temporal(enc: TemporalEncoder, solver_name: str, minimise: bool,
             best = least
         hi = best["makespan"]
         lo = lower["makespan"] if lower is not None else 0
-        step = 1 if not real else Fraction(1, 1000)
+        step = 1 if not real else min(Fraction(1, 1000), Fraction(enc.tick))
         while hi - lo >= step and hi > lo:
             mid = lo + (hi - lo) / 2 if real else (lo + hi) // 2
             if smt.solve(active, mid):
