@@ -158,6 +158,12 @@ def test_deadline_reading_option(root, capsys, fork_path):
                       "--deadline-reading", "psi")) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["makespan"] == 38 and out["goal_time"] <= 37
+    assert main(_args(root, "--deadline", "31", "--encoding", fork_path, "--json",
+                      "--deadline-reading", "psi")) == 1
+    out = json.loads(capsys.readouterr().out)  # the goals hold from 32 at the earliest
+    assert out["candidates"][0]["rule"] == "psi"
+    assert out["summary"] == ("infeasible: no candidate meets the task by 31 s; without the "
+                              "deadline the best makespan is 38 s (a3, a2, a1)")
 
 
 @pytest.mark.parametrize("extra, message", [

@@ -56,6 +56,7 @@ class PlanResult:
     verdicts: list[Verdict] = field(default_factory=list)
     seconds: float = 0.0
     deadline: Number | None = None
+    deadline_reading: DeadlineReading = DeadlineReading.MAKESPAN
 
     @property
     def plan(self) -> list[dict]:
@@ -79,8 +80,11 @@ class PlanResult:
             best = min(v.relaxed_makespan for v in relaxed)
             orders = "; ".join(", ".join(a for s in v.steps for a in s) for v in relaxed
                                if v.relaxed_makespan == best)
-            return (f"infeasible: best makespan {show(best)} s ({orders}) > deadline "
-                    f"{show(self.deadline)} s")
+            if self.deadline_reading is DeadlineReading.MAKESPAN and best > self.deadline:
+                return (f"infeasible: best makespan {show(best)} s ({orders}) > deadline "
+                        f"{show(self.deadline)} s")
+            return (f"infeasible: no candidate meets the task by {show(self.deadline)} s; "
+                    f"without the deadline the best makespan is {show(best)} s ({orders})")
         rules = sorted({v.rule.value for v in self.verdicts if v.rule is not None})
         return (f"infeasible: none of {len(self.verdicts)} candidate(s) has a schedule "
                 f"(rules: {', '.join(rules)})")
@@ -95,13 +99,7 @@ class PlanResult:
                         "actions": sched["actions"], "deadline": sched["deadline"],
                         "goal_time": sched["goal_time"], "origin": sched["origin"],
                         "notes": sched["notes"]})
-        out["candidates"] = [{"order": [list(s) for s in v.steps], "status": v.status.value,
-                              "rule": None if v.rule is None else v.rule.value,
-                              "makespan": None if v.schedule is None else
-                              v.schedule.to_json()["makespan"],
-                              "relaxed_makespan": v.to_json()["relaxed_makespan"],
-                              "relaxed_rule": v.to_json()["relaxed_rule"],
-                              "reasons": v.reasons, "core": v.core} for v in self.verdicts]
+        out["candidates"] = [_candidate_json(v) for v in self.verdicts]
         out["seconds"] = round(self.seconds, 4)
         return out
 
@@ -122,6 +120,13 @@ class PlanResult:
             if not verbose and self.schedule is None:
                 lines.append("(-v gives each candidate's reasons)")
         return "\n".join(lines)
+
+
+def _candidate_json(verdict: Verdict) -> dict:
+    full = verdict.to_json()
+    keys = ("order", "status", "rule", "makespan", "relaxed_makespan", "relaxed_rule", "reasons",
+            "core")
+    return {k: full.get(k) for k in keys}
 
 
 def _durations(values: Mapping[str, object] | None) -> dict[str, tuple[Number, Number]]:
@@ -253,17 +258,18 @@ class Planner:
                 proposer.add_nogood(verdict.nogood)
 
     def _result(self, proposer, verdicts: list[Verdict], best: Verdict | None) -> PlanResult:
-        deadline = self.task.hi
+        deadline, reading = self.task.hi, self.verifier.deadline_reading
         if best is not None:
             return PlanResult(FEASIBLE, best.schedule, len(verdicts), [], verdicts,
-                              deadline=deadline)
+                              deadline=deadline, deadline_reading=reading)
         if verdicts:
             reasons = [f"{v.order}: {r}" for v in verdicts for r in v.reasons]
             return PlanResult(INFEASIBLE, None, len(verdicts), reasons, verdicts,
-                              deadline=deadline)
+                              deadline=deadline, deadline_reading=reading)
         reasons = list(proposer.explain()) or [
             f"the proposer found no candidate within {self.max_horizon} step(s)"]
-        return PlanResult(NO_PLAN, None, 0, reasons, verdicts, deadline=deadline)
+        return PlanResult(NO_PLAN, None, 0, reasons, verdicts, deadline=deadline,
+                          deadline_reading=reading)
 
 
 __all__ = ["FEASIBLE", "INFEASIBLE", "NO_PLAN", "PlanResult", "PlanStatus", "Planner",

@@ -29,7 +29,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from gstl.errors import GstlError
-from gstl.logic.ast import Atom, Bound, Formula, Until, is_spatial
+from gstl.logic.ast import Always, Atom, Bound, Formula, Until, is_spatial
 from gstl.planning.task import Task, default_task
 from gstl.planning.temporal.constraints import (
     Group,
@@ -171,6 +171,8 @@ class TemporalEncoder:
         self.constants: list[Number] = [origin, epsilon, self.tick]
         if self.deadline is not None:
             self.constants.append(self.deadline)
+        self.constants += [number_of(x) for c in self.task.conditions for x in (c.lo, c.hi)]
+        self.constants.append(number_of(self.task.lo))
         self._build()
 
     # ---------------------------------------------------------------- helpers
@@ -376,8 +378,6 @@ class TemporalEncoder:
             self.notes.append(f"formula of {action.name} unparseable ({error}); "
                               "using precondition ⊔ᵒ hand ⊔ᵒ effect")
             return None
-        from gstl.logic.ast import Always
-
         if not isinstance(f, Until) or not all(
                 isinstance(op, Always) and is_spatial(op.arg) for op in f.operands):
             self.notes.append(f"formula of {action.name} is not a chain of □ windows; "
@@ -431,9 +431,8 @@ class TemporalEncoder:
                     self.unsupported.append((f"{inst.label} needs {w.term}, which does not hold "
                                              "when its step starts", w.term,
                                              frozenset({inst.label})))
-            elif w.role == "effect" and w.term in current and w.term not in inst.deletes \
-                    and w.term in inst.adds:
-                w.occ = current[w.term]  # already holds; the add keeps it
+            elif w.role == "effect" and w.term in current and w.term not in inst.deletes:
+                w.occ = current[w.term]  # already holds; it persists through the action
 
     def _overlap(self, inst: _Inst, w1: _Win, w2: _Win) -> None:
         """w1 ⊔ᵒ w2 with one of them the hand term: the overlap's length is the move duration
