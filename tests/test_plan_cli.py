@@ -147,6 +147,13 @@ def test_maintained_terms_constrain_the_proposer(root, capsys):
     assert all("a2" not in [a for s in c["order"] for a in s] for c in out["candidates"])
     assert main(_args(root, "--task", "<>_[0,40] s2star & []_[0,40] s2", domain=plain)) == 1
     assert capsys.readouterr().out.startswith("no plan")
+    # a window shorter than the plan is the verifier's alone: a2 may delete s3 after 5
+    assert main(_args(root, "--task", "<>_[0,40] s2star & []_[0,5] s3", "--json",
+                      domain=plain)) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [p["action"] for p in out["plan"]] == ["a2"]
+    s3 = next(o for o in out["occurrences"] if o["term"] == "s3")
+    assert s3["ended_by"] == "a2@1" and s3["end"] >= 5
 
 
 def test_deadline_reading_option(root, capsys, fork_path):

@@ -26,7 +26,7 @@ from gstl.planning.temporal.solve import least_solution
 from gstl.planning.verifier import FEASIBLE, TEMPORAL, UNSUPPORTED, Rule, Verifier
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
-from gstl.theory import load, with_durations
+from gstl.theory import load, load_durations, with_durations
 from tests.occurrence_checks import assert_sound
 
 PAPER = {  # Section 7.2.2, eq. (smt result)
@@ -162,8 +162,10 @@ def test_paper_schedule_rechecked_by_monitor_and_simulator(table, paper_verdict)
 
 
 def test_slow_plate_makes_a1_a4_a3_infeasible_naming_the_deadline(table):
+    from tests.conftest import ROOT
+
     theory, problem = table
-    slow = with_durations(theory, {"a4": (10, 10)})
+    slow = with_durations(theory, load_durations(ROOT / "asp/table_setting/slow_plate.lp"))
     v = Verifier(slow, problem).verify([{"a1"}, {"a4"}, {"a3"}])
     assert v.status == TEMPORAL and v.schedule is None
     assert v.rule is Rule.PSI  # the goals cannot all hold by 40: ψ itself decides
