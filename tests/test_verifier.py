@@ -474,3 +474,19 @@ def test_time_step_below_one_unit(table):
     assert v.schedule.makespan == Fraction(21, 10)  # s3 from 1, a3p [1.1, 2], s3star to 2.1
     with pytest.raises(GstlError, match="positive"):
         Verifier(mined, problem, time_step=0)
+
+
+def test_verdict_kinds_are_the_kinds_of_its_core(table):
+    """The planner reads the kinds of the core's groups (never their names' text): a core that
+    hinges on which occurrence supports a precondition gives no nogood."""
+    from gstl.planning.temporal import Kind
+
+    theory, problem = table
+    slow = with_durations(theory, {"a4": (10, 10)})
+    verifier = Verifier(slow, problem)
+    steps = [{"a1"}, {"a4"}, {"a3"}]
+    v = verifier.verify(steps)
+    kinds = {g.name: g.kind for g in verifier.encode([tuple(s) for s in steps]).groups}
+    assert v.kinds == {kinds[c] for c in v.core}
+    assert Kind.PSI in v.kinds and Kind.MAKESPAN not in v.kinds
+    assert {k for k in Kind if k.causal} == {Kind.SUPPORT, Kind.CAUSAL}
