@@ -24,9 +24,11 @@ def test_demo_plans_the_papers_order_from_pixels(tmp_path, capsys):
     for name in ("domain.lp", "domain.gstl", "problem.lp", "plan.json", "gantt.png",
                  "timeline.png", "overlay_demo1.mp4", "frames/unset.csv"):
         assert (out / name).stat().st_size > 0, name
-    # the written theory and problem are ordinary fact files: gstl plan reads them again
+    # the written theory and problem are ordinary fact files: gstl plan reads them again, with
+    # the learned overlap bounds (fractions of a second) on a step of one frame (15 fps)
     capsys.readouterr()
-    assert main(["plan", str(out / "domain.lp"), str(out / "problem.lp"), "--json"]) == 0
+    assert main(["plan", str(out / "domain.lp"), str(out / "problem.lp"), "--json",
+                 "--time-step", "1/15"]) == 0
     assert json.loads(capsys.readouterr().out)["status"] == "feasible"
 
 
