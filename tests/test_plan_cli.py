@@ -147,6 +147,9 @@ def test_maintained_terms_constrain_the_proposer(root, capsys):
     assert all("a2" not in [a for s in c["order"] for a in s] for c in out["candidates"])
     assert main(_args(root, "--task", "<>_[0,40] s2star & []_[0,40] s2", domain=plain)) == 1
     assert capsys.readouterr().out.startswith("no plan")
+    assert main(_args(root, "--task", "<>_[0,40] s2star & []_[0,40] s4", domain=plain)) == 1
+    assert capsys.readouterr().out.startswith(
+        "no plan: the task maintains s4 from the start, which the initial scene does not hold")
     # a window shorter than the plan is the verifier's alone: a2 may delete s3 after 5
     assert main(_args(root, "--task", "<>_[0,40] s2star & []_[0,5] s3", "--json",
                       domain=plain)) == 0

@@ -212,9 +212,7 @@ class Planner:
         ``maintain/1`` and ``avoid/1`` facts read by ``encodings/task.lp``."""
         from gstl.planning.proposer import Proposer
 
-        reading = self.verifier.deadline_reading
-        until = self.task.hi if reading is DeadlineReading.MAKESPAN else None
-        keep, avoid = self.task.maintained(self.verifier.origin, until)
+        keep, avoid = self._whole_plan_conditions()
         theory, encodings = self.theory, self.extra_encodings
         if keep or avoid:
             facts = [f"maintain({t})." for t in keep] + [f"avoid({t})." for t in avoid]
@@ -257,6 +255,22 @@ class Planner:
             if len(verdict.nogood) < total and not causal:
                 proposer.add_nogood(verdict.nogood)
 
+    def _whole_plan_conditions(self) -> tuple[list[str], list[str]]:
+        """ψ's □ conditions that cover every plan the verifier can accept: from the origin to
+        the deadline when the makespan is bounded by it (:meth:`Task.maintained`)."""
+        reading = self.verifier.deadline_reading
+        until = self.task.hi if reading is DeadlineReading.MAKESPAN else None
+        return self.task.maintained(self.verifier.origin, until)
+
+    def _task_reasons(self) -> list[str]:
+        """ψ's whole-plan conditions that the initial scene already breaks."""
+        keep, avoid = self._whole_plan_conditions()
+        init = self.problem.init
+        return ([f"the task maintains {t} from the start, which the initial scene does not hold"
+                 for t in keep if t not in init]
+                + [f"the task keeps {t} false from the start, which the initial scene holds"
+                   for t in avoid if t in init])
+
     def _result(self, proposer, verdicts: list[Verdict], best: Verdict | None) -> PlanResult:
         deadline, reading = self.task.hi, self.verifier.deadline_reading
         if best is not None:
@@ -266,8 +280,8 @@ class Planner:
             reasons = [f"{v.order}: {r}" for v in verdicts for r in v.reasons]
             return PlanResult(INFEASIBLE, None, len(verdicts), reasons, verdicts,
                               deadline=deadline, deadline_reading=reading)
-        reasons = list(proposer.explain()) or [
-            f"the proposer found no candidate within {self.max_horizon} step(s)"]
+        reasons = self._task_reasons() + (list(proposer.explain()) or [
+            f"the proposer found no candidate within {self.max_horizon} step(s)"])
         return PlanResult(NO_PLAN, None, 0, reasons, verdicts, deadline=deadline,
                           deadline_reading=reading)
 
