@@ -122,3 +122,28 @@ def test_ambiguous_type_is_an_error(tmp_path):
     model = metric_model(theory, problem)
     with pytest.raises(GstlError, match="2 objects"):
         replay(model, theory, problem, [["a1"]])
+
+
+def test_verifier_rejects_with_the_metric_rule():
+    from gstl.planning.verifier import Rule, Status, Verifier
+
+    theory, problem = load(DATA / "paper_metric.lp", DATA / "unset_table.lp")
+    verifier = Verifier(theory, problem, spatial=False)
+    bad = verifier.verify([["a2"], ["a3"], ["a1"]])
+    assert bad.status is Status.METRIC and bad.rule is Rule.METRIC
+    assert bad.reasons and "precondition s3" in bad.reasons[0]
+    assert verifier.verify([["a3"], ["a2"], ["a1"]]).feasible
+
+
+def test_planner_skips_metric_failures_to_a_replayable_plan():
+    from gstl.planning.loop import Planner
+
+    theory, problem = load(DATA / "paper_metric.lp", DATA / "unset_table.lp")
+    result = Planner(theory, problem, all_candidates=True).plan()
+    feasible = {v.order for v in result.verdicts if v.feasible}
+    metric = {v.order for v in result.verdicts if v.status == "metric"}
+    model = metric_model(theory, problem)
+    for verdict in result.verdicts:
+        outcome = replay(model, theory, problem, verdict.steps)
+        assert (verdict.order in metric) == (not outcome.feasible)
+    assert feasible and "a2,a3,a1" not in feasible

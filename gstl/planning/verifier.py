@@ -9,6 +9,10 @@ separates the conflicting terms (two occurrences that both persist never can). N
 ever dropped to make an order consistent: a side effect that contradicts a standing term is a
 spatial conflict naming both.
 
+When the theory carries a metric model (mined placements, the scene's boxes), the order is first
+replayed on those boxes (:mod:`gstl.planning.metric`): a precondition or goal that the geometry
+does not give is a metric failure, whatever the timing.
+
 Every verdict names the check (``status``) and the rule that decided (``rule``). An order that
 only the deadline blocks is verified again with the deadline relaxed, so the verdict can say
 how long it would take (``relaxed_makespan``).
@@ -26,6 +30,7 @@ from dataclasses import dataclass, field, replace
 
 from gstl.errors import GstlError
 from gstl.logic.ast import Formula
+from gstl.planning.metric import metric_model, replay
 from gstl.planning.schedule import Schedule
 from gstl.planning.spatial import DEFAULT_SAT, SpatialChecker, SpatialOutcome, checker_for
 from gstl.planning.task import Task, default_task, read_task
@@ -51,7 +56,7 @@ class Status(enum.StrEnum):
     FEASIBLE = "feasible"
     TEMPORAL = "temporal"  # no schedule meets the timing constraints
     SPATIAL = "spatial"  # every schedule demands an impossible layout
-    METRIC = "metric"  # reserved: the replay of mined displacements (issue 12)
+    METRIC = "metric"  # the replay of the learned placements breaks a precondition or goal
     UNSUPPORTED = "unsupported"  # a precondition is not supported (the order is not executable)
 
 
@@ -61,7 +66,7 @@ class Rule(enum.StrEnum):
     PSI = "psi"  # the task ψ: its ◇ window (the goals too late) or a □ condition
     MAKESPAN = "makespan"  # every action completes by the deadline
     SPATIAL = "spatial"  # no layout has the terms that must hold together
-    METRIC = "metric"  # reserved for the metric check
+    METRIC = "metric"  # the plan replayed on the scene's boxes (gstl.planning.metric)
     TEMPORAL = "temporal"  # an action's own formula, durations, or one agent's order
     UNSUPPORTED = "unsupported"  # a precondition or an effect window has nothing to read
 
@@ -193,6 +198,7 @@ class Verifier:
 
             check_sat_solver(sat_solver)
         self.use_spatial = spatial
+        self.metric = metric_model(theory, problem)
 
     @property
     def checker(self) -> SpatialChecker:
@@ -209,6 +215,13 @@ class Verifier:
     def verify(self, steps: Sequence[Iterable[str]]) -> Verdict:
         """Temporal check, then spatial check (with refinement), for one candidate; an order
         the deadline blocks is checked again without it (``relaxed_makespan``)."""
+        if self.metric is not None:
+            t0 = time.perf_counter()
+            replayed = replay(self.metric, self.theory, self.problem, steps)
+            if not replayed.feasible:
+                return Verdict(Status.METRIC, tuple(tuple(sorted(s)) for s in steps), None,
+                               replayed.reasons, notes=list(replayed.notes),
+                               timings={"metric": time.perf_counter() - t0}, rule=Rule.METRIC)
         verdict = self._verify(steps, self.task)
         if verdict.rule in (Rule.PSI, Rule.MAKESPAN) and self.task.hi is not None:
             t0 = time.perf_counter()
