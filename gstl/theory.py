@@ -14,6 +14,7 @@ Files are data: ``#script`` and ``#include`` outside the file's folder are refus
 
 from __future__ import annotations
 
+import difflib
 import os
 import re
 from collections.abc import Iterable, Mapping
@@ -104,28 +105,400 @@ class Problem:
     durations: Mapping[str, tuple[Number, Number]] = field(default_factory=dict)
 
 
-_SCRIPT = re.compile(r"#script\b")
-_INCLUDE = re.compile(r'#include\s*"([^"]*)"\s*\.')
+# --------------------------------------------------------------------------- the schema
 
 
-def check_safe(path: Path, text: str, trust: bool) -> None:
-    """Domain and problem files are data: no embedded scripts, no includes outside the folder."""
-    if trust:
-        return
-    for number, line in enumerate(text.splitlines(), start=1):
-        code = line.split("%", 1)[0]
-        if _SCRIPT.search(code):
-            raise GstlError("#script in a fact file is refused (pass --trust to allow it)",
-                            file=path, line=number)
-        for target in _INCLUDE.findall(code):
-            resolved = (path.parent / target).resolve()
-            if path.parent.resolve() not in resolved.parents:
-                raise GstlError(
-                    f'#include "{target}" reaches outside {path.parent} '
-                    "(pass --trust to allow it)", file=path, line=number)
+@dataclass(frozen=True)
+class Predicate:
+    """One predicate of the fact schema. ``key`` is how many leading arguments name the thing a
+    singleton describes (``duration/3``: the action), None when the predicate may repeat."""
+
+    name: str
+    arity: int
+    part: str  # "domain", "problem", "durations" or "tools" (written by other gstl commands)
+    key: int | None
+    meaning: str
+
+    @property
+    def signature(self) -> str:
+        return f"{self.name}/{self.arity}"
 
 
-_CLINGO_POS = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$")
+#: The one table of the schema (documented in ``asp/README.md``, in this order).
+SCHEMA: tuple[Predicate, ...] = (
+    Predicate("term", 1, "domain", None, "a spatial term"),
+    Predicate("gstl", 2, "domain", 1, "a term's GSTL text"),
+    Predicate("action", 1, "domain", None, "an action primitive"),
+    Predicate("agent", 2, "domain", 1, "the agent an action occupies"),
+    Predicate("hand_term", 2, "domain", 1, "the term that holds while the agent acts"),
+    Predicate("pre", 2, "domain", None, "a precondition"),
+    Predicate("add", 2, "domain", None, "an effect that makes a term true"),
+    Predicate("del", 2, "domain", None, "an effect that makes a term false"),
+    Predicate("add_if", 3, "domain", None, "a conditional add effect"),
+    Predicate("del_if", 3, "domain", None, "a conditional delete effect"),
+    Predicate("duration", 3, "domain", 1, "an action's duration bounds"),
+    Predicate("support", 2, "domain", 1, "how many demonstrations showed an action"),
+    Predicate("formula", 2, "domain", 1, "an action's parametric GSTL formula"),
+    Predicate("overlap", 4, "domain", 2, "the bounds of an overlap window of a formula"),
+    Predicate("hand_duration", 3, "domain", 1, "the bounds of the hand term's length"),
+    Predicate("agent_type", 2, "domain", 1, "the type of agent that performs an action"),
+    Predicate("init", 1, "problem", None, "a term of the initial scene"),
+    Predicate("goal", 1, "problem", None, "a goal term"),
+    Predicate("deadline", 1, "problem", 0, "the task's deadline"),
+    Predicate("duration", 2, "durations", 1, "a fixed duration (durations files only)"),
+    Predicate("pddl_atom", 2, "tools", 1, "the PDDL atom a term stands for (gstl import-pddl)"),
+    Predicate("pddl_action", 2, "tools", 1,
+              "the PDDL action an action stands for (gstl import-pddl)"),
+)
+_SIGNATURES = {(p.name, p.arity): p for p in SCHEMA}
+#: What a domain or problem file may state (a durations file: ``DURATION_FACTS``).
+THEORY_FACTS = frozenset(s for s, p in _SIGNATURES.items() if p.part != "durations")
+DURATION_FACTS = frozenset({("duration", 2), ("duration", 3)})
+#: Kept verbatim in ``DomainTheory.extra`` (written by other tools, read by the proposer).
+_TOOL_FACTS = frozenset(s for s, p in _SIGNATURES.items() if p.part == "tools")
+#: Clingo's integers are 32-bit and it wraps a longer literal without a word.
+_MAX_INT = 2**31 - 1
+
+
+# --------------------------------------------------------------------------- reading
+
+Where = tuple[str, int]  # (file, line)
+
+
+@dataclass(frozen=True)
+class Facts:
+    """The ground atoms of some fact files, each with the file and line that states it (a fact)
+    or derives it (the first rule with its predicate in the head)."""
+
+    atoms: tuple[clingo.Symbol, ...]
+    where: Mapping[clingo.Symbol, Where]
+    source: str
+
+
+def _decode(path: Path, data: bytes) -> str:
+    """UTF-8 text without a BOM; clingo reads C strings, so a NUL byte would cut the file."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        line = data[:error.start].count(b"\n") + 1
+        raise GstlError(f"not UTF-8 text (byte 0x{data[error.start]:02x} cannot be decoded)",
+                        file=path, line=line) from None
+    text = text.removeprefix("\ufeff")
+    if "\0" in text:
+        raise GstlError("a NUL character in a fact file", file=path,
+                        line=text.count("\n", 0, text.index("\0")) + 1)
+    return text
+
+
+class _Scanner:
+    """Clingo's lexical layer as far as directives need it: strings (with backslash escapes,
+    ending at the line's end at the latest), ``%`` line comments and nested ``%* … *%`` block
+    comments. Whatever is outside them is code; every ``#`` there starts a directive."""
+
+    def __init__(self, text: str, path: Path) -> None:
+        self.text, self.path, self.pos = text, path, 0
+
+    def line(self, pos: int) -> int:
+        return self.text.count("\n", 0, pos) + 1
+
+    def skip_comment(self) -> bool:
+        text, pos = self.text, self.pos
+        if not text.startswith("%", pos):
+            return False
+        if not text.startswith("%*", pos):
+            end = text.find("\n", pos)
+            self.pos = len(text) if end < 0 else end
+            return True
+        depth, pos = 1, pos + 2
+        while depth and pos < len(text):
+            if text.startswith("%*", pos):
+                depth, pos = depth + 1, pos + 2
+            elif text.startswith("*%", pos):
+                depth, pos = depth - 1, pos + 2
+            else:
+                pos += 1
+        if depth:
+            raise GstlError("a %* block comment is not closed", file=self.path,
+                            line=self.line(self.pos))
+        self.pos = pos
+        return True
+
+    def skip_trivia(self) -> None:
+        while self.pos < len(self.text):
+            if self.text[self.pos].isspace():
+                self.pos += 1
+            elif not self.skip_comment():
+                return
+
+    def string(self) -> str | None:
+        """The string literal at the position (unescaped), or None."""
+        text = self.text
+        if not text.startswith('"', self.pos):
+            return None
+        out: list[str] = []
+        pos = self.pos + 1
+        while pos < len(text) and text[pos] not in '"\n':
+            if text[pos] == "\\" and pos + 1 < len(text):
+                out.append({"n": "\n", "t": "\t"}.get(text[pos + 1], text[pos + 1]))
+                pos += 2
+            else:
+                out.append(text[pos])
+                pos += 1
+        self.pos = pos + 1
+        return "".join(out)
+
+    def directives(self) -> Iterable[tuple[str, int]]:
+        """Every directive ``#name`` in code, with its offset."""
+        text = self.text
+        while self.pos < len(text):
+            char = text[self.pos]
+            if char == '"':
+                self.string()
+            elif char == "%":
+                self.skip_comment()
+            elif char == "#":
+                start = self.pos
+                self.pos += 1
+                while self.pos < len(text) and (text[self.pos].isalnum() or text[self.pos] == "_"):
+                    self.pos += 1
+                yield text[start:self.pos], start
+            else:
+                self.pos += 1
+
+
+def _refuse_directives(path: Path, text: str, trust: bool,
+                       ) -> tuple[str, list[tuple[Path, int]]]:
+    """The text with its ``#include`` directives blanked out (trusted ones, inside the folder)
+    and the files they include; any other directive is refused."""
+    scanner = _Scanner(text, path)
+    blanked = text
+    includes: list[tuple[Path, int]] = []
+    for name, start in scanner.directives():
+        line = scanner.line(start)
+        if name != "#include":
+            raise GstlError(f"{name or '#'} is not allowed in a fact file (files are data; "
+                            "only facts and rules, no directives)", file=path, line=line)
+        if not trust:
+            raise GstlError("#include is refused in a fact file (pass --trust to include a "
+                            "file of the same folder)", file=path, line=line)
+        scanner.skip_trivia()
+        target = scanner.string()
+        scanner.skip_trivia()
+        if target is None or not scanner.text.startswith(".", scanner.pos):
+            raise GstlError('#include needs a quoted file name and a full stop: '
+                            '#include "file.lp".', file=path, line=line)
+        scanner.pos += 1
+        folder = path.parent.resolve()
+        resolved = (folder / target).resolve()
+        if folder not in resolved.parents:
+            raise GstlError(f'#include "{target}" reaches outside {path.parent} (--trust '
+                            "allows files of the including file's folder only)",
+                            file=path, line=line)
+        includes.append((resolved, line))
+        span = blanked[start:scanner.pos]
+        blanked = blanked[:start] + "".join(c if c == "\n" else " " for c in span) + \
+            blanked[scanner.pos:]
+    return blanked, includes
+
+
+class _Reader:
+    """Reads fact files into one clingo program, statement by statement, keeping only what the
+    whitelist allows: facts and normal rules over plain terms."""
+
+    def __init__(self, trust: bool) -> None:
+        self.trust = trust
+        self.statements: list[clingo.ast.AST] = []
+        self.heads: dict[tuple[str, int], Where] = {}    # predicate → first statement defining it
+        self.read: set[tuple[str, int]] = set()          # predicates some rule body reads
+        self.facts: dict[clingo.Symbol, Where] = {}
+        self.has_rules = False
+        self._open: list[Path] = []
+
+    def read_file(self, path: Path) -> None:
+        resolved = path.resolve()
+        if resolved in self._open:
+            raise GstlError("#include cycle: " + " → ".join(str(p) for p in self._open),
+                            file=path)
+        try:
+            data = path.read_bytes()
+        except OSError as error:
+            raise GstlError(f"cannot read fact file ({error.strerror})", file=path) from None
+        text, includes = _refuse_directives(path, _decode(path, data), self.trust)
+        self._open.append(resolved)
+        try:
+            for target, _line in includes:
+                self.read_file(target)
+            self._parse(path, text)
+        finally:
+            self._open.pop()
+
+    def _parse(self, path: Path, text: str) -> None:
+        from clingo import ast
+
+        messages: list[str] = []
+        lines = text.split("\n")
+        parsed: list[ast.AST] = []
+        try:
+            ast.parse_string(text, parsed.append,
+                             logger=lambda _code, message: messages.append(message))
+        except RuntimeError as error:
+            raise _located(messages + [str(error)], path) from None
+        for statement in parsed:
+            self._statement(path, lines, statement)
+
+    def _statement(self, path: Path, lines: list[str], statement: clingo.ast.AST) -> None:
+        from clingo import ast
+
+        loc = statement.location
+        line = loc.begin.line
+        if loc.begin.filename != "<string>":  # clingo followed an include the scanner missed
+            raise GstlError("an #include reached the parser", file=path, line=line)
+        kind = statement.ast_type
+        if kind == ast.ASTType.Comment:
+            return
+        if kind == ast.ASTType.Program:
+            if (loc.begin, statement.name, len(statement.parameters)) == (loc.end, "base", 0):
+                return  # the implicit #program base. the parser puts first
+            raise GstlError("#program is not allowed in a fact file", file=path, line=line)
+        if kind != ast.ASTType.Rule:
+            raise GstlError(f"{_first_line(statement)!r} is not allowed in a fact file (files "
+                            "are data: facts and normal rules only)", file=path, line=line)
+        head = statement.head
+        if not (head.ast_type == ast.ASTType.Literal and head.sign == ast.Sign.NoSign
+                and head.atom.ast_type == ast.ASTType.SymbolicAtom):
+            raise GstlError(f"{_first_line(statement)!r}: a fact file holds facts and normal "
+                            "rules with one positive head atom (no constraints, choices, "
+                            "disjunctions or negated heads: the domain must be deterministic)",
+                            file=path, line=line)
+        signature = self._atom(path, lines, head.atom.symbol, line)
+        for literal in statement.body:
+            if not (literal.ast_type == ast.ASTType.Literal
+                    and literal.sign in (ast.Sign.NoSign, ast.Sign.Negation)):
+                raise GstlError(f"{_first_line(statement)!r}: a rule body holds atoms, negated "
+                                "atoms and comparisons only", file=path, line=line)
+            atom = literal.atom
+            if atom.ast_type == ast.ASTType.SymbolicAtom:
+                self.read.add(self._atom(path, lines, atom.symbol, line))
+            elif atom.ast_type == ast.ASTType.Comparison:
+                self._term(path, lines, atom.term, line)
+                for guard in atom.guards:
+                    self._term(path, lines, guard.term, line)
+            else:
+                raise GstlError(f"{_first_line(statement)!r}: a rule body holds atoms, negated "
+                                "atoms and comparisons only", file=path, line=line)
+        self.heads.setdefault(signature, (str(path), line))
+        if statement.body:
+            self.has_rules = True
+            statement = _relocated(statement, str(path))
+        else:
+            symbol = _ground(head.atom.symbol)
+            if symbol is None:  # a fact with variables: the grounder says it is unsafe
+                self.has_rules = True
+                statement = _relocated(statement, str(path))
+            else:
+                self.facts.setdefault(symbol, (str(path), line))
+        self.statements.append(statement)
+
+    def _atom(self, path: Path, lines: list[str], term: clingo.ast.AST,
+              line: int) -> tuple[str, int]:
+        from clingo import ast
+
+        if term.ast_type == ast.ASTType.Function and term.name and not term.external:
+            for argument in term.arguments:
+                self._term(path, lines, argument, line)
+            return term.name, len(term.arguments)
+        if (term.ast_type == ast.ASTType.SymbolicTerm
+                and term.symbol.type == clingo.SymbolType.Function and term.symbol.name):
+            return term.symbol.name, len(term.symbol.arguments)
+        raise GstlError(f"{str(term)!r} is not an atom of the fact schema (a predicate "
+                        "name with arguments)", file=path, line=line)
+
+    def _term(self, path: Path, lines: list[str], term: clingo.ast.AST, line: int) -> None:
+        from clingo import ast
+
+        kind = term.ast_type
+        if kind == ast.ASTType.Variable:
+            return
+        if kind == ast.ASTType.SymbolicTerm:
+            if term.symbol.type == clingo.SymbolType.Number:
+                _check_number(path, lines, term)
+            elif term.symbol.type in (clingo.SymbolType.Infimum, clingo.SymbolType.Supremum):
+                raise GstlError(f"{term.symbol} is not a value of the fact schema", file=path,
+                                line=line)
+            return
+        if kind == ast.ASTType.Function:
+            if term.external:
+                raise GstlError(f"@{term.name}(…) calls a script; fact files cannot run "
+                                "anything", file=path, line=line)
+            for argument in term.arguments:
+                self._term(path, lines, argument, line)
+            return
+        if (kind == ast.ASTType.UnaryOperation and term.operator_type == ast.UnaryOperator.Minus
+                and term.argument.ast_type == ast.ASTType.SymbolicTerm
+                and term.argument.symbol.type == clingo.SymbolType.Number):
+            _check_number(path, lines, term.argument)
+            return
+        raise GstlError(f"{str(term)!r}: arithmetic, intervals and pools are not allowed in a "
+                        "fact file (write the values)", file=path, line=line)
+
+
+def _first_line(statement: clingo.ast.AST) -> str:
+    return str(statement).split("\n")[0]
+
+
+def _check_number(path: Path, lines: list[str], term: clingo.ast.AST) -> None:
+    """Clingo wraps an integer literal beyond 32 bits; the source text at the literal's span
+    (clingo counts columns in bytes) says what was written."""
+    begin, end = term.location.begin, term.location.end
+    written = lines[begin.line - 1].encode()[begin.column - 1:end.column - 1].decode(
+        errors="replace")
+    try:
+        value = int(written, 0) if written[1:2] in ("x", "o", "b") else int(written)
+    except ValueError:
+        raise GstlError(f"cannot read the number {written!r}", file=path,
+                        line=begin.line, column=begin.column) from None
+    if value > _MAX_INT or value != term.symbol.number:
+        raise GstlError(f"the number {written} is outside clingo's integer range "
+                        f"(at most {_MAX_INT}; write a larger or exact value as a string, "
+                        '"4294967301")', file=path, line=begin.line, column=begin.column)
+
+
+def _relocated(node: clingo.ast.AST, filename: str) -> clingo.ast.AST:
+    """The statement with the file's name in its locations, for the grounder's messages."""
+    from clingo import ast
+
+    changes = {}
+    for key in node.child_keys:
+        value = getattr(node, key)
+        if isinstance(value, ast.AST):
+            changes[key] = _relocated(value, filename)
+        elif not isinstance(value, (str, int, clingo.Symbol)) and value is not None:
+            changes[key] = [_relocated(v, filename) for v in value]
+    if "location" in node.keys():
+        loc = node.location
+        changes["location"] = ast.Location(
+            ast.Position(filename, loc.begin.line, loc.begin.column),
+            ast.Position(filename, loc.end.line, loc.end.column))
+    return node.update(**changes)
+
+
+def _ground(term: clingo.ast.AST) -> clingo.Symbol | None:
+    """The symbol of a ground atom's AST (None when it has variables)."""
+    from clingo import ast
+
+    kind = term.ast_type
+    if kind == ast.ASTType.SymbolicTerm:
+        return term.symbol
+    if kind == ast.ASTType.Function:
+        arguments = [_ground(a) for a in term.arguments]
+        return None if None in arguments else clingo.Function(term.name, arguments)
+    if kind == ast.ASTType.UnaryOperation:
+        inner = _ground(term.argument)
+        return None if inner is None else clingo.Number(-inner.number)
+    return None
+
+
+_CLINGO_POS = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$")
 
 
 def clingo_error(messages: list[str], fallback: str) -> GstlError:
@@ -141,185 +514,268 @@ def clingo_error(messages: list[str], fallback: str) -> GstlError:
     return GstlError(detail)
 
 
-def load_facts(paths: Iterable[str | os.PathLike[str]], *,
-               trust: bool = False) -> list[clingo.Symbol]:
-    """Ground the files with clingo and return every atom of the (unique) answer."""
+def _located(messages: list[str], path: Path) -> GstlError:
+    error = clingo_error(messages, f"{path}: cannot parse")
+    if error.file in (None, "<string>"):
+        error.file = str(path)
+    return error
+
+
+def read_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False,
+               schema: frozenset[tuple[str, int]] = THEORY_FACTS) -> Facts:
+    """Read fact files (facts, and rules that derive facts: a lifted domain) and ground them to
+    their unique answer; every atom is a predicate of ``schema`` or one a rule reads."""
+    reader = _Reader(trust)
+    files = [Path(p) for p in paths]
+    for path in files:
+        reader.read_file(path)
+    source = ", ".join(str(p) for p in files)
+    for signature, (file, line) in reader.heads.items():
+        if signature not in schema and signature not in reader.read:
+            raise GstlError(_unknown(signature, schema), file=file, line=line)
+    if not reader.has_rules:  # plain facts: no grounding needed
+        atoms = tuple(reader.facts)
+        return Facts(atoms, dict(reader.facts), source)
     messages: list[str] = []
-
-    def logger(_code: clingo.MessageCode, message: str) -> None:
-        messages.append(message)
-
-    ctl = clingo.Control(["--warn=none"], logger=logger)
-    for raw in paths:
-        path = Path(raw)
-        try:
-            text = path.read_text()
-        except OSError as error:
-            raise GstlError(f"cannot read fact file ({error.strerror})", file=path) from None
-        check_safe(path, text, trust)
-        if not trust:
-            _check_facts_only(path)
-        try:
-            ctl.load(str(path))
-        except RuntimeError as error:
-            raise clingo_error([*messages, str(error)], f"{path}: cannot parse") from None
+    ctl = clingo.Control(["--warn=none"], logger=lambda _c, m: messages.append(m))
     try:
+        with clingo.ast.ProgramBuilder(ctl) as builder:
+            for statement in reader.statements:
+                builder.add(statement)
         ctl.ground([("base", [])])
     except RuntimeError as error:
         raise clingo_error([*messages, str(error)], "grounding failed") from None
-    return [sa.symbol for sa in ctl.symbolic_atoms if sa.is_fact]
+    undecided = sorted(str(sa.symbol) for sa in ctl.symbolic_atoms if not sa.is_fact)
+    models = 0
+    if not undecided:
+        with ctl.solve(yield_=True) as handle:
+            for _model in handle:
+                models += 1
+                if models > 1:
+                    break
+    if undecided or models != 1:
+        shown = ", ".join(undecided[:3]) + (" …" if len(undecided) > 3 else "")
+        raise GstlError("the rules do not have one answer (a domain must be deterministic: "
+                        f"no even or odd loops through negation); undecided: {shown or 'all'}",
+                        file=source)
+    where: dict[clingo.Symbol, Where] = {}
+    atoms: list[clingo.Symbol] = []
+    for sa in ctl.symbolic_atoms:
+        symbol = sa.symbol
+        signature = (symbol.name, len(symbol.arguments))
+        if signature not in schema:
+            continue  # a helper predicate, read by the rules that derive schema facts
+        atoms.append(symbol)
+        where[symbol] = reader.facts.get(symbol) or reader.heads[signature]
+    return Facts(tuple(atoms), where, source)
 
 
-def _check_facts_only(path: Path) -> None:
-    """Fact files hold facts: a rule, constraint or choice would make planning depend on data."""
-    from clingo import ast
+def _unknown(signature: tuple[str, int], schema: frozenset[tuple[str, int]]) -> str:
+    known = sorted(f"{n}/{a}" for n, a in schema)
+    text = f"{signature[0]}/{signature[1]}"
+    close = difflib.get_close_matches(text, known, n=1, cutoff=0.6)
+    hint = f" (did you mean {close[0]}?)" if close else ""
+    return (f"unknown predicate {text}{hint}: not in the fact schema (asp/README.md) and read "
+            "by no rule")
 
-    problems: list[tuple[int, str]] = []
 
-    def visit(statement: ast.AST) -> None:
-        kind = statement.ast_type
-        if kind in (ast.ASTType.Program, ast.ASTType.Comment, ast.ASTType.Definition):
-            return
-        if (kind == ast.ASTType.Rule and not statement.body
-                and statement.head.ast_type == ast.ASTType.Literal
-                and statement.head.sign == ast.Sign.NoSign):
-            return
-        problems.append((statement.location.begin.line, str(statement).split("\n")[0]))
-
-    try:
-        ast.parse_files([str(path)], visit, logger=lambda *_: None)
-    except RuntimeError:
-        return  # syntax errors are reported by the grounding pass with clingo's message
-    if problems:
-        line, text = problems[0]
-        raise GstlError(f"fact files hold facts only; found {text!r} (move rules to an "
-                        "encoding and pass it with --encoding)", file=path, line=line)
+def load_facts(paths: Iterable[str | os.PathLike[str]], *,
+               trust: bool = False) -> list[clingo.Symbol]:
+    """The ground atoms of fact files in the theory schema (see :func:`read_facts`)."""
+    return list(read_facts(paths, trust=trust).atoms)
 
 
 def _name(sym: clingo.Symbol) -> str:
+    """A name as gstl keeps it: a string's text, otherwise the symbol as clingo prints it
+    (``move(cup,left)`` for a compound action of a lifted domain)."""
     return str(sym) if sym.type != clingo.SymbolType.String else sym.string
 
 
-def _number(sym: clingo.Symbol, what: str, source: str | None) -> Number:
+def symbol_text(name: str) -> str:
+    """A name as clingo text: the name itself when it reads back unchanged, else a string."""
+    try:
+        if str(clingo.parse_term(name)) == name:
+            return name
+    except (RuntimeError, ValueError):
+        pass
+    return _quote(name)
+
+
+def parse_number(text: str) -> Number | None:
+    """An integer, decimal or fraction ("2.5", "5/2"); None when the text is not one."""
+    try:
+        value = Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        return None
+    return int(value) if value.denominator == 1 else value
+
+
+def _value(sym: clingo.Symbol) -> Number | None:
     if sym.type == clingo.SymbolType.Number:
         return sym.number
     if sym.type == clingo.SymbolType.String:
+        return parse_number(sym.string)
+    return None
+
+
+class _Places:
+    """Where an atom was stated, for error messages: its file and line when known."""
+
+    def __init__(self, where: Mapping[clingo.Symbol, Where] | None, source: str | None) -> None:
+        self.where = where or {}
+        self.source = source
+
+    def error(self, message: str, atom: clingo.Symbol | None = None) -> GstlError:
+        place = self.where.get(atom) if atom is not None else None
+        if place is None:
+            return GstlError(message, file=self.source)
+        return GstlError(message, file=place[0], line=place[1])
+
+    def number(self, atom: clingo.Symbol, sym: clingo.Symbol, what: str) -> Number:
+        value = _value(sym)
+        if value is None:
+            raise self.error(f"{what} must be a number (an integer, or a string such as "
+                             f'"2.5" or "5/2"), found {sym}', atom)
+        return value
+
+    def bounds(self, atom: clingo.Symbol, name: str, lo_sym: clingo.Symbol,
+               hi_sym: clingo.Symbol, what: str) -> tuple[Number, Number]:
+        lo = self.number(atom, lo_sym, f"{what} of {name}")
+        hi = self.number(atom, hi_sym, f"{what} of {name}")
+        if lo < 0 or hi < 0:
+            raise self.error(f"{what} of {name} must not be negative, found ({lo}, {hi})", atom)
+        if hi < lo:
+            raise self.error(f"{what} of {name}: min {lo} is above max {hi}", atom)
+        return lo, hi
+
+    def singletons(self, atoms: Iterable[clingo.Symbol]) -> None:
+        """A singleton (one deadline, one duration of an action...) stated twice differently
+        is an error; the same value twice is not."""
+        seen: dict[tuple, clingo.Symbol] = {}
+        for atom in atoms:
+            pred = _SIGNATURES.get((atom.name, len(atom.arguments)))
+            if pred is None or pred.key is None:
+                continue
+            key = (pred.name, pred.arity, tuple(atom.arguments[:pred.key]))
+            first = seen.setdefault(key, atom)
+            if first != atom and _canonical(first) != _canonical(atom):
+                there = self.where.get(first)
+                at = f" ({there[0]}, line {there[1]})" if there else ""
+                raise self.error(f"{pred.signature} stated twice differently: {first}{at} and "
+                                 f"{atom}", atom)
+
+    def gstl_text(self, atom: clingo.Symbol, sym: clingo.Symbol, what: str) -> str:
+        from gstl.logic import parse
+
+        if sym.type != clingo.SymbolType.String:
+            raise self.error(f'{what} must be a quoted GSTL text, found {sym}', atom)
         try:
-            value = Fraction(sym.string)
-        except ValueError:
-            pass
-        else:
-            return int(value) if value.denominator == 1 else value
-    raise GstlError(f"{what} must be a number, found {sym}", file=source)
+            parse(sym.string)
+        except GstlError as error:
+            at = f" (line {error.line}, column {error.column} of the text)" \
+                if error.line is not None and error.column is not None else ""
+            raise self.error(f"{what}: {error.message}{at}", atom) from None
+        return sym.string
 
 
-def _check_duration(name: str, lo: Number, hi: Number, source: str | None) -> None:
-    if lo < 0 or hi < 0:
-        raise GstlError(f"duration of {name} must not be negative, found ({lo}, {hi})",
-                        file=source)
-    if hi < lo:
-        raise GstlError(f"duration of {name}: min {lo} is above max {hi}", file=source)
+def _canonical(atom: clingo.Symbol) -> tuple:
+    return tuple(v if (v := _value(a)) is not None else a for a in atom.arguments)
 
 
-_DOMAIN = {"term": 1, "gstl": 2, "action": 1, "agent": 2, "hand_term": 2, "pre": 2, "add": 2,
-           "del": 2, "add_if": 3, "del_if": 3, "duration": 3, "support": 2, "formula": 2,
-           "overlap": 4, "hand_duration": 3, "agent_type": 2}
-_PROBLEM = {"init": 1, "goal": 1, "deadline": 1}
-
-
-def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = None,
+def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = None, *,
+                        where: Mapping[clingo.Symbol, Where] | None = None,
                         ) -> tuple[DomainTheory, Problem]:
-    """Split atoms into the domain theory and the problem; validate references."""
+    """Split atoms into the domain theory and the problem; validate references, numbers,
+    singletons and GSTL texts. ``where`` gives each atom's file and line for the messages."""
+    places = _Places(where, source)
     terms: dict[str, str | None] = {}
     acts: dict[str, dict] = {}
     init: set[str] = set()
     goal: set[str] = set()
     deadline: Number | None = None
     extra: list[str] = []
-    pending: list[tuple[str, list[clingo.Symbol]]] = []
+    pending: list[clingo.Symbol] = []
     for atom in atoms:
         sig = (atom.name, len(atom.arguments))
-        if sig in _DOMAIN.items() or sig in _PROBLEM.items():
-            pending.append((atom.name, list(atom.arguments)))
+        if sig in THEORY_FACTS and sig not in _TOOL_FACTS:
+            pending.append(atom)
         else:
             extra.append(f"{atom}.")
+    places.singletons(pending)
     order = ["term", "action"]
-    pending.sort(key=lambda item: (order.index(item[0]) if item[0] in order else 2, str(item[1])))
+    pending.sort(key=lambda a: (order.index(a.name) if a.name in order else 2, str(a)))
 
-    def act(name: str, what: str) -> dict:
+    def act(name: str, what: str, atom: clingo.Symbol) -> dict:
         if name not in acts:
-            raise GstlError(f"{what} mentions undeclared action {name} (add action({name}).)",
-                            file=source)
+            raise places.error(f"{what} mentions undeclared action {name} (add "
+                               f"action({symbol_text(name)}).)", atom)
         return acts[name]
 
-    def known(term: str, what: str) -> str:
+    def known(term: str, what: str, atom: clingo.Symbol) -> str:
         if term not in terms:
-            raise GstlError(f"{what} mentions undeclared term {term} (add term({term}).)",
-                            file=source)
+            raise places.error(f"{what} mentions undeclared term {term} (add "
+                               f"term({symbol_text(term)}).)", atom)
         return term
 
-    for pred, args in pending:
+    for atom in pending:
+        pred, args = atom.name, atom.arguments
         names = [_name(a) for a in args]
+        what = f"{pred}({', '.join(names)})" if pred not in ("gstl", "formula") \
+            else f"{pred}({names[0]}, …)"
         if pred == "term":
             terms.setdefault(names[0], None)
         elif pred == "action":
             acts.setdefault(names[0], {"pre": set(), "add": set(), "del": set(), "cond": set()})
         elif pred == "gstl":
-            known(names[0], f"gstl({names[0]}, …)")
-            terms[names[0]] = names[1]
+            known(names[0], what, atom)
+            terms[names[0]] = places.gstl_text(atom, args[1], f"the GSTL text of {names[0]}")
         elif pred in ("pre", "add", "del"):
-            act(names[0], f"{pred}({names[0]}, {names[1]})")[pred].add(
-                known(names[1], f"{pred}({names[0]}, {names[1]})"))
+            act(names[0], what, atom)[pred].add(known(names[1], what, atom))
         elif pred in ("add_if", "del_if"):
-            what = f"{pred}({names[0]}, {names[1]}, {args[2]})"
             parts = args[2].arguments if (args[2].type == clingo.SymbolType.Function
                                           and args[2].name == "") else [args[2]]
-            condition = frozenset(known(_name(c), what) for c in parts)
-            act(names[0], what)["cond"].add(ConditionalEffect(
-                known(names[1], what), condition, pred == "add_if"))
+            condition = frozenset(known(_name(c), what, atom) for c in parts)
+            act(names[0], what, atom)["cond"].add(ConditionalEffect(
+                known(names[1], what, atom), condition, pred == "add_if"))
         elif pred == "agent":
-            act(names[0], f"agent({names[0]}, …)")["agent"] = names[1]
+            act(names[0], what, atom)["agent"] = names[1]
         elif pred == "hand_term":
-            act(names[0], f"hand_term({names[0]}, …)")["hand_term"] = known(
-                names[1], f"hand_term({names[0]}, {names[1]})")
+            act(names[0], what, atom)["hand_term"] = known(names[1], what, atom)
         elif pred == "duration":
-            lo = _number(args[1], f"duration of {names[0]}", source)
-            hi = _number(args[2], f"duration of {names[0]}", source)
-            _check_duration(names[0], lo, hi, source)
-            act(names[0], f"duration({names[0]}, …)")["duration"] = (lo, hi)
+            bounds = places.bounds(atom, names[0], args[1], args[2], "duration")
+            act(names[0], what, atom)["duration"] = bounds
         elif pred == "overlap":
             part = names[1]
             if part not in ("pre", "effect"):
-                raise GstlError(f"overlap({names[0]}, {part}, …): the window is pre or effect",
-                                file=source)
-            lo = _number(args[2], f"overlap of {names[0]}", source)
-            hi = _number(args[3], f"overlap of {names[0]}", source)
-            _check_duration(names[0], lo, hi, source)
-            act(names[0], f"overlap({names[0]}, …)")[f"overlap_{part}"] = (lo, hi)
+                raise places.error(f"{what}: the window is pre or effect", atom)
+            bounds = places.bounds(atom, names[0], args[2], args[3], "overlap")
+            act(names[0], what, atom)[f"overlap_{part}"] = bounds
         elif pred == "hand_duration":
-            lo = _number(args[1], f"hand duration of {names[0]}", source)
-            hi = _number(args[2], f"hand duration of {names[0]}", source)
-            _check_duration(names[0], lo, hi, source)
-            act(names[0], f"hand_duration({names[0]}, …)")["hand_duration"] = (lo, hi)
+            bounds = places.bounds(atom, names[0], args[1], args[2], "hand duration")
+            act(names[0], what, atom)["hand_duration"] = bounds
         elif pred == "agent_type":
-            act(names[0], f"agent_type({names[0]}, …)")["agent_type"] = names[1]
+            act(names[0], what, atom)["agent_type"] = names[1]
         elif pred == "support":
-            act(names[0], f"support({names[0]}, …)")["support"] = int(
-                _number(args[1], f"support of {names[0]}", source))
+            support = places.number(atom, args[1], f"support of {names[0]}")
+            if not isinstance(support, int) or support < 0:
+                raise places.error(f"support of {names[0]} must be a count, found {args[1]}",
+                                   atom)
+            act(names[0], what, atom)["support"] = support
         elif pred == "formula":
-            act(names[0], f"formula({names[0]}, …)")["formula"] = names[1]
+            act(names[0], what, atom)["formula"] = places.gstl_text(
+                atom, args[1], f"the formula of {names[0]}")
         elif pred == "init":
-            init.add(known(names[0], f"init({names[0]})"))
+            init.add(known(names[0], what, atom))
         elif pred == "goal":
-            goal.add(known(names[0], f"goal({names[0]})"))
+            goal.add(known(names[0], what, atom))
         elif pred == "deadline":
-            deadline = _number(args[0], "deadline", source)
+            deadline = places.number(atom, args[0], "deadline")
             if deadline < 0:
-                raise GstlError(f"deadline must not be negative, found {deadline}", file=source)
+                raise places.error(f"deadline must not be negative, found {deadline}", atom)
     actions: dict[str, Action] = {}
     for name, info in sorted(acts.items()):
         if not info["pre"] and not info["add"] and not info["del"] and not info["cond"]:
-            raise GstlError(f"action {name} has no preconditions and no effects", file=source)
+            raise places.error(f"action {name} has no preconditions and no effects")
         actions[name] = Action(
             name=name, pre=frozenset(info["pre"]), add=frozenset(info["add"]),
             delete=frozenset(info["del"]), agent=info.get("agent"),
@@ -335,14 +791,43 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
 
 def load(domain: str | os.PathLike[str], problem: str | os.PathLike[str] | None = None, *,
          trust: bool = False, need_goal: bool = True) -> tuple[DomainTheory, Problem]:
-    """Load a domain file and (optionally) a problem file."""
+    """Load a domain file and (optionally) a problem file (facts, or a lifted domain's rules)."""
     paths = [domain] + ([problem] if problem is not None else [])
-    source = ", ".join(str(p) for p in paths)
-    theory, prob = theory_from_symbols(load_facts(paths, trust=trust), source)
+    facts = read_facts(paths, trust=trust)
+    theory, prob = theory_from_symbols(facts.atoms, facts.source, where=facts.where)
     if need_goal and not prob.goal:
         raise GstlError("the problem has an empty goal (add goal(...) facts)",
                         file=problem if problem is not None else domain)
     return theory, prob
+
+
+def validate(theory: DomainTheory, problem: Problem) -> None:
+    """What :func:`load` checks, for theories and problems built in Python."""
+    where = problem.source or theory.source
+    if not problem.goal:
+        raise GstlError("the problem has an empty goal (add goal(...) facts)", file=where)
+    if not theory.actions:
+        raise GstlError("the domain has no actions (add action(...) facts)", file=theory.source)
+    for what, names in (("init", problem.init), ("goal", problem.goal)):
+        for term in sorted(names):
+            if term not in theory.terms:
+                raise GstlError(f"{what}({term}) mentions undeclared term {term} "
+                                f"(add term({symbol_text(term)}).)", file=where)
+    for action in theory.actions.values():
+        if not (action.pre or action.add or action.delete or action.conditional):
+            raise GstlError(f"action {action.name} has no preconditions and no effects",
+                            file=theory.source)
+        named = [("pre", t) for t in sorted(action.pre)] + \
+            [("add", t) for t in sorted(action.add)] + \
+            [("del", t) for t in sorted(action.delete)] + \
+            [("hand_term", t) for t in [action.hand_term] if t is not None]
+        for effect in sorted(action.conditional, key=effect_key):
+            pred = "add_if" if effect.positive else "del_if"
+            named += [(pred, t) for t in [effect.term, *sorted(effect.condition)]]
+        for pred, term in named:
+            if term not in theory.terms:
+                raise GstlError(f"{pred}({action.name}, {term}) mentions undeclared term "
+                                f"{term} (add term({symbol_text(term)}).)", file=theory.source)
 
 
 # --------------------------------------------------------------------------- writing
@@ -353,7 +838,22 @@ def _quote(text: str) -> str:
 
 
 def _num_text(value: Number) -> str:
-    return str(value) if isinstance(value, int) else _quote(str(float(value)))
+    """A number as the reader reads it back exactly: an integer, else a string, decimal when
+    the fraction has a finite decimal expansion ("2.5"), else "p/q"."""
+    if isinstance(value, int) or value.denominator == 1:
+        return str(int(value))
+    rest, digits = value.denominator, 0
+    for prime in (2, 5):
+        count = 0
+        while rest % prime == 0:
+            rest, count = rest // prime, count + 1
+        digits = max(digits, count)
+    if rest != 1:
+        return _quote(f"{value.numerator}/{value.denominator}")
+    scaled = abs(value.numerator) * 10**digits // value.denominator
+    sign = "-" if value < 0 else ""
+    whole, part = divmod(scaled, 10**digits)
+    return _quote(f"{sign}{whole}.{part:0{digits}d}")
 
 
 def effect_key(effect: ConditionalEffect) -> tuple:
@@ -362,48 +862,59 @@ def effect_key(effect: ConditionalEffect) -> tuple:
 
 def condition_text(effect: ConditionalEffect) -> str:
     """The third argument of ``add_if``/``del_if``: one term, or a tuple for a conjunction."""
-    names = sorted(effect.condition)
+    names = [symbol_text(n) for n in sorted(effect.condition)]
     return names[0] if len(names) == 1 else "(" + ", ".join(names) + ")"
 
 
+def _action_lines(action: Action, *, planning: bool = False) -> list[str]:
+    """An action's facts in the canonical order; ``planning``: only those the proposer reads
+    (name, agent, preconditions and effects, conditional ones included)."""
+    a = symbol_text(action.name)
+    lines = [f"action({a})."]
+    if action.agent is not None:
+        lines.append(f"agent({a}, {symbol_text(action.agent)}).")
+    if action.hand_term is not None and not planning:
+        lines.append(f"hand_term({a}, {symbol_text(action.hand_term)}).")
+    lines += [f"pre({a}, {symbol_text(t)})." for t in sorted(action.pre)]
+    lines += [f"add({a}, {symbol_text(t)})." for t in sorted(action.add)]
+    lines += [f"del({a}, {symbol_text(t)})." for t in sorted(action.delete)]
+    for effect in sorted(action.conditional, key=effect_key):
+        pred = "add_if" if effect.positive else "del_if"
+        lines.append(f"{pred}({a}, {symbol_text(effect.term)}, {condition_text(effect)}).")
+    if planning:
+        return lines
+    if action.duration is not None:
+        lo, hi = action.duration
+        lines.append(f"duration({a}, {_num_text(lo)}, {_num_text(hi)}).")
+    for part, bounds in (("pre", action.overlap_pre), ("effect", action.overlap_effect)):
+        if bounds is not None:
+            lines.append(f"overlap({a}, {part}, {_num_text(bounds[0])}, "
+                         f"{_num_text(bounds[1])}).")
+    if action.hand_duration is not None:
+        lo, hi = action.hand_duration
+        lines.append(f"hand_duration({a}, {_num_text(lo)}, {_num_text(hi)}).")
+    if action.agent_type is not None:
+        lines.append(f"agent_type({a}, {symbol_text(action.agent_type)}).")
+    if action.support is not None:
+        lines.append(f"support({a}, {action.support}).")
+    if action.formula is not None:
+        lines.append(f"formula({a}, {_quote(action.formula)}).")
+    return lines
+
+
 def theory_to_facts(theory: DomainTheory, header: str | None = None) -> str:
+    """The theory in the schema's canonical order: terms, then each action's facts."""
     lines: list[str] = []
     if header:
         lines += [f"% {h}" for h in header.splitlines()]
         lines.append("")
     lines.append("% spatial terms")
     for name, text in theory.terms.items():
-        lines.append(f"term({name}).")
+        lines.append(f"term({symbol_text(name)}).")
         if text is not None:
-            lines.append(f"gstl({name}, {_quote(text)}).")
+            lines.append(f"gstl({symbol_text(name)}, {_quote(text)}).")
     for action in theory.actions.values():
-        lines += ["", f"% action {action.name}", f"action({action.name})."]
-        if action.agent is not None:
-            lines.append(f"agent({action.name}, {action.agent}).")
-        if action.hand_term is not None:
-            lines.append(f"hand_term({action.name}, {action.hand_term}).")
-        lines += [f"pre({action.name}, {t})." for t in sorted(action.pre)]
-        lines += [f"add({action.name}, {t})." for t in sorted(action.add)]
-        lines += [f"del({action.name}, {t})." for t in sorted(action.delete)]
-        for effect in sorted(action.conditional, key=effect_key):
-            pred = "add_if" if effect.positive else "del_if"
-            lines.append(f"{pred}({action.name}, {effect.term}, {condition_text(effect)}).")
-        if action.duration is not None:
-            lo, hi = action.duration
-            lines.append(f"duration({action.name}, {_num_text(lo)}, {_num_text(hi)}).")
-        for part, bounds in (("pre", action.overlap_pre), ("effect", action.overlap_effect)):
-            if bounds is not None:
-                lines.append(f"overlap({action.name}, {part}, {_num_text(bounds[0])}, "
-                             f"{_num_text(bounds[1])}).")
-        if action.hand_duration is not None:
-            lo, hi = action.hand_duration
-            lines.append(f"hand_duration({action.name}, {_num_text(lo)}, {_num_text(hi)}).")
-        if action.agent_type is not None:
-            lines.append(f"agent_type({action.name}, {action.agent_type}).")
-        if action.support is not None:
-            lines.append(f"support({action.name}, {action.support}).")
-        if action.formula is not None:
-            lines.append(f"formula({action.name}, {_quote(action.formula)}).")
+        lines += ["", f"% action {action.name}", *_action_lines(action)]
     if theory.extra:
         lines += ["", "% other facts", *theory.extra]
     return "\n".join(lines) + "\n"
@@ -411,10 +922,22 @@ def theory_to_facts(theory: DomainTheory, header: str | None = None) -> str:
 
 def problem_to_facts(problem: Problem, header: str | None = None) -> str:
     lines: list[str] = [f"% {h}" for h in (header or "").splitlines() if header]
-    lines += [f"init({t})." for t in sorted(problem.init)]
-    lines += [f"goal({t})." for t in sorted(problem.goal)]
+    lines += [f"init({symbol_text(t)})." for t in sorted(problem.init)]
+    lines += [f"goal({symbol_text(t)})." for t in sorted(problem.goal)]
     if problem.deadline is not None:
         lines.append(f"deadline({_num_text(problem.deadline)}).")
+    return "\n".join(lines) + "\n"
+
+
+def planning_facts(theory: DomainTheory, problem: Problem) -> str:
+    """The part of the schema the proposer reads (terms, actions with agents, preconditions
+    and effects, conditional ones included; init and goal) plus the theory's other facts."""
+    lines = [f"term({symbol_text(t)})." for t in theory.terms]
+    for action in theory.actions.values():
+        lines += _action_lines(action, planning=True)
+    lines += [f"init({symbol_text(t)})." for t in sorted(problem.init)]
+    lines += [f"goal({symbol_text(t)})." for t in sorted(problem.goal)]
+    lines += list(theory.extra)
     return "\n".join(lines) + "\n"
 
 
@@ -433,16 +956,16 @@ def write_problem(problem: Problem, path: str | os.PathLike[str],
 def load_durations(path: str | os.PathLike[str], *, trust: bool = False,
                    ) -> dict[str, tuple[Number, Number]]:
     """A durations file: ``duration(Action, Min, Max).`` or ``duration(Action, D).`` facts."""
+    facts = read_facts([path], trust=trust, schema=DURATION_FACTS)
+    places = _Places(facts.where, str(path))
     out: dict[str, tuple[Number, Number]] = {}
-    for atom in load_facts([path], trust=trust):
-        if atom.name != "duration" or len(atom.arguments) not in (2, 3):
-            raise GstlError(f"a durations file holds duration(Action, Min, Max) facts only; "
-                            f"found {atom}", file=path)
+    for atom in sorted(facts.atoms):
         name = _name(atom.arguments[0])
-        lo = _number(atom.arguments[1], f"duration of {name}", str(path))
-        hi = _number(atom.arguments[-1], f"duration of {name}", str(path))
-        _check_duration(name, lo, hi, str(path))
-        out[name] = (lo, hi)
+        bounds = places.bounds(atom, name, atom.arguments[1], atom.arguments[-1], "duration")
+        if out.get(name, bounds) != bounds:
+            raise places.error(f"duration of {name} stated twice differently: {out[name]} and "
+                               f"{bounds}", atom)
+        out[name] = bounds
     if not out:
         raise GstlError("no duration(A, Min, Max) facts found", file=path)
     return out

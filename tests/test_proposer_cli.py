@@ -95,13 +95,17 @@ def test_script_refused(table_setting, tmp_path, capsys):
     assert "#script" in capsys.readouterr().err
 
 
-def test_outside_include_refused_unless_trusted(table_setting, tmp_path, capsys):
+def test_outside_include_refused_even_trusted(table_setting, tmp_path, capsys):
     folder = tmp_path / "mine"
     folder.mkdir()
     domain = folder / "d.lp"
     domain.write_text(f'#include "{table_setting / "domain.lp"}".\n')
     assert propose(domain, table_setting / "problem.lp") == 2
+    assert "--trust" in capsys.readouterr().err
+    assert propose(domain, table_setting / "problem.lp", "--trust") == 2
     assert "reaches outside" in capsys.readouterr().err
+    (folder / "copy.lp").write_text((table_setting / "domain.lp").read_text())
+    domain.write_text('#include "copy.lp".\n')
     assert propose(domain, table_setting / "problem.lp", "--trust") == 0
 
 

@@ -79,9 +79,11 @@ def test_empty_goal(tmp_path):
              _write(tmp_path, "init(s).\n", "p.lp"))
 
 
-def test_rules_are_refused(tmp_path):
-    for rule in ("goal(X) :- term(X), foo.", ":- term(s).", "{ init(s) }.", "not init(s)."):
-        with pytest.raises(GstlError, match="facts only") as info:
+def test_rules_derive_facts_but_constraints_and_choices_are_refused(tmp_path):
+    derived = load_facts([_write(tmp_path, "term(s).\ngoal(X) :- term(X), not foo.\nfoo :- bar.\n")])
+    assert {str(s) for s in derived} == {"term(s)", "goal(s)"}
+    for rule in (":- term(s).", "{ init(s) }.", "not init(s).", "init(s) ; goal(s)."):
+        with pytest.raises(GstlError, match="deterministic") as info:
             load_facts([_write(tmp_path, f"term(s).\n{rule}\n")])
         assert info.value.line == 2
 
@@ -90,12 +92,17 @@ def test_scripts_and_outside_includes_refused(tmp_path):
     sub = tmp_path / "dom"
     sub.mkdir()
     (tmp_path / "secret.lp").write_text("term(x).\n")
-    with pytest.raises(GstlError, match="#script"):
-        load_facts([_write(sub, '#script (python)\nimport os\n#end.\nterm(s).\n')])
-    with pytest.raises(GstlError, match="reaches outside"):
-        load_facts([_write(sub, '#include "../secret.lp".\n')])
-    assert {str(s) for s in load_facts([_write(sub, '#include "../secret.lp".\n')], trust=True)} \
-        == {"term(x)"}
+    (sub / "inside.lp").write_text("term(y).\n")
+    for trust in (False, True):
+        with pytest.raises(GstlError, match="#script"):
+            load_facts([_write(sub, '#script (python)\nimport os\n#end.\nterm(s).\n')],
+                       trust=trust)
+        with pytest.raises(GstlError, match="reaches outside" if trust else "--trust"):
+            load_facts([_write(sub, '#include "../secret.lp".\n')], trust=trust)
+    with pytest.raises(GstlError, match="--trust"):
+        load_facts([_write(sub, '#include "inside.lp".\n')])
+    assert {str(s) for s in load_facts([_write(sub, '#include "inside.lp".\n')], trust=True)} \
+        == {"term(y)"}
 
 
 def test_symbols_split():

@@ -33,6 +33,8 @@ from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
 from gstl.resources import encodings_dir
 from gstl.theory import DomainTheory, Problem, clingo_error, load
+from gstl.theory import planning_facts as theory_planning_facts
+from gstl.theory import validate as theory_validate
 
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
 #: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.
@@ -92,44 +94,14 @@ def _name(sym: clingo.Symbol) -> str:
 
 
 def planning_facts(theory: DomainTheory, problem: Problem) -> str:
-    """The part of the fact schema the proposer reads, plus the theory's extra facts."""
-    q = _symbol_text
-    lines = [f"term({q(t)})." for t in theory.terms]
-    for action in theory.actions.values():
-        a = q(action.name)
-        lines.append(f"action({a}).")
-        if action.agent is not None:
-            lines.append(f"agent({a}, {q(action.agent)}).")
-        lines += [f"pre({a}, {q(t)})." for t in sorted(action.pre)]
-        lines += [f"add({a}, {q(t)})." for t in sorted(action.add)]
-        lines += [f"del({a}, {q(t)})." for t in sorted(action.delete)]
-    lines += [f"init({q(t)})." for t in sorted(problem.init)]
-    lines += [f"goal({q(t)})." for t in sorted(problem.goal)]
-    lines += list(theory.extra)
-    return "\n".join(lines) + "\n"
+    """The part of the fact schema the proposer reads, written by ``gstl.theory`` (the one
+    writer of the schema)."""
+    return theory_planning_facts(theory, problem)
 
 
 def validate(theory: DomainTheory, problem: Problem) -> None:
-    """What ``theory.load`` checks, for theories built in Python."""
-    where = problem.source or theory.source
-    if not problem.goal:
-        raise GstlError("the problem has an empty goal (add goal(...) facts)", file=where)
-    if not theory.actions:
-        raise GstlError("the domain has no actions (add action(...) facts)", file=theory.source)
-    for what, names in (("init", problem.init), ("goal", problem.goal)):
-        for term in sorted(names):
-            if term not in theory.terms:
-                raise GstlError(f"{what}({term}) mentions undeclared term {term} "
-                                f"(add term({term}).)", file=where)
-    for action in theory.actions.values():
-        if not (action.pre or action.add or action.delete):
-            raise GstlError(f"action {action.name} has no preconditions and no effects",
-                            file=theory.source)
-        for pred, names in (("pre", action.pre), ("add", action.add), ("del", action.delete)):
-            for term in sorted(names):
-                if term not in theory.terms:
-                    raise GstlError(f"{pred}({action.name}, {term}) mentions undeclared term "
-                                    f"{term} (add term({term}).)", file=theory.source)
+    """What ``theory.load`` checks, for theories built in Python (``gstl.theory.validate``)."""
+    theory_validate(theory, problem)
 
 
 # --------------------------------------------------------------------------- the driver
