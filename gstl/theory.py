@@ -459,8 +459,8 @@ def _check_number(path: Path, lines: list[str], term: clingo.ast.AST) -> None:
                         line=begin.line, column=begin.column) from None
     if value > _MAX_INT or value != term.symbol.number:
         raise GstlError(f"the number {written} is outside clingo's integer range "
-                        f"(at most {_MAX_INT}; write a larger or exact value as a string, "
-                        '"4294967301")', file=path, line=begin.line, column=begin.column)
+                        f"(at most {_MAX_INT}; a larger value can be written as a string, "
+                        f'"{value}")', file=path, line=begin.line, column=begin.column)
 
 
 def _relocated(node: clingo.ast.AST, filename: str) -> clingo.ast.AST:

@@ -31,7 +31,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="directory for domain.pddl and problem.pddl")
     parser.add_argument("--name", help="PDDL domain name (default: the domain file's folder)")
     parser.add_argument("--trust", action="store_true",
-                        help="allow #script and #include outside the folder in fact files")
+                        help="allow #include of files inside the including file's folder; "
+                             "never #script")
     parser.set_defaults(func=run)
 
 

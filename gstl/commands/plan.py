@@ -51,7 +51,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--gantt", metavar="FILE.png", help="draw the schedule")
     parser.add_argument("--trust", action="store_true",
-                        help="allow #script and outside #include in the fact files")
+                        help="allow #include of files inside the including file's folder "
+                             "(read by the same reader, same rules); nothing more: never "
+                             "#script or any other directive")
     parser.set_defaults(func=run)
 
 

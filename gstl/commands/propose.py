@@ -42,7 +42,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="draw the planning graph with its mutex links")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.add_argument("--trust", action="store_true",
-                        help="allow #script and outside #include in the fact files")
+                        help="allow #include of files inside the including file's folder "
+                             "(read by the same reader, same rules); nothing more: never "
+                             "#script or any other directive")
     parser.set_defaults(func=run)
 
 
