@@ -592,9 +592,11 @@ def _name(sym: clingo.Symbol) -> str:
 
 
 def symbol_text(name: str) -> str:
-    """A name as clingo text: the name itself when it reads back unchanged, else a string."""
+    """A name as clingo text: the name itself when it reads back as that name, else a
+    string (``_name`` reads both back the same)."""
     try:
-        if str(clingo.parse_term(name)) == name:
+        symbol = clingo.parse_term(name)
+        if str(symbol) == name and symbol.type != clingo.SymbolType.String:
             return name
     except (RuntimeError, ValueError):
         pass
@@ -652,7 +654,14 @@ class _Places:
         """A singleton (one deadline, one duration of an action...) stated twice differently
         is an error; the same value twice is not."""
         seen: dict[tuple, clingo.Symbol] = {}
-        for atom in atoms:
+        files = list(dict.fromkeys(f for f, _line in self.where.values()))
+        order = {f: i for i, f in enumerate(files)}
+
+        def stated(atom: clingo.Symbol) -> tuple:  # the later statement is the one refused
+            place = self.where.get(atom)
+            return (0, 0, str(atom)) if place is None else (order[place[0]], place[1], str(atom))
+
+        for atom in sorted(atoms, key=stated):
             pred = _SIGNATURES.get((atom.name, len(atom.arguments)))
             if pred is None or pred.key is None:
                 continue
