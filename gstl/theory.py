@@ -8,13 +8,19 @@ Mined and hand-written theories share one schema, modelled on plasp's::
     duration(a1, 5, 5).   support(a1, 3).   formula(a1, "...").
     init(s1).  goal(s1star).  deadline(40).
 
-Reading goes through clingo itself, so a syntax error comes back with clingo's file and line.
-Files are data: ``#script`` and ``#include`` outside the file's folder are refused unless trusted.
+This module is the one reader, validator and writer of the schema (``SCHEMA``). Files are data:
+they are decoded as UTF-8, scanned for directives (refused, except a trusted ``#include`` of the
+same folder), parsed with clingo's AST and kept only where the whitelist allows (facts, and
+normal rules of a lifted domain, grounded to their unique answer). Clingo wraps integer literals
+beyond 32 bits before the AST shows them, so each literal is compared with the source text at
+its location span (clingo's columns count bytes): exact, and with no lexer of our own to keep in
+step with clingo's.
 """
 
 from __future__ import annotations
 
 import difflib
+import functools
 import os
 import re
 from collections.abc import Iterable, Mapping
@@ -23,6 +29,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import clingo
+from clingo import ast
 
 from gstl.errors import GstlError, atomic_output
 
@@ -307,7 +314,7 @@ class _Reader:
 
     def __init__(self, trust: bool) -> None:
         self.trust = trust
-        self.statements: list[clingo.ast.AST] = []
+        self.statements: list[ast.AST] = []
         self.heads: dict[tuple[str, int], Where] = {}    # predicate → first statement defining it
         self.read: set[tuple[str, int]] = set()          # predicates some rule body reads
         self.facts: dict[clingo.Symbol, Where] = {}
@@ -333,8 +340,6 @@ class _Reader:
             self._open.pop()
 
     def _parse(self, path: Path, text: str) -> None:
-        from clingo import ast
-
         messages: list[str] = []
         lines = text.split("\n")
         parsed: list[ast.AST] = []
@@ -346,107 +351,110 @@ class _Reader:
         for statement in parsed:
             self._statement(path, lines, statement)
 
-    def _statement(self, path: Path, lines: list[str], statement: clingo.ast.AST) -> None:
-        from clingo import ast
-
+    def _statement(self, path: Path, lines: list[str], statement: ast.AST) -> None:
         loc = statement.location
-        line = loc.begin.line
-        if loc.begin.filename != "<string>":  # clingo followed an include the scanner missed
+        begin = loc.begin
+        line = begin.line
+        if begin.filename != "<string>":  # clingo followed an include the scanner missed
             raise GstlError("an #include reached the parser", file=path, line=line)
         kind = statement.ast_type
         if kind == ast.ASTType.Comment:
             return
         if kind == ast.ASTType.Program:
-            if (loc.begin, statement.name, len(statement.parameters)) == (loc.end, "base", 0):
+            if (begin, statement.name, len(statement.parameters)) == (loc.end, "base", 0):
                 return  # the implicit #program base. the parser puts first
             raise GstlError("#program is not allowed in a fact file", file=path, line=line)
         if kind != ast.ASTType.Rule:
             raise GstlError(f"{_first_line(statement)!r} is not allowed in a fact file (files "
                             "are data: facts and normal rules only)", file=path, line=line)
         head = statement.head
-        if not (head.ast_type == ast.ASTType.Literal and head.sign == ast.Sign.NoSign
-                and head.atom.ast_type == ast.ASTType.SymbolicAtom):
+        atom = head.atom if head.ast_type == ast.ASTType.Literal else None
+        if (atom is None or head.sign != ast.Sign.NoSign
+                or atom.ast_type != ast.ASTType.SymbolicAtom):
             raise GstlError(f"{_first_line(statement)!r}: a fact file holds facts and normal "
                             "rules with one positive head atom (no constraints, choices, "
                             "disjunctions or negated heads: the domain must be deterministic)",
                             file=path, line=line)
-        signature = self._atom(path, lines, head.atom.symbol, line)
-        for literal in statement.body:
+        signature, symbol = self._atom(path, lines, atom.symbol, line)
+        body = statement.body
+        for literal in body:
             if not (literal.ast_type == ast.ASTType.Literal
                     and literal.sign in (ast.Sign.NoSign, ast.Sign.Negation)):
                 raise GstlError(f"{_first_line(statement)!r}: a rule body holds atoms, negated "
                                 "atoms and comparisons only", file=path, line=line)
-            atom = literal.atom
-            if atom.ast_type == ast.ASTType.SymbolicAtom:
-                self.read.add(self._atom(path, lines, atom.symbol, line))
-            elif atom.ast_type == ast.ASTType.Comparison:
-                self._term(path, lines, atom.term, line)
-                for guard in atom.guards:
+            inner = literal.atom
+            inner_kind = inner.ast_type
+            if inner_kind == ast.ASTType.SymbolicAtom:
+                self.read.add(self._atom(path, lines, inner.symbol, line)[0])
+            elif inner_kind == ast.ASTType.Comparison:
+                self._term(path, lines, inner.term, line)
+                for guard in inner.guards:
                     self._term(path, lines, guard.term, line)
             else:
                 raise GstlError(f"{_first_line(statement)!r}: a rule body holds atoms, negated "
                                 "atoms and comparisons only", file=path, line=line)
         self.heads.setdefault(signature, (str(path), line))
-        if statement.body:
+        if body or symbol is None:  # a rule, or a fact with variables (the grounder: unsafe)
             self.has_rules = True
             statement = _relocated(statement, str(path))
         else:
-            symbol = _ground(head.atom.symbol)
-            if symbol is None:  # a fact with variables: the grounder says it is unsafe
-                self.has_rules = True
-                statement = _relocated(statement, str(path))
-            else:
-                self.facts.setdefault(symbol, (str(path), line))
+            self.facts.setdefault(symbol, (str(path), line))
         self.statements.append(statement)
 
-    def _atom(self, path: Path, lines: list[str], term: clingo.ast.AST,
-              line: int) -> tuple[str, int]:
-        from clingo import ast
-
-        if term.ast_type == ast.ASTType.Function and term.name and not term.external:
-            for argument in term.arguments:
-                self._term(path, lines, argument, line)
-            return term.name, len(term.arguments)
-        if (term.ast_type == ast.ASTType.SymbolicTerm
-                and term.symbol.type == clingo.SymbolType.Function and term.symbol.name):
-            return term.symbol.name, len(term.symbol.arguments)
+    def _atom(self, path: Path, lines: list[str], term: ast.AST, line: int,
+              ) -> tuple[tuple[str, int], clingo.Symbol | None]:
+        """The atom's predicate, and its symbol when it is ground."""
+        kind = term.ast_type
+        if kind == ast.ASTType.Function:
+            name = term.name
+            if name and not term.external:
+                arguments = [self._term(path, lines, a, line) for a in term.arguments]
+                symbol = None if None in arguments else clingo.Function(name, arguments)
+                return (name, len(arguments)), symbol
+        elif kind == ast.ASTType.SymbolicTerm:
+            symbol = term.symbol
+            if symbol.type == clingo.SymbolType.Function and symbol.name:
+                return (symbol.name, len(symbol.arguments)), symbol
         raise GstlError(f"{str(term)!r} is not an atom of the fact schema (a predicate "
                         "name with arguments)", file=path, line=line)
 
-    def _term(self, path: Path, lines: list[str], term: clingo.ast.AST, line: int) -> None:
-        from clingo import ast
-
+    def _term(self, path: Path, lines: list[str], term: ast.AST, line: int,
+              ) -> clingo.Symbol | None:
+        """Check a term; its value when it is ground (None when it has variables)."""
         kind = term.ast_type
         if kind == ast.ASTType.Variable:
-            return
+            return None
         if kind == ast.ASTType.SymbolicTerm:
-            if term.symbol.type == clingo.SymbolType.Number:
-                _check_number(path, lines, term)
-            elif term.symbol.type in (clingo.SymbolType.Infimum, clingo.SymbolType.Supremum):
-                raise GstlError(f"{term.symbol} is not a value of the fact schema", file=path,
+            symbol = term.symbol
+            kind = symbol.type
+            if kind == clingo.SymbolType.Number:
+                _check_number(path, lines, term, symbol)
+            elif kind in (clingo.SymbolType.Infimum, clingo.SymbolType.Supremum):
+                raise GstlError(f"{symbol} is not a value of the fact schema", file=path,
                                 line=line)
-            return
+            return symbol
         if kind == ast.ASTType.Function:
             if term.external:
                 raise GstlError(f"@{term.name}(…) calls a script; fact files cannot run "
                                 "anything", file=path, line=line)
-            for argument in term.arguments:
-                self._term(path, lines, argument, line)
-            return
-        if (kind == ast.ASTType.UnaryOperation and term.operator_type == ast.UnaryOperator.Minus
-                and term.argument.ast_type == ast.ASTType.SymbolicTerm
-                and term.argument.symbol.type == clingo.SymbolType.Number):
-            _check_number(path, lines, term.argument)
-            return
+            arguments = [self._term(path, lines, a, line) for a in term.arguments]
+            return None if None in arguments else clingo.Function(term.name, arguments)
+        if kind == ast.ASTType.UnaryOperation and term.operator_type == ast.UnaryOperator.Minus:
+            argument = term.argument
+            if (argument.ast_type == ast.ASTType.SymbolicTerm
+                    and argument.symbol.type == clingo.SymbolType.Number):
+                symbol = argument.symbol
+                _check_number(path, lines, argument, symbol)
+                return clingo.Number(-symbol.number)
         raise GstlError(f"{str(term)!r}: arithmetic, intervals and pools are not allowed in a "
                         "fact file (write the values)", file=path, line=line)
 
 
-def _first_line(statement: clingo.ast.AST) -> str:
+def _first_line(statement: ast.AST) -> str:
     return str(statement).split("\n")[0]
 
 
-def _check_number(path: Path, lines: list[str], term: clingo.ast.AST) -> None:
+def _check_number(path: Path, lines: list[str], term: ast.AST, symbol: clingo.Symbol) -> None:
     """Clingo wraps an integer literal beyond 32 bits; the source text at the literal's span
     (clingo counts columns in bytes) says what was written."""
     begin, end = term.location.begin, term.location.end
@@ -457,16 +465,14 @@ def _check_number(path: Path, lines: list[str], term: clingo.ast.AST) -> None:
     except ValueError:
         raise GstlError(f"cannot read the number {written!r}", file=path,
                         line=begin.line, column=begin.column) from None
-    if value > _MAX_INT or value != term.symbol.number:
+    if value > _MAX_INT or value != symbol.number:
         raise GstlError(f"the number {written} is outside clingo's integer range "
                         f"(at most {_MAX_INT}; a larger value can be written as a string, "
                         f'"{value}")', file=path, line=begin.line, column=begin.column)
 
 
-def _relocated(node: clingo.ast.AST, filename: str) -> clingo.ast.AST:
+def _relocated(node: ast.AST, filename: str) -> ast.AST:
     """The statement with the file's name in its locations, for the grounder's messages."""
-    from clingo import ast
-
     changes = {}
     for key in node.child_keys:
         value = getattr(node, key)
@@ -480,22 +486,6 @@ def _relocated(node: clingo.ast.AST, filename: str) -> clingo.ast.AST:
             ast.Position(filename, loc.begin.line, loc.begin.column),
             ast.Position(filename, loc.end.line, loc.end.column))
     return node.update(**changes)
-
-
-def _ground(term: clingo.ast.AST) -> clingo.Symbol | None:
-    """The symbol of a ground atom's AST (None when it has variables)."""
-    from clingo import ast
-
-    kind = term.ast_type
-    if kind == ast.ASTType.SymbolicTerm:
-        return term.symbol
-    if kind == ast.ASTType.Function:
-        arguments = [_ground(a) for a in term.arguments]
-        return None if None in arguments else clingo.Function(term.name, arguments)
-    if kind == ast.ASTType.UnaryOperation:
-        inner = _ground(term.argument)
-        return None if inner is None else clingo.Number(-inner.number)
-    return None
 
 
 _CLINGO_POS = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$")
@@ -539,7 +529,7 @@ def read_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False,
     messages: list[str] = []
     ctl = clingo.Control(["--warn=none"], logger=lambda _c, m: messages.append(m))
     try:
-        with clingo.ast.ProgramBuilder(ctl) as builder:
+        with ast.ProgramBuilder(ctl) as builder:
             for statement in reader.statements:
                 builder.add(statement)
         ctl.ground([("base", [])])
@@ -674,17 +664,28 @@ class _Places:
                                  f"{atom}", atom)
 
     def gstl_text(self, atom: clingo.Symbol, sym: clingo.Symbol, what: str) -> str:
-        from gstl.logic import parse
-
         if sym.type != clingo.SymbolType.String:
             raise self.error(f'{what} must be a quoted GSTL text, found {sym}', atom)
-        try:
-            parse(sym.string)
-        except GstlError as error:
-            at = f" (line {error.line}, column {error.column} of the text)" \
-                if error.line is not None and error.column is not None else ""
-            raise self.error(f"{what}: {error.message}{at}", atom) from None
+        problem = _gstl_problem(sym.string)
+        if problem is not None:
+            message, line, column = problem
+            at = f" (line {line}, column {column} of the text)" \
+                if line is not None and column is not None else ""
+            raise self.error(f"{what}: {message}{at}", atom)
         return sym.string
+
+
+@functools.lru_cache(maxsize=4096)
+def _gstl_problem(text: str) -> tuple[str, int | None, int | None] | None:
+    """Why a GSTL text does not parse (message, line, column), or None; texts repeat across
+    the actions of a domain, so each is parsed once."""
+    from gstl.logic import parse
+
+    try:
+        parse(text)
+    except GstlError as error:
+        return error.message, error.line, error.column
+    return None
 
 
 def _canonical(atom: clingo.Symbol) -> tuple:
