@@ -316,7 +316,7 @@ class _Reader:
         self.trust = trust
         self.statements: list[ast.AST] = []
         self.heads: dict[tuple[str, int], Where] = {}    # predicate → first statement defining it
-        self.read: set[tuple[str, int]] = set()          # predicates some rule body reads
+        self.read: dict[tuple[str, int], Where] = {}    # predicates some rule body reads
         self.facts: dict[clingo.Symbol, Where] = {}
         self.has_rules = False
         self._open: list[Path] = []
@@ -385,7 +385,8 @@ class _Reader:
             inner = literal.atom
             inner_kind = inner.ast_type
             if inner_kind == ast.ASTType.SymbolicAtom:
-                self.read.add(self._atom(path, lines, inner.symbol, line)[0])
+                self.read.setdefault(self._atom(path, lines, inner.symbol, line)[0],
+                                     (str(path), line))
             elif inner_kind == ast.ASTType.Comparison:
                 self._term(path, lines, inner.term, line)
                 for guard in inner.guards:
@@ -523,6 +524,10 @@ def read_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False,
     for signature, (file, line) in reader.heads.items():
         if signature not in schema and signature not in reader.read:
             raise GstlError(_unknown(signature, schema), file=file, line=line)
+    for signature, (file, line) in reader.read.items():
+        if signature not in schema and signature not in reader.heads:
+            raise GstlError(f"a rule reads {signature[0]}/{signature[1]}, which no fact or rule "
+                            "states (and the schema does not have)", file=file, line=line)
     if not reader.has_rules:  # plain facts: no grounding needed
         atoms = tuple(reader.facts)
         return Facts(atoms, dict(reader.facts), source)
@@ -705,13 +710,14 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
     deadline: Number | None = None
     extra: list[str] = []
     pending: list[clingo.Symbol] = []
+    atoms = list(atoms)
     for atom in atoms:
         sig = (atom.name, len(atom.arguments))
         if sig in THEORY_FACTS and sig not in _TOOL_FACTS:
             pending.append(atom)
         else:
             extra.append(f"{atom}.")
-    places.singletons(pending)
+    places.singletons(pending + [a for a in atoms if (a.name, len(a.arguments)) in _TOOL_FACTS])
     order = ["term", "action"]
     pending.sort(key=lambda a: (order.index(a.name) if a.name in order else 2, str(a)))
 

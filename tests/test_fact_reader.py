@@ -378,14 +378,33 @@ def test_helper_predicates_are_allowed_only_when_a_rule_reads_them(tmp_path):
     assert info.value.line == 1
 
 
+def test_a_rule_may_not_read_a_predicate_nothing_states(tmp_path):
+    path = tmp_path / "d.lp"
+    path.write_text("term(s). action(a). pre(a, s).\ngoal(X) :- gaol(X).\n")
+    with pytest.raises(GstlError, match="reads gaol/1, which no fact or rule states") as info:
+        load(path, need_goal=False)
+    assert info.value.line == 2
+    path.write_text("term(s). action(a). pre(a, s).\ngoal(X) :- term(X), not add_if(a, X, s).\n")
+    assert load(path)[1].goal == {"s"}  # schema predicates may be read without being stated
+
+
+def test_pddl_texts_are_singletons_too(tmp_path):
+    path = tmp_path / "d.lp"
+    path.write_text('term(s). action(a). pre(a, s).\npddl_atom(s, "(on a b)").\n'
+                    'pddl_atom(s, "(on b a)").\n')
+    with pytest.raises(GstlError, match="pddl_atom/2 stated twice differently") as info:
+        load(path, need_goal=False)
+    assert info.value.line == 3
+
+
 @pytest.mark.parametrize("rules, needle", [
-    ("p :- not q.\nq :- not p.\n", "one answer"),
-    ("p :- not p.\n", "one answer"),
+    ("p :- not q.\nq :- not p.\naction(b) :- p.\npre(b, s) :- q.\n", "one answer"),
+    ("p :- not p.\naction(b) :- p.\npre(b, s) :- p.\n", "one answer"),
     ("action(A) :- term(B).\n", "unsafe"),
 ])
 def test_rules_must_have_one_answer(tmp_path, rules, needle):
     path = tmp_path / "d.lp"
-    path.write_text("term(s). action(a). pre(a, s).\naction(b) :- p.\npre(b, s) :- q.\n" + rules)
+    path.write_text("term(s). action(a). pre(a, s).\n" + rules)
     with pytest.raises(GstlError, match=needle) as info:
         load(path, need_goal=False)
     assert info.value.file == str(path)

@@ -80,7 +80,7 @@ def test_empty_goal(tmp_path):
 
 
 def test_rules_derive_facts_but_constraints_and_choices_are_refused(tmp_path):
-    text = "term(s).\ngoal(X) :- term(X), not foo.\nfoo :- bar.\n"
+    text = "term(s).\ngoal(X) :- term(X), not foo.\nfoo :- init(s).\n"
     derived = load_facts([_write(tmp_path, text)])
     assert {str(s) for s in derived} == {"term(s)", "goal(s)"}
     for rule in (":- term(s).", "{ init(s) }.", "not init(s).", "init(s) ; goal(s)."):
