@@ -264,10 +264,10 @@ def test_a_nul_byte_is_refused(task, capsys):
     _refused(capsys, folder, problem, "NUL", line=2)
 
 
-def test_a_bom_is_stripped(task, capsys):
+def test_a_bom_is_stripped(task, capfd):
     folder, _outside = task
     problem = _problem(folder, "\ufeffinit(s1). init(s2). init(s3).\ngoal(s1star).\n")
-    code, err = _plan_cli(capsys, folder, problem)
+    code, err = _plan_cli(capfd, folder, problem)  # capfd: clingo prints PANIC from C++
     assert code == 0 and "PANIC" not in err
     assert load(folder / "domain.lp", problem)[1].goal == {"s1star"}
 
