@@ -122,7 +122,9 @@ class Predicate:
 
     name: str
     arity: int
-    part: str  # "domain", "problem", "durations" or "tools" (written by other gstl commands)
+    #: "domain", "problem", "durations" (durations files only) or "extra" (kept verbatim in
+    #: ``DomainTheory.extra`` for the modules that read them)
+    part: str
     key: int | None
     meaning: str
 
@@ -153,16 +155,18 @@ SCHEMA: tuple[Predicate, ...] = (
     Predicate("goal", 1, "problem", None, "a goal term"),
     Predicate("deadline", 1, "problem", 0, "the task's deadline"),
     Predicate("duration", 2, "durations", 1, "a fixed duration (durations files only)"),
-    Predicate("pddl_atom", 2, "tools", 1, "the PDDL atom a term stands for (gstl import-pddl)"),
-    Predicate("pddl_action", 2, "tools", 1,
+    Predicate("task", 1, "extra", 0, "the task formula psi as GSTL text"),
+    Predicate("pddl_atom", 2, "extra", 1, "the PDDL atom a term stands for (gstl import-pddl)"),
+    Predicate("pddl_action", 2, "extra", 1,
               "the PDDL action an action stands for (gstl import-pddl)"),
 )
 _SIGNATURES = {(p.name, p.arity): p for p in SCHEMA}
 #: What a domain or problem file may state (a durations file: ``DURATION_FACTS``).
 THEORY_FACTS = frozenset(s for s, p in _SIGNATURES.items() if p.part != "durations")
 DURATION_FACTS = frozenset({("duration", 2), ("duration", 3)})
-#: Kept verbatim in ``DomainTheory.extra`` (written by other tools, read by the proposer).
-_TOOL_FACTS = frozenset(s for s, p in _SIGNATURES.items() if p.part == "tools")
+#: Kept verbatim in ``DomainTheory.extra`` (written by other tools; read by the modules that
+#: need them, and passed to the proposer).
+_EXTRA_FACTS = frozenset(s for s, p in _SIGNATURES.items() if p.part == "extra")
 #: Clingo's integers are 32-bit and it wraps a longer literal without a word.
 _MAX_INT = 2**31 - 1
 
@@ -713,11 +717,15 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
     atoms = list(atoms)
     for atom in atoms:
         sig = (atom.name, len(atom.arguments))
-        if sig in THEORY_FACTS and sig not in _TOOL_FACTS:
+        if sig in THEORY_FACTS and sig not in _EXTRA_FACTS:
             pending.append(atom)
         else:
             extra.append(f"{atom}.")
-    places.singletons(pending + [a for a in atoms if (a.name, len(a.arguments)) in _TOOL_FACTS])
+    kept = [a for a in atoms if (a.name, len(a.arguments)) in _EXTRA_FACTS]
+    places.singletons(pending + kept)
+    for atom in kept:
+        if atom.name == "task":
+            places.gstl_text(atom, atom.arguments[0], "the task formula")
     order = ["term", "action"]
     pending.sort(key=lambda a: (order.index(a.name) if a.name in order else 2, str(a)))
 

@@ -388,6 +388,16 @@ def test_a_rule_may_not_read_a_predicate_nothing_states(tmp_path):
     assert load(path)[1].goal == {"s"}  # schema predicates may be read without being stated
 
 
+def test_a_task_formula_is_parsed_and_kept(tmp_path):
+    path = tmp_path / "p.lp"
+    path.write_text('term(s). action(a). pre(a, s). goal(s).\ntask("<>_[0,40] (s)").\n')
+    assert load(path)[0].extra == ('task("<>_[0,40] (s)").',)
+    path.write_text('term(s). action(a). pre(a, s). goal(s).\ntask("<>_[0,40] (s").\n')
+    with pytest.raises(GstlError, match="the task formula") as info:
+        load(path)
+    assert info.value.line == 2
+
+
 def test_pddl_texts_are_singletons_too(tmp_path):
     path = tmp_path / "d.lp"
     path.write_text('term(s). action(a). pre(a, s).\npddl_atom(s, "(on a b)").\n'
