@@ -337,18 +337,26 @@ def test_ground_with_a_problem_writes_it_after_the_domain(tmp_path, capsys):
     assert not (tmp_path / "o.lp").exists()
 
 
-def test_plans_of_the_lifted_clearing_table_are_those_of_its_ground_facts(tmp_path, capsys):
-    folder = ROOT / "asp" / "clearing_table"
+CLEARING = ROOT / "asp" / "clearing_table"
+
+
+@pytest.mark.parametrize("domain, ground, problem, extra", [
+    (CLEARING / "domain.lp", "clearing_table.ground.lp", CLEARING / "problem.lp", ()),
+    (CLEARING / "domain.lp", "clearing_table.ground.lp", CLEARING / "problem2.lp", ()),
+    (CLEARING / "domain.lp", "clearing_table.ground.lp", CLEARING / "problem2.lp",
+     ("--encoding", str(CLEARING / "rules.lp"))),
+    (TABLE / "two_hands.lp", "two_hands.ground.lp", TABLE / "problem.lp", ("--all",)),
+])
+def test_plans_of_a_lifted_domain_are_those_of_its_old_ground_facts(
+        tmp_path, capsys, domain, ground, problem, extra):
     flat = tmp_path / "flat.lp"
-    flat.write_text((LIFTED / "clearing_table.ground.lp").read_text())
-    for problem in ("problem.lp", "problem2.lp"):
-        results = []
-        for domain in (folder / "domain.lp", flat):
-            assert main(["plan", str(domain), str(folder / problem), "--json",
-                         "--encoding", str(folder / "rules.lp")]) == 0
-            data = json.loads(capsys.readouterr().out)
-            results.append((data["plan"], data["makespan"]))
-        assert results[0] == results[1]
+    flat.write_text((LIFTED / ground).read_text())
+    results = []
+    for path in (domain, flat):
+        assert main(["plan", str(path), str(problem), "--json", *extra]) == 0
+        data = json.loads(capsys.readouterr().out)
+        results.append((data["plan"], data["makespan"], data["candidates_tried"]))
+    assert results[0] == results[1]
 
 
 def test_compound_action_names_plan_end_to_end(capsys):
