@@ -519,7 +519,9 @@ def _located(messages: list[str], path: Path) -> GstlError:
 def read_facts(paths: Iterable[str | os.PathLike[str]], *, trust: bool = False,
                schema: frozenset[tuple[str, int]] = THEORY_FACTS) -> Facts:
     """Read fact files (facts, and rules that derive facts: a lifted domain) and ground them to
-    their unique answer; every atom is a predicate of ``schema`` or one a rule reads."""
+    their unique answer: its atoms of the ``schema``'s predicates. A predicate outside the
+    schema must be read by a rule (a helper such as ``movable/1``, which lives only while
+    grounding); a predicate a rule reads must be stated or be in the schema."""
     reader = _Reader(trust)
     files = [Path(p) for p in paths]
     for path in files:
