@@ -9,12 +9,14 @@ Mined and hand-written theories share one schema, modelled on plasp's::
     init(s1).  goal(s1star).  deadline(40).
 
 This module is the one reader, validator and writer of the schema (``SCHEMA``). Files are data:
-they are decoded as UTF-8, scanned for directives (refused, except a trusted ``#include`` of the
-same folder), parsed with clingo's AST and kept only where the whitelist allows (facts, and
-normal rules of a lifted domain, grounded to their unique answer). Clingo wraps integer literals
-beyond 32 bits before the AST shows them, so each literal is compared with the source text at
-its location span (clingo's columns count bytes): exact, and with no lexer of our own to keep in
-step with clingo's.
+they are decoded as UTF-8, scanned (refused: every directive except a trusted ``#include`` of
+the same folder, every ``@``, every integer literal beyond 32 bits), parsed with clingo's AST and
+kept only where the whitelist allows (facts, and normal rules of a lifted domain, grounded to
+their unique answer). Clingo wraps a long integer literal before the AST shows it, so literals
+are checked twice: by the scanner, which reads strings, comments, names and numbers as clingo's
+lexer does, and, in rules, by comparing each literal's symbol with the source text at its AST
+location span (clingo's columns count bytes). A plain ground fact skips the walk of its
+arguments: clingo's print of it must read back (``parse_term``) as a term that prints the same.
 """
 
 from __future__ import annotations
@@ -259,9 +261,12 @@ class _Scanner:
         return "".join(out)
 
     def directives(self) -> Iterable[tuple[str, int]]:
-        """Every directive ``#name`` in code, with its offset."""
+        """Every directive ``#name`` in code, with its offset. On the way, refuses an ``@``
+        (a script call) and an integer literal beyond clingo's 32 bits (clingo would wrap it
+        silently): a digit that does not continue a name starts a literal, as in clingo."""
         text = self.text
-        while self.pos < len(text):
+        size = len(text)
+        while self.pos < size:
             char = text[self.pos]
             if char == '"':
                 self.string()
@@ -270,11 +275,43 @@ class _Scanner:
             elif char == "#":
                 start = self.pos
                 self.pos += 1
-                while self.pos < len(text) and (text[self.pos].isalnum() or text[self.pos] == "_"):
+                while self.pos < size and (text[self.pos].isalnum() or text[self.pos] == "_"):
                     self.pos += 1
                 yield text[start:self.pos], start
+            elif char == "@":
+                end = self.pos + 1
+                while end < size and (text[end].isalnum() or text[end] in "_'"):
+                    end += 1
+                raise GstlError(f"{text[self.pos:end]}(…) calls a script; fact files cannot run "
+                                "anything", file=self.path, line=self.line(self.pos))
+            elif char.isalpha() or char == "_":  # a name is _* letter [A-Za-z0-9_']*
+                while self.pos < size and text[self.pos] == "_":
+                    self.pos += 1
+                if self.pos < size and text[self.pos].isalpha():
+                    while self.pos < size and (text[self.pos].isalnum() or text[self.pos] in "_'"):
+                        self.pos += 1
+            elif char.isdigit():
+                self.number()
             else:
                 self.pos += 1
+
+    def number(self) -> None:
+        text, start = self.text, self.pos
+        end = start + 1
+        while end < len(text) and (text[end].isalnum() or text[end] == "_"):
+            end += 1
+        written = text[start:end]
+        try:
+            value = int(written, 0) if written[1:2] in ("x", "o", "b") else int(written)
+        except ValueError:
+            value = None  # not a number clingo reads either: its parser reports it
+        if value is not None and value > _MAX_INT:
+            line = self.line(start)
+            column = len(text[text.rfind("\n", 0, start) + 1:start].encode()) + 1
+            raise GstlError(f"the number {written} is outside clingo's integer range "
+                            f"(at most {_MAX_INT}; a larger value can be written as a string, "
+                            f'"{value}")', file=self.path, line=line, column=column)
+        self.pos = end
 
 
 def _refuse_directives(path: Path, text: str, trust: bool,
@@ -371,6 +408,8 @@ class _Reader:
         if kind != ast.ASTType.Rule:
             raise GstlError(f"{_first_line(statement)!r} is not allowed in a fact file (files "
                             "are data: facts and normal rules only)", file=path, line=line)
+        if self._plain_fact(path, statement, line):
+            return
         head = statement.head
         atom = head.atom if head.ast_type == ast.ASTType.Literal else None
         if (atom is None or head.sign != ast.Sign.NoSign
@@ -405,6 +444,27 @@ class _Reader:
         else:
             self.facts.setdefault(symbol, (str(path), line))
         self.statements.append(statement)
+
+    def _plain_fact(self, path: Path, statement: ast.AST, line: int) -> bool:
+        """A ground fact of plain values, the bulk of a fact file, read at the cost of two
+        calls: clingo prints the statement, reads the print back as a term, and the term
+        prints the same (no arithmetic, pool, variable or negation; numbers and ``@`` were
+        checked by the scanner). Anything else goes through the full walk."""
+        text = str(statement)
+        if not text.endswith("."):
+            return False
+        try:
+            symbol = clingo.parse_term(text[:-1], logger=_quiet)
+        except RuntimeError:
+            return False
+        if (f"{symbol}." != text or symbol.type != clingo.SymbolType.Function
+                or not symbol.name or not symbol.positive):
+            return False
+        where = (str(path), line)
+        self.heads.setdefault((symbol.name, len(symbol.arguments)), where)
+        self.facts.setdefault(symbol, where)
+        self.statements.append(statement)
+        return True
 
     def _atom(self, path: Path, lines: list[str], term: ast.AST, line: int,
               ) -> tuple[tuple[str, int], clingo.Symbol | None]:
@@ -453,6 +513,10 @@ class _Reader:
                 return clingo.Number(-symbol.number)
         raise GstlError(f"{str(term)!r}: arithmetic, intervals and pools are not allowed in a "
                         "fact file (write the values)", file=path, line=line)
+
+
+def _quiet(_code: clingo.MessageCode, _message: str) -> None:
+    """A clingo logger that prints nothing (the reader reports errors itself)."""
 
 
 def _first_line(statement: ast.AST) -> str:

@@ -30,6 +30,7 @@ from gstl.theory import (
     Problem,
     load,
     load_durations,
+    load_facts,
     planning_facts,
     problem_to_facts,
     theory_to_facts,
@@ -507,3 +508,19 @@ def test_written_facts_read_back_equal(tmp_path_factory, drawn):
                                                      problem.deadline)
     assert theory_to_facts(again) == theory_to_facts(DomainTheory(dict(sorted(
         theory.terms.items())), dict(sorted(theory.actions.items()))))
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.text(alphabet=st.characters(blacklist_categories=("Cs",), blacklist_characters="\0"),
+               max_size=30),
+       st.integers(-(2**31 - 1), 2**31 - 1))
+def test_strings_and_numbers_read_back_as_written(tmp_path_factory, text, number):
+    """Any string (``%``, ``#include``, ``@``, quotes, backslashes, newlines inside) and any
+    32-bit number reach the theory unchanged: the scanner reads strings as clingo does."""
+    folder = tmp_path_factory.mktemp("strings")
+    quoted = '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    (folder / "d.lp").write_text(f"term(s). action(a). pre(a, s).\npddl_atom(s, {quoted}).\n"
+                                 f"support(a, {abs(number)}). deadline({abs(number)}).\n")
+    atoms = {a.name: a for a in load_facts([folder / "d.lp"])}
+    assert atoms["pddl_atom"].arguments[1].string == text
+    assert atoms["support"].arguments[1].number == abs(number)
