@@ -200,6 +200,17 @@ def test_a_duration_beyond_32_bits_is_refused_not_wrapped(task, capsys):
     assert "integer range" in error.message and error.column == 14
 
 
+@pytest.mark.parametrize("literal", ["0x100000005", "0o40000000005", "2147483648",
+                                     "00000000004294967301"])
+def test_every_spelling_of_a_long_literal_is_refused(tmp_path, literal):
+    path = tmp_path / "d.lp"
+    path.write_text(f'term(s). action(a). pre(a, s).\nnote("{literal}"). a_1{literal}.\n'
+                    f"support(a, {literal}).\n")
+    with pytest.raises(GstlError, match="integer range") as info:
+        load_facts([path])
+    assert info.value.line == 3  # not the string, not the name on line 2
+
+
 def test_a_deadline_beyond_32_bits_is_refused_not_wrapped(task, capsys):
     folder, _outside = task
     problem = _problem(folder, "init(s1). goal(s1star).\ndeadline(4294967336).\n")
