@@ -282,8 +282,12 @@ class _Scanner:
                 end = self.pos + 1
                 while end < size and (text[end].isalnum() or text[end] in "_'"):
                     end += 1
-                raise GstlError(f"{text[self.pos:end]}(…) calls a script; fact files cannot run "
-                                "anything", file=self.path, line=self.line(self.pos))
+                call = text[self.pos:end]
+                message = (f"{call}(…) calls a script; fact files cannot run anything"
+                           if call[1:2].isalpha() else
+                           "@ is not allowed in a fact file (weak constraints and their "
+                           "priorities make the domain an optimisation problem)")
+                raise GstlError(message, file=self.path, line=self.line(self.pos))
             elif char.isalpha() or char == "_":  # a name is _* letter [A-Za-z0-9_']*
                 while self.pos < size and text[self.pos] == "_":
                     self.pos += 1

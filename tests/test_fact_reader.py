@@ -182,6 +182,8 @@ def test_script_never_runs_through_the_api_where_clingo_runs_python(task, tmp_pa
     ("goal(s1star) ; goal(s2star).\n", "deterministic"),
     ("not goal(s1).\n", "deterministic"),
     ("-goal(s1).\n", "not an atom"),
+    (":~ goal(s1star). [1@1]\n", "weak constraints"),
+    (":~ goal(s1star). [1]\n", "not allowed"),
 ])
 def test_directives_scripts_and_non_determinism_refused(task, capsys, text, needle):
     folder, _outside = task
