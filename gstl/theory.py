@@ -664,7 +664,7 @@ def symbol_text(name: str) -> str:
     """A name as clingo text: the name itself when it reads back as that name, else a
     string (``_name`` reads both back the same)."""
     try:
-        symbol = clingo.parse_term(name)
+        symbol = clingo.parse_term(name, logger=_quiet)
         if str(symbol) == name and symbol.type != clingo.SymbolType.String:
             return name
     except (RuntimeError, ValueError):

@@ -537,3 +537,11 @@ def test_strings_and_numbers_read_back_as_written(tmp_path_factory, text, number
     atoms = {a.name: a for a in load_facts([folder / "d.lp"])}
     assert atoms["pddl_atom"].arguments[1].string == text
     assert atoms["support"].arguments[1].number == abs(number)
+
+
+def test_ground_quotes_names_that_are_not_clingo_terms_and_prints_nothing_else(tmp_path, capfd):
+    path = tmp_path / "d.lp"
+    path.write_text('term("two words"). action("A b"). pre("A b", "two words").\n')
+    assert main(["ground", str(path)]) == 0
+    out, err = capfd.readouterr()
+    assert 'pre("A b", "two words").' in out and err == ""
