@@ -161,6 +161,15 @@ SCHEMA: tuple[Predicate, ...] = (
     Predicate("pddl_atom", 2, "extra", 1, "the PDDL atom a term stands for (gstl import-pddl)"),
     Predicate("pddl_action", 2, "extra", 1,
               "the PDDL action an action stands for (gstl import-pddl)"),
+    # The metric model (gstl/planning/metric.py): mined placements and the scene's boxes.
+    Predicate("part_of", 2, "extra", 1, "the ontology's parthood, child and parent type"),
+    Predicate("neighbour_distance", 1, "extra", 0, "ε of the metric model, metres"),
+    Predicate("allen_tolerance", 1, "extra", 0, "δ of the metric model, metres"),
+    Predicate("moves", 2, "extra", 1, "the object an action moves"),
+    Predicate("placement", 6, "extra", 1,
+              "where an action leaves its object: reference and centre offset, metres"),
+    Predicate("carries", 2, "extra", None, "an object that moves with the action's object"),
+    Predicate("box", 8, "extra", 1, "an object of the scene: type and box, metres"),
 )
 _SIGNATURES = {(p.name, p.arity): p for p in SCHEMA}
 #: What a domain or problem file may state (a durations file: ``DURATION_FACTS``).
