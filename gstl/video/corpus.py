@@ -143,26 +143,22 @@ def relations(boxes: Mapping[str, Sequence[float]], about: Iterable[str],
     """The relation triples that involve the objects ``about``, as the miner's terms read them.
 
     ``[X, dir, Y]``: Y is closer than ε to X and X's 3D relation to Y is admitted by ``dir``
-    (the pair terms). ``[X, dir, "empty"]``: no object closer than ε stands in ``dir`` to X (the
-    empty terms). Pair triples are kept when X or Y is in ``about``; empty triples for ``about``
-    and their neighbours, whose empty terms a move of them can change. ``boxes`` holds scene
-    objects only (agents are not scene neighbours).
+    (the pair terms), kept when X or Y is in ``about``. ``[X, dir, "empty"]`` for X in
+    ``about``: no object closer than ε stands in ``dir`` to X (the empty terms). ``boxes`` holds
+    scene objects only (agents are not scene neighbours).
     """
     about = frozenset(about)
-    names = sorted(boxes)
-    pairs: set[Triple] = set()
-    for x in names:
-        for y in names:
-            if x != y and box_distance(boxes[x], boxes[y]) < eps:
-                for d in directions_of(relation3(boxes[x], boxes[y], tol)):
-                    pairs.add((x, d, y))
-    near = set(about)
-    for x, _, y in pairs:
-        if x in about or y in about:
-            near |= {x, y}
-    out = {t for t in pairs if t[0] in about or t[2] in about}
-    for x in sorted(near & set(names)):
-        have = {d for s, d, _ in pairs if s == x}
+    out: set[Triple] = set()
+    for x in sorted(about & set(boxes)):
+        have = set()
+        for y in sorted(boxes):
+            if y == x or box_distance(boxes[x], boxes[y]) >= eps:
+                continue
+            for d in directions_of(relation3(boxes[x], boxes[y], tol)):
+                out.add((x, d, y))
+                have.add(d)
+            for d in directions_of(relation3(boxes[y], boxes[x], tol)):
+                out.add((y, d, x))
         out |= {(x, d, "empty") for d in DIRECTIONS if d not in have}
     return frozenset(out)
 
@@ -220,7 +216,8 @@ class _Plan:
     last: int
     end: int
     paths: dict[str, tuple[int, np.ndarray]]  # name → (first index, positions); stays after
-    lock: frozenset[str]
+    movers: frozenset[str]
+    refs: frozenset[str]       # objects whose relations the truth reads: they must stay put
     targets: tuple[str, ...] = ()
     group: int = -1
 
@@ -229,7 +226,8 @@ class _Plan:
 class _Lock:
     start: int
     end: int
-    names: frozenset[str]
+    movers: frozenset[str]
+    refs: frozenset[str]
     group: int
 
 
@@ -278,13 +276,18 @@ class _World:
                 out.append(o)
         return out
 
-    def locked(self, start: int, end: int, group: int = -1) -> frozenset[str]:
-        out: set[str] = set()
+    def locked(self, start: int, end: int,
+               group: int = -1) -> tuple[frozenset[str], frozenset[str]]:
+        """(moving, referenced) objects of the plans overlapping [start, end] (a reader/writer
+        lock: another plan may refer to a referenced object, but move neither kind)."""
+        moving: set[str] = set()
+        referenced: set[str] = set()
         for lock in self.locks:
             shared = group >= 0 and lock.group == group
             if lock.start <= end and start <= lock.end and not shared:
-                out |= lock.names
-        return frozenset(out)
+                moving |= lock.movers
+                referenced |= lock.refs
+        return frozenset(moving), frozenset(referenced)
 
     def neighbours(self, name: str, t: int, within: float = DEFAULT_EPS + 0.005,
                    centre: np.ndarray | None = None) -> set[str]:
@@ -315,7 +318,7 @@ class _World:
         for name, (f0, path) in plan.paths.items():
             self.pos[name][f0:f0 + len(path)] = path
             self.pos[name][f0 + len(path):] = path[-1]
-        self.locks.append(_Lock(plan.start, plan.end, plan.lock, plan.group))
+        self.locks.append(_Lock(plan.start, plan.end, plan.movers, plan.refs, plan.group))
         self.plans.append(plan)
 
 
@@ -388,14 +391,19 @@ class _Planner:
         return d if d >= lo else None
 
     def grasp_offset(self, hand: str, obj: str, top: bool = False) -> np.ndarray:
-        """Hand centre − object centre while in contact: at the object's side facing the hand,
-        a few millimetres off it or overlapping it, never below the table."""
+        """Hand centre − object centre while in contact: at the object's side facing the hand
+        or at its front (then the gap lies along y, the noisiest axis), a few millimetres off
+        it or overlapping it, never below the table."""
         w = self.world
         so, sh = w.size[obj], w.size[hand]
         side = -1.0 if hand.startswith("left") else 1.0
         gap = self.rng.uniform(-0.012, 0.004)
-        dx = side * (so[0] / 2 + sh[0] / 2 + gap)
-        dy = self.rng.uniform(-0.25, 0.25) * so[1]
+        if self.rng.random() < 0.5:
+            dx = side * (so[0] / 2 + sh[0] / 2 + gap)
+            dy = self.rng.uniform(-0.25, 0.25) * so[1]
+        else:
+            dx = self.rng.uniform(-0.25, 0.25) * so[0]
+            dy = -(so[1] / 2 + sh[1] / 2 + gap)
         if top:  # the hand's top at the object's top (a utensil held by its handle)
             dz = so[2] / 2 - sh[2] / 2
         elif so[2] <= sh[2]:  # flat: the hand rests on the table beside it
@@ -474,8 +482,8 @@ class _Planner:
              obj: str | None = None, window: tuple[int, int] | None = None) -> _Plan | None:
         w = self.world
         room = w.n - start - 70 - 60 - 2
-        medians = {"move": 240, "carry_by": 260, "hold": 270, "lift": 250, "pour": 320,
-                   "stir": 320}
+        medians = {"move": 270, "carry_by": 280, "hold": 280, "lift": 260, "pour": 330,
+                   "stir": 330}
         minimum = {"move": 60, "carry_by": 70, "hold": 50, "lift": 60, "pour": 90, "stir": 80}
         if window is not None:
             contact = window[1] - window[0] + 1
@@ -493,7 +501,8 @@ class _Planner:
                 return None
             first, last, end = slot
             contact = d
-        busy = w.locked(start, end, group)
+        moving, referenced = w.locked(start, end, group)
+        busy = moving | referenced
         candidates = self.objects(verb, first - 1, busy)
         if obj is not None:
             candidates = [obj] if obj in candidates else []
@@ -513,16 +522,17 @@ class _Planner:
             return None
         paths = dict(paths)
         paths[hand] = hand_path
-        lock = {obj, touched, *carried, *targets}
-        for name in (obj, *carried):
-            lock |= w.neighbours(name, first - 1)
-        for name, (f0, path) in paths.items():
-            if name != hand:
-                lock |= w.neighbours(name, f0 + len(path) - 1, centre=path[-1])
-        if lock & busy:
+        movers = {name for name in paths if name != hand}
+        near = set(targets)
+        for name in movers:  # the neighbours before and after: the truth's relations read them
+            near |= w.neighbours(name, first - 1)
+            f0, path = paths[name]
+            near |= w.neighbours(name, f0 + len(path) - 1, centre=path[-1])
+        refs = near - movers
+        if movers & busy or refs & moving:
             return None
         plan = _Plan(hand, verb, touched, tuple(sorted(carried)), start, first, last, end,
-                     paths, frozenset(lock), tuple(targets), group)
+                     paths, frozenset(movers), frozenset(refs), tuple(targets), group)
         if not self.check(plan):
             return None
         return plan
@@ -720,7 +730,7 @@ def _schedule(rng: np.random.Generator, world: _World) -> None:
     free = {h: int(rng.integers(5, 60)) for h in HANDS}
     active = set(HANDS)
     group = 0
-    verbs = ["move"] * 5 + ["carry_by"] * 2 + ["hold", "hold", "lift", "pour", "pour", "stir"]
+    verbs = ["move"] * 9 + ["carry_by"] * 3 + ["hold", "hold", "lift", "pour", "pour", "stir"]
     while True:
         active = {h for h in active if free[h] <= world.n - 140}
         if not active:
@@ -924,7 +934,7 @@ def generate_take(seed: int, name: str | None = None) -> Take:
         manipulations.append(Manipulation(
             f"m{i}", plan.hand, plan.obj, plan.carried, plan.first + 1, plan.last + 1,
             VERB_KIND[plan.verb], plan.verb, tuple(sorted(before)), tuple(sorted(after))))
-    return Take(name or f"take{seed}", seed, measured_table, truth_table, tuple(manipulations),
+    return Take(name or f"take_{seed}", seed, measured_table, truth_table, tuple(manipulations),
                 noise)
 
 

@@ -1,0 +1,168 @@
+"""Benchmark: how faithfully mining explains realistic bimanual takes (issue 12, item 9).
+
+Per take, alone: ``gstl mine TAKE.csv --json --ontology ONTOLOGY`` and the naive contact rule
+(a hand box within 1 cm of an object box for at least 15 frames). Printed side by side, in one
+run: recall and precision of the episodes against the ground truth, and the share of
+relation-changing manipulations that became actions with the right object, precondition and
+effects (scoring rules: ``tests/benchmarks/fidelity.py``), then where gstl stands against the
+goals. Until the miner reports episodes, its episode columns say "not available".
+
+Run by hand::
+
+    python tests/benchmarks/bench_mining_fidelity.py                  # the shipped 8 takes
+    python tests/benchmarks/bench_mining_fidelity.py --takes 20 --seed 101   # generated now
+    python tests/benchmarks/bench_mining_fidelity.py --details        # one line per verdict
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from gstl.frames import read_frame_table  # noqa: E402
+from tests.benchmarks.fidelity import (  # noqa: E402
+    GOALS,
+    Score,
+    Span,
+    action_score,
+    episode_score,
+    load_report,
+    report_episodes,
+    truth_spans,
+)
+from tests.benchmarks.naive_contact import naive_episodes  # noqa: E402
+
+SHIPPED = ROOT / "tests" / "data" / "realistic"
+#: Child processes run the gstl of this tree.
+ENV = {**os.environ, "PYTHONPATH": os.pathsep.join(
+    [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
+
+
+def mine(csv_path: Path, ontology: Path) -> tuple[dict | None, str]:
+    """The miner's JSON report of one take, or None and its one-line error."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "gstl.cli", "-q", "mine", str(csv_path), "--json",
+         "--ontology", str(ontology)], capture_output=True, text=True, cwd=ROOT, env=ENV)
+    if proc.returncode != 0:
+        lines = proc.stderr.strip().splitlines()
+        return None, lines[-1] if lines else f"exit code {proc.returncode}"
+    return load_report(proc.stdout, str(csv_path)), "ok"
+
+
+def takes_in(folder: Path) -> list[tuple[Path, dict]]:
+    out = []
+    for truth_path in sorted(folder.glob("*.truth.json")):
+        truth = json.loads(truth_path.read_text())
+        out.append((folder / truth["table"], truth))
+    return out
+
+
+def fmt(value: float | None) -> str:
+    return "n/a" if value is None else f"{value:.2f}"
+
+
+def run(folder: Path, details: bool) -> None:
+    ontology = folder / "ontology.txt"
+    takes = takes_in(folder)
+    n_manip = sum(len(t["manipulations"]) for _, t in takes)
+    moved = sum(m["kind"] == "moved" for _, t in takes for m in t["manipulations"])
+    print(f"corpus {folder}: {len(takes)} takes, {n_manip} manipulations, {moved} change a "
+          "relation")
+    naive = Score(0, 0, 0)
+    mined = Score(0, 0, 0)
+    episodes_available = True
+    right = total = 0
+    failures, lines = [], []
+    t_mine = t_naive = 0.0
+    for csv_path, truth in takes:
+        spans = truth_spans(truth)
+        t0 = time.perf_counter()
+        table = read_frame_table(csv_path)
+        found = [Span(e["agent"], e["object"], e["first"], e["last"])
+                 for e in naive_episodes(table)]
+        naive += episode_score(found, spans)
+        t_naive += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        report, status = mine(csv_path, ontology)
+        t_mine += time.perf_counter() - t0
+        if report is None:
+            failures.append(f"{truth['take']}: {status}")
+        episodes = report_episodes(report, truth["take"]) if report else []
+        if report is not None and episodes is None:
+            episodes_available = False
+        if episodes:
+            mined += episode_score([Span(e.get("agent"), e["object"], e["first"], e["last"])
+                                    for e in episodes], spans)
+        else:
+            mined += Score(0, 0, len(spans))
+        r, n, why = action_score(report, truth)
+        right, total = right + r, total + n
+        lines += why
+    share = right / total if total else None
+    print()
+    print(f"{'':32}{'gstl mine':>12}{'naive rule':>12}")
+    rec = mined.recall if episodes_available else None
+    pre = mined.precision if episodes_available else None
+    print(f"{'episodes recall':32}{fmt(rec) if rec is not None else 'not avail.':>12}"
+          f"{fmt(naive.recall):>12}")
+    print(f"{'episodes precision':32}{fmt(pre) if pre is not None else 'not avail.':>12}"
+          f"{fmt(naive.precision):>12}")
+    print(f"{'episodes found / truth':32}{f'{mined.found}/{mined.truth}':>12}"
+          f"{f'{naive.found}/{naive.truth}':>12}")
+    print(f"{'moved -> right action':32}{f'{right}/{total}':>12}{'(no actions)':>12}")
+    print(f"{'takes with no report':32}{len(failures):>12}{0:>12}")
+    print(f"{'seconds (all takes)':32}{t_mine:>12.1f}{t_naive:>12.2f}")
+    if t_naive > 0:
+        print(f"time ratio mine / naive: {t_mine / t_naive:.0f}")
+    for line in failures:
+        print(f"  no report: {line}")
+    print()
+    print("goals: episodes recall >= {episode_recall}, precision >= {episode_precision}; "
+          "relation-changing manipulations -> right actions >= {right_actions:.0%}".format(
+              **GOALS))
+    met = []
+    if rec is None:
+        met.append("episodes: not available (the report has no demos[].episodes)")
+    else:
+        ok = rec >= GOALS["episode_recall"] and pre >= GOALS["episode_precision"]
+        met.append(f"episodes: recall {rec:.2f}, precision {pre:.2f} -> "
+                   f"{'met' if ok else 'not met'}")
+    ok = share is not None and share >= GOALS["right_actions"]
+    met.append(f"right actions: {fmt(share)} -> {'met' if ok else 'not met'}")
+    for line in met:
+        print(f"  {line}")
+    if details:
+        print()
+        for line in lines:
+            print(line)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--corpus", type=Path, help="a folder of TAKE.csv + TAKE.truth.json")
+    parser.add_argument("--takes", type=int, help="generate this many takes now instead")
+    parser.add_argument("--seed", type=int, default=101, help="first seed when generating")
+    parser.add_argument("--details", action="store_true", help="one line per verdict")
+    args = parser.parse_args()
+    if args.takes:
+        with tempfile.TemporaryDirectory() as tmp:
+            subprocess.run([sys.executable, "-m", "gstl.cli", "-q", "corpus", "--takes",
+                            str(args.takes), "--seed", str(args.seed), "-o", tmp],
+                           check=True, cwd=ROOT, env=ENV)
+            run(Path(tmp), args.details)
+    else:
+        run(args.corpus or SHIPPED, args.details)
+
+
+if __name__ == "__main__":
+    main()
