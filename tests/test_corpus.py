@@ -1,0 +1,354 @@
+"""The realistic corpus: determinism, noise as measured on real takes, a consistent ground truth,
+the shipped set, and the scoring code of the mining-fidelity benchmark."""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gstl.cli import main
+from gstl.errors import GstlError
+from gstl.frames import read_frame_table
+from gstl.mining.terms import describe, spatial_terms
+from gstl.ontology import parse_ontology
+from gstl.space.directions import box_distance
+from gstl.video.corpus import (
+    CENTRE_STD,
+    FRAMES,
+    HANDS,
+    MAX_DRIFT,
+    N_OBJECTS,
+    ONTOLOGY_TEXT,
+    STEP_P95,
+    generate_take,
+    read_truth,
+    write_take,
+)
+from tests.benchmarks.fidelity import (
+    Span,
+    action_score,
+    episode_score,
+    match,
+    report_episodes,
+    right_action,
+    truth_report,
+    truth_spans,
+    typed,
+)
+from tests.benchmarks.naive_contact import naive_episodes, runs
+
+SHIPPED = Path(__file__).resolve().parent / "data" / "realistic"
+SEEDS = range(1, 13)
+
+
+@cache
+def take(seed: int):
+    return generate_take(seed)
+
+
+def centres(boxes: np.ndarray) -> np.ndarray:
+    return (boxes[..., 0::2] + boxes[..., 1::2]) / 2
+
+
+def movers_of(m) -> set[str]:
+    return {m.object, *m.carried}
+
+
+# --------------------------------------------------------------------------- the generator
+
+
+def test_a_seed_gives_the_same_take_byte_for_byte(tmp_path):
+    a, b = generate_take(5), generate_take(5)
+    assert a.measured == b.measured and a.truth == b.truth
+    assert a.truth_dict() == b.truth_dict()
+    write_take(a, tmp_path / "a")
+    write_take(b, tmp_path / "b")
+    for name in ("take_5.csv", "take_5.truth.json", "ontology.txt"):
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
+    assert generate_take(6).measured != a.measured
+
+
+def test_takes_have_the_measured_shape():
+    for seed in SEEDS:
+        t = take(seed)
+        assert FRAMES[0] <= t.truth.n_frames <= FRAMES[1]
+        scene = [typ for typ in t.truth.types if typ != "hand"]
+        assert N_OBJECTS[0] <= len(scene) <= N_OBJECTS[1]
+        assert len(set(scene)) == len(scene)  # distinct types: type terms name one object
+        assert [o for o in t.truth.objects if o in HANDS] == sorted(HANDS)
+        for m in t.manipulations:
+            assert 50 <= m.last - m.first + 1 <= 620
+
+
+def test_static_noise_matches_the_real_takes():
+    """Median over static objects of the std of the box centre, and of the 95th percentile of
+    its frame-to-frame change, per axis, within 25 % of the figures measured on real takes
+    (depth glitches and dropped rows left out: they are modelled on their own)."""
+    stds, steps = [], []
+    for seed in SEEDS:
+        t = take(seed)
+        moving = set().union(*(movers_of(m) for m in t.manipulations))
+        boxes = t.measured.boxes.copy()
+        for g in t.noise["glitches"]:
+            boxes[g["first"] - 1:g["last"], t.measured.objects.index(g["object"])] = np.nan
+        for k, obj in enumerate(t.measured.objects):
+            if t.measured.types[k] == "hand" or obj in moving:
+                continue
+            c = centres(boxes[:, k]) * 100
+            stds.append(np.nanstd(c, axis=0))
+            steps.append(np.nanpercentile(np.abs(np.diff(c, axis=0)), 95, axis=0))
+    assert len(stds) >= 10
+    std, step = np.median(stds, axis=0), np.median(steps, axis=0)
+    np.testing.assert_allclose(std, CENTRE_STD, rtol=0.25)
+    np.testing.assert_allclose(step, STEP_P95, rtol=0.25)
+    assert std[1] == max(std) and step[1] == max(step)  # y, the depth, is the noisiest
+
+
+def test_noise_events_are_recorded_and_bounded():
+    for seed in SEEDS:
+        t = take(seed)
+        assert len(t.noise["glitches"]) >= 2 and t.noise["dropped"]
+        for g in t.noise["glitches"]:
+            assert 1 <= g["last"] - g["first"] + 1 <= 13 and g["metres"] > 0
+            k = t.measured.objects.index(g["object"])
+            jump = centres(t.measured.boxes[g["first"] - 1, k])[1] - \
+                centres(t.truth.boxes[g["first"] - 1, k])[1]
+            if not np.isnan(jump):  # the depth jumped towards the camera
+                assert jump < -0.5 * g["metres"]
+        for d in t.noise["dropped"]:
+            k = t.measured.objects.index(d["object"])
+            assert np.isnan(t.measured.boxes[d["first"] - 1:d["last"], k]).all()
+        for s in t.noise["slides"]:
+            assert 0 < s["metres"] <= MAX_DRIFT
+
+
+def test_contact_frames_are_contact():
+    for seed in SEEDS:
+        t = take(seed)
+        objects = t.truth.objects
+        for m in t.manipulations:
+            h, o = objects.index(m.agent), objects.index(m.object)
+            gaps = [box_distance(t.truth.boxes[f - 1, h], t.truth.boxes[f - 1, o])
+                    for f in range(m.first, m.last + 1)]
+            assert max(gaps) <= 0.0045, (seed, m.id)
+
+
+def test_only_manipulated_objects_move_and_they_move_with_the_hand():
+    """Every change of a true box lies inside the contact frames of a manipulation of that
+    object (or one carried with it); in a move the object keeps its offset to the hand."""
+    for seed in SEEDS:
+        t = take(seed)
+        objects = t.truth.objects
+        c = centres(t.truth.boxes)
+        for k, obj in enumerate(objects):
+            if obj in HANDS:
+                continue
+            moved = np.flatnonzero(np.abs(np.diff(c[:, k], axis=0)).max(axis=1) > 1e-9) + 2
+            windows = [(m.first, m.last) for m in t.manipulations if obj in movers_of(m)]
+            assert all(any(a <= f <= b for a, b in windows) for f in moved), (seed, obj)
+        for m in t.manipulations:
+            h, o = objects.index(m.agent), objects.index(m.object)
+            span = slice(m.first - 1, m.last)
+            if m.kind != "held":
+                rel = c[span, o] - c[span, h]
+                assert np.abs(rel - rel[0]).max() < 5e-6, (seed, m.id)  # truth kept to 1 µm
+            for other in m.carried:  # what stands on it rides along
+                rel = c[span, objects.index(other)] - c[span, o]
+                assert np.abs(rel - rel[0]).max() < 5e-6, (seed, m.id)  # truth kept to 1 µm
+            travel = np.linalg.norm(c[m.last, o] - c[m.first - 2, o])
+            if m.kind == "moved":
+                assert travel > 0.05 and m.before != m.after, (seed, m.id)
+            else:  # put back where it was: no relation changes
+                assert travel < 1e-9 and m.before == m.after, (seed, m.id)
+
+
+def test_manipulations_of_the_corpus():
+    kinds, overlap, hover = [], False, False
+    for seed in SEEDS:
+        t = take(seed)
+        ms = t.manipulations
+        kinds += [m.kind for m in ms]
+        for a in ms:
+            for b in ms:
+                if a.id < b.id and a.first <= b.last and b.first <= a.last:
+                    assert a.agent != b.agent  # a hand does one thing at a time
+                    assert not movers_of(a) & movers_of(b)  # one hand per object
+                    overlap = True
+        objects = t.truth.objects
+        for hand in HANDS:
+            h = objects.index(hand)
+            for k, obj in enumerate(objects):
+                if obj in HANDS:
+                    continue
+                gaps = np.array([box_distance(t.truth.boxes[f, h], t.truth.boxes[f, k])
+                                 for f in range(0, t.truth.n_frames, 3)])
+                touched = [(m.first, m.last) for m in ms if m.agent == hand and m.object == obj]
+                frames = np.arange(0, t.truth.n_frames, 3) + 1
+                untouched = ~np.any([(frames >= a - 30) & (frames <= b + 30)
+                                     for a, b in touched] or [np.zeros_like(frames, bool)],
+                                    axis=0)
+                hover |= bool(((gaps >= 0.03) & (gaps <= 0.06) & untouched).any())
+    assert overlap and hover
+    assert set(kinds) == {"held", "moved_and_put_back", "moved"}
+    assert 0.3 <= kinds.count("moved") / len(kinds) <= 0.7  # about half change no relation
+
+
+def test_truth_relations_mean_what_the_miners_terms_mean():
+    """The truth's before/after are the miner's pair and empty terms on the noise-free boxes,
+    restricted to the moved objects."""
+    ontology = parse_ontology(ONTOLOGY_TEXT)
+    for seed in (1, 2, 3, 4):
+        t = take(seed)
+        signals = spatial_terms(t.truth, ontology, general=False)
+        types = t.objects
+        for m in t.manipulations:
+            movers = {types[o] for o in movers_of(m)}
+            for frame, truth in ((m.first - 1, m.before), (m.last + 1, m.after)):
+                seen = set()
+                for name in signals.at(frame, ("pair", "empty")):
+                    shape = describe(signals.terms[signals.index[name]].formula)
+                    triple = (shape.subject, shape.direction, shape.obj or "empty")
+                    if triple[0] in movers or (shape.obj in movers):
+                        seen.add(triple)
+                assert seen == typed(truth, types), (seed, m.id, frame)
+
+
+# --------------------------------------------------------------------------- files and command
+
+
+def shipped_truths() -> list[dict]:
+    return [read_truth(p) for p in sorted(SHIPPED.glob("*.truth.json"))]
+
+
+def test_shipped_tables_load_and_agree_with_their_truth():
+    truths = shipped_truths()
+    assert len(truths) == 8
+    assert sum(p.stat().st_size for p in SHIPPED.iterdir()) < 3_000_000
+    for truth in truths:
+        table = read_frame_table(SHIPPED / truth["table"])
+        assert dict(zip(table.objects, table.types, strict=True)) == truth["objects"]
+        assert [table.first_frame, table.first_frame + table.n_frames - 1] == truth["frames"]
+        assert np.isnan(table.boxes[:, :, 0]).any()  # dropped rows are absent, not zeros
+        assert str(truth["seed"]) in (SHIPPED / "README.md").read_text()
+
+
+def test_the_shipped_set_is_what_the_command_generates(tmp_path, capsys):
+    assert main(["-q", "corpus", "--takes", "1", "--seed", "3", "-o", str(tmp_path)]) == 0
+    for name in ("take_3.csv", "take_3.truth.json", "ontology.txt"):
+        assert (tmp_path / name).read_bytes() == (SHIPPED / name).read_bytes(), name
+
+
+def test_command_errors_are_one_line(tmp_path, capsys):
+    assert main(["corpus", "--takes", "0", "-o", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--takes" in err
+    afile = tmp_path / "file"
+    afile.write_text("x")
+    assert main(["corpus", "-o", str(afile)]) == 2
+    assert "not a folder" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["corpus", "--help"])
+    assert "Example:" in capsys.readouterr().out
+
+
+def test_read_truth_names_the_file(tmp_path):
+    bad = tmp_path / "t.truth.json"
+    bad.write_text("{")
+    with pytest.raises(GstlError, match="t.truth.json"):
+        read_truth(bad)
+    bad.write_text(json.dumps({"manipulations": [{"id": "m1", "kind": "tossed"}]}))
+    with pytest.raises(GstlError, match="manipulation 0"):
+        read_truth(bad)
+
+
+# --------------------------------------------------------------------------- scoring
+
+
+def test_truth_scored_against_itself_is_perfect():
+    for truth in shipped_truths():
+        report = truth_report(truth)
+        episodes = report_episodes(report, truth["take"])
+        found = [Span(e["agent"], e["object"], e["first"], e["last"]) for e in episodes]
+        score = episode_score(found, truth_spans(truth))
+        assert score.recall == 1 and score.precision == 1
+        right, total, lines = action_score(report, truth)
+        assert right == total == sum(m["kind"] == "moved" for m in truth["manipulations"])
+        assert all(line.endswith(": right") for line in lines)
+
+
+def test_a_wrong_effect_is_not_the_right_action():
+    truth = next(t for t in shipped_truths() if any(m["kind"] == "moved"
+                                                    for m in t["manipulations"]))
+    report = truth_report(truth)
+    m = next(m for m in truth["manipulations"] if m["kind"] == "moved")
+    action = next(a for a in report["actions"] if a["name"] == f"truth_{m['id']}")
+    ok, _ = right_action(action, m, report["terms"], truth["objects"])
+    assert ok
+    for key in ("add", "del"):
+        if action[key]:
+            wrong = {**action, key: action[key][1:]}
+            assert not right_action(wrong, m, report["terms"], truth["objects"])[0]
+    other = next(o for o in truth["objects"] if o not in (m["object"], *HANDS))
+    assert not right_action({**action, "object": other}, m, report["terms"],
+                            truth["objects"])[0]
+
+
+def test_episode_matching_rule():
+    truth = [Span("left_hand_1", "cup_1", 100, 199)]
+    assert episode_score([Span("left_hand_1", "cup_1", 150, 400)], truth).recall == 1
+    assert episode_score([Span("left_hand_1", "cup_1", 151, 400)], truth).recall == 0
+    assert episode_score([Span("right_hand_1", "cup_1", 100, 199)], truth).recall == 0
+    split = episode_score([Span("left_hand_1", "cup_1", 100, 150),
+                           Span("left_hand_1", "cup_1", 151, 199)], truth)
+    assert (split.recall, split.precision) == (1, 0.5)
+    assert match([Span(None, "cup_1", 100, 199)], truth) == [(0, 0)]  # agent not reported
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.booleans(), max_size=60))
+def test_runs_against_a_loop(mask):
+    expected, start = [], None
+    for i, v in enumerate([*mask, False]):
+        if v and start is None:
+            start = i
+        elif not v and start is not None:
+            expected.append((start, i - 1))
+            start = None
+    assert runs(np.array(mask, dtype=bool)) == expected
+
+
+def test_naive_rule_against_a_frame_by_frame_loop():
+    truth = shipped_truths()[0]
+    table = read_frame_table(SHIPPED / truth["table"])
+    expected = []
+    for h, hand in enumerate(table.objects):
+        if table.types[h] != "hand":
+            continue
+        for o, obj in enumerate(table.objects):
+            if table.types[o] == "hand":
+                continue
+            run = []
+            for t in range(table.n_frames + 1):
+                a = table.boxes[t, h] if t < table.n_frames else None
+                b = table.boxes[t, o] if t < table.n_frames else None
+                near = a is not None and not np.isnan(a[0]) and not np.isnan(b[0]) \
+                    and box_distance(a, b) <= 0.01
+                if near:
+                    run.append(t)
+                elif run:
+                    if len(run) >= 15:
+                        expected.append({"agent": hand, "object": obj,
+                                         "first": run[0] + 1, "last": run[-1] + 1})
+                    run = []
+    found = naive_episodes(table)
+    key = lambda e: (e["first"], e["agent"], e["object"])  # noqa: E731
+    assert sorted(found, key=key) == sorted(expected, key=key) and found
+    score = episode_score([Span(e["agent"], e["object"], e["first"], e["last"]) for e in found],
+                          truth_spans(truth))
+    assert 0 < score.recall <= 1 and 0 < score.precision < 1
