@@ -383,6 +383,7 @@ class _Planner:
     def __init__(self, rng: np.random.Generator, world: _World) -> None:
         self.rng = rng
         self.world = world
+        self.into: str | None = None  # the container a pour must go into, if any
 
     # -- pieces shared by every verb
     def duration(self, median: float, lo: int, limit: int) -> int | None:
@@ -602,6 +603,8 @@ class _Planner:
         targets = [o for o in w.scene if o != obj and o not in busy
                    and CATALOGUE[w.types[o]].container
                    and box_distance(w.box(o, t), w.box(obj, t)) < 0.5]
+        if self.into is not None:  # into the container the other hand holds
+            targets = [self.into]
         if not targets:
             return None
         target = targets[int(rng.integers(len(targets)))]
@@ -760,34 +763,39 @@ def _schedule(rng: np.random.Generator, world: _World) -> None:
 
 def _pair(rng, planner: _Planner, holder: str, worker: str, start_h: int, start_w: int,
           group: int) -> list[_Plan] | None:
-    """One hand holds a container still while the other stirs the utensil standing in it.
-    Both plans are committed together, or neither."""
+    """One hand holds a container still while the other works in it: stirs the utensil standing
+    in it, or pours into it. Both plans are committed together, or neither."""
     w = planner.world
-    for utensil in w.scene:
-        if CATALOGUE[w.types[utensil]].stands_in is None:
-            continue
-        hosts = [o for o in w.scene if utensil in w.dependents(o, start_w)]
-        if not hosts:
-            continue
-        hold = planner.plan(holder, start_h, "hold", group=group, obj=hosts[0])
-        if hold is None:
-            return None
-        first = max(hold.first + int(rng.integers(10, 40)), start_w + 52)
-        last = hold.last - int(rng.integers(10, 40))
-        if last - first + 1 < 60:
-            return None
-        saved = {name: w.pos[name].copy() for name in hold.paths}
-        w.commit(hold)
-        stir = planner.plan(worker, start_w, "stir", group=group, obj=utensil,
-                            window=(first, last))
-        if stir is None:
-            w.plans.pop()
-            w.locks.pop()
-            w.pos.update(saved)
-            return None
-        w.commit(stir)
-        return [hold, stir]
-    return None
+    options = []
+    for o in w.scene:
+        spec = CATALOGUE[w.types[o]]
+        if spec.stands_in is not None:
+            options += [("stir", o, h) for h in w.scene if o in w.dependents(h, start_w)]
+        if spec.pourable and not w.dependents(o, start_w):
+            options += [("pour", o, h) for h in w.scene
+                        if h != o and CATALOGUE[w.types[h]].container]
+    if not options:
+        return None
+    verb, obj, host = options[int(rng.integers(len(options)))]
+    hold = planner.plan(holder, start_h, "hold", group=group, obj=host)
+    if hold is None:
+        return None
+    first = max(hold.first + int(rng.integers(10, 40)), start_w + 52)
+    last = hold.last - int(rng.integers(10, 40))
+    if last - first + 1 < 90:
+        return None
+    saved = {name: w.pos[name].copy() for name in hold.paths}
+    w.commit(hold)
+    planner.into = host if verb == "pour" else None
+    work = planner.plan(worker, start_w, verb, group=group, obj=obj, window=(first, last))
+    planner.into = None
+    if work is None:
+        w.plans.pop()
+        w.locks.pop()
+        w.pos.update(saved)
+        return None
+    w.commit(work)
+    return [hold, work]
 
 
 # --------------------------------------------------------------------------- measurement noise
@@ -946,11 +954,30 @@ def write_take(take: Take, folder: str | Path) -> tuple[Path, Path]:
     truth_path = folder / f"{take.name}.truth.json"
     write_frame_table(take.measured, csv_path)
     with atomic_output(truth_path) as handle:
-        json.dump(take.truth_dict(), handle, indent=1)
-        handle.write("\n")
+        handle.write(_truth_text(take.truth_dict()))
     with atomic_output(folder / "ontology.txt") as handle:
         handle.write(ONTOLOGY_TEXT)
     return csv_path, truth_path
+
+
+def _truth_text(data: Mapping) -> str:
+    """JSON with one line per key, per manipulation and per noise event: readable, diffable."""
+    lines = []
+    for key, value in data.items():
+        if isinstance(value, list) and value and isinstance(value[0], dict):
+            items = ",\n".join(f"  {json.dumps(v)}" for v in value)
+            lines.append(f" {json.dumps(key)}: [\n{items}\n ]")
+        elif isinstance(value, dict) and value and all(isinstance(v, list)
+                                                       for v in value.values()):
+            inner = []
+            for k, events in value.items():
+                rows = ",\n".join(f"   {json.dumps(e)}" for e in events)
+                inner.append(f"  {json.dumps(k)}: [\n{rows}\n  ]" if events
+                             else f"  {json.dumps(k)}: []")
+            lines.append(f" {json.dumps(key)}: {{\n" + ",\n".join(inner) + "\n }")
+        else:
+            lines.append(f" {json.dumps(key)}: {json.dumps(value)}")
+    return "{\n" + ",\n".join(lines) + "\n}\n"
 
 
 def take_seeds(takes: int, seed: int) -> list[int]:
