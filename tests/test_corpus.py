@@ -352,3 +352,16 @@ def test_naive_rule_against_a_frame_by_frame_loop():
     score = episode_score([Span(e["agent"], e["object"], e["first"], e["last"]) for e in found],
                           truth_spans(truth))
     assert 0 < score.recall <= 1 and 0 < score.precision < 1
+
+
+def test_the_miner_meets_a_realistic_take_without_a_traceback(capsys):
+    """Whatever it finds, ``gstl mine`` answers a realistic take with a report (exit 0) or a
+    one-line error (exit 2)."""
+    code = main(["-q", "mine", str(SHIPPED / "take_1.csv"), "--json",
+                 "--ontology", str(SHIPPED / "ontology.txt")])
+    out, err = capsys.readouterr()
+    assert code in (0, 2)
+    if code == 0:
+        assert json.loads(out)["demos"][0]["name"] == "take_1"
+    else:
+        assert err.count("\n") == 1

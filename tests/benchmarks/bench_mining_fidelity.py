@@ -30,6 +30,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from gstl.frames import read_frame_table  # noqa: E402
+from gstl.video.corpus import KINDS  # noqa: E402
 from tests.benchmarks.fidelity import (  # noqa: E402
     GOALS,
     Score,
@@ -37,6 +38,7 @@ from tests.benchmarks.fidelity import (  # noqa: E402
     action_score,
     episode_score,
     load_report,
+    match,
     report_episodes,
     truth_spans,
 )
@@ -84,14 +86,20 @@ def run(folder: Path, details: bool) -> None:
     right = total = 0
     failures, lines = [], []
     t_mine = t_naive = 0.0
+    kinds = {k: [0, 0, 0] for k in KINDS}  # truth, found by naive, found by gstl
+    same_kind = [0, 0]
     for csv_path, truth in takes:
         spans = truth_spans(truth)
+        for m in truth["manipulations"]:
+            kinds[m["kind"]][0] += 1
         t0 = time.perf_counter()
         table = read_frame_table(csv_path)
         found = [Span(e["agent"], e["object"], e["first"], e["last"])
                  for e in naive_episodes(table)]
         naive += episode_score(found, spans)
         t_naive += time.perf_counter() - t0
+        for _, j in match(found, spans):
+            kinds[truth["manipulations"][j]["kind"]][1] += 1
         t0 = time.perf_counter()
         report, status = mine(csv_path, ontology)
         t_mine += time.perf_counter() - t0
@@ -101,8 +109,13 @@ def run(folder: Path, details: bool) -> None:
         if report is not None and episodes is None:
             episodes_available = False
         if episodes:
-            mined += episode_score([Span(e.get("agent"), e["object"], e["first"], e["last"])
-                                    for e in episodes], spans)
+            got = [Span(e.get("agent"), e["object"], e["first"], e["last"]) for e in episodes]
+            mined += episode_score(got, spans)
+            for i, j in match(got, spans):
+                m = truth["manipulations"][j]
+                kinds[m["kind"]][2] += 1
+                same_kind[0] += str(episodes[i].get("kind", "")).replace(" ", "_") == m["kind"]
+                same_kind[1] += 1
         else:
             mined += Score(0, 0, len(spans))
         r, n, why = action_score(report, truth)
@@ -119,6 +132,13 @@ def run(folder: Path, details: bool) -> None:
           f"{fmt(naive.precision):>12}")
     print(f"{'episodes found / truth':32}{f'{mined.found}/{mined.truth}':>12}"
           f"{f'{naive.found}/{naive.truth}':>12}")
+    for kind, (n, by_naive, by_gstl) in kinds.items():
+        if n:
+            got = f"{by_gstl / n:.2f}" if episodes_available else "not avail."
+            print(f"{'  recall, ' + kind.replace('_', ' '):32}{got:>12}{by_naive / n:>12.2f}")
+    if same_kind[1]:
+        print(f"{'matched episodes, right kind':32}{same_kind[0] / same_kind[1]:>12.2f}"
+              f"{'(no kinds)':>12}")
     print(f"{'moved -> right action':32}{f'{right}/{total}':>12}{'(no actions)':>12}")
     print(f"{'takes with no report':32}{len(failures):>12}{0:>12}")
     print(f"{'seconds (all takes)':32}{t_mine:>12.1f}{t_naive:>12.2f}")

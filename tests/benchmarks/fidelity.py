@@ -221,13 +221,20 @@ def action_score(report: Mapping | None, truth: Mapping) -> tuple[int, int, list
     for m in moved:
         span = Span(m["agent"], m["object"], m["first"], m["last"])
         verdict = "no action instance overlaps it"
-        for action, inst in instances:
-            if not _same(inst.agent, span.agent) or not overlaps_enough(inst, span):
-                continue
+        candidates = [(action, inst) for action, inst in instances
+                      if _same(inst.agent, span.agent) and overlaps_enough(inst, span)]
+        # the verdict reported: a right one, else one about the same object, else the most
+        # overlapping
+        candidates.sort(key=lambda c: (c[0].get("object") not in (m["object"],
+                                                                  types[m["object"]]),
+                                       -overlaps_enough(c[1], span)))
+        for action, _ in candidates:
             ok, why = right_action(action, m, texts, types)
-            verdict = f"{action['name']}: {why}"
             if ok:
+                verdict = f"{action['name']}: {why}"
                 break
+            if verdict.startswith("no action"):
+                verdict = f"{action['name']}: {why}"
         right += verdict.endswith(": right")
         lines.append(f"{truth['take']} {m['id']} {m['agent']} {m['object']}: {verdict}")
     return right, len(moved), lines
