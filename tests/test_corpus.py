@@ -19,13 +19,11 @@ from gstl.mining.terms import describe, spatial_terms
 from gstl.ontology import parse_ontology
 from gstl.space.directions import box_distance
 from gstl.video.corpus import (
-    CENTRE_STD,
     FRAMES,
     HANDS,
     MAX_DRIFT,
     N_OBJECTS,
     ONTOLOGY_TEXT,
-    STEP_P95,
     generate_take,
     read_truth,
     write_take,
@@ -74,22 +72,21 @@ def test_a_seed_gives_the_same_take_byte_for_byte(tmp_path):
     assert generate_take(6).measured != a.measured
 
 
-def test_takes_have_the_measured_shape():
-    for seed in SEEDS:
-        t = take(seed)
-        assert FRAMES[0] <= t.truth.n_frames <= FRAMES[1]
-        scene = [typ for typ in t.truth.types if typ != "hand"]
-        assert N_OBJECTS[0] <= len(scene) <= N_OBJECTS[1]
-        assert len(set(scene)) == len(scene)  # distinct types: type terms name one object
-        assert [o for o in t.truth.objects if o in HANDS] == sorted(HANDS)
-        for m in t.manipulations:
-            assert 50 <= m.last - m.first + 1 <= 620
+def check_shape(t) -> None:
+    assert FRAMES[0] <= t.truth.n_frames <= FRAMES[1]
+    scene = [typ for typ in t.truth.types if typ != "hand"]
+    assert N_OBJECTS[0] <= len(scene) <= N_OBJECTS[1]
+    assert len(set(scene)) == len(scene)  # distinct types: type terms name one object
+    assert [o for o in t.truth.objects if o in HANDS] == sorted(HANDS)
+    for m in t.manipulations:
+        assert 50 <= m.last - m.first + 1 <= 620
 
 
 def test_static_noise_matches_the_real_takes():
     """Median over static objects of the std of the box centre, and of the 95th percentile of
-    its frame-to-frame change, per axis, within 25 % of the figures measured on real takes
-    (depth glitches and dropped rows left out: they are modelled on their own)."""
+    its frame-to-frame change, per axis, within 15 % of the figures measured on real takes
+    (depth glitches and dropped rows left out: they are modelled on their own). The figures are
+    written here, not read from the generator, so changing them there fails this test."""
     stds, steps = [], []
     for seed in SEEDS:
         t = take(seed)
@@ -105,67 +102,94 @@ def test_static_noise_matches_the_real_takes():
             steps.append(np.nanpercentile(np.abs(np.diff(c, axis=0)), 95, axis=0))
     assert len(stds) >= 10
     std, step = np.median(stds, axis=0), np.median(steps, axis=0)
-    np.testing.assert_allclose(std, CENTRE_STD, rtol=0.25)
-    np.testing.assert_allclose(step, STEP_P95, rtol=0.25)
+    np.testing.assert_allclose(std, [0.3, 0.9, 0.5], rtol=0.15)
+    np.testing.assert_allclose(step, [0.5, 1.7, 0.6], rtol=0.15)
     assert std[1] == max(std) and step[1] == max(step)  # y, the depth, is the noisiest
 
 
-def test_noise_events_are_recorded_and_bounded():
-    for seed in SEEDS:
-        t = take(seed)
-        assert len(t.noise["glitches"]) >= 2 and t.noise["dropped"]
-        for g in t.noise["glitches"]:
-            assert 1 <= g["last"] - g["first"] + 1 <= 13 and g["metres"] > 0
-            k = t.measured.objects.index(g["object"])
-            jump = centres(t.measured.boxes[g["first"] - 1, k])[1] - \
-                centres(t.truth.boxes[g["first"] - 1, k])[1]
-            if not np.isnan(jump):  # the depth jumped towards the camera
-                assert jump < -0.5 * g["metres"]
-        for d in t.noise["dropped"]:
-            k = t.measured.objects.index(d["object"])
-            assert np.isnan(t.measured.boxes[d["first"] - 1:d["last"], k]).all()
-        for s in t.noise["slides"]:
-            assert 0 < s["metres"] <= MAX_DRIFT
+def check_noise_events(t) -> None:
+    assert len(t.noise["glitches"]) >= 2 and t.noise["dropped"]
+    for g in t.noise["glitches"]:
+        assert 1 <= g["last"] - g["first"] + 1 <= 13 and g["metres"] > 0
+        k = t.measured.objects.index(g["object"])
+        y = centres(t.measured.boxes[:, k])[:, 1] - centres(t.truth.boxes[:, k])[:, 1]
+        clean = y.copy()
+        for other in t.noise["glitches"]:
+            if other["object"] == g["object"]:
+                clean[other["first"] - 1:other["last"]] = np.nan
+        before = clean[max(0, g["first"] - 11):g["first"] - 1]
+        during = y[g["first"] - 1:g["last"]]
+        if np.isfinite(before).any() and np.isfinite(during).any():
+            # the depth jumped towards the camera
+            assert np.nanmean(during) - np.nanmean(before) < -0.5 * g["metres"]
+    for d in t.noise["dropped"]:
+        k = t.measured.objects.index(d["object"])
+        assert np.isnan(t.measured.boxes[d["first"] - 1:d["last"], k]).all()
+    for s in t.noise["slides"]:
+        assert 0 < s["metres"] <= MAX_DRIFT
 
 
-def test_contact_frames_are_contact():
-    for seed in SEEDS:
-        t = take(seed)
-        objects = t.truth.objects
-        for m in t.manipulations:
-            h, o = objects.index(m.agent), objects.index(m.object)
-            gaps = [box_distance(t.truth.boxes[f - 1, h], t.truth.boxes[f - 1, o])
-                    for f in range(m.first, m.last + 1)]
-            assert max(gaps) <= 0.0045, (seed, m.id)
+def check_contact(t) -> None:
+    seed = t.seed
+    objects = t.truth.objects
+    for m in t.manipulations:
+        h, o = objects.index(m.agent), objects.index(m.object)
+        gaps = [box_distance(t.truth.boxes[f - 1, h], t.truth.boxes[f - 1, o])
+                for f in range(m.first, m.last + 1)]
+        assert max(gaps) <= 0.0045, (seed, m.id)
 
 
-def test_only_manipulated_objects_move_and_they_move_with_the_hand():
+def check_motion(t) -> None:
     """Every change of a true box lies inside the contact frames of a manipulation of that
     object (or one carried with it); in a move the object keeps its offset to the hand."""
+    seed = t.seed
+    objects = t.truth.objects
+    c = centres(t.truth.boxes)
+    for k, obj in enumerate(objects):
+        if obj in HANDS:
+            continue
+        moved = np.flatnonzero(np.abs(np.diff(c[:, k], axis=0)).max(axis=1) > 1e-9) + 2
+        windows = [(m.first, m.last) for m in t.manipulations if obj in movers_of(m)]
+        assert all(any(a <= f <= b for a, b in windows) for f in moved), (seed, obj)
+    for m in t.manipulations:
+        h, o = objects.index(m.agent), objects.index(m.object)
+        span = slice(m.first - 1, m.last)
+        if m.kind != "held":
+            rel = c[span, o] - c[span, h]
+            assert np.abs(rel - rel[0]).max() < 5e-6, (seed, m.id)  # truth kept to 1 µm
+        for other in m.carried:  # what stands on it rides along
+            rel = c[span, objects.index(other)] - c[span, o]
+            assert np.abs(rel - rel[0]).max() < 5e-6, (seed, m.id)  # truth kept to 1 µm
+        travel = np.linalg.norm(c[m.last, o] - c[m.first - 2, o])
+        if m.kind == "moved":
+            assert travel > 0.05 and m.before != m.after, (seed, m.id)
+        else:  # put back where it was: no relation changes
+            assert travel < 1e-9 and m.before == m.after, (seed, m.id)
+
+
+def check_one_at_a_time(t) -> None:
+    for a in t.manipulations:
+        for b in t.manipulations:
+            if a.id < b.id and a.first <= b.last and b.first <= a.last:
+                assert a.agent != b.agent  # a hand does one thing at a time
+                assert not movers_of(a) & movers_of(b)  # one hand per object
+
+
+CHECKS = (check_shape, check_noise_events, check_contact, check_motion, check_one_at_a_time)
+
+
+@pytest.mark.parametrize("check", CHECKS, ids=lambda c: c.__name__)
+def test_takes_are_consistent(check):
     for seed in SEEDS:
-        t = take(seed)
-        objects = t.truth.objects
-        c = centres(t.truth.boxes)
-        for k, obj in enumerate(objects):
-            if obj in HANDS:
-                continue
-            moved = np.flatnonzero(np.abs(np.diff(c[:, k], axis=0)).max(axis=1) > 1e-9) + 2
-            windows = [(m.first, m.last) for m in t.manipulations if obj in movers_of(m)]
-            assert all(any(a <= f <= b for a, b in windows) for f in moved), (seed, obj)
-        for m in t.manipulations:
-            h, o = objects.index(m.agent), objects.index(m.object)
-            span = slice(m.first - 1, m.last)
-            if m.kind != "held":
-                rel = c[span, o] - c[span, h]
-                assert np.abs(rel - rel[0]).max() < 5e-6, (seed, m.id)  # truth kept to 1 µm
-            for other in m.carried:  # what stands on it rides along
-                rel = c[span, objects.index(other)] - c[span, o]
-                assert np.abs(rel - rel[0]).max() < 5e-6, (seed, m.id)  # truth kept to 1 µm
-            travel = np.linalg.norm(c[m.last, o] - c[m.first - 2, o])
-            if m.kind == "moved":
-                assert travel > 0.05 and m.before != m.after, (seed, m.id)
-            else:  # put back where it was: no relation changes
-                assert travel < 1e-9 and m.before == m.after, (seed, m.id)
+        check(take(seed))
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.integers(0, 10 ** 6))
+def test_any_seed_gives_a_consistent_take(seed):
+    t = generate_take(seed)
+    for check in CHECKS:
+        check(t)
 
 
 def test_manipulations_of_the_corpus():

@@ -906,8 +906,9 @@ def _glitches(rng, world: _World, names: Sequence[str], true: np.ndarray,
     rng.shuffle(runs)
     for name, s, e, depth in runs[:int(rng.integers(2, 5))]:
         length = min(e - s + 1, int(rng.integers(8, 13)))
+        jump = max(0.03, depth * float(rng.uniform(0.4, 0.9)))
         out.append({"object": name, "first": s + 1, "last": s + length,
-                    "metres": round(depth * float(rng.uniform(0.4, 0.9)), 4)})
+                    "metres": round(jump, 4)})
     scene = [o for o in names if world.types[o] != "hand"]
     while len(out) < 2:
         length = int(rng.integers(8, 13))
@@ -926,8 +927,13 @@ def generate_take(seed: int, name: str | None = None) -> Take:
         raise GstlError(f"a take's seed must be a non-negative integer, found {seed!r}")
     rng = np.random.default_rng(seed)
     n = int(rng.integers(FRAMES[0], FRAMES[1] + 1))
-    world = _World(rng, n)
-    _layout(rng, world)
+    for _ in range(50):  # a crowded draw may leave objects off the table: draw again
+        world = _World(rng, n)
+        _layout(rng, world)
+        if len(world.scene) >= N_OBJECTS[0]:
+            break
+    else:
+        raise RuntimeError(f"seed {seed}: no layout with {N_OBJECTS[0]} objects")
     _schedule(rng, world)
     names = sorted(world.types)
     measured, truth, noise = _measure(rng, world, names)
