@@ -483,8 +483,8 @@ class _Planner:
              obj: str | None = None, window: tuple[int, int] | None = None) -> _Plan | None:
         w = self.world
         room = w.n - start - 70 - 60 - 2
-        medians = {"move": 270, "carry_by": 280, "hold": 280, "lift": 260, "pour": 330,
-                   "stir": 330}
+        medians = {"move": 320, "carry_by": 330, "hold": 330, "lift": 310, "pour": 380,
+                   "stir": 380}
         minimum = {"move": 60, "carry_by": 70, "hold": 50, "lift": 60, "pour": 90, "stir": 80}
         if window is not None:
             contact = window[1] - window[0] + 1
