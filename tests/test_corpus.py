@@ -389,3 +389,15 @@ def test_the_miner_meets_a_realistic_take_without_a_traceback(capsys):
         assert json.loads(out)["demos"][0]["name"] == "take_1"
     else:
         assert err.count("\n") == 1
+
+
+def test_every_verb_occurs_and_what_is_carried_rides_along():
+    verbs, carried = set(), 0
+    for seed in range(1, 41):
+        t = take(seed)
+        verbs |= {m.verb for m in t.manipulations}
+        if any(m.carried for m in t.manipulations):
+            carried += 1
+            check_motion(t)
+    assert verbs == {"hold", "stir", "pour", "lift", "move", "carry_by"}
+    assert carried >= 2

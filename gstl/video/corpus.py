@@ -733,7 +733,7 @@ def _schedule(rng: np.random.Generator, world: _World) -> None:
     free = {h: int(rng.integers(5, 60)) for h in HANDS}
     active = set(HANDS)
     group = 0
-    verbs = ["move"] * 9 + ["carry_by"] * 3 + ["hold", "hold", "lift", "pour", "pour", "stir"]
+    verbs = ["move"] * 8 + ["carry_by"] * 6 + ["hold", "hold", "lift", "pour", "pour", "stir"]
     while True:
         active = {h for h in active if free[h] <= world.n - 140}
         if not active:
