@@ -385,8 +385,15 @@ def test_the_miner_meets_a_realistic_take_without_a_traceback(capsys):
                  "--ontology", str(SHIPPED / "ontology.txt")])
     out, err = capsys.readouterr()
     assert code in (0, 2)
-    if code == 0:
-        assert json.loads(out)["demos"][0]["name"] == "take_1"
+    if code == 0:  # the bench can score it, with or without episodes
+        report = json.loads(out)
+        assert report["demos"][0]["name"] == "take_1"
+        truth = read_truth(SHIPPED / "take_1.truth.json")
+        right, total, lines = action_score(report, truth)
+        assert 0 <= right <= total == len(lines)
+        assert total == sum(m["kind"] == "moved" for m in truth["manipulations"])
+        episodes = report_episodes(report, "take_1")
+        assert episodes is None or isinstance(episodes, list)
     else:
         assert err.count("\n") == 1
 
