@@ -38,6 +38,8 @@ HANDS = ("left_hand_1", "right_hand_1")
 HAND_SIZE = (0.09, 0.09, 0.07)
 #: Rest positions of the hands (centres), at the table's front corners.
 REST = {"left_hand_1": (-0.47, 0.02, 0.06), "right_hand_1": (0.47, 0.02, 0.06)}
+#: Height of a hand's box centre while it travels between stops (above the tallest object).
+TRAVEL = 0.36
 #: The table surface (x, y) within which objects are placed; z = 0 is the surface.
 TABLE = ((-0.36, 0.36), (0.06, 0.50))
 
@@ -198,6 +200,37 @@ def _splits(rng: np.random.Generator, total: int, weights: Sequence[float]) -> l
     return out
 
 
+def _air_path(f0: int, f1: int, stops: Sequence[tuple[np.ndarray, int]]) -> np.ndarray:
+    """Positions for frames f0..f1 through ``stops`` (position, frames to pause there), rising
+    to :data:`TRAVEL` height between stops; frames are shared by segment length."""
+    points: list[tuple[np.ndarray, int]] = []
+    for k, (pos, pause) in enumerate(stops):
+        if k:
+            prev = stops[k - 1][0]
+            points += [(np.array([prev[0], prev[1], TRAVEL]), 0),
+                       (np.array([pos[0], pos[1], TRAVEL]), 0)]
+        points.append((np.asarray(pos, float), pause))
+    lengths = np.array([np.linalg.norm(b[0] - a[0]) for a, b in zip(points, points[1:],
+                                                                      strict=False)])
+    pauses = sum(p for _, p in points)
+    moving = f1 - f0 - pauses
+    if moving < 2 * len(lengths):
+        raise ValueError("too few frames for the path")
+    share = 2 + np.floor((moving - 2 * len(lengths)) * lengths / max(lengths.sum(), 1e-9))
+    share[-1] += moving - share.sum()
+    keys, f = [(f0, points[0][0])], f0
+    if points[0][1]:
+        f += points[0][1]
+        keys.append((f, points[0][0]))
+    for (pos, pause), n in zip(points[1:], share.astype(int), strict=True):
+        f += n
+        keys.append((f, pos))
+        if pause:
+            f += pause
+            keys.append((f, pos))
+    return _path(keys)
+
+
 def _box(centre: Sequence[float], size: Sequence[float]) -> tuple[float, ...]:
     return tuple(v for c, s in zip(centre, size, strict=True) for v in (c - s / 2, c + s / 2))
 
@@ -348,9 +381,12 @@ def _layout(rng: np.random.Generator, world: _World) -> None:
         size = np.asarray(spec.size)
         if spec.stands_in is not None:
             host = f"{spec.stands_in}_1"
+            if host not in world.types:  # its container did not fit on the table
+                continue
             hb = world.box(host, 0)
             centre = ((hb[0] + hb[1]) / 2 + rng.uniform(-0.02, 0.02),
-                      (hb[2] + hb[3]) / 2 + rng.uniform(-0.02, 0.02), hb[4] + 0.01 + size[2] / 2)
+                      (hb[2] + hb[3]) / 2 + rng.uniform(-0.02, 0.02),
+                      hb[4] + 0.015 + size[2] / 2)
             world.add(name, typ, size, centre)
             continue
         plate = next((o for o in world.scene if CATALOGUE[world.types[o]].support), None)
@@ -432,45 +468,68 @@ class _Planner:
         return np.array([x, (b[2] + b[3]) / 2, max(sh[2] / 2, (b[4] + b[5]) / 2)])
 
     def hand_path(self, hand: str, start: int, first: int, last: int, end: int,
-                  contact: np.ndarray, near: Iterable[str]) -> tuple[int, np.ndarray] | None:
-        """Rest → (hover) → above the grasp → contact … release → up → (hover) → rest."""
-        w, rng = self.world, self.rng
+                  contact: np.ndarray, offset: np.ndarray,
+                  near: Iterable[str]) -> tuple[int, np.ndarray]:
+        """Rest → (hover) → beside the grasp → contact … release → back off → (hover) → rest,
+        travelling over the table at :data:`TRAVEL` height between stops."""
+        rng = self.rng
         rest = np.asarray(REST[hand], float)
-        travel = 0.28
-        keys: list[tuple[int, np.ndarray]] = [(start, rest)]
         grasp, release = contact[0], contact[-1]
-        approach = first - start
+        out = offset * np.array([1, 1, 0])
+        out = 0.06 * out / (np.linalg.norm(out) or 1.0) + np.array([0, 0, 0.02])
+        stops: list[tuple[np.ndarray, int]] = [(rest, 0)]
         hover = self.hover_point(hand, start, near) if rng.random() < 0.6 else None
-        if hover is not None and approach >= 45:
-            pause = int(rng.integers(8, min(40, approach - 36) + 1))
-            fa = start + int(rng.integers(10, approach - pause - 24 + 1))
-            keys += [(fa, hover), (fa + pause, hover)]
-        else:
-            mid = (rest + grasp) / 2
-            keys.append((start + approach // 2 - 2, np.array([mid[0], mid[1], travel])))
-        keys += [(first - 8, grasp + np.array([0, 0, 0.06])), (first, grasp)]
-        retreat = end - last
-        tail = [(last + 8, release + np.array([0, 0, 0.06]))]
+        if hover is not None and first - start >= 60:
+            stops.append((hover, int(rng.integers(8, min(40, first - start - 50) + 1))))
+        stops.append((grasp + out, 0))
+        before = _air_path(start, first - 8, stops)
+        before = np.concatenate([before, _path([(first - 8, grasp + out), (first, grasp)])[1:]])
+        stops = [(release + out, 0)]
         hover = self.hover_point(hand, last, near) if rng.random() < 0.3 else None
-        if hover is not None and retreat >= 45:
-            pause = int(rng.integers(8, min(30, retreat - 36) + 1))
-            fa = last + 8 + int(rng.integers(6, retreat - pause - 24 + 1))
-            tail += [(fa, hover), (fa + pause, hover)]
-        else:
-            mid = (rest + release) / 2
-            tail.append((last + 8 + (retreat - 8) // 2, np.array([mid[0], mid[1], travel])))
-        tail.append((end, rest))
-        before = _path(keys)
-        after = _path([(last, release), *tail])
+        if hover is not None and end - last >= 60:
+            stops.append((hover, int(rng.integers(8, min(30, end - last - 50) + 1))))
+        stops.append((rest, 0))
+        after = np.concatenate([_path([(last, release), (last + 8, release + out)]),
+                                _air_path(last + 8, end, stops)[1:]])
         full = np.concatenate([before[:-1], contact, after[1:]])
         assert len(full) == end - start + 1
-        _ = w
         return start, full
+
+    def collides(self, hand: str, paths: Mapping[str, tuple[int, np.ndarray]], first: int,
+                 last: int, allowed: Iterable[str]) -> bool:
+        """The hand would touch (come within 5 mm of) an object other than those it handles,
+        or pass through one: hands go round and over what they do not manipulate."""
+        w = self.world
+        start, track = paths[hand]
+        frames = np.arange(start, start + len(track))
+        hand_box = np.concatenate([track - w.size[hand] / 2, track + w.size[hand] / 2], axis=1)
+        allowed = set(allowed)
+        for o in w.scene:
+            if o in paths:
+                f0, path = paths[o]
+                pos = w.pos[o][frames].copy()
+                inside = (frames >= f0) & (frames < f0 + len(path))
+                pos[inside] = path[frames[inside] - f0]
+                pos[frames >= f0 + len(path)] = path[-1]
+            else:
+                pos = w.pos[o][frames]
+            box = np.concatenate([pos - w.size[o] / 2, pos + w.size[o] / 2], axis=1)
+            gap = np.zeros(len(frames))
+            for k in range(3):
+                g = np.maximum(np.maximum(hand_box[:, k] - box[:, 3 + k],
+                                          box[:, k] - hand_box[:, 3 + k]), 0)
+                gap += g * g
+            close = np.sqrt(gap) < 0.005
+            if o in allowed:
+                close &= (frames < first - 8) | (frames > last + 8)
+            if close.any():
+                return True
+        return False
 
     def window(self, start: int, contact: int) -> tuple[int, int, int] | None:
         rng = self.rng
-        approach = int(rng.integers(24, 70))
-        retreat = int(rng.integers(24, 60))
+        approach = int(rng.integers(30, 80))
+        retreat = int(rng.integers(30, 70))
         first = start + approach
         last = first + contact - 1
         end = last + retreat
@@ -489,8 +548,8 @@ class _Planner:
         if window is not None:
             contact = window[1] - window[0] + 1
             first, last = window
-            start = first - int(self.rng.integers(24, 50))
-            end = last + int(self.rng.integers(24, 50))
+            start = first - int(self.rng.integers(30, 50))
+            end = last + int(self.rng.integers(30, 50))
             if end >= w.n - 2 or start < 1:
                 return None
         else:
@@ -517,12 +576,11 @@ class _Planner:
         paths, touched, carried, targets = moved
         offset = self.grasp_offset(hand, touched, top=(verb == "stir"))
         contact_path = paths[touched][1] + offset
-        hand_path = self.hand_path(hand, start, first, last, end, contact_path,
-                                   [touched, *carried])
-        if hand_path is None:
-            return None
         paths = dict(paths)
-        paths[hand] = hand_path
+        paths[hand] = self.hand_path(hand, start, first, last, end, contact_path, offset,
+                                     [touched, *carried])
+        if self.collides(hand, paths, first, last, [touched, *carried]):
+            return None
         movers = {name for name in paths if name != hand}
         near = set(targets)
         for name in movers:  # the neighbours before and after: the truth's relations read them
@@ -530,13 +588,31 @@ class _Planner:
             f0, path = paths[name]
             near |= w.neighbours(name, f0 + len(path) - 1, centre=path[-1])
         refs = near - movers
-        if movers & busy or refs & moving:
+        if movers & busy or refs & moving or self.disturbs(paths, start, end):
             return None
         plan = _Plan(hand, verb, touched, tuple(sorted(carried)), start, first, last, end,
                      paths, frozenset(movers), frozenset(refs), tuple(targets), group)
         if not self.check(plan):
             return None
         return plan
+
+    def disturbs(self, paths: Mapping[str, tuple[int, np.ndarray]], start: int, end: int) -> bool:
+        """The paths would change what holds just before or after a committed manipulation
+        (an object carried past it, say): its truth must stay what its verb means."""
+        w = self.world
+        for plan in w.plans:
+            if plan.end < start or plan.start > end:
+                continue
+            movers = [plan.obj, *plan.carried]
+            for t in (plan.first - 1, plan.last + 1):
+                override = {}
+                for name, (f0, path) in paths.items():
+                    if name in w.types and w.types[name] != "hand" and t >= f0:
+                        override[name] = path[min(t - f0, len(path) - 1)]
+                if override and relations(w.boxes(t, override), movers) != \
+                        relations(w.boxes(t), movers):
+                    return True
+        return False
 
     def objects(self, verb: str, t: int, busy: frozenset[str]) -> list[str]:
         w = self.world
@@ -733,7 +809,7 @@ def _schedule(rng: np.random.Generator, world: _World) -> None:
     free = {h: int(rng.integers(5, 60)) for h in HANDS}
     active = set(HANDS)
     group = 0
-    verbs = ["move"] * 8 + ["carry_by"] * 6 + ["hold", "hold", "lift", "pour", "pour", "stir"]
+    verbs = ["move"] * 11 + ["carry_by"] * 6 + ["hold", "hold", "lift", "pour", "pour", "stir"]
     while True:
         active = {h for h in active if free[h] <= world.n - 140}
         if not active:
@@ -941,10 +1017,15 @@ def generate_take(seed: int, name: str | None = None) -> Take:
     truth_table = FrameTable(1, tuple(names), types, np.round(truth, 6))
     measured_table = FrameTable(1, tuple(names), types, np.round(measured, 4))
     manipulations = []
+    scene = [k for k, o in enumerate(names) if world.types[o] != "hand"]
+
+    def boxes_at(t: int) -> dict[str, np.ndarray]:  # the truth as written, rounded
+        return {names[k]: truth_table.boxes[t, k] for k in scene}
+
     for i, plan in enumerate(sorted(world.plans, key=lambda p: (p.first, p.hand)), start=1):
         movers = [plan.obj, *plan.carried]
-        before = relations(world.boxes(plan.first - 1), movers)
-        after = relations(world.boxes(plan.last + 1), movers)
+        before = relations(boxes_at(plan.first - 1), movers)
+        after = relations(boxes_at(plan.last + 1), movers)
         manipulations.append(Manipulation(
             f"m{i}", plan.hand, plan.obj, plan.carried, plan.first + 1, plan.last + 1,
             VERB_KIND[plan.verb], plan.verb, tuple(sorted(before)), tuple(sorted(after))))
