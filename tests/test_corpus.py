@@ -39,7 +39,7 @@ from tests.benchmarks.fidelity import (
     truth_spans,
     typed,
 )
-from tests.benchmarks.naive_contact import naive_episodes, runs
+from tests.benchmarks.naive_contact import box_gaps, naive_episodes, runs
 
 SHIPPED = Path(__file__).resolve().parent / "data" / "realistic"
 SEEDS = range(1, 13)
@@ -175,7 +175,24 @@ def check_one_at_a_time(t) -> None:
                 assert not movers_of(a) & movers_of(b)  # one hand per object
 
 
-CHECKS = (check_shape, check_noise_events, check_contact, check_motion, check_one_at_a_time)
+def check_no_unexplained_contact(t) -> None:
+    """A hand comes within 5 mm of an object only around a manipulation of it by that hand
+    (hovering 3-6 cm away is not contact)."""
+    objects = t.truth.objects
+    frames = t.truth.frames
+    for hand in HANDS:
+        for k, obj in enumerate(objects):
+            if obj in HANDS:
+                continue
+            close = box_gaps(t.truth, objects.index(hand), k) < 0.005
+            for m in t.manipulations:
+                if m.agent == hand and obj in movers_of(m):
+                    close &= (frames < m.first - 8) | (frames > m.last + 8)
+            assert not close.any(), (t.seed, hand, obj, frames[close][:5])
+
+
+CHECKS = (check_shape, check_noise_events, check_contact, check_motion, check_one_at_a_time,
+          check_no_unexplained_contact)
 
 
 @pytest.mark.parametrize("check", CHECKS, ids=lambda c: c.__name__)

@@ -497,32 +497,44 @@ class _Planner:
 
     def collides(self, hand: str, paths: Mapping[str, tuple[int, np.ndarray]], first: int,
                  last: int, allowed: Iterable[str]) -> bool:
-        """The hand would touch (come within 5 mm of) an object other than those it handles,
-        or pass through one: hands go round and over what they do not manipulate."""
+        """The hand would touch (come within 5 mm of) an object other than those it handles, or
+        pass through one, or an object it moves would touch the other hand: hands go round and
+        over what they do not manipulate."""
         w = self.world
-        start, track = paths[hand]
-        frames = np.arange(start, start + len(track))
-        hand_box = np.concatenate([track - w.size[hand] / 2, track + w.size[hand] / 2], axis=1)
         allowed = set(allowed)
-        for o in w.scene:
-            if o in paths:
-                f0, path = paths[o]
-                pos = w.pos[o][frames].copy()
+
+        def track(name: str, frames: np.ndarray) -> np.ndarray:
+            pos = w.pos[name][frames].copy()
+            if name in paths:
+                f0, path = paths[name]
                 inside = (frames >= f0) & (frames < f0 + len(path))
                 pos[inside] = path[frames[inside] - f0]
                 pos[frames >= f0 + len(path)] = path[-1]
-            else:
-                pos = w.pos[o][frames]
-            box = np.concatenate([pos - w.size[o] / 2, pos + w.size[o] / 2], axis=1)
+            return pos
+
+        def close(a: str, b: str, frames: np.ndarray) -> np.ndarray:
+            pa, pb = track(a, frames), track(b, frames)
             gap = np.zeros(len(frames))
             for k in range(3):
-                g = np.maximum(np.maximum(hand_box[:, k] - box[:, 3 + k],
-                                          box[:, k] - hand_box[:, 3 + k]), 0)
+                half = (w.size[a][k] + w.size[b][k]) / 2
+                g = np.maximum(np.abs(pa[:, k] - pb[:, k]) - half, 0)
                 gap += g * g
-            close = np.sqrt(gap) < 0.005
+            return np.sqrt(gap) < 0.005
+
+        start, hand_track = paths[hand]
+        frames = np.arange(start, start + len(hand_track))
+        for o in w.scene:
+            near = close(hand, o, frames)
             if o in allowed:
-                close &= (frames < first - 8) | (frames > last + 8)
-            if close.any():
+                near &= (frames < first - 8) | (frames > last + 8)
+            if near.any():
+                return True
+        others = [h for h in HANDS if h != hand]
+        for name, (f0, _) in paths.items():
+            if name in HANDS:
+                continue
+            later = np.arange(f0, w.n)
+            if any(close(name, h, later).any() for h in others):
                 return True
         return False
 
