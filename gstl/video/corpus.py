@@ -7,7 +7,9 @@ the 20 measured real takes: 30 fps, 500–750 frames, 5–7 objects of distinct 
 about half change no relation (hold, pour, stir and put back), hands hovering 3–6 cm from objects
 they do not touch, objects carried by another one standing on them, and measurement noise:
 per-axis jitter of the box centre (y, the depth, noisiest), slow drift, size jitter and drift,
-depth glitches when a hand passes in front of an object, and dropped rows.
+depth glitches when a hand passes in front of an object, and dropped rows. Hands travel over the
+table between stops and never touch what they do not manipulate; an object is moved by one hand
+at a time, and nothing another hand does changes what a manipulation's truth says.
 
 Ground truth per manipulation: the agent, the object it touches, what moved with it, the contact
 frames, the kind (``held``, ``moved_and_put_back``, ``moved``) and the relations that hold just
