@@ -24,6 +24,7 @@ from gstl.logic.ast import Formula
 from gstl.planning.schedule import Schedule
 from gstl.planning.spatial import DEFAULT_SAT
 from gstl.planning.temporal import DEFAULT_SMT, Number
+from gstl.planning.validation import Validation, recheck
 from gstl.planning.verifier import FEASIBLE, Verdict, Verifier
 from gstl.theory import DomainTheory, Problem, with_durations
 
@@ -42,6 +43,8 @@ class PlanResult:
     reasons: list[str] = field(default_factory=list)
     verdicts: list[Verdict] = field(default_factory=list)
     seconds: float = 0.0
+    #: The independent re-check of the returned plan (gstl.planning.validation).
+    validation: Validation | None = None
 
     @property
     def plan(self) -> list[dict]:
@@ -66,6 +69,8 @@ class PlanResult:
                               v.schedule.to_json()["makespan"],
                               "reasons": v.reasons} for v in self.verdicts]
         out["seconds"] = round(self.seconds, 4)
+        if self.validation is not None:
+            out["validation"] = self.validation.to_json()
         return out
 
     def text(self) -> str:
@@ -74,6 +79,8 @@ class PlanResult:
             lines.append(f"feasible plan ({self.candidates_tried} candidate(s) tried): "
                          + ", ".join(a["action"] for a in self.plan))
             lines.append(self.schedule.timeline())
+            if self.validation is not None:
+                lines.append(f"re-checked: {self.validation.summary()}")
         else:
             lines.append(f"{self.status.replace('_', ' ')} after {self.candidates_tried} "
                          "candidate(s)")
@@ -153,6 +160,7 @@ class Planner:
                 continue
             self._feedback(proposer, cand, verdict)
         result = self._result(proposer, verdicts, best)
+        result.validation = recheck(self, verdicts, best)
         result.seconds = time.perf_counter() - started
         return result
 
