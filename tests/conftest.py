@@ -17,3 +17,29 @@ def root() -> Path:
 @pytest.fixture
 def table_setting() -> Path:
     return ROOT / "asp" / "table_setting"
+
+
+#: Plans ``Planner.plan`` returned in this test session, and how many of them were re-checked.
+RECHECKED = {"returned": 0, "rechecked": 0}
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _every_returned_plan_is_rechecked():
+    """Every plan the planner returns anywhere in the suite carries a valid re-check
+    (gstl.planning.validation): the issue's "100 % of returned plans are re-checked"."""
+    from gstl.planning.loop import Planner
+
+    plan = Planner.plan
+
+    def checked(self):
+        result = plan(self)
+        if result.schedule is not None:
+            RECHECKED["returned"] += 1
+            assert result.validation is not None, "Planner.plan returned a plan unchecked"
+            assert result.validation.valid, result.validation.failures
+            RECHECKED["rechecked"] += 1
+        return result
+
+    Planner.plan = checked
+    yield
+    Planner.plan = plan
