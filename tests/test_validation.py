@@ -258,7 +258,8 @@ def reference(theory: DomainTheory, problem: Problem, steps) -> tuple[bool, list
         acts = [theory.actions[n] for n in step]
         eff = {}
         for a in acts:
-            adds = set(a.add) | {c.term for c in a.conditional if c.positive and c.condition <= state}
+            adds = set(a.add) | {c.term for c in a.conditional
+                                 if c.positive and c.condition <= state}
             dels = set(a.delete) | {c.term for c in a.conditional
                                     if not c.positive and c.condition <= state}
             eff[a.name] = (adds, dels - adds)
