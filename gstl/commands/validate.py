@@ -141,8 +141,10 @@ class ActionNames:
         if not words:
             raise GstlError("empty action ()", file=file, line=line)
         name = self.by_text.get(self.key(expr))
-        if name is None and len(words) == 1 and words[0] in self.theory.actions:
-            name = words[0]
+        if name is None and len(words) == 1:
+            # PDDL names ignore case; the theory's are lower-case clingo constants
+            name = next((n for n in (words[0], words[0].lower()) if n in self.theory.actions),
+                        None)
         if name is None:
             how = ("no pddl_action/2 text or action name matches it" if self.by_text
                    else "the domain has no such action")
