@@ -236,7 +236,11 @@ def test_ipc_plan_of_an_imported_task(capsys, tmp_path, gripper):
     pddl = ["--pddl", str(folder / "domain.pddl"), str(folder / "task01.pddl")]
     plan = write(tmp_path, "plan.ipc", GRIPPER_PLAN + "; cost = 11 (unit cost)\n")
     code, out, _ = validate(capsys, plan, *pddl, domain=str(facts), problem=str(facts))
-    assert code == 0 and out.startswith("valid (simulated 11 steps")
+    assert code == 0
+    assert out.strip() == ("valid (simulated 11 steps, monitored 0 formulas, checked by "
+                           "unified-planning)")
+    assert main(["validate", str(facts), str(plan)]) == 0  # the problem is in the fact file
+    capsys.readouterr()
     code, out, _ = validate(capsys, plan, domain=str(facts), problem=str(facts))
     assert code == 0 and "--pddl" in out  # says the second opinion did not run
     short = write(tmp_path, "short.ipc", "\n".join(GRIPPER_PLAN.splitlines()[:-1]))

@@ -48,7 +48,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "validate", help="re-check a plan file (gstl JSON, IPC or PDDL 2.1 timed plan)",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("domain", metavar="DOMAIN.lp", help="domain theory facts")
-    parser.add_argument("problem", metavar="PROBLEM.lp", help="problem facts (init, goal)")
+    parser.add_argument("problem", metavar="PROBLEM.lp", nargs="?",
+                        help="problem facts (init, goal, deadline); optional when DOMAIN.lp "
+                             "holds them too, as `gstl import-pddl -o` writes")
     parser.add_argument("plan", metavar="PLAN", help="the plan file")
     parser.add_argument("--format", choices=FORMATS, help="the plan's format (default: detect)")
     parser.add_argument("--deadline", metavar="T",

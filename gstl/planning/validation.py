@@ -112,8 +112,9 @@ class Validation:
         head = "valid" if self.valid else f"INVALID ({len(self.failures)} failure(s))"
         monitored = (f", monitored {self.formulas_monitored} formula"
                      f"{'s' if self.formulas_monitored != 1 else ''}")
+        pddl = ", checked by unified-planning" if "pddl" in self.checks else ""
         return (f"{head} (simulated {self.steps_simulated} step"
-                f"{'s' if self.steps_simulated != 1 else ''}{monitored})")
+                f"{'s' if self.steps_simulated != 1 else ''}{monitored}{pddl})")
 
     def to_json(self) -> dict:
         return {"valid": self.valid, "failures": [f.to_json() for f in self.failures],
