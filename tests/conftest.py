@@ -43,3 +43,9 @@ def _every_returned_plan_is_rechecked():
     Planner.plan = checked
     yield
     Planner.plan = plan
+
+
+def pytest_terminal_summary(terminalreporter) -> None:
+    if RECHECKED["returned"]:
+        terminalreporter.write_line(f"plans returned by Planner.plan: {RECHECKED['returned']}, "
+                                    f"re-checked and valid: {RECHECKED['rechecked']}")
