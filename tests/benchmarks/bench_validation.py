@@ -1,9 +1,10 @@
 """Benchmark: what the re-check of every returned plan costs (run by hand, not by pytest).
 
 ``python tests/benchmarks/bench_validation.py`` plans the bundled tasks with ``Planner.plan``
-(which re-checks every feasible candidate, included in "plan s") and times :func:`gstl.planning.validation.validate`
-alone on the same schedules, in the same run; it prints seconds and the ratio validation /
-planning. The baseline is the planning time measured here, not a stored number.
+(which re-checks every feasible candidate; "plan s" includes that) and times
+:func:`gstl.planning.validation.validate` alone on the same schedules, in the same run; it
+prints seconds and the ratio validation / planning. The baseline is the planning time measured
+here, not a stored number.
 """
 
 from __future__ import annotations
