@@ -61,7 +61,7 @@ from gstl.logic.ast import (
     parameters,
 )
 from gstl.planning.schedule import ActionTiming, Occurrence, Schedule
-from gstl.planning.simulator import step_problems
+from gstl.planning.simulator import interference, simulate
 from gstl.space.allen import Allen, relation
 from gstl.theory import DomainTheory, Number, Problem
 
@@ -69,7 +69,7 @@ from gstl.theory import DomainTheory, Number, Problem
 MAX_GRID = 2_000_000
 
 #: The rules a failure can name.
-RULES = ("unknown-action", "precondition", "interference", "goal", "occurrence", "effect",
+RULES = ("unknown-action", "precondition", "interference", "goal", "states", "occurrence", "effect",
          "hand", "agent", "makespan", "deadline", "window", "formula", "task", "pddl")
 
 
@@ -147,36 +147,41 @@ def steps_of(schedule: Schedule) -> list[list[str]]:
     return [sorted(by_step[k]) for k in sorted(by_step)]
 
 
-def _step_of_message(text: str) -> str:
-    """``step_problems`` prefixes "step k: "; the failure carries the step separately."""
-    head, sep, rest = text.partition(": ")
-    return rest if sep and head.startswith("step ") else text
-
-
 def simulate_steps(theory: DomainTheory, problem: Problem, steps: Sequence[Iterable[str]],
                    ) -> tuple[list[frozenset[str]], list[Failure]]:
-    """The states a plan passes through and what fails on the way (effects in the state)."""
+    """The states a plan passes through and what fails on the way. Interference is the
+    simulator's (:func:`gstl.planning.simulator.interference`) plus, for conditional effects,
+    what the actions really delete in the state; effects are ``Action.effects_in``."""
     state = frozenset(problem.init)
     states = [state]
     failures: list[Failure] = []
     for k, step in enumerate(steps, start=1):
         names = sorted(step)
-        for text in step_problems(theory, state, names, k):
-            failures.append(_simulator_failure(theory, state, names, k, _step_of_message(text)))
-        known = [theory.actions[n] for n in names if n in theory.actions]
+        known = []
+        for name in names:
+            action = theory.actions.get(name)
+            if action is None:
+                failures.append(Failure("unknown-action", f"unknown action {name}", k, name))
+                continue
+            known.append(action)
+            missing = sorted(action.pre - state)
+            if missing:
+                failures.append(Failure("precondition", f"precondition {', '.join(missing)} "
+                                        "does not hold", k, name, missing[0]))
         effects = {a.name: a.effects_in(state) for a in known}
-        for i, a in enumerate(known):  # conditional effects can interfere, too
+        for i, a in enumerate(known):
             for b in known[i + 1:]:
-                if not (a.conditional or b.conditional):
-                    continue  # the simulator has already compared unconditional effects
-                for x, y in ((a, b), (b, a)):
-                    hit = (effects[x.name][1] & (y.pre | effects[y.name][0])) - (
-                        x.delete & (y.pre | y.add))
+                why = interference(a, b)
+                if why:
+                    failures.append(Failure("interference", why, k, b.name))
+                    continue
+                for x, y in ((a, b), (b, a)):  # conditional effects can interfere, too
+                    hit = effects[x.name][1] & (y.pre | effects[y.name][0])
                     if hit:
                         failures.append(Failure(
                             "interference", f"{x.name} deletes {', '.join(sorted(hit))} "
                             f"(a conditional effect in this state), which {y.name} needs or "
-                            "adds", k, x.name, sorted(hit)[0]))
+                            "adds", k, y.name, sorted(hit)[0]))
         removed = frozenset().union(*(effects[a.name][1] for a in known))
         added = frozenset().union(*(effects[a.name][0] for a in known))
         state = frozenset((state - removed) | added)
@@ -185,22 +190,13 @@ def simulate_steps(theory: DomainTheory, problem: Problem, steps: Sequence[Itera
     for term in sorted(missing):
         failures.append(Failure("goal", f"goal {term} does not hold at the end of the plan",
                                 term=term))
+    if not failures and not any(theory.actions[n].conditional for s in steps for n in s):
+        # the simulator itself must tell the same story (it reads unconditional effects)
+        other = simulate(theory, problem, steps)
+        if list(other.states) != states or not other.valid:
+            failures.append(Failure("states", "the simulator disagrees: "
+                                    + "; ".join(other.problems or ["other states"])))
     return states, failures
-
-
-def _simulator_failure(theory: DomainTheory, state: frozenset[str], names: list[str], k: int,
-                       text: str) -> Failure:
-    """Structure a simulator message: which rule, action and term it is about."""
-    first = text.split(" ", 1)[0]
-    if text.startswith("unknown action"):
-        return Failure("unknown-action", text, k, text.rsplit(" ", 1)[-1])
-    if first in theory.actions and " needs " in text:
-        missing = sorted(theory.actions[first].pre - state)
-        term = missing[0] if missing else None
-        message = (f"precondition {', '.join(missing)} does not hold" if missing else text)
-        return Failure("precondition", message, k, first, term)
-    actor = next((n for n in names if text.startswith(n + " ")), None)
-    return Failure("interference", text, k, actor)
 
 
 # --------------------------------------------------------------------------- the time grid
