@@ -250,3 +250,15 @@ def test_ipc_plan_of_an_imported_task(capsys, tmp_path, gripper):
     wrong = write(tmp_path, "wrong.ipc", "(pick ball1 rooma left)\n(fly ball1)\n")
     code, _, err = validate(capsys, wrong, domain=str(facts), problem=str(facts))
     assert code == 2 and "line 2: unknown action (fly ball1)" in err
+
+
+def test_pddl_source_fact_runs_the_pddl_validator(capsys, tmp_path, gripper):
+    folder, facts = gripper
+    named = tmp_path / "named.lp"
+    named.write_text(facts.read_text() + f'\npddl_source("{folder / "domain.pddl"}", '
+                     f'"{folder / "task01.pddl"}").\n')
+    assert main(["plan", str(named), "--sequential"]) == 0
+    assert "checked by unified-planning)" in capsys.readouterr().out.splitlines()[-1]
+    short = write(tmp_path, "short.ipc", "\n".join(GRIPPER_PLAN.splitlines()[:-1]))
+    code, out, _ = validate(capsys, short, domain=str(named), problem=str(named))
+    assert code == 1 and "unified-planning's validator rejects the plan" in out
