@@ -262,3 +262,20 @@ def test_pddl_source_fact_runs_the_pddl_validator(capsys, tmp_path, gripper):
     short = write(tmp_path, "short.ipc", "\n".join(GRIPPER_PLAN.splitlines()[:-1]))
     code, out, _ = validate(capsys, short, domain=str(named), problem=str(named))
     assert code == 1 and "unified-planning's validator rejects the plan" in out
+
+
+def test_missing_pddl_extra_is_exit_2_naming_it(tmp_path):
+    """Without unified-planning installed (hidden from the import system in a fresh
+    interpreter), --pddl is bad input that names the extra, not a traceback."""
+    import subprocess
+    import sys
+
+    plan = write(tmp_path, "plan.ipc", "(a3)\n(a2)\n(a1)\n")
+    code = ("import sys; sys.modules['unified_planning'] = None; "
+            "sys.modules['unified_planning.shortcuts'] = None; from gstl.cli import main; "
+            f"sys.exit(main(['validate', {DOMAIN!r}, {PROBLEM!r}, {str(plan)!r}, "
+            "'--pddl', 'd.pddl', 't.pddl']))")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=ROOT, timeout=120)
+    assert run.returncode == 2, run.stderr
+    assert "pip install 'gstl[pddl]'" in run.stderr and "Traceback" not in run.stderr
