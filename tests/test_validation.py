@@ -302,3 +302,34 @@ def test_parallel_plans_agree_with_brute_force(world, data):
     ok, states = reference(theory, problem, steps)
     assert v.valid == ok, v.failures
     assert list(v.states) == states
+
+
+# ---------------------------------------------------------------- side effects and claims
+
+
+def test_defeated_side_effect_only_where_a_standing_term_contradicts_it(table, paper):
+    theory, problem = table
+    # a3,a2,a1: a1's side effect s4 is absent, rightly: s2star stands and has no common layout
+    assert not any(o.term == "s4" for o in paper.schedule.occurrences)
+    assert validate(theory, problem, paper.steps, paper.schedule).valid
+    # a1,a4,a3: s4 must appear (nothing standing contradicts it); without it the plan fails
+    verdict = Verifier(theory, problem).verify([{"a1"}, {"a4"}, {"a3"}])
+    occs = tuple(o for o in verdict.schedule.occurrences if o.term != "s4")
+    v = validate(theory, problem, verdict.steps,
+                 dataclasses.replace(verdict.schedule, occurrences=occs))
+    assert any(f.rule == "effect" and f.term == "s4" and f.action == "a1" for f in v.failures)
+
+
+def test_overlapping_occurrences_of_one_term(table, paper):
+    extra = next(o for o in paper.schedule.occurrences if o.term == "s3star")
+    twin = dataclasses.replace(extra, id="s3star#9", start=extra.start + 1)
+    bad = dataclasses.replace(paper.schedule, occurrences=paper.schedule.occurrences + (twin,))
+    v = validate(*table, paper.steps, bad)
+    assert any(f.rule == "occurrence" and "overlap" in f.message for f in v.failures)
+
+
+def test_reported_goal_time_is_checked(table, paper):
+    assert validate(*table, paper.steps, paper.schedule).valid
+    early = dataclasses.replace(paper.schedule, goal_time=20)
+    v = validate(*table, paper.steps, early)
+    assert any(f.rule == "task" and "goal time 20" in f.message for f in v.failures)

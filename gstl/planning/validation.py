@@ -392,7 +392,7 @@ def validate(theory: DomainTheory, problem: Problem,
         _check_makespan(run, schedule, deadline, makespan_by_deadline, timed_only)
         run.checks += ["agents", "makespan"]
         if not timed_only and not any(f.rule == "unknown-action" for f in run.failures):
-            _check_occurrences(run, schedule, states, sat_solver)
+            _check_occurrences(run, schedule, states, sat_solver, task)
             run.checks.append("occurrences")
             monitored, scale = _monitor(run, schedule, deadline, task)
             run.checks.append("formulas")
@@ -456,7 +456,7 @@ def _check_makespan(run: _Run, schedule: Schedule, deadline: Number | None,
 
 
 def _check_occurrences(run: _Run, schedule: Schedule, states: list[frozenset[str]],
-                       sat_solver: str | None) -> None:
+                       sat_solver: str | None, task: Formula | None) -> None:
     """The occurrences tell the same story as the simulated states."""
     theory = run.theory
     timing = {a.label: a for a in schedule.actions}
@@ -464,6 +464,21 @@ def _check_occurrences(run: _Run, schedule: Schedule, states: list[frozenset[str
     ids = [o.id for o in occs]
     for oid in sorted({i for i in ids if ids.count(i) > 1}):
         run.fail("occurrence", f"occurrence id {oid} is used twice")
+    by_term: dict[str, list[Occurrence]] = {}
+    for o in occs:
+        by_term.setdefault(o.term, []).append(o)
+    for term, group in sorted(by_term.items()):  # one term's occurrences are disjoint
+        group.sort(key=lambda o: o.start)
+        for x, y in zip(group, group[1:], strict=False):
+            if x.end is None or y.start <= x.end:
+                run.fail("occurrence", f"occurrences {x.id} and {y.id} of {term} overlap",
+                         term=term)
+    if schedule.goal_time is not None and task is None:
+        missing = sorted(g for g in run.problem.goal
+                         if not any(o.term == g and o.covers(schedule.goal_time) for o in occs))
+        if missing:
+            run.fail("task", f"the goals {', '.join(missing)} do not hold at the reported goal "
+                     f"time {_fmt(schedule.goal_time)}", term=missing[0])
     checker = None
     try:
         for occ in occs:
@@ -553,14 +568,17 @@ def _check_one_occurrence(run: _Run, schedule: Schedule, occ: Occurrence,
 
 
 def _defeated(checker, a: ActionTiming, term: str, occs: Sequence[Occurrence], action) -> bool:
-    """A side effect is not added when a term the action leaves standing contradicts it (no
+    """A side effect is not added when a term left standing by the step contradicts it (no
     layout has both; asked of the SAT checker here, afresh). Main effects — the effect windows
-    of the action's formula — are never defeated."""
+    of the action's formula — are never defeated. (The frame-axiom reading of
+    :mod:`gstl.planning.temporal`; the validator accepts it only where it is provable.)"""
     if any(w.term == term and w.role == "effect" for w in a.windows):
         return False
     for o in occs:
         if o.hand or o.term == term or o.term in action.delete or not o.covers(a.start):
             continue
+        if o.ended_by is not None and o.ended_by.rpartition("@")[2] == str(a.step):
+            continue  # deleted by another action of the same step: not standing after it
         ok, core = checker.check_terms([term, o.term])
         if not ok and len(core) == 2:
             return True
