@@ -333,3 +333,49 @@ def test_reported_goal_time_is_checked(table, paper):
     early = dataclasses.replace(paper.schedule, goal_time=20)
     v = validate(*table, paper.steps, early)
     assert any(f.rule == "task" and "goal time 20" in f.message for f in v.failures)
+
+
+# ---------------------------------------------------------------- timing, against references
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.sampled_from([1, 2, 3, Fraction(3, 2), Fraction(5, 2), 6]), min_size=3,
+                max_size=3))
+def test_verified_schedules_with_any_durations_are_valid(table, durations):
+    theory, problem = table
+    timed = with_durations(theory, {a: (d, d) for a, d in zip(["a1", "a2", "a3"], durations,
+                                                                strict=True)})
+    verdict = Verifier(timed, problem).verify([{"a3"}, {"a2"}, {"a1"}])
+    assert verdict.feasible
+    v = validate(timed, problem, verdict.steps, verdict.schedule)
+    assert v.valid, v.failures
+
+
+def windows_covered(schedule: Schedule) -> bool:
+    """Reference, in exact numbers: every window lies inside one occurrence of its term."""
+    for a in schedule.actions:
+        for w in a.windows:
+            if not any(o.term == w.term and o.start <= w.lo and (o.end is None or w.hi <= o.end)
+                       for o in schedule.occurrences):
+                return False
+    return True
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.data())
+def test_uncovered_windows_are_always_caught(table, paper, data):
+    occs = list(paper.schedule.occurrences)
+    i = data.draw(st.integers(0, len(occs) - 1))
+    o = occs[i]
+    delta = data.draw(st.sampled_from([-3, -1, Fraction(-1, 2), Fraction(1, 2), 1, 3]))
+    if o.end is not None and data.draw(st.booleans()):
+        changed = dataclasses.replace(o, end=max(o.end + delta, o.start))
+    else:
+        changed = dataclasses.replace(o, start=max(o.start + delta, 0))
+    occs[i] = changed
+    bad = dataclasses.replace(paper.schedule, occurrences=tuple(occs))
+    v = validate(*table, paper.steps, bad)
+    if not windows_covered(bad):
+        assert not v.valid
+    if changed == o:
+        assert v.valid
