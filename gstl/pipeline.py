@@ -205,6 +205,11 @@ def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_secon
     durations = {name: (_number(move_seconds),) * 2 for name in theory.actions}
     planner = Planner(theory, problem, durations=durations, all_candidates=True)
     result = choose_plan(planner.plan(), demonstrated)
+    if result.schedule is not None:  # the chosen plan's re-check (Planner.plan ran them all)
+        from gstl.planning.validation import recheck
+
+        chosen = [v for v in result.verdicts if v.schedule is result.schedule]
+        result.validation = recheck(planner, chosen, chosen[0])
     seconds["plan"] = time.perf_counter() - started
     seconds["total"] = sum(seconds.values())
     return DemoRun(data, demo_tables, scene_table, mining, init, goal, problem, result,
@@ -245,6 +250,8 @@ def plan_lines(run: DemoRun) -> list[str]:
         lines.append(f"  {span:>10}  {name}{paper}")
     names = [legend.get(s["action"], s["action"]) for s in result.plan]
     lines.append("in the paper's names: " + ", ".join(names))
+    if result.validation is not None:
+        lines.append(f"re-checked: {result.validation.summary()}")
     return lines
 
 
