@@ -7,7 +7,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from gstl.planning.loop import Planner
@@ -56,7 +56,7 @@ def test_paper_plan_is_valid_and_says_what_was_checked(table, paper):
     v = validate(*table, paper.steps, paper.schedule)
     assert v.valid and v.failures == ()
     assert v.steps_simulated == 3 and v.formulas_monitored == 4  # three actions and ψ
-    assert v.checks == ("states", "agents", "makespan", "occurrences", "formulas")
+    assert v.checks == ("states", "agents", "makespan", "durations", "occurrences", "formulas")
     assert v.summary() == "valid (simulated 3 steps, monitored 4 formulas)"
     assert v.states[-1] == {"s1star", "s2star", "s3star", "s4"}
     assert v.to_json()["valid"] is True
@@ -346,7 +346,7 @@ def test_verified_schedules_with_any_durations_are_valid(table, durations):
     timed = with_durations(theory, {a: (d, d) for a, d in zip(["a1", "a2", "a3"], durations,
                                                                 strict=True)})
     verdict = Verifier(timed, problem).verify([{"a3"}, {"a2"}, {"a1"}])
-    assert verdict.feasible
+    assume(verdict.feasible)  # long moves miss the deadline 40
     v = validate(timed, problem, verdict.steps, verdict.schedule)
     assert v.valid, v.failures
 
@@ -379,3 +379,17 @@ def test_uncovered_windows_are_always_caught(table, paper, data):
         assert not v.valid
     if changed == o:
         assert v.valid
+
+
+def test_move_durations_and_overlaps_are_checked(table, paper):
+    theory, problem = table
+    slow = with_durations(theory, {"a2": (10, 10)})
+    v = validate(slow, problem, paper.steps, paper.schedule)  # made with 5 s per move
+    assert any(f.rule == "duration" and f.action == "a2" and "bounds [10, 10]" in f.message
+               for f in v.failures)
+    a3 = timing(paper.schedule, "a3")
+    pre, hand, effect = a3.windows
+    longer = (pre, dataclasses.replace(hand, lo=hand.lo - 1), effect)
+    v = validate(theory, problem, paper.steps, with_action(paper.schedule, "a3", windows=longer))
+    assert any(f.rule == "duration" and "overlaps a3p by 6, not by the move duration 5"
+               in f.message for f in v.failures)

@@ -242,7 +242,7 @@ class _Json:
             return None
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise self.error(path, "a number", value)
-        frac = Fraction(str(value)) if isinstance(value, float) else Fraction(value)
+        frac = _exact(value) if isinstance(value, float) else Fraction(value)
         if frac < 0:
             raise self.error(path, "a number ≥ 0", value)
         return int(frac) if frac.denominator == 1 else frac
@@ -261,6 +261,14 @@ class _Json:
         if not isinstance(value, bool):
             raise self.error(path, "true or false", value)
         return value
+
+
+def _exact(value: float) -> Fraction:
+    """The number a JSON float stands for. gstl writes exact Fractions as floats (62/3 as
+    20.666666666666668): the simplest fraction whose float is exactly the value is taken (one
+    rule for every number, denominators up to 10^6), else the float's decimal text."""
+    simple = Fraction(value).limit_denominator(10**6)
+    return simple if float(simple) == value else Fraction(repr(value))
 
 
 def read_json(text: str, theory: DomainTheory, file: str) -> list[PlanFile]:

@@ -70,7 +70,7 @@ MAX_GRID = 2_000_000
 
 #: The rules a failure can name.
 RULES = ("unknown-action", "precondition", "interference", "goal", "states", "occurrence", "effect",
-         "hand", "agent", "makespan", "deadline", "window", "formula", "task", "pddl")
+         "hand", "agent", "duration", "makespan", "deadline", "window", "formula", "task", "pddl")
 
 
 @dataclass(frozen=True)
@@ -392,6 +392,8 @@ def validate(theory: DomainTheory, problem: Problem,
         _check_makespan(run, schedule, deadline, makespan_by_deadline, timed_only)
         run.checks += ["agents", "makespan"]
         if not timed_only and not any(f.rule == "unknown-action" for f in run.failures):
+            _check_durations(run, schedule)
+            run.checks.append("durations")
             _check_occurrences(run, schedule, states, sat_solver, task)
             run.checks.append("occurrences")
             monitored, scale = _monitor(run, schedule, deadline, task)
@@ -428,6 +430,54 @@ def _check_agents(run: _Run, schedule: Schedule) -> None:
                              f"{_fmt(x.end)}] and {y.label} [{_fmt(y.start)}, {_fmt(y.end)}] "
                              "overlap (one agent does one thing at a time)", y,
                              _hand_term(run.theory, y))
+
+
+def _within(value: Number, bounds: tuple[Number, Number]) -> bool:
+    return bounds[0] <= value <= bounds[1]
+
+
+def _check_durations(run: _Run, schedule: Schedule) -> None:
+    """The timing model of the design brief: the move duration d of each action is within its
+    ``duration/3`` bounds, and the precondition's window overlaps the hand term, the hand term
+    the effect's window, by d — or by the mined ``overlap/4`` bounds where the theory states
+    them; the hand term's length is within ``hand_duration/3`` where stated."""
+    for a in schedule.actions:
+        action = run.theory.actions.get(a.action)
+        if action is None:
+            continue
+        d = a.duration
+        if action.duration is not None and (d is None or not _within(d, action.duration)):
+            run.fail("duration", f"move duration {_fmt(d)} is outside the bounds "
+                     f"[{_fmt(action.duration[0])}, {_fmt(action.duration[1])}] of "
+                     f"{a.action}", a)
+        if action.hand_duration is not None and not _within(a.end - a.start,
+                                                            action.hand_duration):
+            run.fail("duration", f"hand term length {_fmt(a.end - a.start)} is outside "
+                     f"hand_duration [{_fmt(action.hand_duration[0])}, "
+                     f"{_fmt(action.hand_duration[1])}]", a, _hand_term(run.theory, a))
+        for lk in a.links:
+            if lk.relation is not Allen.OVERLAPS or not (
+                    0 <= lk.left < len(a.windows) and 0 <= lk.right < len(a.windows)):
+                continue
+            w1, w2 = a.windows[lk.left], a.windows[lk.right]
+            roles = (w1.role, w2.role)
+            if roles == ("pre", "hand"):
+                stated, which = action.overlap_pre, "pre"
+            elif roles == ("hand", "effect"):
+                stated, which = action.overlap_effect, "effect"
+            else:
+                continue
+            overlap = w1.hi - w2.lo
+            if stated is not None:
+                ok, want = _within(overlap, stated), f"[{_fmt(stated[0])}, {_fmt(stated[1])}]"
+            elif d is not None:
+                ok, want = overlap == d, f"the move duration {_fmt(d)}"
+            else:
+                continue
+            if not ok:
+                run.fail("duration", f"{w1.term} overlaps {w2.term} by {_fmt(overlap)}, not "
+                         f"by {want} (overlap {which})", a, w2.term if which == "pre"
+                         else w1.term)
 
 
 def _hand_term(theory: DomainTheory, a: ActionTiming) -> str:
