@@ -279,3 +279,16 @@ def test_missing_pddl_extra_is_exit_2_naming_it(tmp_path):
                          cwd=ROOT, timeout=120)
     assert run.returncode == 2, run.stderr
     assert "pip install 'gstl[pddl]'" in run.stderr and "Traceback" not in run.stderr
+
+
+def test_fractional_plan_json_round_trip(capsys, tmp_path):
+    durations = write(tmp_path, "d.lp", 'duration(a1, "5/2", "5/2"). duration(a2, "5/2", "5/2").'
+                      '\nduration(a3, "4/3", "4/3"). duration(a4, "5/2", "5/2").\n')
+    assert main(["plan", DOMAIN, PROBLEM, "--durations", str(durations), "--json"]) == 0
+    out = capsys.readouterr().out
+    assert json.loads(out)["validation"]["scale"] == 12  # thirds and halves, doubled
+    plan = write(tmp_path, "plan.json", out)
+    code, out, _ = validate(capsys, plan, "--durations", str(durations))
+    assert code == 0 and out.startswith("valid")  # 20.666666666666668 read back as 62/3
+    code, out, _ = validate(capsys, plan)  # checked against 5 s per move
+    assert code == 1 and "move duration 1.33333 is outside the bounds [5, 5] of a3" in out
