@@ -292,3 +292,64 @@ def test_fractional_plan_json_round_trip(capsys, tmp_path):
     assert code == 0 and out.startswith("valid")  # 20.666666666666668 read back as 62/3
     code, out, _ = validate(capsys, plan)  # checked against 5 s per move
     assert code == 1 and "move duration 1.33333 is outside the bounds [5, 5] of a3" in out
+
+
+def _paths(value, prefix=()):
+    """Every (path, value) inside a JSON value."""
+    yield prefix, value
+    if isinstance(value, dict):
+        for k, v in value.items():
+            yield from _paths(v, (*prefix, k))
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            yield from _paths(v, (*prefix, i))
+
+
+def test_any_edit_of_the_json_is_answered_not_crashed(tmp_path, plan_json):
+    """Every field replaced by any JSON value: exit 0, 1 or 2 with one line, never a
+    traceback (the JSON reader accepts only what the schema allows)."""
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    paths = [p for p, _ in _paths(plan_json) if p and p[0] in ("actions", "occurrences",
+                                                                "makespan", "deadline",
+                                                                "origin", "goal_time")]
+    values = st.sampled_from([None, -1, 0, 3, 2.5, 1e300, True, "x", "a1", [], {}, [1], {"a": 1}])
+
+    @settings(max_examples=150, deadline=None,
+              suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(st.sampled_from(paths), values)
+    def edit(path, value):
+        data = json.loads(json.dumps(plan_json))
+        node = data
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+        plan = tmp_path / "edit.json"
+        plan.write_text(json.dumps(data))
+        code = main(["validate", DOMAIN, PROBLEM, str(plan)])
+        assert code in (0, 1, 2)
+
+    edit()
+
+
+def test_any_plan_text_is_answered_not_crashed(tmp_path):
+    """Random lines from the plan syntaxes' alphabet: exit 0, 1 or 2, never a traceback."""
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    pieces = st.sampled_from(["(", ")", "[", "]", ":", ";", " ", "a1", "a2", "a3", "a4", "0",
+                              "1.5", "-2", "12.000", "{", "}", '"', "1/0", "nan", "\t"])
+    lines = st.lists(st.lists(pieces, max_size=8).map("".join), max_size=5).map("\n".join)
+
+    @settings(max_examples=200, deadline=None,
+              suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(lines, st.sampled_from([None, "ipc", "timed", "json"]))
+    def run(text, fmt):
+        plan = tmp_path / "plan.txt"
+        plan.write_text(text)
+        code = main(["validate", DOMAIN, PROBLEM, str(plan),
+                     *(["--format", fmt] if fmt else [])])
+        assert code in (0, 1, 2)
+
+    run()

@@ -104,7 +104,7 @@ class Validation:
     failures: tuple[Failure, ...]
     steps_simulated: int
     formulas_monitored: int
-    checks: tuple[str, ...]  # which families of checks ran ("states", "schedule", …)
+    checks: tuple[str, ...]  # which families of checks ran ("states", "agents", …)
     scale: int = 1  # grid points per time unit of the monitored signals
     states: tuple[frozenset[str], ...] = ()
 
@@ -533,12 +533,12 @@ def _check_occurrences(run: _Run, schedule: Schedule, states: list[frozenset[str
     try:
         for occ in occs:
             _check_one_occurrence(run, schedule, occ, timing)
-        steps = steps_of(schedule)
-        for k, names in enumerate(steps, start=1):
-            before = states[k - 1]
-            for name in names:
-                a = next(t for t in schedule.actions if t.step == k and t.action == name)
-                action = theory.actions[name]
+        numbers = sorted({t.step for t in schedule.actions})
+        for index, k in enumerate(numbers):
+            before = states[index]  # the step's state, whatever its number in the schedule
+            for a in sorted((t for t in schedule.actions if t.step == k),
+                            key=lambda t: t.action):
+                action = theory.actions[a.action]
                 adds, dels = action.effects_in(before)
                 hand = [o for o in occs if o.hand and o.source == a.label]
                 if len(hand) != 1 or (hand[0].start, hand[0].end) != (a.start, a.end):
@@ -641,6 +641,14 @@ def _defeated(checker, a: ActionTiming, term: str, occs: Sequence[Occurrence], a
 def _action_formula(run: _Run, names: _Names, a: ActionTiming) -> Formula | None:
     """The action's formula instantiated with its solved parameters, over term names; checked
     against the schedule's windows and links. None (with a failure) when it cannot be built."""
+    try:
+        return _build_action_formula(run, names, a)
+    except ValueError as error:  # a reversed interval: the parameters or windows are wrong
+        run.fail("window", f"the schedule's times give no formula of {a.action}: {error}", a)
+        return None
+
+
+def _build_action_formula(run: _Run, names: _Names, a: ActionTiming) -> Formula | None:
     from gstl.logic import parse
 
     action = run.theory.actions[a.action]
