@@ -393,3 +393,11 @@ def test_move_durations_and_overlaps_are_checked(table, paper):
     v = validate(theory, problem, paper.steps, with_action(paper.schedule, "a3", windows=longer))
     assert any(f.rule == "duration" and "overlaps a3p by 6, not by the move duration 5"
                in f.message for f in v.failures)
+
+
+def test_reported_until_windows_are_checked(table, paper):
+    a2 = timing(paper.schedule, "a2")
+    links = (dataclasses.replace(a2.links[0], lo=a2.links[0].lo + 1),) + a2.links[1:]
+    v = validate(*table, paper.steps, with_action(paper.schedule, "a2", links=links))
+    assert any(f.rule == "window" and f.action == "a2" and "until window" in f.message
+               for f in v.failures)

@@ -686,6 +686,18 @@ def _build_action_formula(run: _Run, names: _Names, a: ActionTiming) -> Formula 
                              f"{_fmt(w.hi)}] of {w.term}; the formula with its parameters "
                              f"gives [{_fmt(lo)}, {_fmt(hi)}]", a, w.term)
                 ops.append(Always(op.interval, Atom(term)))
+            reported = {(lk.left, lk.right): lk for lk in a.links}
+            for k, link in enumerate(inst.links):
+                got = reported.get((k, k + 1))
+                if got is None or got.relation is not link.relation:
+                    run.fail("window", f"the schedule reports no {link.relation.value}-link "
+                             f"between windows {k} and {k + 1} of the formula", a)
+                elif link.interval is not None and (
+                        (link.interval.lo.value(), link.interval.hi.value()) != (got.lo, got.hi)):
+                    run.fail("window", f"the schedule reports until window [{_fmt(got.lo)}, "
+                             f"{_fmt(got.hi)}] for link {k}; the formula with its parameters "
+                             f"gives [{_fmt(link.interval.lo.value())}, "
+                             f"{_fmt(link.interval.hi.value())}]", a)
             return Until(tuple(ops), inst.links)
     # no usable formula: the verifier's default chain, read from the windows and links
     if not windows:
