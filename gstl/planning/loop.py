@@ -32,6 +32,7 @@ from gstl.planning.temporal.constraints import show
 from gstl.planning.verifier import Status, Verdict, Verifier
 from gstl.resources import encodings_dir
 from gstl.theory import DomainTheory, Number, Problem, with_durations
+from gstl.planning.validation import Validation, recheck
 
 
 class PlanStatus(enum.StrEnum):
@@ -57,6 +58,8 @@ class PlanResult:
     seconds: float = 0.0
     deadline: Number | None = None
     deadline_reading: DeadlineReading = DeadlineReading.MAKESPAN
+    #: The independent re-check of the returned plan (gstl.planning.validation).
+    validation: Validation | None = None
 
     @property
     def plan(self) -> list[dict]:
@@ -101,6 +104,8 @@ class PlanResult:
                         "notes": sched["notes"]})
         out["candidates"] = [_candidate_json(v) for v in self.verdicts]
         out["seconds"] = round(self.seconds, 4)
+        if self.validation is not None:
+            out["validation"] = self.validation.to_json()
         return out
 
     def text(self, verbose: bool = False) -> str:
@@ -109,6 +114,8 @@ class PlanResult:
         lines = [self.summary()]
         if self.schedule is not None:
             lines.append(self.schedule.timeline())
+            if self.validation is not None:
+                lines.append(f"re-checked: {self.validation.summary()}")
         elif self.status is PlanStatus.NO_PLAN:
             lines += [f"  - {r}" for r in self.reasons[1:]]
         if len(self.verdicts) > 1 or (self.verdicts and self.schedule is None):
@@ -242,6 +249,7 @@ class Planner:
                 continue
             self._feedback(proposer, cand, verdict)
         result = self._result(proposer, verdicts, best)
+        result.validation = recheck(self, verdicts, best)
         result.seconds = time.perf_counter() - started
         return result
 

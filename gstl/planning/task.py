@@ -58,6 +58,22 @@ class Task:
                 else f"<>_[{_show(self.lo)},{_show(self.hi)}] ({goals})")
         return " & ".join([head, *(c.text() for c in self.conditions)])
 
+    def formula(self, horizon: Number) -> Formula:
+        """ψ as a GSTL formula over term names, for a monitor; a task without a deadline is
+        read up to ``horizon`` (the end of the schedule it is checked on)."""
+        from gstl.logic.ast import Interval
+
+        goals = sorted(self.goals)
+        body: Formula = Atom(goals[0])
+        for g in goals[1:]:
+            body = And(body, Atom(g))
+        hi = self.hi if self.hi is not None else max(horizon, self.lo)
+        out: Formula = Eventually(Interval(self.lo, hi), body)
+        for c in self.conditions:
+            atom: Formula = Atom(c.term) if c.positive else Not(Atom(c.term))
+            out = And(out, Always(Interval(c.lo, c.hi), atom))
+        return out
+
     def relaxed(self) -> Task:
         """The same task without its deadline (the goals may hold at any time after lo)."""
         return replace(self, hi=None)
