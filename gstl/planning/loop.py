@@ -29,10 +29,10 @@ from gstl.planning.spatial import DEFAULT_SAT
 from gstl.planning.task import Task, default_task, goals_of, read_task, task_fact
 from gstl.planning.temporal import DEFAULT_SMT, DeadlineReading, TermIndex
 from gstl.planning.temporal.constraints import show
+from gstl.planning.validation import Validation, recheck
 from gstl.planning.verifier import Status, Verdict, Verifier
 from gstl.resources import encodings_dir
 from gstl.theory import DomainTheory, Number, Problem, with_durations
-from gstl.planning.validation import Validation, recheck
 
 
 class PlanStatus(enum.StrEnum):
