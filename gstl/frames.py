@@ -3,6 +3,11 @@
 CSV, one row per object per frame: ``frame,object,type,x0,x1,y0,y1,z0,z1`` (``object`` an instance
 id such as ``cup_1``, ``type`` its class). Held in memory as a dense array ``boxes[frame, object]``
 with NaN where an object is absent, so the monitor and the miner can work on whole time axes.
+
+An optional tenth column ``visible`` (in [0, 1]) is the fraction of the object the camera saw in
+that frame: ``gstl preprocess`` writes it; below 1 the box was completed from the object's last
+confidently seen box where something hid it, and 0 means fully hidden, the box held from before.
+Tables without the column load as fully visible; readers of boxes may ignore it.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ from gstl.errors import GstlError, atomic_output
 
 COLUMNS = ("frame", "object", "type", "x0", "x1", "y0", "y1", "z0", "z1")
 BOX_COLUMNS = COLUMNS[3:]
+VISIBLE = "visible"  # the optional column
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,6 +37,7 @@ class FrameTable:
     types: tuple[str, ...]
     boxes: np.ndarray  # shape (n_frames, n_objects, 6), NaN where the object is not seen
     source: str | None = None
+    visible: np.ndarray | None = None  # (n_frames, n_objects) in [0, 1]; None: all seen whole
 
     @property
     def n_frames(self) -> int:
@@ -45,29 +52,43 @@ class FrameTable:
         """``present[t, k]``: object k is seen at frame index t."""
         return ~np.isnan(self.boxes[:, :, 0])
 
+    @property
+    def visibility(self) -> np.ndarray:
+        """``visible`` with 1 for every present box of a table without the column."""
+        if self.visible is not None:
+            return self.visible
+        return np.where(self.present, 1.0, np.nan)
+
     def type_of(self, obj: str) -> str:
         return self.types[self.objects.index(obj)]
 
-    def rows(self) -> Iterable[tuple]:
+    def rows(self, visible: bool = False) -> Iterable[tuple]:
+        """``(frame, object, type, x0 … z1)`` per present box, and its visible fraction last
+        when ``visible``."""
+        vis = self.visibility if visible else None
         for t in range(self.n_frames):
             for k, obj in enumerate(self.objects):
                 box = self.boxes[t, k]
                 if not math.isnan(box[0]):
-                    yield (self.first_frame + t, obj, self.types[k], *map(float, box))
+                    row = (self.first_frame + t, obj, self.types[k], *map(float, box))
+                    yield row + (float(vis[t, k]),) if visible else row
 
     def slice(self, start: int, stop: int) -> FrameTable:
         """Frames with index in [start, stop)."""
         return FrameTable(self.first_frame + start, self.objects, self.types,
-                          self.boxes[start:stop], self.source)
+                          self.boxes[start:stop], self.source,
+                          None if self.visible is None else self.visible[start:stop])
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, FrameTable) and self.first_frame == other.first_frame
                 and self.objects == other.objects and self.types == other.types
-                and np.array_equal(self.boxes, other.boxes, equal_nan=True))
+                and np.array_equal(self.boxes, other.boxes, equal_nan=True)
+                and np.array_equal(self.visibility, other.visibility, equal_nan=True))
 
 
 def from_rows(rows: Sequence[tuple], source: str | None = None) -> FrameTable:
-    """Build a table from ``(frame, object, type, x0, x1, y0, y1, z0, z1)`` tuples (validated)."""
+    """Build a table from ``(frame, object, type, x0, x1, y0, y1, z0, z1)`` tuples (validated),
+    each with an optional visible fraction last (all rows or none)."""
     return _build(((i + 1, row) for i, row in enumerate(rows)), source, line_offset=0)
 
 
@@ -91,6 +112,8 @@ def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
                 f"missing column(s) {', '.join(missing)}; expected {','.join(COLUMNS)}",
                 file=name, line=1)
         index = [header.index(c) for c in COLUMNS]
+        if VISIBLE in header:
+            index.append(header.index(VISIBLE))
         records = []
         for row in reader:
             if not row or all(not cell.strip() for cell in row):
@@ -107,6 +130,7 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
     frames: list[int] = []
     objs: list[str] = []
     boxes: list[list[float]] = []
+    visible: list[float] = []
     types: dict[str, str] = {}
     seen: set[tuple[int, str]] = set()
     last = None
@@ -128,6 +152,18 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
         for k, axis in enumerate("xyz"):
             if box[2 * k] > box[2 * k + 1]:
                 raise GstlError(f"box of {obj} has {axis}0 > {axis}1", **where)
+        if len(row) > 9:
+            try:
+                fraction = float(row[9])
+            except (TypeError, ValueError):
+                raise GstlError(f"visible of {obj} is not a number: {row[9]!r}",
+                                **where) from None
+            if not 0.0 <= fraction <= 1.0:  # also rejects NaN
+                raise GstlError(f"visible of {obj} is {row[9]!r}, expected a fraction in [0, 1]",
+                                **where)
+            visible.append(fraction)
+        elif visible:
+            raise GstlError(f"no visible fraction for {obj} (earlier rows have one)", **where)
         if last is not None and frame < last:
             raise GstlError(f"frames out of order: frame {frame} after frame {last}", **where)
         if last is not None and frame > last + 1:
@@ -138,6 +174,8 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
         seen.add((frame, obj))
         if types.setdefault(obj, typ) != typ:
             raise GstlError(f"object {obj} changes type from {types[obj]} to {typ}", **where)
+        if visible and len(visible) != len(frames) + 1:
+            raise GstlError(f"no visible fraction for an earlier row than {obj}'s", **where)
         frames.append(frame)
         objs.append(obj)
         boxes.append(box)
@@ -147,14 +185,24 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
     first = frames[0]
     dense = np.full((frames[-1] - first + 1, len(objects), 6), np.nan)
     col = {o: k for k, o in enumerate(objects)}
-    dense[np.asarray(frames) - first, [col[o] for o in objs]] = np.asarray(boxes)
-    return FrameTable(first, objects, tuple(types[o] for o in objects), dense, source)
+    at = (np.asarray(frames) - first, [col[o] for o in objs])
+    dense[at] = np.asarray(boxes)
+    seen_fraction = None
+    if visible:
+        seen_fraction = np.full(dense.shape[:2], np.nan)
+        seen_fraction[at] = np.asarray(visible)
+    return FrameTable(first, objects, tuple(types[o] for o in objects), dense, source,
+                      seen_fraction)
 
 
 def write_frame_table(table: FrameTable, path: str | os.PathLike[str], digits: int = 4) -> None:
-    """Write whole or not at all."""
+    """Write whole or not at all; the ``visible`` column when the table has it."""
+    with_visible = table.visible is not None
     with atomic_output(Path(path), "w") as handle:
         writer = csv.writer(handle, lineterminator="\n")
-        writer.writerow(COLUMNS)
-        for frame, obj, typ, *box in table.rows():
-            writer.writerow([frame, obj, typ, *(f"{v:.{digits}f}" for v in box)])
+        writer.writerow(COLUMNS + ((VISIBLE,) if with_visible else ()))
+        for frame, obj, typ, *values in table.rows(visible=with_visible):
+            cells = [f"{v:.{digits}f}" for v in values[:6]]
+            if with_visible:
+                cells.append(f"{values[6]:.3f}")
+            writer.writerow([frame, obj, typ, *cells])

@@ -18,6 +18,12 @@ colour of the profile, opening and closing, median filter, connected components,
 component with ids kept across frames (cup_1, …), the mask's depth back-projected with the
 camera's intrinsics and pose, robust percentiles → a 3D box.
 
+Lifting keeps each object's own surface (--lift surface, the default): the dominant depth mode of
+its mask, so pixels of a hand or carried object in front do not pull the box to the camera. A
+partly hidden object keeps the extent of its last confidently seen box on the hidden side, a
+fully hidden one its last box for up to --hold frames; the table's 'visible' column gives the
+fraction seen (0 for a held box). --lift nearest is the original lifting (no 'visible' column).
+
 VIDEO is a video file or a folder of images. Depth (16-bit, millimetres; .npz, .npy or a folder
 of PNGs) comes from --depth, else from <stem>_depth.npz beside the video. Without depth,
 front/back cannot be computed; --no-depth-2d then works in x and z only (y = 0). The camera comes
@@ -51,6 +57,11 @@ def register(subparsers) -> None:
                         help="also write the detected 2D boxes (the --boxes format); one video")
     parser.add_argument("--overlay", metavar="PATH",
                         help="video with boxes and labels drawn (a folder with several videos)")
+    parser.add_argument("--lift", choices=("surface", "nearest"), default="surface",
+                        help="surface: the object's own depth mode, boxes kept through "
+                             "occlusion (default); nearest: the original lifting")
+    parser.add_argument("--hold", type=int, default=10, metavar="N",
+                        help="frames a fully hidden object keeps its last box (10)")
     parser.add_argument("--jobs", type=int, default=1, help="videos processed in parallel")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="process the videos on a Dask cluster (needs gstl[dask])")
@@ -63,7 +74,8 @@ def _one_call(call: tuple):
 
 
 def _one(video: str, depth: str | None, profile_path: str, camera_path: str | None,
-         two_d: bool, overlay: str | None, progress: bool):
+         two_d: bool, overlay: str | None, progress: bool, lift: str = "surface",
+         hold: int = 10):
     """Worker: returns (frame table, 2D boxes) or the error's one-line text."""
     import cv2
 
@@ -77,7 +89,7 @@ def _one(video: str, depth: str | None, profile_path: str, camera_path: str | No
         profile = read_profile(profile_path)
         camera = read_camera(camera_path) if camera_path else None
         result = preprocess_video(video, depth, profile, camera=camera, two_d=two_d,
-                                  overlay=overlay, progress=progress)
+                                  overlay=overlay, progress=progress, lift=lift, hold=hold)
         return result.table, result.boxes2d, None
     except GstlError as error:
         return None, None, str(error)
@@ -94,6 +106,8 @@ def run(args: argparse.Namespace) -> int:
     progress = sys.stderr.isatty() and not args.quiet
     if args.jobs < 1:
         raise GstlError(f"--jobs {args.jobs}: expected at least 1")
+    if args.hold < 0:
+        raise GstlError(f"--hold {args.hold}: expected a number of frames ≥ 0")
     if args.boxes:
         if not args.depth or len(args.depth) != 1:
             raise GstlError("--boxes needs exactly one --depth PATH")
@@ -123,8 +137,8 @@ def run(args: argparse.Namespace) -> int:
     names = [j[2] for j in jobs]
     if len(set(names)) != len(names):
         raise GstlError("two videos have the same name; their frame tables would collide")
-    calls = [(v, d, args.profile, args.camera, args.no_depth_2d, o, progress and not several)
-             for v, d, _, o in jobs]
+    calls = [(v, d, args.profile, args.camera, args.no_depth_2d, o, progress and not several,
+              args.lift, args.hold) for v, d, _, o in jobs]
     from gstl.parallel import run_all
 
     results = run_all(_one_call, calls, jobs=args.jobs, scheduler=args.scheduler)

@@ -19,11 +19,14 @@ ground-truth frame table (metres; x right, y away from the camera, z up, table s
 visible 2D boxes, and a JSON sidecar with fps, camera intrinsics and pose, and the script.
 
 Demos 1-3 follow approach A (spoon, fork, cup), 4-6 approach B (cup, plate, spoon); 'unset' is a
-short clip of the unset table without a hand. Rendering is deterministic.
+short clip of the unset table without a hand; 'occlusion' a hand carrying the spoon across the
+view in front of the cup (which nothing moves), to test lifting under occlusion. --pitch renders
+from another camera elevation, --noise scales the sensor noise. Rendering is deterministic.
 
 Example:
   gstl synth --demo all -o data/table_setting
   gstl synth --demo 2 --size 320x240 --depth-step 1 -o /tmp/small
+  gstl synth --demo occlusion --size 320x240 --depth-step 1 --pitch 35 --noise 2 -o /tmp/occ
 """
 
 
@@ -32,7 +35,8 @@ def register(subparsers) -> None:
         "synth", help="render synthetic RGB-D table-setting demonstrations",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     what = parser.add_mutually_exclusive_group(required=True)
-    what.add_argument("--demo", help="1-6, 'unset', or 'all' (the six demos and 'unset')")
+    what.add_argument("--demo", help="1-6, 'unset', 'occlusion', or 'all' (the six demos and "
+                                     "'unset')")
     what.add_argument("--script", help="a script JSON (the 'script' of a demo's sidecar)")
     parser.add_argument("-o", "--out-dir", required=True, help="output folder")
     parser.add_argument("--size", default="640x480", help="colour WIDTHxHEIGHT (640x480)")
@@ -42,6 +46,11 @@ def register(subparsers) -> None:
     parser.add_argument("--frames", type=int, help="render only the first N frames")
     parser.add_argument("--format", choices=("mp4", "avi"), default="mp4",
                         help="colour video container: mp4 (mp4v) or avi (MJPG)")
+    parser.add_argument("--pitch", type=float,
+                        help="camera elevation in degrees below the horizon, 5-85 (default: the "
+                             "bundled pose, about 45)")
+    parser.add_argument("--noise", type=float, default=1.0,
+                        help="factor on the sensor's colour and depth noise (1)")
     parser.set_defaults(func=run)
 
 
@@ -56,13 +65,17 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gstl.video.demos import N_DEMOS, demo_script, unset_script
+    from gstl.video.demos import N_DEMOS, demo_script, occlusion_script, unset_script
     from gstl.video.synth import Script, default_camera, write_demo
 
     width, height = _size(args.size)
     if args.depth_step < 1 or width % args.depth_step or height % args.depth_step:
         raise GstlError(f"--depth-step {args.depth_step}: must divide the width and height")
-    camera = default_camera(width, height)
+    if args.pitch is not None and not 5 <= args.pitch <= 85:
+        raise GstlError(f"--pitch {args.pitch:g}: expected degrees in 5-85")
+    if not 0 <= args.noise <= 20:
+        raise GstlError(f"--noise {args.noise:g}: expected a factor in 0-20")
+    camera = default_camera(width, height, args.pitch)
     if args.script:
         try:
             data = json.loads(Path(args.script).read_text())
@@ -75,10 +88,13 @@ def run(args: argparse.Namespace) -> int:
         scripts = [(demo_script(n), n) for n in range(1, N_DEMOS + 1)] + [(unset_script(), 0)]
     elif args.demo == "unset":
         scripts = [(unset_script(), 0)]
+    elif args.demo == "occlusion":
+        scripts = [(occlusion_script(camera), 8)]
     elif args.demo.isdigit() and 1 <= int(args.demo) <= N_DEMOS:
         scripts = [(demo_script(int(args.demo)), int(args.demo))]
     else:
-        raise GstlError(f"--demo {args.demo!r}: expected 1-{N_DEMOS}, 'unset' or 'all'")
+        raise GstlError(f"--demo {args.demo!r}: expected 1-{N_DEMOS}, 'unset', 'occlusion' or "
+                        "'all'")
     progress = sys.stderr.isatty() and not args.quiet
     out = Path(args.out_dir)
     for script, seed in scripts:
@@ -86,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
         if script.name == "unset" and frames is None:
             frames = 5
         meta = write_demo(script, out, camera, args.fps, seed, "." + args.format, frames,
-                          progress, args.depth_step)
+                          progress, args.depth_step, args.noise)
         log.info("%s: %d frames → %s", script.name, meta["frames"], out / meta["video"])
     with atomic_output(out / "camera.json") as handle:
         json.dump(camera.to_dict(), handle, indent=1)

@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from gstl.video.synth import Move, ObjectSpec, Script
+from gstl.video.camera import Camera
+from gstl.video.synth import TRAVEL_Z, Move, ObjectSpec, Script
 
 PLATE = ("cylinder", (0.13, 0.02))
 CUP = ("cylinder", (0.045, 0.10))
@@ -109,3 +110,37 @@ def unset_script() -> Script:
     """The unset table (demo 1's initial layout) without a hand: the planner's initial scene."""
     demo = demo_script(1)
     return Script("unset", demo.objects, (), 1.0, None, "")
+
+
+def occlusion_script(camera: Camera, colors: dict[str, tuple[int, int, int]] | None = None
+                     ) -> Script:
+    """A hand carries the spoon across the view in front of the cup, which stands behind the
+    plate and is never touched: between the camera and the cup for part of the carry.
+
+    The carry path (at the hand's travel height) is placed on the line of sight from
+    ``camera`` to the cup's centre, so the occlusion happens for any camera pose that sees the
+    table; ``colors`` replaces the palette by type (BGR).
+    """
+    palette = {**COLORS, **(colors or {})}
+    cup_x, cup_y = 0.0, 0.475
+    centre = np.array([cup_x, cup_y, CUP[1][1] / 2])
+    eye = np.asarray(camera.position, float)
+    height = TRAVEL_Z  # the spoon hangs from the hand's bottom: its top is there
+    s = (eye[2] - height) / (eye[2] - centre[2])
+    if not 0 < s < 1:
+        raise ValueError("the camera is not above the hand's travel height")
+    x, y = eye[:2] + s * (centre[:2] - eye[:2])
+
+    def spec(name: str, kind: tuple, px: float, py: float) -> ObjectSpec:
+        type_ = name.split("_")[0]
+        return ObjectSpec(name, type_, kind[0], kind[1], palette[type_],
+                          (round(px, 4), round(py, 4), 0.0))
+
+    objects = (spec("plate_1", PLATE, cup_x, cup_y - 0.175),
+               spec("cup_1", CUP, cup_x, cup_y),
+               spec("spoon_1", SPOON, x - 0.34, y))
+    move = Move("spoon_1", (round(x + 0.34, 4), round(y, 4)), None, 0.0, reach=0.6,
+                descend=0.3, grip=0.2, lift=0.3, carry=1.6, lower=0.3, release=0.2, rise=0.3,
+                back=0.5, relation="spoon passes in front of the cup")
+    rest = (round(x - 0.34, 4), round(y, 4), TRAVEL_Z)
+    return Script("occlusion", objects, (move,), round(move.end + 0.2, 3), rest, "")

@@ -1,9 +1,20 @@
 """Lifting image regions to metric 3D boxes with depth (Section 7.1.1's "masks applied to the
 depth image"): the mask's depth pixels, back-projected with the camera's intrinsics and pose into
 the table frame, give a box from robust percentiles per axis. Invalid (zero) depth is ignored.
+
+Two liftings. ``nearest`` (the original) keeps every mask pixel that agrees with its neighbours;
+a few pixels of an occluder inside the mask (colours bleed at the occluder's edge) then pull the
+box towards the camera. ``surface`` (the default) keeps the object's own surface: the mask's
+depths, sorted, split where consecutive depths are further apart than a gap, and the largest
+part — the dominant depth mode — is the object, or the part that agrees with the object's depth
+when it was last seen whole (a prior). The gap is the larger of ``jump`` and a multiple of the
+depth steps between neighbouring pixels inside the mask, measured in the frame itself, so it
+follows the sensor's noise and resolution instead of a constant tuned to one camera.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
@@ -57,6 +68,86 @@ def _lift(d: np.ndarray, mask: np.ndarray, ray: np.ndarray, origin: np.ndarray,
     return _percentile_box(points, *percentiles)
 
 
+GAP_STEPS = 8  # the gap, in median neighbour-to-neighbour depth steps of the mask
+
+
+@dataclass(frozen=True)
+class Lifted:
+    """A surface lifting: the box, its visible surface pixels, the mask pixels dropped for lying
+    nearer than the surface (an occluder's), the surface's depth range (metres along the
+    optical axis) and the gap that separated it."""
+
+    box: np.ndarray
+    surface: int
+    nearer: int
+    depth: tuple[float, float]
+    gap: float
+
+
+def surface_range(d: np.ndarray, valid: np.ndarray, jump: float,
+                  prior: tuple[float, float] | None = None) -> tuple[float, float, float]:
+    """``(low, high, gap)``: the depth interval of the object's surface among ``d[valid]``.
+
+    The gap is ``max(jump, GAP_STEPS × median |depth step|)`` over horizontally adjacent valid
+    pixels: on one surface neighbours differ by noise and slope only. Of the parts the gaps
+    separate, the one with most depths within ``prior`` (widened by the gap) wins, else the
+    largest; ties go to the farther part (an occluder is in front).
+    """
+    both = valid[:, 1:] & valid[:, :-1]
+    steps = np.abs(d[:, 1:] - d[:, :-1])[both]
+    gap = max(jump, GAP_STEPS * float(np.median(steps))) if len(steps) else jump
+    z = np.sort(d[valid])
+    cuts = np.flatnonzero(np.diff(z) > gap) + 1
+    starts = np.r_[0, cuts]
+    ends = np.r_[cuts, len(z)]
+    sizes = ends - starts
+    score = sizes
+    if prior is not None:
+        lo = np.searchsorted(z, prior[0] - gap, "left")
+        hi = np.searchsorted(z, prior[1] + gap, "right")
+        inside = np.clip(np.minimum(ends, hi) - np.maximum(starts, lo), 0, None)
+        if inside.any():
+            score = inside
+    best = len(score) - 1 - int(np.argmax(score[::-1]))  # the farthest of the best
+    return float(z[starts[best]]), float(z[ends[best] - 1]), gap
+
+
+def _lift_surface(d: np.ndarray, mask: np.ndarray, ray: np.ndarray, origin: np.ndarray,
+                  percentiles: tuple[float, float], jump: float,
+                  prior: tuple[float, float] | None) -> Lifted | None:
+    """The box of the mask's pixels on the object's surface (see :func:`surface_range`); the
+    neighbour rule of ``nearest`` first drops silhouette pixels that see past the object."""
+    valid = mask & (d > 0)
+    if np.count_nonzero(valid) < MIN_POINTS:
+        return None
+    low, high, gap = surface_range(d, valid, jump, prior)
+    on = valid & (d >= np.float32(low)) & (d <= np.float32(high))
+    nearer = int(np.count_nonzero(valid & (d < np.float32(low))))
+    if np.count_nonzero(on) < MIN_POINTS:
+        return None
+    keep = _agreeing(d, on, jump)
+    if np.count_nonzero(keep) < MIN_POINTS:
+        keep = on
+    points = ray * d
+    points += origin
+    points = np.take(points.reshape(3, -1), np.flatnonzero(keep), axis=1)
+    return Lifted(_percentile_box(points, *percentiles), int(np.count_nonzero(on)), nearer,
+                  (low, high), gap)
+
+
+def _agreeing(d: np.ndarray, valid: np.ndarray, jump: float) -> np.ndarray:
+    """Valid pixels within ``jump`` of every valid 8-neighbour."""
+    nearest = cv2.erode(np.where(valid, d, _INF), _KERNEL, borderType=cv2.BORDER_CONSTANT,
+                        borderValue=float("inf"))
+    farthest = cv2.dilate(np.where(valid, d, np.float32(0)), _KERNEL,
+                          borderType=cv2.BORDER_CONSTANT, borderValue=0.0)
+    nearest += jump
+    farthest -= jump
+    keep = (d <= nearest) & (d >= farthest)
+    keep &= valid
+    return keep
+
+
 def _grid(n: int, offset: int, scale: float, limit: int, step: int, size: int):
     """Colour pixel (clipped to the image) and depth pixel of detection pixels
     ``offset … offset + n - 1``."""
@@ -66,14 +157,16 @@ def _grid(n: int, offset: int, scale: float, limit: int, step: int, size: int):
 
 
 def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray, camera: Camera,
-              percentiles: tuple[float, float], jump: float = 0.012) -> np.ndarray | None:
+              percentiles: tuple[float, float], jump: float = 0.012,
+              lift: str = "nearest") -> np.ndarray | None:
     """3D box ``x0,x1,y0,y1,z0,z1`` of a mask at detection resolution (origin ``x, y``, ``scale``
     of the full image); None when it has too few valid depth pixels.
 
     A mask pixel on the silhouette may see the background behind the object or an occluder in
     front of it (colours bleed a pixel or two under compression); such a pixel differs from a
     neighbour in the mask by more than ``jump`` metres and is dropped, as is that neighbour
-    (pixels on one surface differ from their neighbours by a few millimetres).
+    (pixels on one surface differ from their neighbours by a few millimetres). ``lift`` is
+    ``nearest`` or ``surface`` (the module docstring).
     """
     h, w = mask.shape
     step = max(camera.width // depth.shape[1], 1)  # depth may be 1/step of the colour size
@@ -84,8 +177,11 @@ def lift_mask(mask: np.ndarray, x: int, y: int, scale: float, depth: np.ndarray,
     else:
         patch = depth[dv[:, None], du[None, :]]
     d = patch.astype(np.float32) * np.float32(camera.depth_scale)
-    return _lift(d, mask, rays(camera, cols[None, :], rows[:, None]), camera.C[:, None, None],
-                 percentiles, jump)
+    ray = rays(camera, cols[None, :], rows[:, None])
+    if lift == "surface":
+        lifted = _lift_surface(d, mask, ray, camera.C[:, None, None], percentiles, jump, None)
+        return None if lifted is None else lifted.box
+    return _lift(d, mask, ray, camera.C[:, None, None], percentiles, jump)
 
 
 class MaskLifter:
@@ -114,9 +210,21 @@ class MaskLifter:
         self._d = grid.astype(np.float32) * self._scale
 
     def __call__(self, mask: np.ndarray, x: int, y: int) -> np.ndarray | None:
+        """The ``nearest`` lifting."""
         h, w = mask.shape
         return _lift(self._d[y:y + h, x:x + w], mask, self._rays[:, y:y + h, x:x + w],
                      self._origin, self.percentiles, self.jump)
+
+    def surface(self, mask: np.ndarray, x: int, y: int,
+                prior: tuple[float, float] | None = None) -> Lifted | None:
+        """The ``surface`` lifting, ``prior`` the depth range when last seen whole."""
+        h, w = mask.shape
+        return _lift_surface(self._d[y:y + h, x:x + w], mask, self._rays[:, y:y + h, x:x + w],
+                             self._origin, self.percentiles, self.jump, prior)
+
+    def depth(self) -> np.ndarray:
+        """The current frame's depth (metres, 0 = none) at detection resolution."""
+        return self._d
 
 
 def lift_box(u0: int, v0: int, u1: int, v1: int, depth: np.ndarray, camera: Camera,

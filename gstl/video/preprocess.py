@@ -25,6 +25,7 @@ from gstl.video.lift import MaskLifter, lift_box, lift_mask, lift_mask_2d
 from gstl.video.profile import Profile
 
 BOX_COLUMNS = ("frame", "object", "type", "u0", "v0", "u1", "v1")
+LIFTS = ("surface", "nearest")
 
 
 @dataclass
@@ -140,6 +141,138 @@ class Amodal:
                     box[2 * a] = box[2 * a + 1] - usual[a]
 
 
+@dataclass
+class _View:
+    """A track's last confident view: frame, 3D box, surface depth range and gap, and its mask
+    at detection resolution (origin ``x, y``)."""
+
+    frame: int
+    box: np.ndarray
+    depth: tuple[float, float]
+    gap: float
+    x: int
+    y: int
+    mask: np.ndarray
+
+
+class Occlusion:
+    """Visible fractions, and boxes that do not shrink or vanish behind an occluder.
+
+    Something in front hides part of an object: pixels of the object's last confident mask that
+    now see a surface nearer than the object's (by more than the lifting's gap), and mask pixels
+    the lifting dropped for lying nearer than the surface. The visible fraction is the surface
+    pixels over those and the surface pixels together. A frame from ``confident`` up is a
+    confident view; below it, an axis of the box shorter than in the last confident view by more
+    than ``tolerance`` gets that view's extent back on the side that moved in (the hidden side,
+    wherever the occluder is in 3D). An object not found, or found without depth, while most of
+    its last mask is hidden by something nearer keeps its last box with visible 0 for at most
+    ``hold`` frames, then is lost. A confident view older than ``hold`` frames no longer counts,
+    nor one the object has moved from (:meth:`view_of`): a carried object is left to
+    :class:`Amodal`.
+    """
+
+    def __init__(self, hold: int = 10, confident: float = 0.9, tolerance: float = 0.01,
+                 hidden: float = 0.5, margin: int = 2,
+                 size: tuple[int, int] | None = None) -> None:
+        self.hold, self.confident, self.tolerance, self.hidden = hold, confident, tolerance, hidden
+        self.margin, self.size = margin, size
+        self.views: dict[str, _View] = {}
+        self.last: dict[str, tuple] = {}  # id → (frame, type, box, box2d, frames held, still)
+        self._still: set[str] = set()  # ids found this frame where their view was
+
+    def _fresh(self, obj: str, frame: int) -> _View | None:
+        view = self.views.get(obj)
+        return view if view is not None and frame - view.frame <= self.hold else None
+
+    def view_of(self, inst, frame: int) -> _View | None:
+        """The instance's last confident view if the object has not moved since: a recent view
+        whose 2D box (widened by ``margin`` pixels) holds the instance's. Only then does what
+        covers the view's pixels now hide the object; a moved object left them. Not at the
+        image's edge (``size``, detection pixels), which cuts a box that an occluder does not."""
+        view = self._fresh(inst.id, frame)
+        if view is None:
+            return None
+        h, w = view.mask.shape
+        m = self.margin
+        x0, y0, x1, y1 = inst.box
+        if self.size is not None and (min(x0, y0) < m or x1 > self.size[0] - m
+                                      or y1 > self.size[1] - m):
+            return None
+        if (x0 >= view.x - m and y0 >= view.y - m and x1 <= view.x + w + m
+                and y1 <= view.y + h + m):
+            return view
+        return None
+
+    def prior(self, inst, frame: int) -> tuple[float, float] | None:
+        """The depth range of the object's surface in its last confident view, if it has not
+        moved since (:meth:`view_of`)."""
+        view = self.view_of(inst, frame)
+        return None if view is None else view.depth
+
+    @staticmethod
+    def _hidden(d: np.ndarray, view: _View, inst=None) -> tuple[int, int]:
+        """Pixels of the view's mask (not in ``inst``'s mask) with depth, and those of them nearer
+        than the view's surface."""
+        h, w = view.mask.shape
+        window = d[view.y:view.y + h, view.x:view.x + w]
+        region = view.mask.copy()
+        if inst is not None:
+            x0, y0 = max(inst.x, view.x), max(inst.y, view.y)
+            x1, y1 = min(inst.x + inst.w, view.x + w), min(inst.y + inst.h, view.y + h)
+            if x0 < x1 and y0 < y1:
+                region[y0 - view.y:y1 - view.y, x0 - view.x:x1 - view.x] &= ~inst.mask[
+                    y0 - inst.y:y1 - inst.y, x0 - inst.x:x1 - inst.x]
+        seen = region & (window > 0)
+        near = seen & (window < np.float32(view.depth[0] - view.gap))
+        return int(np.count_nonzero(seen)), int(np.count_nonzero(near))
+
+    def complete(self, frame: int, instances: list, lifted: dict, d: np.ndarray
+                 ) -> tuple[dict[str, tuple[np.ndarray, float]], list[tuple]]:
+        """Boxes with visible fractions of the lifted instances (``lifted``: id → Lifted), and
+        held ``(id, type, box, box2d)`` of objects hidden in this frame. ``d``: the frame's depth
+        at detection resolution."""
+        out: dict[str, tuple[np.ndarray, float]] = {}
+        self._still = {inst.id for inst in instances if self.view_of(inst, frame) is not None}
+        for inst in instances:
+            got = lifted.get(inst.id)
+            if got is None:
+                continue
+            box = got.box.copy()
+            view = self.view_of(inst, frame)
+            covered = self._hidden(d, view, inst)[1] if view is not None else 0
+            visible = got.surface / (got.surface + got.nearer + covered)
+            if visible >= self.confident:
+                self.views[inst.id] = _View(frame, box.copy(), got.depth, got.gap, inst.x,
+                                            inst.y, inst.mask)
+            elif view is not None:
+                for a in range(3):
+                    want = view.box[2 * a + 1] - view.box[2 * a]
+                    if box[2 * a + 1] - box[2 * a] >= want - self.tolerance:
+                        continue
+                    if box[2 * a] - view.box[2 * a] >= view.box[2 * a + 1] - box[2 * a + 1]:
+                        box[2 * a] = box[2 * a + 1] - want  # the low side moved in
+                    else:
+                        box[2 * a + 1] = box[2 * a] + want
+            out[inst.id] = (box, visible)
+        held = []
+        for obj, (last, type_, box, box2d, n_held, still) in list(self.last.items()):
+            if obj in out or last != frame - 1 or not still:
+                continue
+            view = self._fresh(obj, frame)
+            if view is None or n_held >= self.hold:
+                continue
+            seen, near = self._hidden(d, view)
+            if seen and near >= self.hidden * seen:
+                held.append((obj, type_, box, box2d))
+                self.last[obj] = (frame, type_, box, box2d, n_held + 1, True)
+        return out, held
+
+    def shown(self, frame: int, obj: str, type_: str, box: np.ndarray, box2d: tuple) -> None:
+        """Record the box written for ``obj`` in ``frame`` (what a hidden object keeps, if it was
+        where its last confident view was)."""
+        self.last[obj] = (frame, type_, box.copy(), box2d, 0, obj in self._still)
+
+
 def _pairs(color: ColorSource, depth: DepthSource | None):
     """Colour and depth frame ``k`` together (one decoding thread for both: fewer threads
     competing for the GIL on a busy machine)."""
@@ -157,9 +290,18 @@ def _pairs(color: ColorSource, depth: DepthSource | None):
 def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str] | None,
                      profile: Profile, *, camera: Camera | None = None, two_d: bool = False,
                      overlay: str | os.PathLike[str] | None = None,
-                     progress: bool = False) -> Result:
+                     progress: bool = False, lift: str = "surface", hold: int = 10) -> Result:
     """Detect, track and lift every frame of ``video``. Without ``depth`` only ``two_d``
-    (x, z from the image) is possible."""
+    (x, z from the image) is possible.
+
+    ``lift``: ``surface`` lifts each object's own surface and keeps boxes through occlusion
+    (:class:`Occlusion`, at most ``hold`` frames fully hidden), with a visible fraction per
+    box; ``nearest`` is the original lifting (every mask pixel that agrees with its neighbours,
+    no visible fractions). See :mod:`gstl.video.lift`."""
+    if lift not in LIFTS:
+        raise GstlError(f"lift {lift!r}: expected one of {', '.join(LIFTS)}")
+    if hold < 0:
+        raise GstlError(f"hold {hold}: expected a number of frames ≥ 0")
     color = ColorSource(video)
     depth_source = None
     if depth is not None:
@@ -187,6 +329,8 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
     writer = VideoWriter(overlay, fps) if overlay else None
     frames = prefetch(_pairs(color, depth_source))
     amodal = Amodal(profile.delta)
+    surface = lift == "surface" and lifter is not None
+    occlusion = Occlusion(hold, tolerance=profile.delta, size=size)
     from tqdm import tqdm
 
     bar = tqdm(total=len(color), unit="frame", disable=not progress, desc=Path(video).name,
@@ -201,25 +345,45 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
             lifted = {}
             if lifter is not None:
                 lifter.frame(depth_image)
-            for inst in instances:
-                if lifter is not None:
-                    box = lifter(inst.mask, inst.x, inst.y)
-                else:
-                    box = lift_mask_2d(inst.mask, inst.x, inst.y, scale, cam, color.width,
-                                       color.height)
-                if box is not None:
-                    lifted[inst.id] = box
+            visible: dict[str, float] = {}
+            held: list[tuple] = []
+            if surface:
+                surfaces = {}
+                for inst in instances:
+                    got = lifter.surface(inst.mask, inst.x, inst.y, occlusion.prior(inst, k))
+                    if got is not None:
+                        surfaces[inst.id] = got
+                completed, held = occlusion.complete(k, instances, surfaces, lifter.depth())
+                lifted = {obj: box for obj, (box, _) in completed.items()}
+                visible = {obj: v for obj, (_, v) in completed.items()}
+            else:
+                for inst in instances:
+                    if lifter is not None:
+                        box = lifter(inst.mask, inst.x, inst.y)
+                    else:
+                        box = lift_mask_2d(inst.mask, inst.x, inst.y, scale, cam, color.width,
+                                           color.height)
+                    if box is not None:
+                        lifted[inst.id] = box
             if depth_image is not None:
                 amodal.complete(instances, lifted)
             for inst in instances:
                 box = lifted.get(inst.id)
                 if box is None:
                     continue
-                rows.append((k, inst.id, inst.type, *map(float, box)))
-                frame_boxes.append((k, inst.id, inst.type,
-                                    int(round(inst.x / scale)), int(round(inst.y / scale)),
-                                    int(round((inst.x + inst.w) / scale)),
-                                    int(round((inst.y + inst.h) / scale))))
+                box2d = (int(round(inst.x / scale)), int(round(inst.y / scale)),
+                         int(round((inst.x + inst.w) / scale)),
+                         int(round((inst.y + inst.h) / scale)))
+                if surface:
+                    rows.append((k, inst.id, inst.type, *map(float, box),
+                                 round(visible[inst.id], 3)))
+                    occlusion.shown(k, inst.id, inst.type, box, box2d)
+                else:
+                    rows.append((k, inst.id, inst.type, *map(float, box)))
+                frame_boxes.append((k, inst.id, inst.type, *box2d))
+            for obj, type_, box, box2d in held:
+                rows.append((k, obj, type_, *map(float, box), 0.0))
+                frame_boxes.append((k, obj, type_, *box2d))
             if len(rows) == n_rows:
                 raise GstlError("no object found in this frame (check the profile's HSV ranges "
                                 "and the depth)", file=str(video), frame=k)

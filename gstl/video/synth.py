@@ -407,9 +407,22 @@ def scene_background(camera: Camera) -> list[Solid]:
     ]
 
 
-def default_camera(width: int = 320, height: int = 240) -> Camera:
-    """In front of and above the table, looking down at its middle."""
-    return Camera.look_at(width, height, 60.0, (0.0, -0.30, 0.75), (0.0, 0.44, 0.0))
+_TARGET = (0.0, 0.44, 0.0)
+_POSITION = (0.0, -0.30, 0.75)
+
+
+def default_camera(width: int = 320, height: int = 240, pitch: float | None = None) -> Camera:
+    """In front of and above the table, looking down at its middle; ``pitch`` (degrees below
+    the horizon) moves it on the circle through the default pose (about 45°) around the same
+    point, so other views of the same scene can be rendered."""
+    if pitch is None:
+        return Camera.look_at(width, height, 60.0, _POSITION, _TARGET)
+    if not 5.0 <= pitch <= 85.0:
+        raise ValueError(f"camera pitch {pitch}° outside 5–85°")
+    distance = math.dist(_POSITION, _TARGET)
+    a = math.radians(pitch)
+    position = (0.0, _TARGET[1] - distance * math.cos(a), distance * math.sin(a))
+    return Camera.look_at(width, height, 60.0, position, _TARGET)
 
 
 @dataclass
@@ -422,11 +435,15 @@ class RenderedFrame:
 
 
 def render_script(script: Script, camera: Camera, fps: float, seed: int,
-                  n_frames: int | None = None, depth_step: int = 1) -> Iterator[RenderedFrame]:
-    """Frames 1… of a demonstration with ground truth (3D boxes in metres, visible 2D boxes)."""
+                  n_frames: int | None = None, depth_step: int = 1,
+                  noise: float = 1.0) -> Iterator[RenderedFrame]:
+    """Frames 1… of a demonstration with ground truth (3D boxes in metres, visible 2D boxes).
+    ``noise`` multiplies the sensor's colour and depth noise (1: the bundled demos')."""
     timeline = _Timeline(script)
     renderer = Renderer(camera, scene_background(camera))
     sensor = Sensor(seed)
+    sensor.color_sigma *= noise
+    sensor.depth_sigma *= noise
     total = n_frames if n_frames is not None else int(round(script.duration * fps))
     for index in range(total):
         t = index / fps
@@ -460,7 +477,7 @@ def render_script(script: Script, camera: Camera, fps: float, seed: int,
 
 def write_demo(script: Script, out_dir, camera: Camera, fps: float, seed: int,
                video_suffix: str = ".mp4", n_frames: int | None = None,
-               progress: bool = False, depth_step: int = 1) -> dict:
+               progress: bool = False, depth_step: int = 1, noise: float = 1.0) -> dict:
     """Render ``script`` into ``out_dir``: ``<name>.mp4`` (colour), ``<name>_depth.npz``,
     ``<name>_truth.csv`` (frame table, metres), ``<name>_truth2d.csv`` (visible 2D boxes and
     visible fraction) and ``<name>.json`` (fps, camera, script, files). Returns the JSON data."""
@@ -480,7 +497,8 @@ def write_demo(script: Script, out_dir, camera: Camera, fps: float, seed: int,
     total = n_frames if n_frames is not None else int(round(script.duration * fps))
     depth_frames, rows, rows2d = [], [], []
     with VideoWriter(out / f"{name}{video_suffix}", fps) as video:
-        for frame in tqdm(render_script(script, camera, fps, seed, total, depth_step),
+        for frame in tqdm(render_script(script, camera, fps, seed, total, depth_step,
+                                        noise),
                           total=total,
                           disable=not progress, desc=name, unit="frame", leave=False):
             video.write(frame.color)
@@ -495,7 +513,7 @@ def write_demo(script: Script, out_dir, camera: Camera, fps: float, seed: int,
         for frame_no, obj, u0, v0, u1, v1, visible in rows2d:
             writer.writerow((frame_no, obj, u0, v0, u1, v1, f"{visible:.3f}"))
     meta = {
-        "name": name, "fps": fps, "frames": total, "seed": seed,
+        "name": name, "fps": fps, "frames": total, "seed": seed, "noise": noise,
         "depth_size": [camera.width // depth_step, camera.height // depth_step],
         "video": f"{name}{video_suffix}", "depth": f"{name}_depth.npz",
         "truth": f"{name}_truth.csv", "truth2d": f"{name}_truth2d.csv",
