@@ -93,15 +93,23 @@ def surface_range(d: np.ndarray, valid: np.ndarray, jump: float,
     separate, the one with most depths within ``prior`` (widened by the gap) wins, else the
     largest; ties go to the farther part (an occluder is in front).
     """
+    z = np.sort(d[valid])
+    spacing = np.diff(z)
+    if not len(spacing) or spacing.max() <= jump:  # one part whatever the gap (≥ jump)
+        return float(z[0]), float(z[-1]), jump
     both = valid[:, 1:] & valid[:, :-1]
     steps = np.abs(d[:, 1:] - d[:, :-1])[both]
-    gap = max(jump, GAP_STEPS * float(np.median(steps))) if len(steps) else jump
-    z = np.sort(d[valid])
-    cuts = np.flatnonzero(np.diff(z) > gap) + 1
-    starts = np.r_[0, cuts]
-    ends = np.r_[cuts, len(z)]
-    sizes = ends - starts
-    score = sizes
+    gap = jump
+    if len(steps):
+        half = len(steps) // 2
+        gap = max(jump, GAP_STEPS * float(np.partition(steps, half)[half]))  # an upper median
+    jumps = spacing > gap
+    if not jumps.any():
+        return float(z[0]), float(z[-1]), gap
+    cuts = np.flatnonzero(jumps) + 1
+    starts = np.concatenate(([0], cuts))
+    ends = np.concatenate((cuts, [len(z)]))
+    score = ends - starts
     if prior is not None:
         lo = np.searchsorted(z, prior[0] - gap, "left")
         hi = np.searchsorted(z, prior[1] + gap, "right")
@@ -118,21 +126,23 @@ def _lift_surface(d: np.ndarray, mask: np.ndarray, ray: np.ndarray, origin: np.n
     """The box of the mask's pixels on the object's surface (see :func:`surface_range`); the
     neighbour rule of ``nearest`` first drops silhouette pixels that see past the object."""
     valid = mask & (d > 0)
-    if np.count_nonzero(valid) < MIN_POINTS:
+    n_valid = np.count_nonzero(valid)
+    if n_valid < MIN_POINTS:
         return None
     low, high, gap = surface_range(d, valid, jump, prior)
-    on = valid & (d >= np.float32(low)) & (d <= np.float32(high))
-    nearer = int(np.count_nonzero(valid & (d < np.float32(low))))
-    if np.count_nonzero(on) < MIN_POINTS:
+    on = valid & (d >= np.float32(low))
+    on &= d <= np.float32(high)
+    n_on = int(np.count_nonzero(on))
+    if n_on < MIN_POINTS:
         return None
+    nearer = int(np.count_nonzero(valid & (d < np.float32(low)))) if n_on < n_valid else 0
     keep = _agreeing(d, on, jump)
     if np.count_nonzero(keep) < MIN_POINTS:
         keep = on
     points = ray * d
     points += origin
     points = np.take(points.reshape(3, -1), np.flatnonzero(keep), axis=1)
-    return Lifted(_percentile_box(points, *percentiles), int(np.count_nonzero(on)), nearer,
-                  (low, high), gap)
+    return Lifted(_percentile_box(points, *percentiles), n_on, nearer, (low, high), gap)
 
 
 def _agreeing(d: np.ndarray, valid: np.ndarray, jump: float) -> np.ndarray:
