@@ -3,7 +3,9 @@
 Measures, in one run, frames per second of: a bare loop that only decodes and converts to HSV;
 the straightforward pipeline (for each colour: threshold, opening, closing, median filter,
 connected components) at full resolution and at the profile's detection resolution; the fast
-segmenter alone; and the whole of ``preprocess`` (decoding, segmenter, tracking, depth lifting).
+segmenter alone; and the whole of ``preprocess`` (decoding, segmenter, tracking, depth lifting)
+with the default ``surface`` lifting and with the original ``nearest`` lifting (the cost of
+lifting through occlusion: their ratio, also in CPU time, which a loaded machine disturbs less).
 Each repeat measures all of them one after the other, so the ratios (taken within a repeat) see
 the same machine load; the medians over repeats are printed. Checks that the fast segmenter's
 detections are identical to the straightforward pipeline's at the same resolution, and times
@@ -89,18 +91,25 @@ def main_bench() -> None:
         for image in ColorSource(video):
             segment(image)
 
-    def whole():
-        preprocess_video(video, depth, profile)
+    cpu_used: dict[str, list[float]] = {"surface": [], "nearest": []}
+
+    def whole(lift: str = "surface"):
+        def run():
+            start = time.process_time()
+            preprocess_video(video, depth, profile, lift=lift)
+            cpu_used[lift].append(time.process_time() - start)
+        return run
 
     measures = {
         "bare decode+HSV": (bare, n_all),
         "straightforward (full res)": (reference(full), n_ref),
         "straightforward (detect res)": (reference(profile), n_ref),
         "fast segmenter (decode incl.)": (fast, n_all),
-        "preprocess (all, with depth)": (whole, n_all),
+        "preprocess (all, with depth)": (whole(), n_all),
+        "preprocess --lift nearest": (whole("nearest"), n_all),
     }
     runs: dict[str, list[float]] = {name: [] for name in measures}
-    ratios: dict[str, list[float]] = {"full": [], "same": [], "bare": []}
+    ratios: dict[str, list[float]] = {"full": [], "same": [], "bare": [], "nearest": []}
     for _ in range(args.repeat):
         got = {name: fps(fn, n) for name, (fn, n) in measures.items()}
         for name, value in got.items():
@@ -109,6 +118,7 @@ def main_bench() -> None:
         ratios["full"].append(pre / got["straightforward (full res)"])
         ratios["same"].append(pre / got["straightforward (detect res)"])
         ratios["bare"].append(pre / got["bare decode+HSV"])
+        ratios["nearest"].append(pre / got["preprocess --lift nearest"])
     for name, values in runs.items():
         print(f"  {name:32s} {statistics.median(values):8.1f} fps  "
               f"({', '.join(f'{v:.0f}' for v in values)})")
@@ -120,6 +130,10 @@ def main_bench() -> None:
     print(f"preprocess / straightforward full res : {ratio('full')}x  (goal ≥ 4)")
     print(f"preprocess / straightforward same res : {ratio('same')}x")
     print(f"preprocess / bare loop                : {ratio('bare')}  (goal ≥ 0.25)")
+    print(f"surface / nearest lifting (fps)       : {ratio('nearest')}  (goal close to 1)")
+    cpu_ratio = [n / s for s, n in zip(cpu_used["surface"], cpu_used["nearest"], strict=True)]
+    print(f"surface / nearest lifting (CPU time)  : {statistics.median(cpu_ratio):.2f} "
+          f"({', '.join(f'{v:.2f}' for v in cpu_ratio)})")
     same, checked = True, 0
     for image in ColorSource(video):
         fast_keys = sorted((c.key(), c.mask.tobytes()) for c in segment(image))
