@@ -20,8 +20,10 @@ visible 2D boxes, and a JSON sidecar with fps, camera intrinsics and pose, and t
 
 Demos 1-3 follow approach A (spoon, fork, cup), 4-6 approach B (cup, plate, spoon); 'unset' is a
 short clip of the unset table without a hand; 'occlusion' a hand carrying the spoon across the
-view in front of the cup (which nothing moves), to test lifting under occlusion. --pitch renders
-from another camera elevation, --noise scales the sensor noise. Rendering is deterministic.
+view in front of the cup (which nothing moves), to test lifting under occlusion;
+'occlusion-full' the same with a grey book (no profile colour), which hides the cup wholly for a
+few frames. --pitch renders from another camera elevation, --noise scales the sensor noise.
+Rendering is deterministic.
 
 Example:
   gstl synth --demo all -o data/table_setting
@@ -35,8 +37,8 @@ def register(subparsers) -> None:
         "synth", help="render synthetic RGB-D table-setting demonstrations",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
     what = parser.add_mutually_exclusive_group(required=True)
-    what.add_argument("--demo", help="1-6, 'unset', 'occlusion', or 'all' (the six demos and "
-                                     "'unset')")
+    what.add_argument("--demo", help="1-6, 'unset', 'occlusion', 'occlusion-full', or 'all' "
+                                     "(the six demos and 'unset')")
     what.add_argument("--script", help="a script JSON (the 'script' of a demo's sidecar)")
     parser.add_argument("-o", "--out-dir", required=True, help="output folder")
     parser.add_argument("--size", default="640x480", help="colour WIDTHxHEIGHT (640x480)")
@@ -90,11 +92,13 @@ def run(args: argparse.Namespace) -> int:
         scripts = [(unset_script(), 0)]
     elif args.demo == "occlusion":
         scripts = [(occlusion_script(camera), 8)]
+    elif args.demo == "occlusion-full":
+        scripts = [(occlusion_script(camera, carried="book"), 9)]
     elif args.demo.isdigit() and 1 <= int(args.demo) <= N_DEMOS:
         scripts = [(demo_script(int(args.demo)), int(args.demo))]
     else:
-        raise GstlError(f"--demo {args.demo!r}: expected 1-{N_DEMOS}, 'unset', 'occlusion' or "
-                        "'all'")
+        raise GstlError(f"--demo {args.demo!r}: expected 1-{N_DEMOS}, 'unset', 'occlusion', "
+                        "'occlusion-full' or 'all'")
     progress = sys.stderr.isatty() and not args.quiet
     out = Path(args.out_dir)
     for script, seed in scripts:

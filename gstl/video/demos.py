@@ -112,16 +112,23 @@ def unset_script() -> Script:
     return Script("unset", demo.objects, (), 1.0, None, "")
 
 
-def occlusion_script(camera: Camera, colors: dict[str, tuple[int, int, int]] | None = None
-                     ) -> Script:
-    """A hand carries the spoon across the view in front of the cup, which stands behind the
-    plate and is never touched: between the camera and the cup for part of the carry.
+BOOK = ("box", (0.24, 0.18, 0.03))  # grey: no colour of the bundled profile
+
+
+def occlusion_script(camera: Camera, colors: dict[str, tuple[int, int, int]] | None = None,
+                     carried: str = "spoon") -> Script:
+    """A hand carries the spoon (``carried="book"``: a grey book, which nothing detects)
+    across the view in front of the cup, which stands behind the plate and is never touched:
+    between the camera and the cup for part of the carry. The spoon hides the cup in part, the
+    book wholly for a few frames.
 
     The carry path (at the hand's travel height) is placed on the line of sight from
     ``camera`` to the cup's centre, so the occlusion happens for any camera pose that sees the
     table; ``colors`` replaces the palette by type (BGR).
     """
-    palette = {**COLORS, **(colors or {})}
+    if carried not in ("spoon", "book"):
+        raise ValueError(f"carried {carried!r}: expected 'spoon' or 'book'")
+    palette = {**COLORS, "book": (95, 90, 90), **(colors or {})}
     cup_x, cup_y = 0.0, 0.475
     centre = np.array([cup_x, cup_y, CUP[1][1] / 2])
     eye = np.asarray(camera.position, float)
@@ -136,11 +143,13 @@ def occlusion_script(camera: Camera, colors: dict[str, tuple[int, int, int]] | N
         return ObjectSpec(name, type_, kind[0], kind[1], palette[type_],
                           (round(px, 4), round(py, 4), 0.0))
 
-    objects = (spec("plate_1", PLATE, cup_x, cup_y - 0.175),
+    gap = 0.025  # between the cup and the plate, as in the bundled demos (below ε)
+    objects = (spec("plate_1", PLATE, cup_x, cup_y - CUP[1][0] - PLATE[1][0] - gap),
                spec("cup_1", CUP, cup_x, cup_y),
-               spec("spoon_1", SPOON, x - 0.34, y))
-    move = Move("spoon_1", (round(x + 0.34, 4), round(y, 4)), None, 0.0, reach=0.6,
+               spec(f"{carried}_1", SPOON if carried == "spoon" else BOOK, x - 0.34, y))
+    move = Move(f"{carried}_1", (round(x + 0.34, 4), round(y, 4)), None, 0.0, reach=0.6,
                 descend=0.3, grip=0.2, lift=0.3, carry=1.6, lower=0.3, release=0.2, rise=0.3,
-                back=0.5, relation="spoon passes in front of the cup")
+                back=0.5, relation=f"{carried} passes in front of the cup")
     rest = (round(x - 0.34, 4), round(y, 4), TRAVEL_Z)
-    return Script("occlusion", objects, (move,), round(move.end + 0.2, 3), rest, "")
+    name = "occlusion" if carried == "spoon" else "occlusion_full"
+    return Script(name, objects, (move,), round(move.end + 0.2, 3), rest, "")

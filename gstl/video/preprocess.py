@@ -161,28 +161,29 @@ class Occlusion:
     Something in front hides part of an object: pixels of the object's last confident mask that
     now see a surface nearer than the object's (by more than the lifting's gap), and mask pixels
     the lifting dropped for lying nearer than the surface. The visible fraction is the surface
-    pixels over those and the surface pixels together. A frame from ``confident`` up is a
-    confident view; below it, an axis of the box shorter than in the last confident view by more
-    than ``tolerance`` gets that view's extent back on the side that moved in (the hidden side,
-    wherever the occluder is in 3D). An object not found, or found without depth, while most of
-    its last mask is hidden by something nearer keeps its last box with visible 0 for at most
-    ``hold`` frames, then is lost. A confident view older than ``hold`` frames no longer counts,
-    nor one the object has moved from (:meth:`view_of`): a carried object is left to
-    :class:`Amodal`.
+    pixels over those and the surface pixels together. An axis of the box shorter than in the
+    last confident view by more than ``tolerance`` gets that view's extent back on the side that
+    moved in (the hidden side, wherever the occluder is in 3D): a still object does not shrink.
+    A frame seen from ``confident`` up with no axis shortened is a confident view. An object not
+    found, or found without depth, while most of its last mask is hidden by something nearer
+    keeps its last box with visible 0 for at most ``hold`` frames, then is lost. A confident view
+    older than ``recent`` frames (the tracker's memory) no longer counts, nor one the object has
+    moved from
+    (:meth:`view_of`): a carried object is left to :class:`Amodal`.
     """
 
     def __init__(self, hold: int = 10, confident: float = 0.9, tolerance: float = 0.01,
                  hidden: float = 0.5, margin: int = 2,
-                 size: tuple[int, int] | None = None) -> None:
+                 size: tuple[int, int] | None = None, recent: int = 15) -> None:
         self.hold, self.confident, self.tolerance, self.hidden = hold, confident, tolerance, hidden
-        self.margin, self.size = margin, size
+        self.margin, self.size, self.recent = margin, size, recent
         self.views: dict[str, _View] = {}
         self.last: dict[str, tuple] = {}  # id → (frame, type, box, box2d, frames held, still)
         self._still: set[str] = set()  # ids found this frame where their view was
 
     def _fresh(self, obj: str, frame: int) -> _View | None:
         view = self.views.get(obj)
-        return view if view is not None and frame - view.frame <= self.hold else None
+        return view if view is not None and frame - view.frame <= self.recent else None
 
     def view_of(self, inst, frame: int) -> _View | None:
         """The instance's last confident view if the object has not moved since: a recent view
@@ -241,18 +242,18 @@ class Occlusion:
             view = self.view_of(inst, frame)
             covered = self._hidden(d, view, inst)[1] if view is not None else 0
             visible = got.surface / (got.surface + got.nearer + covered)
-            if visible >= self.confident:
+            short = [] if view is None else [
+                a for a in range(3) if box[2 * a + 1] - box[2 * a]
+                < view.box[2 * a + 1] - view.box[2 * a] - self.tolerance]
+            if visible >= self.confident and not short:
                 self.views[inst.id] = _View(frame, box.copy(), got.depth, got.gap, inst.x,
                                             inst.y, inst.mask)
-            elif view is not None:
-                for a in range(3):
-                    want = view.box[2 * a + 1] - view.box[2 * a]
-                    if box[2 * a + 1] - box[2 * a] >= want - self.tolerance:
-                        continue
-                    if box[2 * a] - view.box[2 * a] >= view.box[2 * a + 1] - box[2 * a + 1]:
-                        box[2 * a] = box[2 * a + 1] - want  # the low side moved in
-                    else:
-                        box[2 * a + 1] = box[2 * a] + want
+            for a in short:  # a still object does not shrink: the rest is hidden
+                want = view.box[2 * a + 1] - view.box[2 * a]
+                if box[2 * a] - view.box[2 * a] >= view.box[2 * a + 1] - box[2 * a + 1]:
+                    box[2 * a] = box[2 * a + 1] - want  # the low side moved in
+                else:
+                    box[2 * a + 1] = box[2 * a] + want
             out[inst.id] = (box, visible)
         held = []
         for obj, (last, type_, box, box2d, n_held, still) in list(self.last.items()):
@@ -330,7 +331,7 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
     frames = prefetch(_pairs(color, depth_source))
     amodal = Amodal(profile.delta)
     surface = lift == "surface" and lifter is not None
-    occlusion = Occlusion(hold, tolerance=profile.delta, size=size)
+    occlusion = Occlusion(hold, tolerance=profile.delta, size=size, recent=profile.max_gap)
     from tqdm import tqdm
 
     bar = tqdm(total=len(color), unit="frame", disable=not progress, desc=Path(video).name,
