@@ -85,6 +85,11 @@ def test_mask_lifter_is_lift_mask(depth, data, frame, factor):
     fast = lifter(mask, x, y)
     one = lift_mask(mask, x, y, scale, image, CAMERA, (0.5, 99.5), 0.012)
     reference = _reference_lift(mask, x, y, scale, image, CAMERA, (0.5, 99.5), 0.012)
+    surface = lifter.surface(mask, x, y)
+    one_surface = lift_mask(mask, x, y, scale, image, CAMERA, (0.5, 99.5), 0.012, "surface")
+    assert (surface is None) == (one_surface is None)
+    if surface is not None:
+        assert np.array_equal(surface.box, one_surface)
     if reference is None:
         assert fast is None and one is None
         return

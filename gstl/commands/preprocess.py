@@ -112,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
         if not args.depth or len(args.depth) != 1:
             raise GstlError("--boxes needs exactly one --depth PATH")
         result = preprocess_boxes(args.boxes, args.depth[0], profile, camera,
-                                  args.videos[0] if args.videos else None)
+                                  args.videos[0] if args.videos else None, args.lift)
         write_frame_table(result.table, args.output)
         return 0
     if not args.videos:

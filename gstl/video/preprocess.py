@@ -444,8 +444,12 @@ def read_boxes(path: str | os.PathLike[str]) -> dict[int, list[tuple]]:
 
 def preprocess_boxes(boxes: str | os.PathLike[str], depth: str | os.PathLike[str],
                      profile: Profile, camera: Camera | None = None,
-                     video: str | os.PathLike[str] | None = None) -> Result:
-    """Lift another detector's boxes (or masks) with the depth frames."""
+                     video: str | os.PathLike[str] | None = None,
+                     lift: str = "surface") -> Result:
+    """Lift another detector's boxes (or masks) with the depth frames; masks with ``lift``
+    (each frame on its own: no visible fractions, no boxes kept through occlusion)."""
+    if lift not in LIFTS:
+        raise GstlError(f"lift {lift!r}: expected one of {', '.join(LIFTS)}")
     per_frame = read_boxes(boxes)
     depth_source = DepthSource(depth)
     cam = resolve_camera(video or boxes, profile, camera, depth_source.width, depth_source.height)
@@ -470,7 +474,7 @@ def preprocess_boxes(boxes: str | os.PathLike[str], depth: str | os.PathLike[str
                                     file=mask_file, frame=k)
                 sub = mask[int(v0):int(v1), int(u0):int(u1)] > 0
                 box = lift_mask(sub, int(u0), int(v0), 1.0, depth_image, cam,
-                                profile.depth_percentiles, profile.depth_jump)
+                                profile.depth_percentiles, profile.depth_jump, lift)
             else:
                 box = lift_box(u0, v0, u1, v1, depth_image, cam, profile.depth_percentiles,
                                profile.delta, profile.max_object_depth)
