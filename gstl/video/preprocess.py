@@ -162,8 +162,8 @@ class Occlusion:
     now see a surface nearer than the object's (by more than the lifting's gap), and mask pixels
     the lifting dropped for lying nearer than the surface. The visible fraction is the surface
     pixels over those and the surface pixels together. An axis of the box shorter than in the
-    last confident view by more than ``tolerance`` gets that view's extent back on the side that
-    moved in (the hidden side, wherever the occluder is in 3D): a still object does not shrink.
+    last confident view by more than ``tolerance`` gets that view's extent back on each side that
+    moved in (the hidden sides, wherever the occluder is in 3D): a still object does not shrink.
     A frame seen from ``confident`` up with no axis shortened is a confident view. An object not
     found, or found without depth, while most of its last mask is hidden by something nearer
     keeps its last box with visible 0 for at most ``hold`` frames, then is lost. A confident view
@@ -249,11 +249,8 @@ class Occlusion:
                 self.views[inst.id] = _View(frame, box.copy(), got.depth, got.gap, inst.x,
                                             inst.y, inst.mask)
             for a in short:  # a still object does not shrink: the rest is hidden
-                want = view.box[2 * a + 1] - view.box[2 * a]
-                if box[2 * a] - view.box[2 * a] >= view.box[2 * a + 1] - box[2 * a + 1]:
-                    box[2 * a] = box[2 * a + 1] - want  # the low side moved in
-                else:
-                    box[2 * a + 1] = box[2 * a] + want
+                box[2 * a] = min(box[2 * a], view.box[2 * a])
+                box[2 * a + 1] = max(box[2 * a + 1], view.box[2 * a + 1])
             out[inst.id] = (box, visible)
         held = []
         for obj, (last, type_, box, box2d, n_held, still) in list(self.last.items()):
