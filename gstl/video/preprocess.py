@@ -161,12 +161,13 @@ class Occlusion:
     Something in front hides part of an object: pixels of the object's last confident mask that
     now see a surface nearer than the object's (by more than the lifting's gap), and mask pixels
     the lifting dropped for lying nearer than the surface. The visible fraction is the surface
-    pixels over those and the surface pixels together. An axis of the box shorter than in the
-    last confident view by more than ``tolerance`` gets that view's extent back on each side that
-    moved in (the hidden sides, wherever the occluder is in 3D): a still object does not shrink.
-    A frame seen from ``confident`` up with no axis shortened is a confident view. An object not
-    found, or found without depth, while most of its last mask is hidden by something nearer
-    keeps its last box with visible 0 for at most ``hold`` frames, then is lost. A confident view
+    pixels over those and the surface pixels together. A frame seen from ``confident`` up with no
+    axis shorter than in the last confident view by more than ``tolerance`` is a confident view;
+    in any other frame of a still object, every side of its box that moved in gets the view's
+    back (the hidden sides, wherever the occluder is in 3D): a still object does not shrink.
+    An object not found, or found without depth, while most of its last mask is hidden by
+    something nearer keeps its last box with visible 0 for at most ``hold`` frames, then is
+    lost. A confident view
     older than ``recent`` frames (the tracker's memory) no longer counts, nor one the object has
     moved from
     (:meth:`view_of`): a carried object is left to :class:`Amodal`.
@@ -248,9 +249,9 @@ class Occlusion:
             if visible >= self.confident and not short:
                 self.views[inst.id] = _View(frame, box.copy(), got.depth, got.gap, inst.x,
                                             inst.y, inst.mask)
-            for a in short:  # a still object does not shrink: the rest is hidden
-                box[2 * a] = min(box[2 * a], view.box[2 * a])
-                box[2 * a + 1] = max(box[2 * a + 1], view.box[2 * a + 1])
+            elif view is not None:  # a still object does not shrink: the rest is hidden
+                np.minimum(box[::2], view.box[::2], out=box[::2])
+                np.maximum(box[1::2], view.box[1::2], out=box[1::2])
             out[inst.id] = (box, visible)
         held = []
         for obj, (last, type_, box, box2d, n_held, still) in list(self.last.items()):
