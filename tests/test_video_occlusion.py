@@ -135,16 +135,19 @@ def test_hold_is_bounded(full, tmp_path, hold):
     assert set(range(1, FRAMES + 1)) - set(gone) <= present
 
 
-@pytest.mark.parametrize("pitch, noise, palette", [
-    (30.0, 1.0, False), (60.0, 2.0, False), (40.0, 0.5, True)])
-def test_other_cameras_noise_and_colours(tmp_path, pitch, noise, palette):
+@pytest.mark.parametrize("pitch, noise, carried, palette", [
+    (30.0, 1.0, "spoon", False), (60.0, 2.0, "spoon", False), (40.0, 0.5, "spoon", True),
+    (25.0, 4.0, "book", False), (65.0, 2.0, "book", True)])
+def test_other_cameras_noise_and_colours(tmp_path, pitch, noise, carried, palette):
     """Another camera elevation, sensor noise and palette (with its own profile): the rule
-    is not tuned to the bundled view."""
+    is not tuned to the bundled view. (From about 75° the camera sees little but the cup's top,
+    a limit of lifting any view, occluded or not.)"""
     profile = PROFILE
+    name = "occlusion" if carried == "spoon" else "occlusion_full"
     extra = ["--pitch", str(pitch), "--noise", str(noise)]
     if palette:
         colors = {"cup": (40, 190, 210), "plate": (180, 170, 40), "spoon": (60, 180, 60)}
-        script = occlusion_script(default_camera(320, 240, pitch), colors)
+        script = occlusion_script(default_camera(320, 240, pitch), colors, carried)
         (tmp_path / "script.json").write_text(json.dumps(script.to_dict()))
         extra += ["--script", str(tmp_path / "script.json")]
         data = json.loads(PROFILE.read_text())
@@ -154,14 +157,12 @@ def test_other_cameras_noise_and_colours(tmp_path, pitch, noise, palette):
         profile = tmp_path / "profile.json"
         profile.write_text(json.dumps(data))
     else:
-        extra += ["--demo", "occlusion"]
+        extra += ["--demo", "occlusion" if carried == "spoon" else "occlusion-full"]
     clip = _render(tmp_path / "clip", *extra)
-    if palette:  # the script's name is the clip's
-        assert (clip / "occlusion.mp4").exists()
-    assert _hidden_frames(clip, "cup_1", 0.5), "the hand must hide most of the cup"
-    truth = read_frame_table(clip / "occlusion_truth.csv")
+    assert _hidden_frames(clip, "cup_1", 0.5, name), "the hand must hide most of the cup"
+    truth = read_frame_table(clip / f"{name}_truth.csv")
     table = _preprocess(clip, profile, tmp_path / "surface.csv", "--camera",
-                        str(clip / "camera.json"))
+                        str(clip / "camera.json"), name=name)
     for obj in STILL:
         errors = _centre_errors(table, truth, obj)
         assert np.all(errors < TOLERANCE), (obj, np.flatnonzero(errors >= TOLERANCE) + 1)
