@@ -165,6 +165,8 @@ class Occlusion:
     axis shorter than in the last confident view by more than ``tolerance`` is a confident view;
     in any other frame of a still object, every side of its box that moved in gets the view's
     back (the hidden sides, wherever the occluder is in 3D): a still object does not shrink.
+    Still means: its 2D box lies in the view's (:meth:`view_of`) and no side of its 3D box lies
+    outside the view's by more than ``tolerance``.
     An object not found, or found without depth, while most of its last mask is hidden by
     something nearer keeps its last box with visible 0 for at most ``hold`` frames, then is
     lost. A confident view
@@ -234,13 +236,20 @@ class Occlusion:
         held ``(id, type, box, box2d)`` of objects hidden in this frame. ``d``: the frame's depth
         at detection resolution."""
         out: dict[str, tuple[np.ndarray, float]] = {}
-        self._still = {inst.id for inst in instances if self.view_of(inst, frame) is not None}
+        self._still = set()
         for inst in instances:
+            view = self.view_of(inst, frame)
             got = lifted.get(inst.id)
             if got is None:
+                if view is not None:
+                    self._still.add(inst.id)
                 continue
             box = got.box.copy()
-            view = self.view_of(inst, frame)
+            if view is not None and (np.any(box[::2] < view.box[::2] - self.tolerance)
+                                     or np.any(box[1::2] > view.box[1::2] + self.tolerance)):
+                view = None  # a side moved out: the object moves (a hidden one only shrinks)
+            if view is not None:
+                self._still.add(inst.id)
             covered = self._hidden(d, view, inst)[1] if view is not None else 0
             visible = got.surface / (got.surface + got.nearer + covered)
             short = [] if view is None else [
