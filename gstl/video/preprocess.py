@@ -159,8 +159,9 @@ class Occlusion:
     """Visible fractions, and boxes that do not shrink or vanish behind an occluder.
 
     Something in front hides part of an object: pixels of the object's last confident mask that
-    now see a surface nearer than the object's (by more than the lifting's gap), and mask pixels
-    the lifting dropped for lying nearer than the surface. The visible fraction is the surface
+    now see a surface nearer than the object's (by more than the lifting's gap) or belong to
+    another instance's mask (the hand's), and mask pixels the lifting dropped for lying nearer
+    than the surface. The visible fraction is the surface
     pixels over those and the surface pixels together. A frame seen from ``confident`` up with no
     axis shorter than in the last confident view by more than ``tolerance`` is a confident view;
     in any other frame of a still object, every side of its box that moved in gets the view's
@@ -214,11 +215,14 @@ class Occlusion:
         return None if view is None else view.depth
 
     @staticmethod
-    def _hidden(d: np.ndarray, view: _View, inst=None) -> tuple[int, int]:
-        """Pixels of the view's mask (not in ``inst``'s mask) with depth, and those of them nearer
-        than the view's surface."""
+    def _hidden(d: np.ndarray, labels: np.ndarray, view: _View, own: int = -1,
+                inst=None) -> tuple[int, int]:
+        """Pixels of the view's mask (less ``inst``'s mask) that show something, and those of
+        them hidden: nearer than the view's surface, or in another instance's mask (``labels``:
+        instance index per pixel, -1 for none; ``own`` the object's index)."""
         h, w = view.mask.shape
         window = d[view.y:view.y + h, view.x:view.x + w]
+        others = labels[view.y:view.y + h, view.x:view.x + w]
         region = view.mask.copy()
         if inst is not None:
             x0, y0 = max(inst.x, view.x), max(inst.y, view.y)
@@ -226,9 +230,10 @@ class Occlusion:
             if x0 < x1 and y0 < y1:
                 region[y0 - view.y:y1 - view.y, x0 - view.x:x1 - view.x] &= ~inst.mask[
                     y0 - inst.y:y1 - inst.y, x0 - inst.x:x1 - inst.x]
-        seen = region & (window > 0)
-        near = seen & (window < np.float32(view.depth[0] - view.gap))
-        return int(np.count_nonzero(seen)), int(np.count_nonzero(near))
+        other = (others >= 0) & (others != own)
+        shown = region & ((window > 0) | other)
+        hidden = shown & ((window < np.float32(view.depth[0] - view.gap)) | other)
+        return int(np.count_nonzero(shown)), int(np.count_nonzero(hidden))
 
     def complete(self, frame: int, instances: list, lifted: dict, d: np.ndarray
                  ) -> tuple[dict[str, tuple[np.ndarray, float]], list[tuple]]:
@@ -237,7 +242,10 @@ class Occlusion:
         at detection resolution."""
         out: dict[str, tuple[np.ndarray, float]] = {}
         self._still = set()
-        for inst in instances:
+        labels = np.full(d.shape, -1, np.int16)
+        for index, inst in enumerate(instances):
+            labels[inst.y:inst.y + inst.h, inst.x:inst.x + inst.w][inst.mask] = index
+        for index, inst in enumerate(instances):
             view = self.view_of(inst, frame)
             got = lifted.get(inst.id)
             if got is None:
@@ -250,7 +258,7 @@ class Occlusion:
                 view = None  # a side moved out: the object moves (a hidden one only shrinks)
             if view is not None:
                 self._still.add(inst.id)
-            covered = self._hidden(d, view, inst)[1] if view is not None else 0
+            covered = self._hidden(d, labels, view, index, inst)[1] if view is not None else 0
             visible = got.surface / (got.surface + got.nearer + covered)
             short = [] if view is None else [
                 a for a in range(3) if box[2 * a + 1] - box[2 * a]
@@ -269,7 +277,7 @@ class Occlusion:
             view = self._fresh(obj, frame)
             if view is None or n_held >= self.hold:
                 continue
-            seen, near = self._hidden(d, view)
+            seen, near = self._hidden(d, labels, view)
             if seen and near >= self.hidden * seen:
                 held.append((obj, type_, box, box2d))
                 self.last[obj] = (frame, type_, box, box2d, n_held + 1, True)
