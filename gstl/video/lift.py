@@ -93,10 +93,16 @@ def surface_range(d: np.ndarray, valid: np.ndarray, jump: float,
     separate, the one with most depths within ``prior`` (widened by the gap) wins, else the
     largest; ties go to the farther part (an occluder is in front).
     """
+    return _surface_range(d, valid, jump, prior)[:3]
+
+
+def _surface_range(d: np.ndarray, valid: np.ndarray, jump: float,
+                   prior: tuple[float, float] | None) -> tuple[float, float, float, bool]:
+    """:func:`surface_range` and whether the surface is every valid depth."""
     z = np.sort(d[valid])
     spacing = np.diff(z)
     if not len(spacing) or spacing.max() <= jump:  # one part whatever the gap (≥ jump)
-        return float(z[0]), float(z[-1]), jump
+        return float(z[0]), float(z[-1]), jump, True
     both = valid[:, 1:] & valid[:, :-1]
     steps = np.abs(d[:, 1:] - d[:, :-1])[both]
     gap = jump
@@ -105,7 +111,7 @@ def surface_range(d: np.ndarray, valid: np.ndarray, jump: float,
         gap = max(jump, GAP_STEPS * float(np.partition(steps, half)[half]))  # an upper median
     jumps = spacing > gap
     if not jumps.any():
-        return float(z[0]), float(z[-1]), gap
+        return float(z[0]), float(z[-1]), gap, True
     cuts = np.flatnonzero(jumps) + 1
     starts = np.concatenate(([0], cuts))
     ends = np.concatenate((cuts, [len(z)]))
@@ -117,31 +123,34 @@ def surface_range(d: np.ndarray, valid: np.ndarray, jump: float,
         if inside.any():
             score = inside
     best = len(score) - 1 - int(np.argmax(score[::-1]))  # the farthest of the best
-    return float(z[starts[best]]), float(z[ends[best] - 1]), gap
+    return float(z[starts[best]]), float(z[ends[best] - 1]), gap, False
 
 
 def _lift_surface(d: np.ndarray, mask: np.ndarray, ray: np.ndarray, origin: np.ndarray,
                   percentiles: tuple[float, float], jump: float,
                   prior: tuple[float, float] | None) -> Lifted | None:
-    """The box of the mask's pixels on the object's surface (see :func:`surface_range`); the
-    neighbour rule of ``nearest`` first drops silhouette pixels that see past the object."""
+    """The box of the mask's pixels on the object's surface (see :func:`surface_range`), after
+    the neighbour rule of ``nearest`` drops silhouette pixels that see past the object (so that
+    the surface is mostly one part, found without splitting)."""
     valid = mask & (d > 0)
-    n_valid = np.count_nonzero(valid)
-    if n_valid < MIN_POINTS:
+    if np.count_nonzero(valid) < MIN_POINTS:
         return None
-    low, high, gap = surface_range(d, valid, jump, prior)
-    on = valid & (d >= np.float32(low))
-    on &= d <= np.float32(high)
-    n_on = int(np.count_nonzero(on))
-    if n_on < MIN_POINTS:
-        return None
-    nearer = int(np.count_nonzero(valid & (d < np.float32(low)))) if n_on < n_valid else 0
-    keep = _agreeing(d, on, jump)
-    if np.count_nonzero(keep) < MIN_POINTS:
-        keep = on
+    agree = _agreeing(d, valid, jump)
+    n_agree = int(np.count_nonzero(agree))
+    if n_agree < MIN_POINTS:
+        agree, n_agree = valid, int(np.count_nonzero(valid))
+    low, high, gap, whole = _surface_range(d, agree, jump, prior)
+    on, n_on = agree, n_agree
+    if not whole:
+        on = agree & (d >= np.float32(low))
+        on &= d <= np.float32(high)
+        n_on = int(np.count_nonzero(on))
+        if n_on < MIN_POINTS:
+            return None
+    nearer = int(np.count_nonzero(valid & (d < np.float32(low) - np.float32(gap))))
     points = ray * d
     points += origin
-    points = np.take(points.reshape(3, -1), np.flatnonzero(keep), axis=1)
+    points = np.take(points.reshape(3, -1), np.flatnonzero(on), axis=1)
     return Lifted(_percentile_box(points, *percentiles), n_on, nearer, (low, high), gap)
 
 
