@@ -225,6 +225,18 @@ def test_occluder_pixels_do_not_change_the_surface(seed, n_near, distance, noise
     assert (low, high) == (float(kept.min()), float(kept.max()))
 
 
+def test_the_prior_picks_the_object_behind_a_larger_occluder():
+    """More occluder pixels than object pixels: the largest part is the occluder's, but the
+    depth of the object's last confident view picks the object."""
+    d = np.full((10, 10), 0.62, np.float32)
+    d[:, 7:] = np.linspace(1.00, 1.02, 10, dtype=np.float32)[:, None]
+    valid = np.ones(d.shape, bool)
+    assert surface_range(d, valid, 0.012)[:2] == pytest.approx((0.62, 0.62))
+    low, high, _ = surface_range(d, valid, 0.012, prior=(0.99, 1.03))
+    assert (low, high) == pytest.approx((1.0, 1.02))
+    assert surface_range(d, valid, 0.012, prior=(2.0, 2.1))[:2] == pytest.approx((0.62, 0.62))
+
+
 # --- the frame table's visible column -----------------------------------------------------------
 
 def test_visible_column_round_trip_and_old_tables(tmp_path):

@@ -4,12 +4,14 @@ the table frame, give a box from robust percentiles per axis. Invalid (zero) dep
 
 Two liftings. ``nearest`` (the original) keeps every mask pixel that agrees with its neighbours;
 a few pixels of an occluder inside the mask (colours bleed at the occluder's edge) then pull the
-box towards the camera. ``surface`` (the default) keeps the object's own surface: the mask's
-depths, sorted, split where consecutive depths are further apart than a gap, and the largest
-part — the dominant depth mode — is the object, or the part that agrees with the object's depth
-when it was last seen whole (a prior). The gap is the larger of ``jump`` and a multiple of the
-depth steps between neighbouring pixels inside the mask, measured in the frame itself, so it
-follows the sensor's noise and resolution instead of a constant tuned to one camera.
+box towards the camera. ``surface`` (the default) keeps the object's own surface: of the pixels
+the neighbour rule keeps, the depths, sorted, are split where consecutive depths are further
+apart than a gap, and the largest part — the dominant depth mode — is the object, or the part
+that agrees with the object's depth when it was last seen whole (a prior). The gap is the larger
+of ``jump`` and a multiple of the depth steps between neighbouring pixels inside the mask,
+measured in the frame itself, so it follows the sensor's noise and resolution instead of a
+constant tuned to one camera. Where no two sorted depths are more than ``jump`` apart there is
+one part whatever the gap, and ``surface`` keeps what ``nearest`` keeps.
 """
 
 from __future__ import annotations
@@ -73,9 +75,9 @@ GAP_STEPS = 8  # the gap, in median neighbour-to-neighbour depth steps of the ma
 
 @dataclass(frozen=True)
 class Lifted:
-    """A surface lifting: the box, its visible surface pixels, the mask pixels dropped for lying
-    nearer than the surface (an occluder's), the surface's depth range (metres along the
-    optical axis) and the gap that separated it."""
+    """A surface lifting: the box, its visible surface pixels, the mask pixels nearer than the
+    surface by more than the gap (an occluder's), the surface's depth range (metres along the
+    optical axis) and the gap (``jump`` when there was one part)."""
 
     box: np.ndarray
     surface: int
