@@ -160,20 +160,18 @@ class Occlusion:
 
     Something in front hides part of an object: pixels of the object's last confident mask that
     now see a surface nearer than the object's (by more than the lifting's gap) or belong to
-    another instance's mask (the hand's), and mask pixels the lifting dropped for lying nearer
-    than the surface. The visible fraction is the surface
-    pixels over those and the surface pixels together. A frame seen from ``confident`` up with no
-    axis shorter than in the last confident view by more than ``tolerance`` is a confident view;
-    in any other frame of a still object, every side of its box that moved in gets the view's
-    back (the hidden sides, wherever the occluder is in 3D): a still object does not shrink.
-    Still means: its 2D box lies in the view's (:meth:`view_of`) and no side of its 3D box lies
-    outside the view's by more than ``tolerance``.
-    An object not found, or found without depth, while most of its last mask is hidden by
-    something nearer keeps its last box with visible 0 for at most ``hold`` frames, then is
-    lost. A confident view
-    older than ``recent`` frames (the tracker's memory) no longer counts, nor one the object has
-    moved from
-    (:meth:`view_of`): a carried object is left to :class:`Amodal`.
+    another instance's mask (the hand's), and mask pixels the lifting found nearer than the
+    surface. The visible fraction is the surface pixels over those and the surface pixels
+    together. A frame seen from ``confident`` up with no axis shorter than in the last confident
+    view by more than ``tolerance`` is a confident view. In any other frame of a still object,
+    every side of its box that moved in gets the view's back (the hidden sides, wherever the
+    occluder is in 3D): a still object does not shrink. Still means: its 2D box lies in the
+    view's (:meth:`view_of`) and no side of its 3D box lies outside the view's by more than
+    ``tolerance``; a moving (carried) object is left to :class:`Amodal`.
+
+    A still object not found, or found without depth, while most of its last mask is hidden
+    keeps its last box with visible 0 for at most ``hold`` frames, then is lost. A confident
+    view older than ``recent`` frames (the tracker's memory) no longer counts.
     """
 
     def __init__(self, hold: int = 10, confident: float = 0.9, tolerance: float = 0.01,
@@ -271,13 +269,14 @@ class Occlusion:
                 np.maximum(box[1::2], view.box[1::2], out=box[1::2])
             out[inst.id] = (box, visible)
         held = []
+        index_of = {inst.id: index for index, inst in enumerate(instances)}
         for obj, (last, type_, box, box2d, n_held, still) in list(self.last.items()):
             if obj in out or last != frame - 1 or not still:
                 continue
             view = self._fresh(obj, frame)
             if view is None or n_held >= self.hold:
                 continue
-            seen, near = self._hidden(d, labels, view)
+            seen, near = self._hidden(d, labels, view, index_of.get(obj, -1))
             if seen and near >= self.hidden * seen:
                 held.append((obj, type_, box, box2d))
                 self.last[obj] = (frame, type_, box, box2d, n_held + 1, True)
