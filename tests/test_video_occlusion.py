@@ -33,8 +33,8 @@ TOLERANCE = 0.02  # metres, per axis, for the centre of a still object's box
 FRAMES = 44  # the carry past the cup ends before this at every pitch tested
 
 
-def _render(out: Path, *extra: str) -> Path:
-    assert main(["-q", "synth", "--size", "320x240", "--depth-step", "1", "--frames",
+def _render(out: Path, *extra: str, size: str = "320x240", step: int = 1) -> Path:
+    assert main(["-q", "synth", "--size", size, "--depth-step", str(step), "--frames",
                  str(FRAMES), "-o", str(out), *extra]) == 0
     return out
 
@@ -135,19 +135,23 @@ def test_hold_is_bounded(full, tmp_path, hold):
     assert set(range(1, FRAMES + 1)) - set(gone) <= present
 
 
-@pytest.mark.parametrize("pitch, noise, carried, palette", [
-    (30.0, 1.0, "spoon", False), (60.0, 2.0, "spoon", False), (40.0, 0.5, "spoon", True),
-    (25.0, 4.0, "book", False), (65.0, 2.0, "book", True)])
-def test_other_cameras_noise_and_colours(tmp_path, pitch, noise, carried, palette):
-    """Another camera elevation, sensor noise and palette (with its own profile): the rule
-    is not tuned to the bundled view. (From about 75° the camera sees little but the cup's top,
-    a limit of lifting any view, occluded or not.)"""
+@pytest.mark.parametrize("pitch, noise, carried, palette, size, step", [
+    (30.0, 1.0, "spoon", False, "320x240", 1), (60.0, 2.0, "spoon", False, "320x240", 1),
+    (40.0, 0.5, "spoon", True, "320x240", 1), (25.0, 4.0, "book", False, "320x240", 1),
+    (65.0, 2.0, "book", True, "320x240", 1), (45.0, 1.5, "book", False, "256x192", 1),
+    (50.0, 1.0, "spoon", False, "480x360", 2)])
+def test_other_cameras_noise_and_colours(tmp_path, pitch, noise, carried, palette, size, step):
+    """Another camera elevation, sensor noise, palette (with its own profile) and resolution
+    (depth at half the colour size too): the rule is not tuned to the bundled view. (From about
+    75° the camera sees little but the cup's top, a limit of lifting any view, occluded or
+    not.)"""
     profile = PROFILE
     name = "occlusion" if carried == "spoon" else "occlusion_full"
     extra = ["--pitch", str(pitch), "--noise", str(noise)]
     if palette:
         colors = {"cup": (40, 190, 210), "plate": (180, 170, 40), "spoon": (60, 180, 60)}
-        script = occlusion_script(default_camera(320, 240, pitch), colors, carried)
+        width, height = (int(v) for v in size.split("x"))
+        script = occlusion_script(default_camera(width, height, pitch), colors, carried)
         (tmp_path / "script.json").write_text(json.dumps(script.to_dict()))
         extra += ["--script", str(tmp_path / "script.json")]
         data = json.loads(PROFILE.read_text())
@@ -158,7 +162,7 @@ def test_other_cameras_noise_and_colours(tmp_path, pitch, noise, carried, palett
         profile.write_text(json.dumps(data))
     else:
         extra += ["--demo", "occlusion" if carried == "spoon" else "occlusion-full"]
-    clip = _render(tmp_path / "clip", *extra)
+    clip = _render(tmp_path / "clip", *extra, size=size, step=step)
     assert _hidden_frames(clip, "cup_1", 0.5, name), "the hand must hide most of the cup"
     truth = read_frame_table(clip / f"{name}_truth.csv")
     table = _preprocess(clip, profile, tmp_path / "surface.csv", "--camera",
