@@ -8,7 +8,9 @@ whole time axis at once (no per-frame Python objects):
   orders appear: ``fork_left_cup`` and ``cup_right_fork``);
 - ``empty``:    C²∃(ν ∧ N∃^dir empty) when an object of type ν stands in ``dir`` to no neighbour
   (the paper's s4 = ``fork_left_empty``: the fork is left of nothing within ε);
-- ``hand``:     C²∃(hand ∧ N∃^⟨*,*,*⟩ ν) when an agent (the hand) is closer than ε to ν;
+- ``hand``:     C²∃(hand ∧ N∃^⟨*,*,*⟩ ν) when an agent instance handles an object of type ν:
+  touches it at the contact distance or carries it through an object it touches
+  (:mod:`~gstl.mining.hands`; the per-instance signals are kept in ``TermSignals.hands``);
 - ``parthood``: C²∃(P∃ cat) when an object of category ``cat`` is seen (the paper's r4);
 - ``general``:  the P∃ forms of the templates, ``C_E^2 (fork & N_E^left P_E tool)``,
   ``C_E^2 (P_E tool & N_E^left P_E tool)``, ``C_E^2 (hand & N_E^<*,*,*> P_E tool)``, … (r5, r6).
@@ -18,6 +20,14 @@ satisfies it, as C∃ says. Agents are not scene neighbours: their relations are
 hand terms, so a hand next to the fork does not make ``fork_left_empty`` false. Parthood and
 general terms are reported (Always formulas, timeline) but kept out of action mining, where they
 would only repeat the specific terms at a coarser level.
+
+**Hysteresis.** Perception jitters, so a relation starts when it holds with ε and δ and ends
+only when the objects are farther apart than ε + ``margin`` or the relation fails even with the
+wider tolerance δ + ``tol_margin``. Defaults, from the noise of real RGB-D recordings (frame to
+frame 95th percentile of a static box centre 0.5/1.7/0.6 cm in x/y/z; a gap or an endpoint
+difference between two boxes moves by up to ≈ 1.7 cm): ``margin`` = 2 cm (above that 1.7 cm),
+``tol_margin`` = 1 cm (an endpoint comparison at δ = 1 cm then has 2 cm of slack before it
+flips). With both margins 0 the terms are the plain per-frame ones.
 
 Relations use the shared Allen table (:func:`gstl.space.allen.relation`, through a sign table
 built from it) and the shared direction table; nothing here restates either.
@@ -45,6 +55,7 @@ from gstl.logic.ast import (
     Parent,
     Quant,
 )
+from gstl.mining.hands import HandSignals, Motion, hand_signals, hysteresis
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
 from gstl.space.directions import DIRECTIONS
@@ -53,9 +64,13 @@ E = Quant.EXISTS
 ANY = "any"
 #: Default agent types (besides every child of ``body_part`` in the ontology).
 DEFAULT_AGENTS = ("hand",)
-#: Defaults for the table-setting domain, in metres (design brief: ε ≈ 0.06, δ ≈ 0.01).
+#: Defaults for the table-setting domain, in metres (design brief: ε ≈ 0.06, δ ≈ 0.01). Every
+#: command reads them from here.
 DEFAULT_EPS = 0.06
 DEFAULT_TOL = 0.01
+#: Hysteresis margins of ε and δ (metres; derivation in the module docstring).
+DEFAULT_MARGIN = 0.02
+DEFAULT_TOL_MARGIN = 0.01
 
 KINDS = ("pair", "empty", "hand", "parthood", "general")
 #: Kinds that describe the scene state the actions change.
@@ -313,6 +328,8 @@ class TermSignals:
     signals: np.ndarray
     source: str | None = None
     index: dict[str, int] = field(default_factory=dict)
+    #: per agent instance and object instance: contact/carrying and motion (hand terms)
+    hands: HandSignals | None = None
 
     def __post_init__(self) -> None:
         self.index = {t.name: j for j, t in enumerate(self.terms)}
@@ -337,7 +354,8 @@ class TermSignals:
                          if row[j] and (wanted is None or term.kind in wanted))
 
     def with_signals(self, signals: np.ndarray) -> TermSignals:
-        return TermSignals(self.first_frame, self.terms, signals, self.source)
+        return TermSignals(self.first_frame, self.terms, signals, self.source,
+                           hands=self.hands)
 
 
 def agent_types(ontology: Ontology, extra: Iterable[str] = DEFAULT_AGENTS) -> frozenset[str]:
@@ -393,17 +411,25 @@ def _first_line_of_type(source: str | None, typ: str) -> int | None:
 
 def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT_EPS,
                   tol: float = DEFAULT_TOL, agents: Iterable[str] | None = None,
-                  general: bool = True, chunk: int = 16384) -> TermSignals:
-    """All template terms of every frame as Boolean signals (vectorised over frames)."""
+                  general: bool = True, chunk: int = 16384, margin: float = DEFAULT_MARGIN,
+                  tol_margin: float = DEFAULT_TOL_MARGIN, motion: Motion | None = None,
+                  hands: HandSignals | None = None) -> TermSignals:
+    """All template terms of every frame as Boolean signals (vectorised over frames).
+
+    ``hands``: the contact signals of the table (computed with ``motion`` when not given)."""
     if not eps > 0:
         raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
     if not tol >= 0:
         raise GstlError(f"the tolerance tol must not be negative, found {tol}")
+    if not (margin >= 0 and tol_margin >= 0):
+        raise GstlError(f"the margins must not be negative, found {margin} and {tol_margin}")
     depth = check_types(table, ontology)
     agent_set = agent_types(ontology) if agents is None else frozenset(agents)
     types = table.types
     scene = [k for k, t in enumerate(types) if t not in agent_set]
-    hands = [k for k, t in enumerate(types) if t in agent_set]
+    hand_idx = [k for k, t in enumerate(types) if t in agent_set]
+    if hands is None:
+        hands = hand_signals(table, agent_set, motion or Motion())
     cat = {t: ontology.parent.get(t, t) for t in set(types)}
     dirs = list(DIRECTIONS)
 
@@ -436,7 +462,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             empty_cols.append((pos, d, column(Shape(types[k], name, None, depth))))
             if general:
                 empty_cols.append((pos, d, column(Shape(cat[types[k]], name, None, depth, True))))
-    hand_pairs = [(h, k) for h in hands for k in scene]
+    hand_pairs = [(h, k) for h in hand_idx for k in scene]
     hand_cols: list[tuple[int, int]] = []
     for q, (h, k) in enumerate(hand_pairs):
         hand_cols.append((q, column(Shape(types[h], ANY, types[k], depth))))
@@ -451,11 +477,12 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     out = np.zeros((len(columns), n), dtype=bool)  # one contiguous row per term
     I = np.array([i for i, _ in pairs], dtype=int)
     J = np.array([j for _, j in pairs], dtype=int)
-    H = np.array([h for h, _ in hand_pairs], dtype=int)
-    K = np.array([k for _, k in hand_pairs], dtype=int)
     scene_arr = np.array(scene, dtype=int)
     pos = {k: q for q, k in enumerate(scene)}
-    eps2 = eps * eps
+    if list(hands.pairs) != hand_pairs:
+        raise ValueError("the hand signals belong to another table or agent set")
+    eps2, far2 = eps * eps, (eps + margin) ** 2
+    state: np.ndarray | None = None  # hysteresis state of the pair relations between chunks
     for start in range(0, n, chunk):
         boxes = np.ascontiguousarray(table.boxes[start:start + chunk].transpose(2, 1, 0))
         steps = boxes.shape[2]  # boxes[coordinate, object, frame]
@@ -466,19 +493,23 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         has_nb = np.zeros((len(scene), len(dirs), steps), dtype=bool)
         if pairs:
             a, b = boxes[:, I], boxes[:, J]
-            near = _distance2(a, b) < eps2
-            shape = (len(dirs), len(pairs), steps)
-            ok, ok_rev = np.empty(shape, dtype=bool), np.empty(shape, dtype=bool)
-            codes, admit, m = _axis_codes()
-            code = np.zeros((len(pairs), steps), dtype=np.int16)
-            code_rev = np.zeros((len(pairs), steps), dtype=np.int16)
-            for k in range(3):
-                fwd, rev = _pair_indices(a[2 * k], a[2 * k + 1], b[2 * k], b[2 * k + 1], tol)
-                code = code * m + codes[k][fwd]
-                code_rev = code_rev * m + codes[k][rev]
-            for d in range(len(dirs)):
-                ok[d] = near & admit[d][code]
-                ok_rev[d] = near & admit[d][code_rev]
+            d2 = _distance2(a, b)
+            near = d2 < eps2
+            far = ~(d2 <= far2)  # NaN (an object unseen) ends the relation
+            fwd_ok, rev_ok = _admitted(a, b, tol)
+            on = np.stack([near & fwd_ok, near & rev_ok])  # (2, dirs, pairs, steps)
+            if margin == 0 and tol_margin == 0:
+                both = on
+            else:
+                if tol_margin > 0:
+                    fwd_w, rev_w = _admitted(a, b, tol + tol_margin)
+                    keep = np.stack([fwd_ok | fwd_w, rev_ok | rev_w])
+                else:
+                    keep = np.stack([fwd_ok, rev_ok])
+                off = far | ~keep
+                both = hysteresis(on, off, state, axis=-1)
+                state = both[..., -1]
+            ok, ok_rev = both[0], both[1]
             for p, d, c in pair_cols:
                 out[c, rows] |= ok[d, p]
             for p, d, c in pair_cols_rev:
@@ -491,15 +522,30 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             for q, d, c in empty_cols:
                 out[c, rows] |= empty[q, d]
         if hand_pairs:
-            near_h = _distance2(boxes[:, H], boxes[:, K]) < eps2
+            engaged = hands.engaged[rows]
             for q, c in hand_cols:
-                out[c, rows] |= near_h[q]
+                out[c, rows] |= engaged[:, q]
     terms = []
     for shape in columns:
         terms.append(make_term(shape, term_kind(shape, agent_set)))
     _check_names(terms, table.source)
     order = sorted(range(len(terms)), key=lambda j: (KINDS.index(terms[j].kind), terms[j].name))
-    return TermSignals(table.first_frame, [terms[j] for j in order], out[order].T, table.source)
+    return TermSignals(table.first_frame, [terms[j] for j in order], out[order].T, table.source,
+                       hands=hands)
+
+
+def _admitted(a: np.ndarray, b: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """``ok[d, p, t]``: boxes ``a[:, p, t]`` and ``b[:, p, t]`` stand in direction d (and the
+    converse order), by the Allen relations per axis at tolerance ``tol``."""
+    codes, admit, m = _axis_codes()
+    code = np.zeros(a.shape[1:], dtype=np.int16)
+    code_rev = np.zeros(a.shape[1:], dtype=np.int16)
+    for k in range(3):
+        fwd, rev = _pair_indices(a[2 * k], a[2 * k + 1], b[2 * k], b[2 * k + 1], tol)
+        code = code * m + codes[k][fwd]
+        code_rev = code_rev * m + codes[k][rev]
+    return (np.stack([table[code] for table in admit]),
+            np.stack([table[code_rev] for table in admit]))
 
 
 def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:

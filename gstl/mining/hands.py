@@ -1,0 +1,206 @@
+"""Who handles what: contact, motion and carrying, per hand instance and object instance.
+
+A hand near an object says little on a crowded table (both hands work over it; at ε = 6 cm some
+hand is "near" the bowl for most of a take). What marks a manipulation is **contact by one hand
+instance** while the object moves with that hand or is held. This module computes, vectorised
+over the time axis:
+
+- ``moving[t, k]``: object k moves (its smoothed centre speed is above a threshold; hysteresis
+  and a minimum run keep jitter from toggling it);
+- ``engaged[t, q]`` for every (agent instance, scene object) pair q: the hand touches the object
+  (box distance below ``contact``, released only beyond ``contact + contact_margin``), or the
+  object is **carried**: it moves, touches (same hysteresis) an object the hand engages, and
+  moves with it (their smoothed velocities differ by less than the motion threshold). Carrying is
+  followed through stacks (a cup on a plate on a tray) up to the number of objects.
+
+Defaults, derived from the noise figures of real RGB-D recordings (30 fps; static objects: std of
+the box centre 0.3/0.9/0.5 cm in x/y/z, frame-to-frame 95th percentile 0.5/1.7/0.6 cm, slow drift
+up to 8 cm over a take; manipulations 50–620 frames):
+
+- ``contact`` = 1.5 cm: a grasping hand's box touches the object's (distance ≈ 0); the gap
+  between two boxes varies frame to frame by up to ≈ 1.7 cm (the 95th percentile of y), so a
+  touch is read below 1.5 cm and kept until the gap exceeds 1.5 + 1.5 = 3 cm
+  (``contact_margin`` = 1.5 cm ≈ that jitter), far below the neighbour ε = 6 cm. Two objects
+  carried together stay within ``contact + contact_margin`` of each other;
+- motion: the centre is averaged over ``window`` = 0.3 s (9 frames at 30 fps: the static std
+  drops by 3, to 0.1/0.3/0.17 cm), and the speed is the difference of two such averages 0.3 s
+  apart. For a still object that difference has std ≈ √2 · (0.1, 0.3, 0.17) cm, norm ≈ 0.5 cm;
+  the threshold ``speed`` = 5 cm/s (1.5 cm over 0.3 s, three such stds) ignores it, while a
+  manipulation (20 cm in 1–2 s, ≥ 10 cm/s) passes; drift (8 cm over 20 s, 0.4 cm/s) stays far
+  below. Motion ends below half the threshold (hysteresis), and runs shorter than ``min_motion``
+  = 0.2 s are dropped (a jump of the detector is not a move).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from gstl.errors import GstlError
+from gstl.frames import FrameTable
+
+#: Hand–object contact distance and its release margin (metres); see the module docstring.
+DEFAULT_CONTACT = 0.015
+DEFAULT_CONTACT_MARGIN = 0.015
+#: Motion: speed threshold (m/s), averaging window (s), shortest motion run (s).
+DEFAULT_SPEED = 0.05
+DEFAULT_WINDOW = 0.3
+DEFAULT_MIN_MOTION = 0.2
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Thresholds of the contact and motion signals (units of the frame table, seconds)."""
+
+    contact: float = DEFAULT_CONTACT
+    contact_margin: float = DEFAULT_CONTACT_MARGIN
+    speed: float = DEFAULT_SPEED
+    window: float = DEFAULT_WINDOW
+    min_motion: float = DEFAULT_MIN_MOTION
+    fps: float = 30.0
+
+    def check(self) -> None:
+        for name in ("contact", "speed", "window", "fps"):
+            if not getattr(self, name) > 0:
+                raise GstlError(f"--{name.replace('_', '-')} must be positive, found "
+                                f"{getattr(self, name)}")
+        for name in ("contact_margin", "min_motion"):
+            if not getattr(self, name) >= 0:
+                raise GstlError(f"--{name.replace('_', '-')} must not be negative, found "
+                                f"{getattr(self, name)}")
+
+
+@dataclass(frozen=True, eq=False)
+class HandSignals:
+    """``engaged[t, q]``: agent instance ``pairs[q][0]`` handles scene object ``pairs[q][1]``
+    (indices into the table's objects); ``moving[t, k]``: object k moves."""
+
+    objects: tuple[str, ...]
+    pairs: tuple[tuple[int, int], ...]
+    engaged: np.ndarray
+    moving: np.ndarray
+
+    def with_engaged(self, engaged: np.ndarray) -> HandSignals:
+        return HandSignals(self.objects, self.pairs, engaged, self.moving)
+
+
+def hysteresis(on: np.ndarray, off: np.ndarray, initial: np.ndarray | None = None,
+               axis: int = 0) -> np.ndarray:
+    """Along ``axis``: true from a frame where ``on`` holds until the next frame where ``off``
+    holds (exclusive); before the first event, ``initial`` (default false). ``on`` wins where
+    both hold."""
+    on_t, off_t = np.moveaxis(on, axis, -1), np.moveaxis(off, axis, -1)
+    n = on_t.shape[-1]
+    code = 2 * np.arange(n, dtype=np.int32) + on_t  # the last event wins; on over off
+    last = np.maximum.accumulate(np.where(on_t | off_t, code, -1), axis=-1)
+    state = (last & 1).astype(bool) & (last >= 0)
+    if initial is not None:
+        state |= (last < 0) & initial[..., None]
+    return np.moveaxis(state, -1, axis)
+
+
+def drop_short(signal: np.ndarray, min_len: int) -> np.ndarray:
+    """Along axis 0 of a (frames, columns) Boolean array: runs shorter than ``min_len`` go."""
+    if min_len <= 1 or signal.shape[0] == 0:
+        return signal
+    out = signal.copy()
+    padded = np.zeros((signal.shape[0] + 2, signal.shape[1]), dtype=np.int8)
+    padded[1:-1] = signal
+    for j in range(signal.shape[1]):
+        change = np.flatnonzero(np.diff(padded[:, j]))
+        for a, b in zip(change[0::2], change[1::2], strict=True):
+            if b - a < min_len:
+                out[a:b, j] = False
+    return out
+
+
+def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Squared minimal distance between boxes ``a[6, ...]`` and ``b[6, ...]`` (NaN if absent)."""
+    total = np.zeros(a.shape[1:])
+    for k in range(3):
+        gap = np.maximum(np.maximum(a[2 * k] - b[2 * k + 1], b[2 * k] - a[2 * k + 1]), 0.0)
+        total += gap * gap
+    return total
+
+
+def smoothed_velocity(table: FrameTable, motion: Motion) -> np.ndarray:
+    """``v[t, k, 3]``: difference of the centre averaged over ``window`` before and after t,
+    per second (NaN where the object is not seen on both sides)."""
+    b = table.boxes
+    centre = (b[..., 0::2] + b[..., 1::2]) / 2  # (frames, objects, 3)
+    w = max(1, int(round(motion.window * motion.fps)))
+    seen = ~np.isnan(centre)
+    filled = np.where(seen, centre, 0.0)
+    csum = np.concatenate([np.zeros((1,) + filled.shape[1:]), np.cumsum(filled, axis=0)])
+    ccount = np.concatenate([np.zeros((1,) + seen.shape[1:]), np.cumsum(seen, axis=0)])
+    n = centre.shape[0]
+    t = np.arange(n)
+    lo_a, hi_a = np.clip(t - w, 0, n), np.clip(t, 0, n)  # window before t: [t-w, t)
+    lo_b, hi_b = np.clip(t + 1, 0, n), np.clip(t + 1 + w, 0, n)  # after t: (t, t+w]
+
+    def mean(lo, hi):
+        s = csum[hi] - csum[lo]
+        c = ccount[hi] - ccount[lo]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(c > 0, s / np.maximum(c, 1), np.nan)
+
+    span = (w + 1) / motion.fps  # seconds between the two window centres
+    return (mean(lo_b, hi_b) - mean(lo_a, hi_a)) / span
+
+
+def moving_objects(velocity: np.ndarray, motion: Motion) -> np.ndarray:
+    """``moving[t, k]`` from the smoothed speed, with hysteresis and a minimum run."""
+    speed = np.linalg.norm(velocity, axis=-1)
+    known = ~np.isnan(speed)
+    speed = np.where(known, speed, 0.0)
+    state = hysteresis(speed > motion.speed, speed < motion.speed / 2)
+    return drop_short(state, int(round(motion.min_motion * motion.fps)))
+
+
+def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Motion()
+                 ) -> HandSignals:
+    """Contact and carrying for every (agent instance, scene object) pair of the table."""
+    motion.check()
+    agent_set = frozenset(agents)
+    types = table.types
+    hands = [k for k, t in enumerate(types) if t in agent_set]
+    scene = [k for k, t in enumerate(types) if t not in agent_set]
+    pairs = tuple((h, k) for h in hands for k in scene)
+    n = table.n_frames
+    velocity = smoothed_velocity(table, motion)
+    moving = moving_objects(velocity, motion)
+    if not pairs:
+        return HandSignals(table.objects, pairs, np.zeros((n, 0), dtype=bool), moving)
+    b = np.ascontiguousarray(table.boxes.transpose(2, 1, 0))  # (coordinate, object, frame)
+    near2, far2 = motion.contact ** 2, (motion.contact + motion.contact_margin) ** 2
+    H = [h for h, _ in pairs]
+    K = [k for _, k in pairs]
+    d2 = _distance2(b[:, H], b[:, K])
+    with np.errstate(invalid="ignore"):
+        engaged = hysteresis(d2 < near2, ~(d2 <= far2), axis=-1).T  # NaN (unseen) releases
+    rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
+    if len(scene) > 1 and len(rows):
+        obj_pairs = [(i, j) for i in scene for j in scene if i != j]
+        I = [i for i, _ in obj_pairs]
+        J = [j for _, j in obj_pairs]
+        sub = b[:, :, rows]
+        with np.errstate(invalid="ignore"):
+            touch = (_distance2(sub[:, I], sub[:, J]) <= far2).T  # (rows, obj pairs)
+            rel = np.linalg.norm(velocity[rows][:, I] - velocity[rows][:, J], axis=-1)
+            together = touch & (rel < motion.speed) & moving[rows][:, I] & moving[rows][:, J]
+        q_of = {p: q for q, p in enumerate(pairs)}
+        part = engaged[rows]
+        for _ in range(len(scene) - 1):  # follow stacks: carried by what is carried
+            grown = part.copy()
+            for c, (i, j) in enumerate(obj_pairs):  # i carried by j
+                if not together[:, c].any():
+                    continue
+                for h in hands:
+                    grown[:, q_of[(h, i)]] |= together[:, c] & part[:, q_of[(h, j)]]
+            if np.array_equal(grown, part):
+                break
+            part = grown
+        engaged[rows] = part
+    return HandSignals(table.objects, pairs, engaged, moving)
