@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
@@ -15,6 +16,8 @@ from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.theory import theory_to_facts
+
+log = logging.getLogger("gstl.mining")
 
 DESCRIPTION = f"""\
 Mine action primitives from demonstrations (Algorithm 1 of the paper) and generalise them into a
@@ -83,10 +86,11 @@ def run(args: argparse.Namespace) -> int:
                         agents=frozenset(args.agent) if args.agent else None)
     result = mine(tables, ontology, fps=fps, names=demo_names([str(p) for p in args.frames]),
                   settings=settings, jobs=args.jobs, scheduler=args.scheduler)
-    if not result.actions:
-        raise GstlError("no action found in the demonstrations (no hand term overlaps a scene "
-                        "term ending and one beginning; check --eps, --tol and the agent types)",
-                        file=", ".join(str(p) for p in args.frames))
+    for demo in result.demos:
+        if not demo.occurrences:
+            log.warning("%s: no action found (no hand run overlaps a scene term ending and one "
+                        "beginning; %d hand-object episode(s) are in --json)", demo.source,
+                        len(demo.episodes))
     facts = theory_to_facts(result.theory, header(result))
     texts = {args.gstl: gstl_text(result)} if args.gstl else {}
     report = json_text(result) if args.json else None
@@ -112,13 +116,17 @@ def run(args: argparse.Namespace) -> int:
 def _summary(result) -> None:
     for a in result.actions:
         tag = f" (paper {a.paper})" if a.paper else ""
-        lo, hi = a.action.duration
-        print(f"{a.name}{tag}: {a.key[1]} -> {a.key[2]} by {a.key[0]}, "
-              f"{float(lo):g}-{float(hi):g} s, support {a.action.support}")
+        lo, hi = a.action.hand_duration
+        print(f"{a.name}{tag}: {a.key[1]} -> {a.key[2]} by {a.key[0]} ({a.action.agent}), "
+              f"hand term {float(lo):g}-{float(hi):g} s, support {a.action.support}")
     for demo in result.demos:
         steps = replay(result, demo)
         bad = [s for s in steps if not s.ok]
         state = "explained" if not bad else f"{len(bad)} step(s) not explained"
-        print(f"replay {demo.name}: {len(steps) - 1} action(s), {state}")
+        kinds = [e.kind for e in demo.episodes]
+        shown = ", ".join(f"{kinds.count(k)} {k}" for k in ("moved", "moved and put back", "held")
+                          if k in kinds)
+        print(f"replay {demo.name}: {len(steps) - 1} action(s), {state}; "
+              f"{len(kinds)} hand-object episode(s){': ' + shown if shown else ''}")
     for x, y, gone in result.inconsistent:
         print(f"inconsistent pair {x}, {y}: dropped {gone}")

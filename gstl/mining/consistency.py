@@ -7,10 +7,15 @@ lo ≤ hi and not before time 0; an Allen-until link adds its relation on the op
 definition); an action's learned bounds restrict the hand term's length and both windows. Two
 occurrences of terms that cannot hold at the same moment must not meet in time.
 
-Parameters are the formula's own: every occurrence of an action is a fresh instance of its
-schema (the design brief's "each occurrence gets its own interval variables"), so t1 of a1 and
-t1 of a2 are different unknowns. A pair is inconsistent when the two formulas force exclusive
-terms to overlap — through fixed numbers, bounds, or a formula that contradicts itself.
+Parameters are the formula's own (every occurrence of an action is a fresh instance of its
+schema), except those a pair is told to share: the miner checks two actions that start from the
+same situation — the same precondition run and the same hand run of one agent — with t1…t4, α1,
+β1 shared, and every action with its learned bounds, so that two actions whose effects exclude
+each other after the same hand run, or whose bounds on the shared windows disagree, are
+reported. With fresh parameters and no bounds two formulas can always be placed apart in time,
+and the check could never fail. A pair is inconsistent when the two formulas force exclusive
+terms to overlap — through fixed numbers, bounds, shared parameters, or a formula that
+contradicts itself.
 
 Which terms exclude each other is read off the shared direction table: for objects whose type
 has a single instance in the demonstrations, "a is left of b" and "a is on top of b" cannot hold
@@ -61,14 +66,29 @@ class UnsupportedFormula(ValueError):
     """The consistency check covers Always, Eventually, conjunction and Allen-until chains."""
 
 
-def _bound(b: Bound, tag: str) -> object:
+@dataclass(frozen=True)
+class _Tag:
+    """Whose parameters: formula ``index``'s own, except the ``shared`` names (one unknown for
+    every formula of the check)."""
+
+    index: str
+    shared: frozenset[str] = frozenset()
+
+    def __str__(self) -> str:
+        return self.index
+
+    def symbol(self, name: str) -> object:
+        return Symbol(f"{name}@{'shared' if name in self.shared else self.index}", REAL)
+
+
+def _bound(b: Bound, tag: _Tag) -> object:
     parts = [Real(Fraction(b.const))]
     for name, coef in b.terms:
-        parts.append(Times(Real(Fraction(coef)), Symbol(f"{name}@{tag}", REAL)))
+        parts.append(Times(Real(Fraction(coef)), tag.symbol(name)))
     return parts[0] if len(parts) == 1 else Plus(parts)
 
 
-def _encode(f: Formula, tag: str, enc: _Encoding, counter: list[int]) -> tuple[object, object]:
+def _encode(f: Formula, tag: _Tag, enc: _Encoding, counter: list[int]) -> tuple[object, object]:
     """Constraints for ``f`` at time 0; returns the interval of its (last) occurrence."""
     if is_spatial(f):
         zero = Real(0)
@@ -159,7 +179,7 @@ def exclusive(a: Formula, b: Formula, single: Iterable[str]) -> bool:
 # --------------------------------------------------------------------------- the check
 
 
-def _bounds_constraints(f: Formula, bounds: Bounds | None, tag: str) -> list[object]:
+def _bounds_constraints(f: Formula, bounds: Bounds | None, tag: _Tag) -> list[object]:
     if bounds is None or not isinstance(f, Until) or len(f.operands) != 3:
         return []
     out = []
@@ -179,20 +199,23 @@ def _bounds_constraints(f: Formula, bounds: Bounds | None, tag: str) -> list[obj
 
 
 def satisfiable(formulas: Sequence[Formula], bounds: Sequence[Bounds | None] | None = None,
-                single: Iterable[str] = (), solver: str = "z3") -> bool:
-    """Can all ``formulas`` hold together (each with its own parameters)?"""
-    return z3_section(_satisfiable, formulas, bounds, single, solver)
+                single: Iterable[str] = (), solver: str = "z3",
+                shared: Iterable[str] = ()) -> bool:
+    """Can all ``formulas`` hold together, each with its own parameters except those named in
+    ``shared`` (the same unknown in every formula)?"""
+    return z3_section(_satisfiable, formulas, bounds, single, solver, frozenset(shared))
 
 
 def _satisfiable(formulas: Sequence[Formula], bounds: Sequence[Bounds | None] | None,
-                 single: Iterable[str], solver: str) -> bool:
+                 single: Iterable[str], solver: str, shared: frozenset[str]) -> bool:
     bounds = list(bounds) if bounds is not None else [None] * len(formulas)
     single = frozenset(single)
     enc = _Encoding()
     counter = [0]
     for i, (f, b) in enumerate(zip(formulas, bounds, strict=True)):
-        _encode(f, str(i), enc, counter)
-        enc.constraints += _bounds_constraints(f, b, str(i))
+        tag = _Tag(str(i), shared)
+        _encode(f, tag, enc, counter)
+        enc.constraints += _bounds_constraints(f, b, tag)
     for x, y in itertools.combinations(enc.occurrences, 2):
         if exclusive(x.term, y.term, single):
             enc.constraints.append(Or(LT(x.hi, y.lo), LT(y.hi, x.lo)))
@@ -204,9 +227,13 @@ def _satisfiable(formulas: Sequence[Formula], bounds: Sequence[Bounds | None] | 
 
 def inconsistent_pairs(formulas: Mapping[str, Formula],
                        bounds: Mapping[str, Bounds] | None = None,
-                       single: Iterable[str] = ()) -> list[tuple[str, str]]:
-    """Definition 4: the pairs (and self-pairs) of named formulas that cannot hold together."""
+                       single: Iterable[str] = (),
+                       shared: Mapping[tuple[str, str], Iterable[str]] | None = None
+                       ) -> list[tuple[str, str]]:
+    """Definition 4: the pairs (and self-pairs) of named formulas that cannot hold together;
+    ``shared[(a, b)]``: the parameters formulas a and b have in common."""
     bounds = bounds or {}
+    shared = shared or {}
     single = frozenset(single)
     names = sorted(formulas)
     bad: list[tuple[str, str]] = []
@@ -215,6 +242,7 @@ def inconsistent_pairs(formulas: Mapping[str, Formula],
     for a, b in itertools.combinations(names, 2):
         if not (alone[a] and alone[b]):
             continue
-        if not satisfiable([formulas[a], formulas[b]], [bounds.get(a), bounds.get(b)], single):
+        if not satisfiable([formulas[a], formulas[b]], [bounds.get(a), bounds.get(b)], single,
+                           shared=shared.get((a, b), ())):
             bad.append((a, b))
     return bad

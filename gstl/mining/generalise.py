@@ -3,39 +3,39 @@
 Per demonstration: template terms (:mod:`~gstl.mining.terms`), noise-filtered "Always" runs
 (:mod:`~gstl.mining.always`), action-template instances (:mod:`~gstl.mining.until`). Then:
 
+**Hand runs per agent instance.** Hand terms are read per hand instance (contact or carrying,
+:mod:`~gstl.mining.hands`), so two hands working over one table are two agents: each instance's
+hand runs meet the scene runs in the Until template on their own.
+
 **One action per hand occurrence.** A hand run usually matches the template several ways (both
 orders of a relation, ``empty`` terms). The instance kept names the action: τ1 and τ3 with the
 same subject, in figure/ground order (the smaller object is located relative to the larger one,
 as in every term of the paper: cup on plate, fork left of cup, spoon left of fork), with the
-fewest ``empty`` terms, the hand's object as subject; then by name. A hand run that lies mostly
-(more than half) inside a longer run of the same agent is incidental contact — the hand brushing
-the fork while it grips the spoon — and is not an action.
+fewest ``empty`` terms, the hand's object as subject; then by name. A hand run of an object that
+does not move, lying mostly (more than half) inside a longer run of the same agent instance, is
+incidental contact — the hand brushing the fork while it grips the spoon — and is not an action.
 
-**Side effects.** An action's delete and add effects are the scene terms (pair and empty terms)
-that differ between the first and the last frame of its hand run: ``del = before − after``,
-``add = after − before``. Terms that appear and vanish while the object is carried are in
-neither state and are ignored.
+**Effects** (:mod:`~gstl.mining.effects`): from the scene states just before and after each
+hand run, with conditional effects (``add_if``/``del_if``) where demonstrations disagree, and
+every relation of a moved object deleted unless a demonstration shows it surviving the move.
 
-**Effects seen only in some demonstrations** (the paper's a1 ends "fork left of cup" and starts
-"fork left of empty" only where the fork was left of the cup). Conditional effects are not in
-the fact schema, so an action whose demonstrations disagree is split into *variants with the
-context as precondition*: each distinct effect set becomes a variant whose precondition is τ1
-plus the terms it deletes that were true before every one of its occurrences but not before all
-occurrences of the others (``fork_left_cup``). Every variant also deletes what the others delete
-when that term was false before all of its own occurrences (a no-op there), so no variant keeps a
-term true that the action may end. The variant without context keeps the base name; the others
-are named ``<base>_if_<context term>``. When contexts cannot tell variants apart the action is
-merged conservatively (add = what every occurrence added, del = what any deleted) and flagged.
-Replaying a demonstration picks, at each step, the most specific applicable variant.
+**Agents.** An action carries the agent type (``agent_type``) and the instance that performed
+it (``agent``). When the demonstrations show one agent instance, actions are named
+``move_<object>_<n>``; with several, one action per instance that performed it,
+``move_<object>_<n>_by_<instance>`` (effects learned from all instances' occurrences, timing and
+support from the instance's own).
 
 **Parameters and bounds.** Time stamps become the paper's parameters t1…t6, α1, β1, α2, β2; the
-observed durations of the hand term and of both overlap windows are kept as (min, max) bounds in
-seconds through each demonstration's fps. ``support`` counts the demonstrations an action (each
-variant) was seen in; ``min_support`` filters.
+observed lengths of the hand term (``hand_duration``) and of both overlap windows
+(``overlap(A, pre|effect, …)``) are kept as (min, max) bounds in seconds through each
+demonstration's fps. Mined theories state no ``duration``: how long a move takes when planned is
+the planner's input (``--durations``). ``support`` counts the demonstrations an action was seen
+in; ``min_support`` filters.
 """
 
 from __future__ import annotations
 
+import itertools
 import json
 import logging
 import math
@@ -57,11 +57,26 @@ from gstl.mining.always import (
     AlwaysRun,
     always_runs,
     check_filter,
+    clean,
     denoise,
+    runs_of,
+)
+from gstl.mining.effects import Effects, Observed, sound_effects
+from gstl.mining.episodes import Episode, episodes
+from gstl.mining.hands import (
+    DEFAULT_CONTACT,
+    DEFAULT_CONTACT_MARGIN,
+    DEFAULT_MIN_MOTION,
+    DEFAULT_SPEED,
+    DEFAULT_WINDOW,
+    HandSignals,
+    Motion,
 )
 from gstl.mining.terms import (
     DEFAULT_EPS,
+    DEFAULT_MARGIN,
     DEFAULT_TOL,
+    DEFAULT_TOL_MARGIN,
     STATE_KINDS,
     MinedTerm,
     Shape,
@@ -72,7 +87,7 @@ from gstl.mining.terms import (
 from gstl.mining.until import Primitive, primitives, scene_shape
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen
-from gstl.theory import Action, DomainTheory
+from gstl.theory import Action, DomainTheory, Number
 
 log = logging.getLogger("gstl.mining")
 
@@ -89,6 +104,17 @@ class Settings:
     min_support: int = 1
     general: bool = True
     agents: frozenset[str] | None = None  # None: hand + children of body_part
+    margin: float = DEFAULT_MARGIN
+    tol_margin: float = DEFAULT_TOL_MARGIN
+    contact: float = DEFAULT_CONTACT
+    contact_margin: float = DEFAULT_CONTACT_MARGIN
+    speed: float = DEFAULT_SPEED
+    window: float = DEFAULT_WINDOW
+    min_motion: float = DEFAULT_MIN_MOTION
+
+    def motion(self, fps: float) -> Motion:
+        return Motion(self.contact, self.contact_margin, self.speed, self.window,
+                      self.min_motion, fps)
 
 
 # --------------------------------------------------------------------------- one demonstration
@@ -106,6 +132,9 @@ class Occurrence:
     before: frozenset[str]
     after: frozenset[str]
     fps: float
+    agent: str = "hand"  # the agent instance (an object of the frame table)
+    agent_type: str = "hand"
+    moved: frozenset[str] = frozenset()  # object types moved by (or with) the hand
 
     @property
     def key(self) -> tuple[str, str, str]:
@@ -130,7 +159,7 @@ class Occurrence:
                 "alpha1": a1, "beta1": b1, "alpha2": a2, "beta2": b2}
 
     def seconds(self) -> tuple[float, float, float]:
-        """Durations of the hand term and of the two overlap windows, in seconds."""
+        """Lengths of the hand term and of the two overlap windows, in seconds."""
         f = self.frames
         return ((f["t4"] - f["t3"]) / self.fps, (f["beta1"] - f["alpha1"]) / self.fps,
                 (f["beta2"] - f["alpha2"]) / self.fps)
@@ -145,6 +174,8 @@ class DemoMining:
     runs: list[AlwaysRun]
     primitives: list[Primitive]
     occurrences: list[Occurrence]
+    hand_runs: list[tuple[str, AlwaysRun]] = field(default_factory=list)  # (agent, run)
+    episodes: list[Episode] = field(default_factory=list)
 
     @property
     def terms(self) -> dict[str, MinedTerm]:
@@ -188,13 +219,15 @@ def preference(p: Primitive, names: Mapping[Formula, str], agents: Iterable[str]
             names[p.pre.arg], names[p.effect.arg])
 
 
-def _incidental(hand_runs: Sequence[AlwaysRun], first: int, n: int) -> set[AlwaysRun]:
-    """Hand runs lying more than half inside a longer run of the same agent."""
-    out: set[AlwaysRun] = set()
+def _incidental(hand_runs: Sequence[tuple[str, AlwaysRun]], first: int, n: int,
+                still: set[tuple[str, AlwaysRun]]) -> set[tuple[str, AlwaysRun]]:
+    """Hand runs of an object that does not move (``still``) lying more than half inside a
+    longer run of the same agent instance."""
+    out: set[tuple[str, AlwaysRun]] = set()
     by_agent: dict[str, list[AlwaysRun]] = {}
-    for run in hand_runs:
-        by_agent.setdefault(run.term.shape.subject, []).append(run)
-    for runs in by_agent.values():
+    for agent, run in hand_runs:
+        by_agent.setdefault(agent, []).append(run)
+    for agent, runs in by_agent.items():
         ranked = sorted(runs, key=lambda r: (r.last - r.first, r.term.name, r.first))
         top = np.full(n, -1, dtype=np.int64)  # per frame: the highest rank covering it
         for rank, run in enumerate(ranked):
@@ -202,40 +235,90 @@ def _incidental(hand_runs: Sequence[AlwaysRun], first: int, n: int) -> set[Alway
             np.maximum(view, rank, out=view)
         for rank, run in enumerate(ranked):
             view = top[run.first - first:run.last - first + 1]
-            if 2 * int(np.count_nonzero(view > rank)) > len(view):
-                out.add(run)
+            if (agent, run) in still and 2 * int(np.count_nonzero(view > rank)) > len(view):
+                out.add((agent, run))
+    return out
+
+
+def clean_hands(hands: HandSignals, min_run: int, max_gap: int) -> HandSignals:
+    """The per-instance contact signals noise-filtered as the term signals are."""
+    engaged = hands.engaged.copy()
+    for q in range(engaged.shape[1]):
+        engaged[:, q] = clean(engaged[:, q], min_run, max_gap)
+    return hands.with_engaged(engaged)
+
+
+def agent_runs(signals: TermSignals, hands: HandSignals, types: Sequence[str]
+               ) -> list[tuple[str, AlwaysRun, frozenset[str]]]:
+    """(agent instance, hand-term run, object types moved by that hand during the run)."""
+    hand_terms = {(t.shape.subject, t.shape.obj): t for t in signals.terms if t.kind == "hand"}
+    columns: dict[tuple[int, str], list[int]] = {}
+    for q, (h, k) in enumerate(hands.pairs):
+        columns.setdefault((h, types[k]), []).append(q)
+    moving = hands.engaged & hands.moving[:, [k for _, k in hands.pairs]]
+    out = []
+    for (h, obj_type), qs in sorted(columns.items()):
+        term = hand_terms.get((types[h], obj_type))
+        if term is None:
+            continue
+        signal = hands.engaged[:, qs].any(axis=1)
+        starts, ends = runs_of(signal)
+        for a, b in zip(starts, ends, strict=True):
+            window = moving[a:b + 1]
+            moved = frozenset(types[k] for q, (hh, k) in enumerate(hands.pairs)
+                              if hh == h and window[:, q].any())
+            run = AlwaysRun(term, int(a) + signals.first_frame, int(b) + signals.first_frame)
+            out.append((hands.objects[h], run, moved))
     return out
 
 
 def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
               settings: Settings = Settings(), sizes: Mapping[str, float] | None = None
               ) -> DemoMining:
-    """Terms, Always runs, template instances and observed actions of one demonstration."""
+    """Terms, Always runs, template instances, observed actions and hand–object episodes of
+    one demonstration."""
     agents = agent_types(ontology) if settings.agents is None else settings.agents
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
-                        general=settings.general)
+                        general=settings.general, margin=settings.margin,
+                        tol_margin=settings.tol_margin, motion=settings.motion(fps))
     signals = denoise(raw, settings.min_run, settings.max_gap)
+    assert raw.hands is not None
+    hands = clean_hands(raw.hands, settings.min_run, settings.max_gap)
     runs = always_runs(signals)
     sizes = object_sizes([table]) if sizes is None else sizes
-    formulas = [r.formula for r in runs]
-    prims = primitives(formulas, agents)
     names = {t.formula: t.name for t in signals.terms}
-    run_of = {r.formula: r for r in runs}
-    hand_runs = [r for r in runs if r.term.kind == "hand"]
-    skip = _incidental(hand_runs, signals.first_frame, signals.n_frames)
-    by_hand: dict[Always, list[Primitive]] = {}
-    for p in prims:
-        if run_of[p.hand] not in skip:
-            by_hand.setdefault(p.hand, []).append(p)
+    scene_runs = [r.formula for r in runs if r.term.kind in STATE_KINDS]
+    per_agent = agent_runs(signals, hands, table.types)
+    still = {(agent, run) for agent, run, moved in per_agent
+             if run.term.shape.obj not in moved}
+    skip = _incidental([(a, r) for a, r, _ in per_agent], signals.first_frame, signals.n_frames,
+                       still)
+    moved_of = {(a, r): m for a, r, m in per_agent}
+    prims: list[Primitive] = []
     occurrences = []
-    for hand, options in by_hand.items():
-        best = min(options, key=lambda p: preference(p, names, agents, sizes))
-        h0, h1 = int(hand.interval.lo.value()), int(hand.interval.hi.value())
-        occurrences.append(Occurrence(
-            name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
-            signals.at(h0, STATE_KINDS), signals.at(h1, STATE_KINDS), fps))
-    occurrences.sort(key=lambda o: (o.frames["t3"], o.hand))
-    return DemoMining(name, table.source, fps, signals, runs, prims, occurrences)
+    agent_names = sorted({a for a, _, _ in per_agent})
+    type_of = dict(zip(table.objects, table.types, strict=True))
+    for agent in agent_names:
+        mine_runs = [r for a, r, _ in per_agent if a == agent]
+        found = primitives(scene_runs + [r.formula for r in mine_runs], agents)
+        prims += found
+        run_of = {r.formula: r for r in mine_runs}
+        by_hand: dict[Always, list[Primitive]] = {}
+        for p in found:
+            if (agent, run_of[p.hand]) not in skip:
+                by_hand.setdefault(p.hand, []).append(p)
+        for hand, options in by_hand.items():
+            best = min(options, key=lambda p: preference(p, names, agents, sizes))
+            h0, h1 = int(hand.interval.lo.value()), int(hand.interval.hi.value())
+            run = run_of[hand]
+            occurrences.append(Occurrence(
+                name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
+                signals.at(h0, STATE_KINDS), signals.at(h1, STATE_KINDS), fps, agent,
+                type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
+    occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
+    found_episodes = episodes(table, hands, settings.eps)
+    return DemoMining(name, table.source, fps, signals, runs, prims, occurrences,
+                      [(a, r) for a, r, _ in per_agent], found_episodes)
 
 
 # --------------------------------------------------------------------------- across demonstrations
@@ -245,12 +328,12 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
 class MinedAction:
     action: Action
     key: tuple[str, str, str]  # (hand term, precondition τ1, effect τ3)
-    context: frozenset[str]
     occurrences: list[Occurrence]
     exact: bool = True
     paper: str | None = None
-    overlaps: tuple[tuple[Fraction | int, Fraction | int], tuple[Fraction | int, Fraction | int]] \
-        | None = None
+    #: conditional effects whose condition was one of several terms that would do as well:
+    #: (term, chosen condition, the others)
+    ties: tuple[tuple[str, str, tuple[str, ...]], ...] = ()
 
     @property
     def name(self) -> str:
@@ -259,6 +342,10 @@ class MinedAction:
     @property
     def demos(self) -> list[str]:
         return sorted({o.demo for o in self.occurrences})
+
+    @property
+    def overlaps(self) -> tuple[tuple[Number, Number] | None, tuple[Number, Number] | None]:
+        return (self.action.overlap_pre, self.action.overlap_effect)
 
 
 @dataclass
@@ -275,6 +362,13 @@ class MiningResult:
     def legend(self) -> dict[str, str]:
         """Mined action → the paper's action it matches."""
         return {a.name: a.paper for a in self.actions if a.paper is not None}
+
+    def action_of(self, occurrence: Occurrence) -> str | None:
+        """The name of the kept action an observed occurrence is an instance of."""
+        for a in self.actions:
+            if any(o is occurrence for o in a.occurrences):
+                return a.name
+        return None
 
 
 def parametric_formula(pre: Formula, hand: Formula, effect: Formula) -> Until:
@@ -296,37 +390,27 @@ def _bounds(values: Iterable[float]) -> tuple[Fraction | int, Fraction | int]:
     return (_seconds(min(values)), _seconds(max(values)))
 
 
-def _variants(occs: list[Occurrence]) -> tuple[list[tuple[frozenset[str], frozenset[str],
-                                                          frozenset[str], list[Occurrence]]],
-                                               bool]:
-    """Split the occurrences of one action into (context, del, add, occurrences) variants."""
-    groups: dict[tuple[frozenset[str], frozenset[str]], list[Occurrence]] = {}
-    for o in occs:
-        groups.setdefault((o.deleted, o.added), []).append(o)
-    if len(groups) == 1:
-        (dele, add), members = next(iter(groups.items()))
-        return [(frozenset(), dele, add, members)], True
-    order = sorted(groups.items(), key=lambda kv: (-len({o.demo for o in kv[1]}), -len(kv[1]),
-                                                   sorted(kv[0][0]), sorted(kv[0][1])))
-    all_dels = frozenset().union(*(d for d, _ in groups))
-    variants = []
-    for (dele, add), members in order:
-        own_before = frozenset.intersection(*(o.before for o in members))
-        others = [o for o in occs if o not in members]
-        common_other = frozenset.intersection(*(o.before for o in others))
-        context = (own_before & dele) - common_other
-        noop = frozenset(x for x in all_dels if all(x not in o.before for o in members))
-        variants.append((context, dele | noop, add, members))
-    contexts = [v[0] for v in variants]
-    separable = sum(1 for c in contexts if not c) <= 1 and all(
-        not (c <= o.before) for c, _, _, members in variants for o in occs
-        if c and o not in members)
-    if separable:
-        return variants, True
-    persisted = frozenset(x for o in occs for x in o.before & o.after)
-    add = frozenset.intersection(*(o.added for o in occs))
-    dele = frozenset().union(*(o.deleted for o in occs)) - persisted
-    return [(frozenset(), dele, add, occs)], False
+def vocabulary(demos: Sequence[DemoMining]) -> frozenset[str]:
+    """The scene terms that hold at some frame of some demonstration."""
+    out: set[str] = set()
+    for demo in demos:
+        held = demo.signals.signals.any(axis=0)
+        out |= {t.name for j, t in enumerate(demo.signals.terms)
+                if t.kind in STATE_KINDS and held[j]}
+    return frozenset(out)
+
+
+def learn_effects(occs: Sequence[Occurrence], terms: Mapping[str, MinedTerm],
+                  seen: Iterable[str], sizes: Mapping[str, float]) -> Effects:
+    """The effects of the action these occurrences are instances of (:mod:`effects`)."""
+
+    def rank(name: str) -> tuple:
+        shape = terms[name].shape
+        return (shape.obj is None, not _canonical(shape, sizes), name)
+
+    mentions = {n: terms[n].shape.objects for n in seen if n in terms}
+    observed = [Observed(o.before, o.after, o.moved) for o in occs]
+    return sound_effects(observed, seen, mentions, rank)
 
 
 def generalise(demos: Sequence[DemoMining], settings: Settings = Settings(),
@@ -341,10 +425,12 @@ def generalise(demos: Sequence[DemoMining], settings: Settings = Settings(),
     for demo in demos:
         for t in demo.signals.terms:
             terms.setdefault(t.name, t)
+    seen = vocabulary(demos)
     by_key: dict[tuple[str, str, str], list[Occurrence]] = {}
     for demo in demos:
         for o in demo.occurrences:
             by_key.setdefault(o.key, []).append(o)
+    instances = sorted({o.agent for occs in by_key.values() for o in occs})
     numbering: dict[str, int] = {}
     mined: list[MinedAction] = []
     for key in sorted(by_key, key=lambda k: (terms[k[0]].shape.obj or "", k[1], k[2], k[0])):
@@ -352,29 +438,24 @@ def generalise(demos: Sequence[DemoMining], settings: Settings = Settings(),
         obj = terms[hand].shape.obj
         numbering[obj] = numbering.get(obj, 0) + 1
         base = f"move_{obj}_{numbering[obj]}"
-        variants, exact = _variants(by_key[key])
-        used: set[str] = set()
+        occs = by_key[key]
+        effects = learn_effects(occs, terms, seen, sizes)
         formula = str(parametric_formula(terms[pre].formula, terms[hand].formula,
                                          terms[effect].formula))
-        for context, dele, add, occs in variants:
-            name = base
-            if context:
-                first = sorted(context, key=lambda n: (terms[n].shape.obj is None,
-                                                       not _canonical(terms[n].shape, sizes),
-                                                       n))[0]
-                name = f"{base}_if_{first}"
-            while name in used:
-                name += "_"
-            used.add(name)
-            seconds = [o.seconds() for o in occs]
+        for agent in sorted({o.agent for o in occs}):
+            own = [o for o in occs if o.agent == agent]
+            name = base if len(instances) == 1 else f"{base}_by_{agent}"
+            seconds = [o.seconds() for o in own]
             action = Action(
-                name=name, pre=frozenset({pre}) | context, add=add, delete=dele,
-                agent=terms[hand].shape.subject,
-                hand_term=hand, duration=_bounds(s[0] for s in seconds),
-                support=len({o.demo for o in occs}), formula=formula)
-            mined.append(MinedAction(
-                action, key, context, list(occs), exact, paper.paper_action(pre, hand, effect),
-                (_bounds(s[1] for s in seconds), _bounds(s[2] for s in seconds))))
+                name=name, pre=frozenset({pre}), add=effects.add,
+                delete=effects.delete - effects.add, agent=agent, hand_term=hand,
+                support=len({o.demo for o in own}), formula=formula,
+                conditional=effects.conditional,
+                overlap_pre=_bounds(s[1] for s in seconds),
+                overlap_effect=_bounds(s[2] for s in seconds),
+                hand_duration=_bounds(s[0] for s in seconds), agent_type=own[0].agent_type)
+            mined.append(MinedAction(action, key, own, effects.exact,
+                                     paper.paper_action(pre, hand, effect), effects.ties))
     kept = [a for a in mined if (a.action.support or 0) >= settings.min_support]
     dropped = [a for a in mined if a not in kept]
     kept, inconsistent = check_consistency(kept, terms, single)
@@ -382,11 +463,19 @@ def generalise(demos: Sequence[DemoMining], settings: Settings = Settings(),
                         inconsistent)
 
 
+#: Parameters two actions with the same precondition, hand term and agent share in Definition 4:
+#: from one situation (the precondition's run, the hand's run) both must be able to follow.
+SHARED = frozenset({"t1", "t2", "t3", "t4", "alpha1", "beta1"})
+
+
 def check_consistency(actions: list[MinedAction], terms: Mapping[str, MinedTerm],
                       single: Iterable[str]) -> tuple[list[MinedAction],
                                                       list[tuple[str, str, str]]]:
-    """Definition 4 over the action formulas; of an inconsistent pair the action with less
-    support (then the later name) is dropped and the pair reported as (a, b, dropped)."""
+    """Definition 4 over the action formulas instantiated with their learned bounds (hand-term
+    length, both overlap windows); two actions of one agent with the same precondition and hand
+    term share the parameters of that situation (:data:`SHARED`). Of an inconsistent pair the
+    action with less support (then the later name) is dropped and the pair reported as
+    (a, b, dropped)."""
     from gstl.mining.consistency import Bounds, inconsistent_pairs
 
     formulas, bounds = {}, {}
@@ -394,11 +483,15 @@ def check_consistency(actions: list[MinedAction], terms: Mapping[str, MinedTerm]
         hand, pre, effect = a.key
         formulas[a.name] = parametric_formula(terms[pre].formula, terms[hand].formula,
                                               terms[effect].formula)
-        bounds[a.name] = Bounds(a.action.duration, a.overlaps or (None, None))
+        bounds[a.name] = Bounds(a.action.hand_duration, a.overlaps)
+    shared = {}
+    for x, y in itertools.combinations(actions, 2):
+        if x.key[:2] == y.key[:2] and x.action.agent == y.action.agent:
+            shared[(x.name, y.name)] = shared[(y.name, x.name)] = SHARED
     report = []
     gone: set[str] = set()
     by_name = {a.name: a for a in actions}
-    for x, y in inconsistent_pairs(formulas, bounds, single):
+    for x, y in inconsistent_pairs(formulas, bounds, single, shared):
         if x in gone or y in gone:
             continue
         worse = max((by_name[x], by_name[y]), key=lambda a: (-(a.action.support or 0), a.name))
@@ -413,18 +506,10 @@ def build_theory(actions: Sequence[MinedAction], terms: Mapping[str, MinedTerm])
     for a in actions:
         act = a.action
         used |= act.pre | act.add | act.delete | {act.hand_term}
-    extra = []
-    for a in actions:
-        if a.overlaps is not None:
-            for part, (lo, hi) in zip(("pre", "effect"), a.overlaps, strict=True):
-                extra.append(f"overlap({a.name}, {part}, {_num(lo)}, {_num(hi)}).")
+        for c in act.conditional:
+            used |= {c.term} | c.condition
     return DomainTheory({n: terms[n].text for n in sorted(used)},
-                        {a.name: a.action for a in sorted(actions, key=lambda a: a.name)},
-                        None, tuple(sorted(extra)))
-
-
-def _num(value: Fraction | int) -> str:
-    return str(value) if isinstance(value, int) else f'"{float(value)}"'
+                        {a.name: a.action for a in sorted(actions, key=lambda a: a.name)})
 
 
 def _mine_demo_job(job: tuple) -> DemoMining:
@@ -521,12 +606,16 @@ class ReplayStep:
 
 
 def apply(action: Action, state: frozenset[str]) -> frozenset[str]:
-    return (state - action.delete) | action.add
+    """The state after ``action`` starts in ``state`` (conditional effects included)."""
+    adds, deletes = action.effects_in(state)
+    return (state - deletes) | adds
 
 
-def choose(actions: Iterable[Action], state: frozenset[str]) -> Action | None:
-    """The most specific applicable action (largest precondition, then name)."""
-    applicable = [a for a in actions if a.pre <= state]
+def choose(actions: Iterable[Action], state: frozenset[str], agent: str | None = None
+           ) -> Action | None:
+    """The applicable action of ``agent`` (any agent when None) with the largest precondition,
+    then the first name."""
+    applicable = [a for a in actions if a.pre <= state and (agent is None or a.agent == agent)]
     if not applicable:
         return None
     return min(applicable, key=lambda a: (-len(a.pre), a.name))
@@ -540,7 +629,7 @@ def replay(result: MiningResult, demo: DemoMining) -> list[ReplayStep]:
     state = demo.state(demo.signals.first_frame)
     steps = []
     for occ in demo.occurrences:
-        action = choose(by_key.get(occ.key, []), state)
+        action = choose(by_key.get(occ.key, []), state, occ.agent)
         if action is not None:
             state = apply(action, state)
         steps.append(ReplayStep(occ, None if action is None else action.name, state, occ.after))

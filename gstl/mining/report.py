@@ -18,23 +18,32 @@ def header(result: MiningResult) -> str:
     s = result.settings
     lines = [
         "Domain theory mined by `gstl mine` (Algorithm 1 of the GSTL paper, generalised).",
-        f"eps={s.eps} tol={s.tol} min_run={s.min_run} max_gap={s.max_gap} "
-        f"min_support={s.min_support}; durations in seconds.",
+        f"eps={s.eps} tol={s.tol} margin={s.margin} tol_margin={s.tol_margin} "
+        f"contact={s.contact} contact_margin={s.contact_margin} speed={s.speed} "
+        f"window={s.window} min_motion={s.min_motion} min_run={s.min_run} "
+        f"max_gap={s.max_gap} min_support={s.min_support}; times in seconds.",
         "demonstrations: " + ", ".join(f"{d.name} ({d.fps:g} fps)" for d in result.demos),
         f"parameters of every action formula: {', '.join(PARAMETERS)}",
-        "overlap(A, pre|effect, Min, Max): learned bounds of the two overlap windows (seconds).",
+        "overlap(A, pre|effect, Min, Max): learned bounds of the two overlap windows; "
+        "hand_duration(A, Min, Max): of the hand term (seconds). No duration/3: how long a "
+        "planned move takes is the planner's input (--durations).",
+        "add_if/del_if(A, T, C): T is added/deleted when C held just before A (demonstrations "
+        "disagreed); a moved object's relations are deleted unless seen surviving the move.",
     ]
     names = paper.mined_names()
     legend = ", ".join(f"{p}={names[p]}" for p in paper.TERMS)
     lines.append(f"paper terms: {legend}")
     for a in result.actions:
         if a.paper is not None:
-            ctx = f" (variant, context {', '.join(sorted(a.context))})" if a.context else ""
-            lines.append(f"legend: {a.name} = paper {a.paper}{ctx}")
+            lines.append(f"legend: {a.name} = paper {a.paper}")
     for a in result.actions:
         if not a.exact:
-            lines.append(f"note: {a.name} merges demonstrations whose effects differ "
-                         "(add = common adds)")
+            lines.append(f"note: {a.name}: no condition separates the demonstrations of some "
+                         "effect (such adds are left out, such deletes are unconditional)")
+        for term, chosen, others in a.ties:
+            lines.append(f"note: {a.name}: condition of {term} is {chosen}; "
+                         f"{', '.join(others)} would do as well (rule: a relation between two "
+                         "objects first, figure/ground order, then the name)")
     for x, y, gone in result.inconsistent:
         lines.append(f"inconsistent (Definition 4): {x}, {y} -> dropped {gone}")
     for a in result.dropped:
@@ -58,19 +67,30 @@ def gstl_text(result: MiningResult) -> str:
     return "\n".join(out) + "\n"
 
 
+def _bounds(value) -> list | None:
+    return None if value is None else [_num(v) for v in value]
+
+
 def to_json(result: MiningResult) -> dict:
     s = result.settings
     actions = []
     for a in result.actions:
         act = a.action
         actions.append({
-            "name": act.name, "paper": a.paper, "agent": act.agent, "hand_term": act.hand_term,
+            "name": act.name, "paper": a.paper, "object": result.terms[a.key[0]].shape.obj,
+            "agent": act.agent, "agent_type": act.agent_type, "hand_term": act.hand_term,
             "pre": sorted(act.pre), "add": sorted(act.add), "del": sorted(act.delete),
-            "context": sorted(a.context), "exact": a.exact,
-            "duration": [_num(v) for v in act.duration] if act.duration else None,
-            "overlap_pre": [_num(v) for v in a.overlaps[0]] if a.overlaps else None,
-            "overlap_effect": [_num(v) for v in a.overlaps[1]] if a.overlaps else None,
+            "conditional": [{"term": c.term, "condition": sorted(c.condition),
+                             "effect": "add" if c.positive else "del"}
+                            for c in sorted(act.conditional,
+                                            key=lambda c: (c.term, sorted(c.condition)))],
+            "exact": a.exact,
+            "hand_duration": _bounds(act.hand_duration),
+            "overlap_pre": _bounds(act.overlap_pre),
+            "overlap_effect": _bounds(act.overlap_effect),
             "support": act.support, "demos": a.demos, "formula": act.formula,
+            "instances": [{"demo": o.demo, "agent": o.agent, "first": o.frames["t3"],
+                           "last": o.frames["t4"]} for o in a.occurrences],
             "observed": [{"demo": o.demo, **o.frames} for o in a.occurrences],
         })
     demos = []
@@ -79,10 +99,16 @@ def to_json(result: MiningResult) -> dict:
         demos.append({
             "name": demo.name, "source": demo.source, "fps": demo.fps,
             "frames": [demo.signals.first_frame, demo.signals.last_frame],
+            "agents": sorted({e.agent for e in demo.episodes} | {a for a, _ in demo.hand_runs}),
             "always": [{"term": r.term.name, "first": r.first, "last": r.last}
                        for r in demo.runs if r.term.kind in ("pair", "empty", "hand")],
             "until": [str(p.formula) for p in demo.primitives],
-            "actions": [{"key": list(o.key), **o.frames} for o in demo.occurrences],
+            "actions": [{"key": list(o.key), "agent": o.agent, "action": result.action_of(o),
+                         **o.frames} for o in demo.occurrences],
+            "episodes": [{"agent": e.agent, "object": e.object, "first": e.first,
+                          "last": e.last, "kind": e.kind,
+                          "action": episode_action(result, demo, e)}
+                         for e in demo.episodes],
             "replay": {"ok": all(st.ok for st in steps),
                        "steps": [{"action": st.action, "ok": st.ok,
                                   "missing": sorted(st.observed - st.predicted),
@@ -90,7 +116,10 @@ def to_json(result: MiningResult) -> dict:
                                  for st in steps]},
         })
     return {
-        "settings": {"eps": s.eps, "tol": s.tol, "min_run": s.min_run, "max_gap": s.max_gap,
+        "settings": {"eps": s.eps, "tol": s.tol, "margin": s.margin, "tol_margin": s.tol_margin,
+                     "contact": s.contact, "contact_margin": s.contact_margin,
+                     "speed": s.speed, "window": s.window, "min_motion": s.min_motion,
+                     "min_run": s.min_run, "max_gap": s.max_gap,
                      "min_support": s.min_support},
         "terms": dict(result.theory.terms),
         "actions": actions,
@@ -100,6 +129,22 @@ def to_json(result: MiningResult) -> dict:
         "dropped_support": [a.name for a in result.dropped],
         "demos": demos,
     }
+
+
+def episode_action(result: MiningResult, demo, episode) -> str | None:
+    """The kept action whose occurrence is this episode's hand run: same agent, a hand term
+    about the episode's object type, and the longest overlap in frames (then the name)."""
+    best: tuple[int, str] | None = None
+    for occ in demo.occurrences:
+        term = result.terms[occ.hand].shape
+        if occ.agent != episode.agent or term.obj != episode.object_type:
+            continue
+        f = occ.frames
+        overlap = min(f["t4"], episode.last) - max(f["t3"], episode.first) + 1
+        name = result.action_of(occ)
+        if overlap > 0 and name is not None and (best is None or (-overlap, name) < best):
+            best = (-overlap, name)
+    return None if best is None else best[1]
 
 
 def json_text(result: MiningResult) -> str:
