@@ -16,7 +16,7 @@ from gstl.mining.consistency import inconsistent_pairs, satisfiable
 from gstl.mining.generalise import Settings, mine, read_fps, replay
 from gstl.mining.paper import TERMS
 from gstl.ontology import read_ontology
-from gstl.theory import load, theory_to_facts
+from gstl.theory import ConditionalEffect, load, theory_to_facts
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data" / "mining"
@@ -53,25 +53,38 @@ def test_theory_contains_the_papers_four_actions(result):
             assert action.key == key
             assert key[1] in action.action.pre and key[1] in action.action.delete
             assert key[2] in action.action.add
-            assert action.action.hand_term == key[0] and action.action.agent == "hand"
+            assert action.action.hand_term == key[0] and action.action.agent == "hand_1"
+            assert action.action.agent_type == "hand"
     assert {d for a in found["a2"] for d in a.demos} == {"approach_a"}
     assert {d for a in found["a4"] for d in a.demos} == {"approach_b"}
     assert found["a3"][0].action.support == 2
 
 
-def test_side_effects_and_context_variant(result):
+def test_side_effects_and_conditional_effect(result):
     """The paper's a1 ends 'fork left of cup' and starts 'fork left of empty' (approach B only):
-    a variant with that context as precondition; the plain a1 still deletes s2 (no-op in A)."""
-    a1 = {a.name: a for a in by_paper(result)["a1"]}
-    assert set(a1) == {"move_cup_1", "move_cup_1_if_fork_left_cup"}
-    plain, ctx = a1["move_cup_1"].action, a1["move_cup_1_if_fork_left_cup"].action
-    assert plain.pre == {"cup_back_plate"}
-    assert {"cup_back_plate", "fork_left_cup"} <= plain.delete
-    assert "fork_left_empty" not in plain.add
-    assert {"cup_back_plate", "fork_left_cup"} <= ctx.pre
-    assert {"cup_top_plate", "fork_left_empty"} <= ctx.add
+    one action with that start as a conditional effect; it always deletes s2 (no-op in A)."""
+    a1 = by_paper(result)["a1"]
+    assert [a.name for a in a1] == ["move_cup_1"]
+    act = a1[0].action
+    assert act.pre == {"cup_back_plate"} and a1[0].exact
+    assert {"cup_back_plate", "fork_left_cup"} <= act.delete
+    assert "fork_left_empty" not in act.add
+    assert ConditionalEffect("fork_left_empty", frozenset({"fork_left_cup"}), True) in \
+        act.conditional
     a2 = by_paper(result)["a2"][0].action
     assert a2.delete >= {"fork_left_cup", "cup_right_fork"} and "cup_right_empty" in a2.add
+
+
+def test_moving_an_object_ends_its_relations_unless_seen_surviving(result):
+    """The fork was never moved while the spoon lay left of it, yet moving it ends that
+    relation; the plate carries the cup in approach B, so the cup stays on it (seen) while the
+    cup's other relations end."""
+    a2 = by_paper(result)["a2"][0].action
+    assert {"spoon_left_fork", "fork_right_spoon"} <= a2.delete
+    a4 = by_paper(result)["a4"][0]
+    assert "cup" in a4.occurrences[0].moved
+    assert "cup_top_plate" not in a4.action.delete
+    assert {"cup_right_fork", "plate_left_spoon"} <= a4.action.delete
 
 
 def test_replay_explains_every_demonstration(result):
@@ -83,13 +96,16 @@ def test_replay_explains_every_demonstration(result):
 
 def test_durations_in_seconds_and_formula_text(result):
     for a in result.actions:
-        lo, hi = a.action.duration
+        assert a.action.duration is None  # the planner's input, not mined
+        lo, hi = a.action.hand_duration
         assert 0 < lo <= hi < 10  # seconds at 10 fps, not frames
+        for window in (a.action.overlap_pre, a.action.overlap_effect):
+            assert 0 < window[0] <= window[1] < hi
         f = parse(a.action.formula)
         assert str(f) == a.action.formula
         assert {"t1", "t6", "alpha1", "beta2"} <= {p for i in _intervals(f) for p in i}
     plate = by_paper(result)["a4"][0]
-    assert plate.action.duration == (plate.action.duration[0],) * 2
+    assert plate.action.hand_duration == (plate.action.hand_duration[0],) * 2
 
 
 def _intervals(f):
@@ -111,7 +127,7 @@ def test_written_theory_loads_and_is_deterministic(result, tables, tmp_path):
 
 def test_min_support_filters(tables):
     strict = mine(tables, ONTOLOGY, fps=[10, 10], settings=Settings(min_support=2))
-    assert [a.paper for a in strict.actions] == ["a3"]
+    assert sorted(a.paper for a in strict.actions) == ["a1", "a3"]
     assert {a.name for a in strict.dropped} >= {"move_fork_1", "move_plate_1"}
 
 
@@ -197,7 +213,9 @@ def test_cli_mine_writes_all_outputs(tmp_path, capsys):
     assert code == 0
     facts = out.read_text()
     assert "legend: move_plate_1 = paper a4" in facts
-    assert "duration(move_plate_1, " in facts and "support(move_spoon_1, 2)." in facts
+    assert "hand_duration(move_plate_1, " in facts and "support(move_spoon_1, 2)." in facts
+    assert "overlap(move_plate_1, pre, " in facts and "agent_type(move_plate_1, hand)." in facts
+    assert "add_if(move_cup_1, fork_left_empty, fork_left_cup)." in facts
     lines = [line for line in text.read_text().splitlines() if line and not line.startswith("#")]
     assert all(str(parse(line)) == line for line in lines)
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from gstl.frames import from_rows, read_frame_table
 from gstl.logic.ast import Child, Empty, Quant
+from gstl.mining.hands import Motion
 from gstl.mining.paper import TERMS, mined_names
 from gstl.mining.terms import (
     allen_codes,
@@ -27,6 +28,12 @@ from gstl.space.graph import build_signal
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data" / "mining"
 ONTOLOGY = read_ontology(ROOT / "data" / "ontology.txt")
+
+def plain(eps: float) -> dict:
+    """The per-frame terms of the monitor: no hysteresis, hand terms at ε, nothing carried."""
+    return {"margin": 0.0, "tol_margin": 0.0,
+            "motion": Motion(contact=eps, contact_margin=0.0, speed=1e9)}
+
 
 coord = st.integers(0, 12).map(lambda v: v / 4)
 
@@ -94,7 +101,7 @@ def test_signals_match_the_per_frame_reference(frames, tol, eps):
     if not rows or rows[0][0] != 1 or len({r[0] for r in rows}) != len(frames):
         return  # frame tables have no gaps
     table = from_rows(rows)
-    signals = spatial_terms(table, ONTOLOGY, eps=eps, tol=tol, general=False)
+    signals = spatial_terms(table, ONTOLOGY, eps=eps, tol=tol, general=False, **plain(eps))
     ref = reference_terms(table, eps, tol)
     for t in range(table.n_frames):
         got = signals.at(table.first_frame + t, ("pair", "empty", "hand"))
@@ -138,7 +145,7 @@ def test_terms_agree_with_the_monitor():
             if drop_hand:
                 rows = [r for r in table.rows() if r[2] != "hand"]
                 table = from_rows(rows)
-            signals = spatial_terms(table, ONTOLOGY)
+            signals = spatial_terms(table, ONTOLOGY, **plain(0.06))
             monitor = Monitor(build_signal(table, ONTOLOGY, eps=0.06, tol=0.01))
             kinds = ("empty",) if drop_hand else ("pair", "hand", "parthood", "general")
             for j, term in enumerate(signals.terms):

@@ -179,7 +179,9 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
     K = [k for _, k in pairs]
     d2 = _distance2(b[:, H], b[:, K])
     with np.errstate(invalid="ignore"):
-        engaged = hysteresis(d2 < near2, ~(d2 <= far2), axis=-1).T  # NaN (unseen) releases
+        on = d2 < near2
+        off = ~on if motion.contact_margin == 0 else ~(d2 <= far2)  # NaN (unseen) releases
+        engaged = hysteresis(on, off, axis=-1).T
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
     if len(scene) > 1 and len(rows):
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]

@@ -495,7 +495,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             a, b = boxes[:, I], boxes[:, J]
             d2 = _distance2(a, b)
             near = d2 < eps2
-            far = ~(d2 <= far2)  # NaN (an object unseen) ends the relation
+            far = ~near if margin == 0 else ~(d2 <= far2)  # NaN (unseen) ends the relation
             fwd_ok, rev_ok = _admitted(a, b, tol)
             on = np.stack([near & fwd_ok, near & rev_ok])  # (2, dirs, pairs, steps)
             if margin == 0 and tol_margin == 0:
