@@ -104,6 +104,9 @@ class DemoRun:
     demonstrated: list[tuple[str, ...]]
     seconds: dict[str, float] = field(default_factory=dict)
     overlay: Path | None = None
+    #: the planner's move durations (mined theories state none; written to durations.lp)
+    durations: dict[str, tuple] = field(default_factory=dict)
+    agents: dict[str, str] = field(default_factory=dict)  # agent instance → type, in the scene
 
     @property
     def legend(self) -> dict[str, str]:
@@ -151,7 +154,7 @@ def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_secon
              progress: Progress | None = None) -> DemoRun:
     """Run every stage; ``progress`` receives one line per stage."""
     from gstl.mining.generalise import mine
-    from gstl.mining.scene import common_goal, scene_terms, term_signals
+    from gstl.mining.scene import common_goal, scene_agents, scene_terms, term_signals
     from gstl.planning.loop import Planner
 
     say = progress or (lambda _line: None)
@@ -188,12 +191,15 @@ def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_secon
     say(f"[3/4] scene: initial terms from {data.scene.video.name}; goal = terms that hold "
         "at the end of every demonstration")
     settings = mining.settings
-    scene_signals = term_signals(scene_table, ontology, settings)
+    scene_signals = term_signals(scene_table, ontology, settings, data.scene.fps)
     init = scene_terms(scene_signals, scene_signals.first_frame, "init")
+    agents = scene_agents(scene_table, ontology, settings)
     goal = common_goal([d.signals for d in mining.demos])
     if not goal:
         raise GstlError("the demonstrations end in no common scene: no goal to learn")
     say("      init: " + ", ".join(init))
+    say("      agents: " + (", ".join(f"{i} ({t})" for i, t in sorted(agents.items()))
+                           or "none seen in the scene"))
     say("      goal: " + ", ".join(goal))
     theory = _with_scene_terms(mining.theory, {**init, **goal})
     problem = Problem(frozenset(init), frozenset(goal), _number(deadline), "demo")
@@ -208,7 +214,7 @@ def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_secon
     seconds["plan"] = time.perf_counter() - started
     seconds["total"] = sum(seconds.values())
     return DemoRun(data, demo_tables, scene_table, mining, init, goal, problem, result,
-                   demonstrated, seconds, overlay)
+                   demonstrated, seconds, overlay, durations, agents)
 
 
 def _number(value: float) -> int | Fraction:
@@ -262,7 +268,8 @@ def to_json(run: DemoRun, outputs: dict[str, str] | None = None) -> dict:
 
 def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str]:
     """Mined theory (.lp, .gstl), problem, plan JSON, Gantt chart, mined-intervals timeline,
-    frame tables and the overlay video; each written whole or not at all."""
+    durations the plan used, frame tables and the overlay video; each written whole or not at
+    all."""
     from gstl.mining.report import gstl_text, header
     from gstl.mining.scene import scene_facts
     from gstl.mining.timeline import plot_timeline
@@ -279,9 +286,10 @@ def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str
     text("domain.lp", theory_to_facts(run.mining.theory, header(run.mining)))
     text("domain.gstl", gstl_text(run.mining))
     text("problem.lp", scene_facts(run.init, "init", f"initial scene: first frame of "
-                                   f"{run.dataset.scene.video.name}")
+                                   f"{run.dataset.scene.video.name}", agents=run.agents)
          + scene_facts(run.goal, "goal", "goal: the terms that hold at the end of every "
                        "demonstration", deadline=float(run.problem.deadline)))
+    text("durations.lp", durations_facts(run.durations))
     text("plan.json", json.dumps(to_json(run), indent=2, ensure_ascii=False) + "\n")
     frames = out / "frames"
     frames.mkdir(exist_ok=True)
@@ -303,6 +311,19 @@ def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str
             shutil.move(str(run.overlay), target)
         written[target.name] = str(target)
     return written
+
+
+def durations_facts(durations: dict[str, tuple]) -> str:
+    """The move durations the demo planned with, as a ``--durations`` file for ``gstl plan``."""
+    lines = ["% move durations the demo planned with (seconds): gstl plan domain.lp problem.lp "
+             "--durations durations.lp"]
+    for name, (lo, hi) in sorted(durations.items()):
+        lines.append(f"duration({name}, {_fact_number(lo)}, {_fact_number(hi)}).")
+    return "\n".join(lines) + "\n"
+
+
+def _fact_number(value) -> str:
+    return str(value) if isinstance(value, int) else f'"{value}"'
 
 
 def temporary_overlay(suffix: str = ".mp4") -> Path:

@@ -11,8 +11,15 @@ from gstl.errors import GstlError, atomic_output
 from gstl.frames import read_frame_table
 from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.generalise import DEFAULT_FPS, Settings, demo_names, mine, read_fps, replay
+from gstl.mining.hands import (
+    DEFAULT_CONTACT,
+    DEFAULT_CONTACT_MARGIN,
+    DEFAULT_MIN_MOTION,
+    DEFAULT_SPEED,
+    DEFAULT_WINDOW,
+)
 from gstl.mining.report import gstl_text, header, json_text
-from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
+from gstl.mining.terms import DEFAULT_EPS, DEFAULT_MARGIN, DEFAULT_TOL, DEFAULT_TOL_MARGIN
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.theory import theory_to_facts
@@ -26,10 +33,15 @@ domain theory: terms with their GSTL text, actions with preconditions, add and d
 parametric formula  []_[t1,t2] pre U^o_[alpha1,beta1] []_[t3,t4] hand U^o_[alpha2,beta2]
 []_[t5,t6] effect. Every pair of formulas is checked for consistency (Definition 4).
 
-Noise: runs shorter than --min-run frames are dropped (default {DEFAULT_MIN_RUN}) after gaps of
-at most --max-gap frames are bridged (default {DEFAULT_MAX_GAP}). fps: --fps, else "fps" in
-FRAMES.json beside each table, else {DEFAULT_FPS:g}. eps (default {DEFAULT_EPS}) and tol
-(default {DEFAULT_TOL}) are in the frame table's units.
+Noise: a relation starts within eps and tol and ends beyond eps + --margin (or when it fails
+with tol + --tol-margin); a hand term is contact by one hand instance (--contact, released beyond
+contact + --contact-margin) or carrying (the object moves with one the hand touches; motion is a
+smoothed speed above --motion per second). Runs shorter than --min-run frames are dropped
+(default {DEFAULT_MIN_RUN}) after gaps of at most --max-gap frames are bridged (default
+{DEFAULT_MAX_GAP}). fps: --fps, else "fps" in FRAMES.json beside each table, else
+{DEFAULT_FPS:g}. Lengths are in the frame table's units. Several hand instances are several
+agents: actions are then named move_<object>_<n>_by_<instance>. A demonstration in which no
+action is found is a warning; its hand-object episodes are still in --json.
 
 Example:
   gstl mine demo1.csv demo2.csv --ontology data/ontology.txt -o asp/mined/domain.lp --plot t.png
@@ -54,22 +66,64 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="draw the mined Always intervals per demonstration")
     parser.add_argument("--min-support", type=int, default=1, metavar="N",
                         help="keep actions seen in at least N demonstrations (default 1)")
-    parser.add_argument("--eps", type=float, default=DEFAULT_EPS,
-                        help=f"neighbour distance (default {DEFAULT_EPS})")
-    parser.add_argument("--tol", type=float, default=DEFAULT_TOL,
-                        help=f"endpoint tolerance (default {DEFAULT_TOL})")
+    add_term_options(parser)
     parser.add_argument("--fps", type=float, help="frames per second of every table")
-    parser.add_argument("--min-run", type=int, default=DEFAULT_MIN_RUN, metavar="FRAMES",
-                        help=f"drop term runs shorter than this (default {DEFAULT_MIN_RUN})")
-    parser.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES",
-                        help=f"bridge gaps up to this long (default {DEFAULT_MAX_GAP})")
-    parser.add_argument("--agent", action="append", metavar="TYPE",
-                        help="agent type (repeatable; default: hand and body_part's children)")
     parser.add_argument("--jobs", type=int, default=1,
                         help="demonstrations mined in parallel (default 1)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="mine the demonstrations on a Dask cluster (needs gstl[dask])")
     parser.set_defaults(func=run)
+
+
+def add_term_options(parser: argparse.ArgumentParser) -> None:
+    """The options of the term signals, shared by ``gstl mine`` and ``gstl scene``."""
+    group = parser.add_argument_group("terms (lengths in the frame table's units, times in s)")
+    group.add_argument("--eps", type=float, default=DEFAULT_EPS,
+                       help=f"neighbour distance (default {DEFAULT_EPS})")
+    group.add_argument("--tol", type=float, default=DEFAULT_TOL,
+                       help=f"Allen endpoint tolerance (default {DEFAULT_TOL})")
+    group.add_argument("--margin", type=float, default=DEFAULT_MARGIN,
+                       help="a relation ends only beyond eps + margin "
+                       f"(default {DEFAULT_MARGIN})")
+    group.add_argument("--tol-margin", type=float, default=DEFAULT_TOL_MARGIN,
+                       help="... or when it fails with tol + tol-margin "
+                       f"(default {DEFAULT_TOL_MARGIN})")
+    group.add_argument("--contact", type=float, default=DEFAULT_CONTACT,
+                       help=f"hand-object contact distance (default {DEFAULT_CONTACT})")
+    group.add_argument("--contact-margin", type=float, default=DEFAULT_CONTACT_MARGIN,
+                       help="contact ends beyond contact + contact-margin "
+                       f"(default {DEFAULT_CONTACT_MARGIN})")
+    group.add_argument("--motion", type=float, default=DEFAULT_SPEED, metavar="SPEED",
+                       help=f"an object moves above this speed per second (default "
+                       f"{DEFAULT_SPEED})")
+    group.add_argument("--motion-window", type=float, default=DEFAULT_WINDOW, metavar="S",
+                       help=f"centre averaged over this many seconds (default {DEFAULT_WINDOW})")
+    group.add_argument("--min-motion", type=float, default=DEFAULT_MIN_MOTION, metavar="S",
+                       help=f"shorter motion is ignored (default {DEFAULT_MIN_MOTION})")
+    group.add_argument("--min-run", type=int, default=DEFAULT_MIN_RUN, metavar="FRAMES",
+                       help=f"drop term runs shorter than this (default {DEFAULT_MIN_RUN})")
+    group.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES",
+                       help=f"bridge gaps up to this long (default {DEFAULT_MAX_GAP})")
+    group.add_argument("--agent", action="append", metavar="TYPE",
+                       help="agent type (repeatable; default: hand and body_part's children)")
+
+
+def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
+    """The mining settings the options of :func:`add_term_options` give."""
+    for name in ("margin", "tol_margin", "contact_margin", "min_motion"):
+        if not getattr(args, name) >= 0:
+            raise GstlError(f"--{name.replace('_', '-')} must not be negative, found "
+                            f"{getattr(args, name)}")
+    for name in ("contact", "motion", "motion_window"):
+        if not getattr(args, name) > 0:
+            raise GstlError(f"--{name.replace('_', '-')} must be positive, found "
+                            f"{getattr(args, name)}")
+    return Settings(eps=args.eps, tol=args.tol, min_run=args.min_run, max_gap=args.max_gap,
+                    min_support=min_support,
+                    agents=frozenset(args.agent) if args.agent else None, margin=args.margin,
+                    tol_margin=args.tol_margin, contact=args.contact,
+                    contact_margin=args.contact_margin, speed=args.motion,
+                    window=args.motion_window, min_motion=args.min_motion)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -81,9 +135,7 @@ def run(args: argparse.Namespace) -> int:
     for path in args.frames:
         rate = args.fps if args.fps is not None else read_fps(path)
         fps.append(DEFAULT_FPS if rate is None else rate)
-    settings = Settings(eps=args.eps, tol=args.tol, min_run=args.min_run, max_gap=args.max_gap,
-                        min_support=args.min_support,
-                        agents=frozenset(args.agent) if args.agent else None)
+    settings = settings_from(args, args.min_support)
     result = mine(tables, ontology, fps=fps, names=demo_names([str(p) for p in args.frames]),
                   settings=settings, jobs=args.jobs, scheduler=args.scheduler)
     for demo in result.demos:

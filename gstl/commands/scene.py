@@ -6,12 +6,12 @@ import argparse
 import sys
 from pathlib import Path
 
+from gstl.commands.mine import add_term_options, settings_from
 from gstl.errors import GstlError, atomic_output
 from gstl.frames import read_frame_table
 from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
-from gstl.mining.generalise import Settings
-from gstl.mining.scene import scene_facts, scene_terms, term_signals
-from gstl.mining.terms import DEFAULT_EPS, DEFAULT_TOL
+from gstl.mining.generalise import DEFAULT_FPS, read_fps
+from gstl.mining.scene import scene_agents, scene_facts, scene_terms, term_signals
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.theory import load
@@ -23,6 +23,7 @@ that declare them, named as `gstl mine` names them (cup_back_plate, fork_left_em
 
 --as init writes the scene state: every relation between objects and every "empty" term.
 --as goal writes only the relations between objects (what must hold, not what must be absent).
+--as init also lists the agents seen in the frame: a comment line and agent_instance(I, Type).
 With --domain, only terms that the domain theory knows are written. The term signals are
 noise-filtered as in mining (--min-run {DEFAULT_MIN_RUN}, --max-gap {DEFAULT_MAX_GAP} frames).
 
@@ -48,14 +49,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--deadline", type=float, help="also write deadline(D) (goal only)")
     parser.add_argument("--ontology", type=Path, metavar="FILE",
                         help="parthood file (default: the bundled data/ontology.txt)")
-    parser.add_argument("--eps", type=float, default=DEFAULT_EPS,
-                        help=f"neighbour distance (default {DEFAULT_EPS})")
-    parser.add_argument("--tol", type=float, default=DEFAULT_TOL,
-                        help=f"endpoint tolerance (default {DEFAULT_TOL})")
-    parser.add_argument("--min-run", type=int, default=DEFAULT_MIN_RUN, metavar="FRAMES")
-    parser.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES")
-    parser.add_argument("--agent", action="append", metavar="TYPE",
-                        help="agent type (repeatable; default: hand and body_part's children)")
+    parser.add_argument("--fps", type=float, help="frames per second (default: FRAMES.json, "
+                        "else 30)")
+    add_term_options(parser)
     parser.set_defaults(func=run)
 
 
@@ -86,12 +82,15 @@ def run(args: argparse.Namespace) -> int:
     if args.domain is not None:
         theory, _ = load(args.domain, need_goal=False)
         known = set(theory.terms)
-    settings = Settings(eps=args.eps, tol=args.tol, min_run=args.min_run, max_gap=args.max_gap,
-                        agents=frozenset(args.agent) if args.agent else None)
-    signals = term_signals(table, ontology, settings)
+    settings = settings_from(args)
+    fps = args.fps if args.fps is not None else (read_fps(args.frames) or DEFAULT_FPS)
+    if not fps > 0:
+        raise GstlError(f"--fps must be positive, found {fps}")
+    signals = term_signals(table, ontology, settings, fps)
     terms = scene_terms(signals, frame, args.role, known)
+    agents = scene_agents(table, ontology, settings, frame) if args.role == "init" else None
     text = scene_facts(terms, args.role, f"{args.role} facts of frame {frame} of "
-                       f"{signals.source or 'the frame table'}", args.deadline)
+                       f"{signals.source or 'the frame table'}", args.deadline, agents)
     if args.output:
         with atomic_output(args.output) as handle:
             handle.write(text)
