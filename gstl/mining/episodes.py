@@ -9,6 +9,10 @@ the terms are). Its kind:
   started, inside the neighbourhood it came from;
 - ``moved``: it moved and ended elsewhere.
 
+Contact with a still object lying more than half inside a longer episode of the same hand is
+incidental (the hand gripping the spoon brushes the cup beside it) and is no episode, as in
+action mining.
+
 The mined action explaining an episode is found later (the episode's hand run kept as an
 action occurrence), so every manipulation is reported, explained or not.
 """
@@ -52,4 +56,19 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float) -> list[Episode]
             out.append(Episode(table.objects[h], table.objects[k], table.types[k],
                                int(s) + table.first_frame, int(e) + table.first_frame, kind))
     out.sort(key=lambda x: (x.first, x.agent, x.object))
-    return out
+    return [e for e in out if not _incidental(e, out)]
+
+
+def _incidental(episode: Episode, all_episodes: list[Episode]) -> bool:
+    if episode.kind != "held":
+        return False
+    length = episode.last - episode.first + 1
+    covered = np.zeros(length, dtype=bool)
+    for other in all_episodes:
+        if (other.agent != episode.agent or other is episode
+                or other.last - other.first + 1 <= length):
+            continue
+        lo, hi = max(other.first, episode.first), min(other.last, episode.last)
+        if lo <= hi:
+            covered[lo - episode.first:hi - episode.first + 1] = True
+    return 2 * int(covered.sum()) > length

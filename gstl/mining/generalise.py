@@ -20,7 +20,7 @@ hand run, with conditional effects (``add_if``/``del_if``) where demonstrations 
 every relation of a moved object deleted unless a demonstration shows it surviving the move.
 
 **Agents.** An action carries the agent type (``agent_type``) and the instance that performed
-it (``agent``). When the demonstrations show one agent instance, actions are named
+it (``agent``). When the demonstrations' tables hold one agent instance, actions are named
 ``move_<object>_<n>``; with several, one action per instance that performed it,
 ``move_<object>_<n>_by_<instance>`` (effects learned from all instances' occurrences, timing and
 support from the instance's own).
@@ -176,6 +176,7 @@ class DemoMining:
     occurrences: list[Occurrence]
     hand_runs: list[tuple[str, AlwaysRun]] = field(default_factory=list)  # (agent, run)
     episodes: list[Episode] = field(default_factory=list)
+    agents: list[str] = field(default_factory=list)  # the agent instances of the table
 
     @property
     def terms(self) -> dict[str, MinedTerm]:
@@ -317,8 +318,9 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
                 type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
     found_episodes = episodes(table, hands, settings.eps)
+    seen_agents = sorted({hands.objects[h] for h, _ in hands.pairs})
     return DemoMining(name, table.source, fps, signals, runs, prims, occurrences,
-                      [(a, r) for a, r, _ in per_agent], found_episodes)
+                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents)
 
 
 # --------------------------------------------------------------------------- across demonstrations
@@ -430,7 +432,8 @@ def generalise(demos: Sequence[DemoMining], settings: Settings = Settings(),
     for demo in demos:
         for o in demo.occurrences:
             by_key.setdefault(o.key, []).append(o)
-    instances = sorted({o.agent for occs in by_key.values() for o in occs})
+    instances = sorted({a for demo in demos for a in demo.agents}
+                       | {o.agent for occs in by_key.values() for o in occs})
     numbering: dict[str, int] = {}
     mined: list[MinedAction] = []
     for key in sorted(by_key, key=lambda k: (terms[k[0]].shape.obj or "", k[1], k[2], k[0])):

@@ -22,13 +22,16 @@ up to 8 cm over a take; manipulations 50–620 frames):
   touch is read below 1.5 cm and kept until the gap exceeds 1.5 + 1.5 = 3 cm
   (``contact_margin`` = 1.5 cm ≈ that jitter), far below the neighbour ε = 6 cm. Two objects
   carried together stay within ``contact + contact_margin`` of each other;
-- motion: the centre is averaged over ``window`` = 0.3 s (9 frames at 30 fps: the static std
-  drops by 3, to 0.1/0.3/0.17 cm), and the speed is the difference of two such averages 0.3 s
-  apart. For a still object that difference has std ≈ √2 · (0.1, 0.3, 0.17) cm, norm ≈ 0.5 cm;
-  the threshold ``speed`` = 5 cm/s (1.5 cm over 0.3 s, three such stds) ignores it, while a
-  manipulation (20 cm in 1–2 s, ≥ 10 cm/s) passes; drift (8 cm over 20 s, 0.4 cm/s) stays far
-  below. Motion ends below half the threshold (hysteresis), and runs shorter than ``min_motion``
-  = 0.2 s are dropped (a jump of the detector is not a move).
+- motion: the centre is averaged over ``window`` = 0.5 s (15 frames at 30 fps) and the speed is
+  the difference of two such averages, before and after the frame, over the time between them.
+  Jitter is correlated from frame to frame (the ratio of the frame-to-frame 95th percentile to
+  the std, 1.7/1.96/0.9 in y, gives an AR(1) coefficient ≈ 0.5; ≈ 0.6 in x, 0.8 in z), so
+  averaging 15 frames cuts the std only by ≈ 2 (y) to 1.3 (z): a still object's smoothed speed
+  then has std ≈ 1.6 cm/s (95th percentile 2.6, 99.9th 4.1 cm/s on tables with exactly these
+  figures). The threshold ``speed`` = 6 cm/s lies above that, while a manipulation (20 cm in
+  1–2 s, ≥ 10 cm/s) passes; drift (8 cm over 20 s, 0.4 cm/s) stays far below. Motion ends below
+  half the threshold (hysteresis), and runs shorter than ``min_motion`` = 0.2 s are dropped (a
+  jump of the detector is not a move).
 """
 
 from __future__ import annotations
@@ -45,8 +48,8 @@ from gstl.frames import FrameTable
 DEFAULT_CONTACT = 0.015
 DEFAULT_CONTACT_MARGIN = 0.015
 #: Motion: speed threshold (m/s), averaging window (s), shortest motion run (s).
-DEFAULT_SPEED = 0.05
-DEFAULT_WINDOW = 0.3
+DEFAULT_SPEED = 0.06
+DEFAULT_WINDOW = 0.5
 DEFAULT_MIN_MOTION = 0.2
 
 

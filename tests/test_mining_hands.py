@@ -1,0 +1,354 @@
+"""Mining messy demonstrations: two hands over a crowded table, jitter, carrying, holds.
+
+The frame tables are written here with numpy (30 fps, metres): every box jitters as a real
+RGB-D detector's do (AR(1) noise per axis with std 0.3/0.9/0.5 cm, frame-to-frame 95th
+percentile about 0.5/1.7/0.6 cm) and drifts slowly.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gstl.cli import main
+from gstl.frames import FrameTable, write_frame_table
+from gstl.logic.ast import child2, near
+from gstl.mining.consistency import Bounds, inconsistent_pairs
+from gstl.mining.generalise import (
+    SHARED,
+    MinedAction,
+    check_consistency,
+    mine,
+    parametric_formula,
+    replay,
+)
+from gstl.mining.hands import Motion, hand_signals, hysteresis
+from gstl.mining.paper import TERMS
+from gstl.mining.terms import describe, make_term
+from gstl.ontology import parse_ontology
+from gstl.theory import Action
+
+ONTOLOGY = parse_ontology("""
+tool : scene
+body_part : scene
+cup : tool
+plate : tool
+spoon : tool
+bowl : tool
+whisk : tool
+hand : body_part
+""")
+FPS = 30.0
+N = 600
+STD = np.array([0.003, 0.009, 0.005])
+RHO = np.array([0.64, 0.53, 0.81])  # frame-to-frame 95th percentile ≈ 0.5/1.7/0.6 cm
+
+Box = tuple[float, float, float, float, float, float]
+CUP: Box = (0.40, 0.48, 0.40, 0.48, 0.0, 0.10)
+SPOON: Box = (0.34, 0.36, 0.38, 0.50, 0.0, 0.02)  # 4 cm left of the cup
+PLATE: Box = (0.60, 0.80, 0.36, 0.52, 0.0, 0.02)
+SPOON_RIGHT_OF_PLATE: Box = (0.84, 0.86, 0.38, 0.50, 0.0, 0.02)
+BOWL: Box = (0.10, 0.25, 0.70, 0.85, 0.0, 0.08)
+WHISK: Box = (0.27, 0.29, 0.72, 0.84, 0.0, 0.03)  # 2 cm right of the bowl
+FAR: Box = (1.20, 1.28, 0.10, 0.18, 0.30, 0.38)
+
+
+class Take:
+    """Boxes per object over N frames, written piece by piece, then jittered."""
+
+    def __init__(self, layout: dict[str, tuple[str, Box]]) -> None:
+        self.types = {name: typ for name, (typ, _) in layout.items()}
+        self.boxes = {name: np.tile(np.array(box, float), (N, 1))
+                      for name, (_, box) in layout.items()}
+
+    def hold(self, name: str, first: int, last: int, box: Box) -> None:
+        self.boxes[name][first:last + 1] = box
+
+    def glide(self, name: str, first: int, last: int, a: Box, b: Box) -> None:
+        s = np.linspace(0.0, 1.0, last - first + 1)[:, None]
+        self.boxes[name][first:last + 1] = np.array(a) + s * (np.array(b) - np.array(a))
+
+    def after(self, name: str, first: int, box: Box) -> None:
+        self.boxes[name][first:] = box
+
+    def table(self, seed: int = 0) -> FrameTable:
+        rng = np.random.default_rng(seed)
+        names = sorted(self.boxes)
+        out = np.empty((N, len(names), 6))
+        for k, name in enumerate(names):
+            noise = np.zeros((N, 3))
+            for t in range(1, N):
+                noise[t] = RHO * noise[t - 1] + np.sqrt(1 - RHO ** 2) * STD * rng.normal(size=3)
+            noise += np.linspace(0, 1, N)[:, None] * rng.uniform(-0.003, 0.003, 3)  # slow drift
+            out[:, k] = self.boxes[name] + np.repeat(noise, 2, axis=1)
+        return FrameTable(1, tuple(names), tuple(self.types[n] for n in names), out)
+
+
+def grip(box: Box) -> Box:
+    """A hand box closing over the top of ``box`` (overlapping it by 1 cm)."""
+    cx, cy = (box[0] + box[1]) / 2, (box[2] + box[3]) / 2
+    return (cx - 0.04, cx + 0.04, cy - 0.04, cy + 0.04, box[5] - 0.01, box[5] + 0.07)
+
+
+def lifted(box: Box, dz: float) -> Box:
+    return (box[0], box[1], box[2], box[3], box[4] + dz, box[5] + dz)
+
+
+def carry(take: Take, hand: str, obj: str, first: int, start: Box, end: Box,
+          riders: tuple[str, ...] = (), up: float = 0.1) -> int:
+    """Approach, grasp, lift, carry, put down, release, leave; returns the last frame."""
+    offsets = {r: np.array(take.boxes[r][first]) - np.array(start) for r in riders}
+    take.glide(hand, first, first + 19, FAR, grip(start))
+    take.hold(hand, first + 20, first + 39, grip(start))
+    path = [(first + 40, first + 59, start, lifted(start, up)),
+            (first + 60, first + 99, lifted(start, up), lifted(end, up)),
+            (first + 100, first + 119, lifted(end, up), end)]
+    for a, b, x, y in path:
+        take.glide(obj, a, b, x, y)
+        take.glide(hand, a, b, grip(x), grip(y))
+        for r, off in offsets.items():
+            take.glide(r, a, b, tuple(np.array(x) + off), tuple(np.array(y) + off))
+    take.after(obj, first + 120, end)
+    for r, off in offsets.items():
+        take.after(r, first + 120, tuple(np.array(end) + off))
+    take.hold(hand, first + 120, first + 139, grip(end))
+    take.glide(hand, first + 140, first + 159, grip(end), FAR)
+    take.after(hand, first + 160, FAR)
+    return first + 159
+
+
+def two_hands() -> Take:
+    """The right hand moves the spoon from left of the cup to right of the plate, then lifts
+    the cup and puts it back; the left hand rests by the whisk and holds the bowl still."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON), "plate_1": ("plate", PLATE),
+                 "bowl_1": ("bowl", BOWL), "whisk_1": ("whisk", WHISK),
+                 "right_hand_1": ("hand", FAR), "left_hand_1": ("hand", FAR)})
+    beside = (0.32, 0.40, 0.87, 0.95, 0.0, 0.08)  # 4 cm from the whisk: near, no contact
+    take.hold("left_hand_1", 0, N - 1, beside)
+    take.hold("left_hand_1", 150, 450, (0.13, 0.21, 0.74, 0.82, 0.07, 0.15))  # on the bowl
+    end = carry(take, "right_hand_1", "spoon_1", 60, SPOON, SPOON_RIGHT_OF_PLATE)
+    carry(take, "right_hand_1", "cup_1", end + 40, CUP, CUP, up=0.15)
+    return take
+
+
+def plate_carried() -> Take:
+    """One hand holds the cup on the plate and carries both until the plate is left of the
+    spoon: the hand never touches the plate."""
+    plate: Box = (0.40, 0.60, 0.30, 0.50, 0.0, 0.04)  # thick: an Allen tolerance of 1 cm
+    cup: Box = (0.46, 0.54, 0.36, 0.44, 0.04, 0.14)  # (2 cm with its margin) needs that
+    spoon: Box = (0.90, 0.92, 0.32, 0.48, 0.0, 0.02)
+    moved = (0.46 + 0.26, 0.54 + 0.26, 0.36, 0.44, 0.04, 0.14)
+    take = Take({"cup_1": ("cup", cup), "plate_1": ("plate", plate), "spoon_1": ("spoon", spoon),
+                 "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "cup_1", 100, cup, moved, riders=("plate_1",), up=0.05)
+    return take
+
+
+@pytest.fixture(scope="module")
+def crowded():
+    tables = [two_hands().table(seed) for seed in (1, 2)]
+    return mine(tables, ONTOLOGY, fps=[FPS] * 2, names=["take1", "take2"])
+
+
+def test_two_hands_are_two_agents_and_only_the_real_move_is_an_action(crowded):
+    assert [a.name for a in crowded.actions] == ["move_spoon_1_by_right_hand_1"]
+    action = crowded.actions[0].action
+    assert action.agent == "right_hand_1" and action.agent_type == "hand"
+    assert action.pre == {"spoon_left_cup"} and "spoon_right_plate" in action.add
+    assert {"spoon_left_cup", "cup_right_spoon"} <= action.delete
+    assert action.support == 2
+    for demo in crowded.demos:
+        assert all(step.ok for step in replay(crowded, demo)), demo.name
+
+
+def test_every_manipulation_is_an_episode(crowded):
+    for demo in crowded.demos:
+        got = [(e.agent, e.object, e.kind) for e in demo.episodes]
+        assert got == [("right_hand_1", "spoon_1", "moved"),
+                       ("left_hand_1", "bowl_1", "held"),
+                       ("right_hand_1", "cup_1", "moved and put back")], demo.name
+        held = demo.episodes[1]
+        assert abs(held.first - 151) <= 3 and abs(held.last - 451) <= 3
+
+
+def test_json_report_contract(crowded, tmp_path, capsys):
+    paths = []
+    for seed in (1, 2):
+        path = tmp_path / f"take{seed}.csv"
+        write_frame_table(two_hands().table(seed), path)
+        (tmp_path / f"take{seed}.json").write_text('{"fps": 30}')
+        paths.append(str(path))
+    onto = tmp_path / "ontology.txt"
+    onto.write_text("tool : scene\nbody_part : scene\ncup : tool\nplate : tool\nspoon : tool\n"
+                    "bowl : tool\nwhisk : tool\nhand : body_part\n")
+    assert main(["mine", *paths, "--ontology", str(onto), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    (action,) = report["actions"]
+    assert action["name"] == "move_spoon_1_by_right_hand_1" and action["object"] == "spoon"
+    assert {"pre", "add", "del"} <= set(action)
+    assert [i["demo"] for i in action["instances"]] == ["take1", "take2"]
+    assert all(i["agent"] == "right_hand_1" and i["first"] < i["last"]
+               for i in action["instances"])
+    episodes = report["demos"][0]["episodes"]
+    assert [(e["agent"], e["object"], e["kind"], e["action"]) for e in episodes] == [
+        ("right_hand_1", "spoon_1", "moved", "move_spoon_1_by_right_hand_1"),
+        ("left_hand_1", "bowl_1", "held", None),
+        ("right_hand_1", "cup_1", "moved and put back", None)]
+    assert all(isinstance(e["first"], int) and e["first"] <= e["last"] for e in episodes)
+
+
+def test_the_old_proximity_reading_would_merge_the_hands():
+    """At ε = 6 cm the left hand is 'near' the whisk whenever it rests; by contact, never."""
+    table = two_hands().table(1)
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    q = hands.pairs.index((table.objects.index("left_hand_1"), table.objects.index("whisk_1")))
+    assert not hands.engaged[:, q].any()
+    loose = hand_signals(table, {"hand"}, Motion(contact=0.06, contact_margin=0.0, fps=FPS))
+    rest = np.r_[0:150, 452:N]  # the left hand rests beside the whisk, off the bowl
+    assert loose.engaged[rest, q].mean() > 0.9
+
+
+def test_an_object_carried_through_another_is_moved_with_it():
+    table = plate_carried().table(4)
+    result = mine([table], ONTOLOGY, fps=[FPS], names=["carry"])
+    (action,) = result.actions
+    assert action.name == "move_plate_1" and action.action.agent == "right_hand_1"
+    assert action.key == ("hand_plate", "spoon_right_empty", "spoon_right_plate")
+    assert action.occurrences[0].moved == {"plate", "cup"}
+    assert "cup_top_plate" not in action.action.delete  # seen surviving the move
+    assert all(step.ok for step in replay(result, result.demos[0]))
+    kinds = {(e.object, e.kind) for e in result.demos[0].episodes}
+    assert kinds == {("cup_1", "moved"), ("plate_1", "moved")}
+    # without carrying, the hand never handles the plate: the move is not explained
+    rigid = hand_signals(table, {"hand"}, Motion(speed=1e9, fps=FPS))
+    q = rigid.pairs.index((table.objects.index("right_hand_1"), table.objects.index("plate_1")))
+    assert not rigid.engaged[:, q].any()
+
+
+def test_jitter_alone_is_not_motion():
+    still = Take({"cup_1": ("cup", CUP), "plate_1": ("plate", PLATE)}).table(7)
+    hands = hand_signals(still, {"hand"}, Motion(fps=FPS))
+    assert not hands.moving.any()
+    moving = two_hands().table(1)
+    spoon = moving.objects.index("spoon_1")
+    motion = hand_signals(moving, {"hand"}, Motion(fps=FPS)).moving[:, spoon]
+    assert motion[105:175].all() and not motion[:90].any() and not motion[200:300].any()
+
+
+def test_a_take_without_action_is_a_warning(tmp_path, capsys, caplog):
+    take = Take({"cup_1": ("cup", CUP), "plate_1": ("plate", PLATE),
+                 "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "cup_1", 100, CUP, CUP, up=0.15)
+    path = tmp_path / "pour.csv"
+    write_frame_table(take.table(4), path)
+    out = tmp_path / "domain.lp"
+    with caplog.at_level(logging.WARNING, logger="gstl.mining"):
+        assert main(["mine", str(path), "--fps", "30", "-o", str(out)]) == 0
+    assert "no action found" in caplog.text
+    assert out.read_text().startswith("%")
+    capsys.readouterr()
+    assert main(["mine", str(path), "--fps", "30", "--json"]) == 0
+    (episode,) = json.loads(capsys.readouterr().out)["demos"][0]["episodes"]
+    assert episode["kind"] == "moved and put back" and episode["action"] is None
+
+
+# --------------------------------------------------------------------------- hysteresis
+
+
+def reference_hysteresis(on, off, initial):
+    state, out = initial, []
+    for a, b in zip(on, off, strict=True):
+        state = True if a else False if b else state
+        out.append(state)
+    return out
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.tuples(st.booleans(), st.booleans()), min_size=1, max_size=40),
+       st.booleans())
+def test_hysteresis_matches_a_loop(events, initial):
+    on = np.array([a for a, _ in events])
+    off = np.array([b for _, b in events])
+    got = hysteresis(on[None], off[None], np.array([initial]), axis=-1)[0]
+    assert got.tolist() == reference_hysteresis(on, off, initial)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.sampled_from([0, 1, 2, 3, 4, 5, 7, 9, 10, 12]), min_size=2, max_size=40))
+def test_a_relation_ends_only_beyond_the_margin(gaps_cm):
+    """The spoon at a gap of g cm left of the cup: 'spoon_left_cup' starts below ε = 6 cm and
+    ends only above ε + margin = 8 cm."""
+    from gstl.mining.terms import spatial_terms
+
+    n = len(gaps_cm)
+    boxes = np.empty((n, 2, 6))
+    boxes[:, 0] = CUP
+    for t, g in enumerate(gaps_cm):
+        x1 = CUP[0] - g / 100
+        boxes[t, 1] = (x1 - 0.02, x1, *SPOON[2:])
+    table = FrameTable(1, ("cup_1", "spoon_1"), ("cup", "spoon"), boxes)
+    signals = spatial_terms(table, ONTOLOGY, general=False)
+    got = signals.signals[:, signals.index["spoon_left_cup"]].tolist()
+    assert got == reference_hysteresis([g < 6 for g in gaps_cm], [g > 8 for g in gaps_cm],
+                                       False)
+
+
+# --------------------------------------------------------------------------- Definition 4
+
+
+def _mined(name, pre, hand, effect, overlap_pre=(1, 1), agent="hand_1"):
+    terms = {t: make_term(describe(f), "pair") for t, f in
+             (("pre", pre), ("effect", effect))}
+    terms["hand"] = make_term(describe(hand), "hand")
+    names = {k: v.name for k, v in terms.items()}
+    action = Action(name, frozenset({names["pre"]}), frozenset({names["effect"]}),
+                    frozenset({names["pre"]}), agent=agent, hand_term=names["hand"],
+                    overlap_pre=overlap_pre, overlap_effect=(1, 1), hand_duration=(3, 4))
+    key = (names["hand"], names["pre"], names["effect"])
+    return MinedAction(action, key, []), {t.name: t for t in terms.values()}
+
+
+def test_definition_4_fails_for_exclusive_effects_after_the_same_hand_run():
+    """From the same precondition and hand term, 'cup on plate' and 'cup left of plate' cannot
+    both follow: with the situation shared the pair is inconsistent; with fresh parameters (the
+    old check) it never was."""
+    left = child2(near("cup", "left", "plate"))
+    onto, t1 = _mined("onto", TERMS["s1"], TERMS["a1p"], TERMS["s1star"])
+    beside, t2 = _mined("beside", TERMS["s1"], TERMS["a1p"], left)
+    single = {"cup", "plate"}
+    kept, report = check_consistency([onto, beside], {**t1, **t2}, single)
+    assert report == [("beside", "onto", "onto")] and [a.name for a in kept] == ["beside"]
+    formulas = {"onto": parametric_formula(TERMS["s1"], TERMS["a1p"], TERMS["s1star"]),
+                "beside": parametric_formula(TERMS["s1"], TERMS["a1p"], left)}
+    assert inconsistent_pairs(formulas, single=single) == []
+    assert inconsistent_pairs(formulas, single=single,
+                              shared={("beside", "onto"): SHARED}) == [("beside", "onto")]
+    # two hands are two situations: nothing shared, nothing inconsistent
+    other, t3 = _mined("beside", TERMS["s1"], TERMS["a1p"], left, agent="hand_2")
+    assert check_consistency([onto, other], {**t1, **t3}, single)[1] == []
+
+
+def test_definition_4_fails_when_learned_bounds_contradict():
+    """An action and one with the converse effect (compatible terms) from the same
+    precondition and hand term, whose learned precondition overlaps are disjoint."""
+    below = child2(near("plate", "below", "cup"))
+    quick, t1 = _mined("quick", TERMS["s1"], TERMS["a1p"], TERMS["s1star"],
+                       overlap_pre=(Fraction(2, 5), Fraction(3, 5)))
+    slow, t2 = _mined("slow", TERMS["s1"], TERMS["a1p"], below, overlap_pre=(1, Fraction(6, 5)))
+    same, t3 = _mined("same", TERMS["s1"], TERMS["a1p"], below,
+                      overlap_pre=(Fraction(1, 2), 1))
+    terms = {**t1, **t2, **t3}
+    single = {"cup", "plate"}
+    assert check_consistency([quick, slow], terms, single)[1] == [("quick", "slow", "slow")]
+    assert check_consistency([quick, same], terms, single)[1] == []
+    assert inconsistent_pairs(
+        {"quick": parametric_formula(TERMS["s1"], TERMS["a1p"], TERMS["s1star"]),
+         "slow": parametric_formula(TERMS["s1"], TERMS["a1p"], below)},
+        {"quick": Bounds((3, 4), ((Fraction(2, 5), Fraction(3, 5)), (1, 1))),
+         "slow": Bounds((3, 4), ((1, Fraction(6, 5)), (1, 1)))}, single) == []
