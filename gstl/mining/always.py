@@ -39,14 +39,18 @@ def runs_of(signal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def column_runs(matrix: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
     """:func:`runs_of` for every column of a (frames, columns) Boolean matrix in one pass."""
     n, m = matrix.shape
-    padded = np.zeros((m, n + 2), dtype=np.int8)
-    padded[:, 1:-1] = matrix.T
+    none = (np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp))
+    out = [none] * m
+    used = np.flatnonzero(matrix.any(axis=0))  # columns that never hold have no runs
+    if len(used) == 0:
+        return out
+    padded = np.zeros((len(used), n + 2), dtype=np.int8)
+    padded[:, 1:-1] = matrix[:, used].T
     col, pos = np.nonzero(np.diff(padded, axis=1))
-    cuts = np.searchsorted(col, np.arange(m + 1))
-    out = []
-    for j in range(m):
-        change = pos[cuts[j]:cuts[j + 1]]
-        out.append((change[0::2], change[1::2] - 1))
+    cuts = np.searchsorted(col, np.arange(len(used) + 1))
+    for q, j in enumerate(used):
+        change = pos[cuts[q]:cuts[q + 1]]
+        out[j] = (change[0::2], change[1::2] - 1)
     return out
 
 
@@ -86,7 +90,8 @@ def denoise(signals: TermSignals, min_run: int = DEFAULT_MIN_RUN,
     """The same terms with every signal cleaned (see the module docstring)."""
     check_filter(min_run, max_gap)
     out = signals.signals.copy(order="K")
-    for j, (starts, ends) in enumerate(column_runs(signals.signals)):
+    runs = column_runs(signals.signals)
+    for j, (starts, ends) in enumerate(runs):
         if len(starts) == 0:
             continue
         new_starts, new_ends = _clean_runs(starts, ends, min_run, max_gap)
@@ -96,7 +101,10 @@ def denoise(signals: TermSignals, min_run: int = DEFAULT_MIN_RUN,
         for a, b in zip(new_starts, new_ends, strict=True):
             column[a:b + 1] = True
         out[:, j] = column
-    return signals.with_signals(out)
+        runs[j] = (new_starts, new_ends)
+    cleaned = signals.with_signals(out)
+    cleaned.runs = runs  # the runs of the cleaned signals, for always_runs
+    return cleaned
 
 
 @dataclass(frozen=True)
@@ -116,7 +124,8 @@ def always_runs(signals: TermSignals, kinds: Iterable[str] | None = None) -> lis
     """Every maximal run of every term, ordered by start frame, then term name."""
     wanted = None if kinds is None else frozenset(kinds)
     out: list[AlwaysRun] = []
-    for term, (starts, ends) in zip(signals.terms, column_runs(signals.signals), strict=True):
+    runs = signals.runs if signals.runs is not None else column_runs(signals.signals)
+    for term, (starts, ends) in zip(signals.terms, runs, strict=True):
         if wanted is not None and term.kind not in wanted:
             continue
         base = signals.first_frame

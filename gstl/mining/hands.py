@@ -95,13 +95,21 @@ def hysteresis(on: np.ndarray, off: np.ndarray, initial: np.ndarray | None = Non
     holds (exclusive); before the first event, ``initial`` (default false). ``on`` wins where
     both hold."""
     on_t, off_t = np.moveaxis(on, axis, -1), np.moveaxis(off, axis, -1)
-    n = on_t.shape[-1]
-    code = 2 * np.arange(n, dtype=np.int32) + on_t  # the last event wins; on over off
-    last = np.maximum.accumulate(np.where(on_t | off_t, code, -1), axis=-1)
-    state = (last & 1).astype(bool) & (last >= 0)
-    if initial is not None:
-        state |= (last < 0) & initial[..., None]
-    return np.moveaxis(state, -1, axis)
+    shape = on_t.shape
+    n = shape[-1]
+    on2, off2 = on_t.reshape(-1, n), off_t.reshape(-1, n)
+    state = on2.copy()
+    # only rows with a frame where neither event holds need the scan (most pairs are far apart)
+    rows = np.flatnonzero(~(on2 | off2).all(axis=1))
+    if len(rows):
+        sub_on, sub_off = on2[rows], off2[rows]
+        code = 2 * np.arange(n, dtype=np.int32) + sub_on  # the last event wins; on over off
+        last = np.maximum.accumulate(np.where(sub_on | sub_off, code, -1), axis=-1)
+        sub = (last & 1).astype(bool) & (last >= 0)
+        if initial is not None:
+            sub |= (last < 0) & initial.reshape(-1)[rows][:, None]
+        state[rows] = sub
+    return np.moveaxis(state.reshape(shape), -1, axis)
 
 
 def drop_short(signal: np.ndarray, min_len: int) -> np.ndarray:
@@ -136,21 +144,28 @@ def smoothed_velocity(table: FrameTable, motion: Motion) -> np.ndarray:
     w = max(1, int(round(motion.window * motion.fps)))
     seen = ~np.isnan(centre)
     filled = np.where(seen, centre, 0.0)
-    csum = np.concatenate([np.zeros((1,) + filled.shape[1:]), np.cumsum(filled, axis=0)])
-    ccount = np.concatenate([np.zeros((1,) + seen.shape[1:]), np.cumsum(seen, axis=0)])
     n = centre.shape[0]
-    t = np.arange(n)
-    lo_a, hi_a = np.clip(t - w, 0, n), np.clip(t, 0, n)  # window before t: [t-w, t)
-    lo_b, hi_b = np.clip(t + 1, 0, n), np.clip(t + 1 + w, 0, n)  # after t: (t, t+w]
 
-    def mean(lo, hi):
-        s = csum[hi] - csum[lo]
-        c = ccount[hi] - ccount[lo]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return np.where(c > 0, s / np.maximum(c, 1), np.nan)
+    def windows(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Sums over the w frames before t and the w frames after t, for every t."""
+        total = np.concatenate([np.zeros((1,) + values.shape[1:]), np.cumsum(values, axis=0)])
+        lo = np.concatenate([np.zeros((w,) + values.shape[1:]), total[:n + 1 - w]]) \
+            if w <= n else np.zeros_like(total)
+        hi = np.concatenate([total[w + 1:], np.repeat(total[-1:], min(w + 1, n + 1), axis=0)])
+        return total[:n] - lo[:n], hi[:n] - total[1:n + 1]
 
+    before_sum, after_sum = windows(filled)
+    if seen.all():  # every object seen in every frame: the counts follow from the positions
+        t = np.arange(n, dtype=float)
+        before_count = np.minimum(t, w).reshape(-1, 1, 1)
+        after_count = np.minimum(n - 1 - t, w).reshape(-1, 1, 1)
+    else:
+        before_count, after_count = windows(seen.astype(float))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        before = np.where(before_count > 0, before_sum / np.maximum(before_count, 1), np.nan)
+        after = np.where(after_count > 0, after_sum / np.maximum(after_count, 1), np.nan)
     span = (w + 1) / motion.fps  # seconds between the two window centres
-    return (mean(lo_b, hi_b) - mean(lo_a, hi_a)) / span
+    return (after - before) / span
 
 
 def moving_objects(velocity: np.ndarray, motion: Motion) -> np.ndarray:

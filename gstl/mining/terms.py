@@ -330,6 +330,8 @@ class TermSignals:
     index: dict[str, int] = field(default_factory=dict)
     #: per agent instance and object instance: contact/carrying and motion (hand terms)
     hands: HandSignals | None = None
+    #: per term: (starts, ends) of its runs, when known (the noise filter computes them)
+    runs: list[tuple[np.ndarray, np.ndarray]] | None = None
 
     def __post_init__(self) -> None:
         self.index = {t.name: j for j, t in enumerate(self.terms)}
@@ -494,27 +496,49 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         if pairs:
             a, b = boxes[:, I], boxes[:, J]
             d2 = _distance2(a, b)
-            near = d2 < eps2
-            far = ~near if margin == 0 else ~(d2 <= far2)  # NaN (unseen) ends the relation
-            fwd_ok, rev_ok = _admitted(a, b, tol)
-            on = np.stack([near & fwd_ok, near & rev_ok])  # (2, dirs, pairs, steps)
-            if margin == 0 and tol_margin == 0:
-                both = on
-            else:
-                if tol_margin > 0:
-                    fwd_w, rev_w = _admitted(a, b, tol + tol_margin)
-                    keep = np.stack([fwd_ok | fwd_w, rev_ok | rev_w])
+            reach = d2 < eps2 if margin == 0 else d2 <= far2
+            # only pairs near at some frame, or in a relation as the chunk starts, can stand in
+            # a relation in this chunk (most pairs are far apart)
+            candidates = (d2 < eps2).any(axis=1)
+            if state is not None:
+                candidates |= state.any(axis=(0, 1))
+            active = np.flatnonzero(candidates)
+            shape = (len(dirs), len(pairs), steps)
+            ok, ok_rev = np.zeros(shape, dtype=bool), np.zeros(shape, dtype=bool)
+            held = np.zeros((2, len(dirs), len(pairs)), dtype=bool)
+            if len(active):
+                sa, sb, sd2 = a[:, active], b[:, active], d2[active]
+                near = sd2 < eps2
+                fwd_ok, rev_ok = _admitted(sa, sb, tol)
+                on = np.stack([near & fwd_ok, near & rev_ok])  # (2, dirs, active, steps)
+                if margin == 0 and tol_margin == 0:
+                    both = on
                 else:
+                    far = ~reach[active]  # NaN (an object unseen) ends the relation
                     keep = np.stack([fwd_ok, rev_ok])
-                off = far | ~keep
-                both = hysteresis(on, off, state, axis=-1)
-                state = both[..., -1]
-            ok, ok_rev = both[0], both[1]
+                    before = None if state is None else state[:, :, active]
+                    # the wider tolerance matters only for pairs in some relation in this chunk
+                    live = on.any(axis=(0, 1, 3))
+                    if before is not None:
+                        live |= before.any(axis=(0, 1))
+                    if tol_margin > 0 and live.any():
+                        sub = np.flatnonzero(live)
+                        fwd_w, rev_w = _admitted(sa[:, sub], sb[:, sub], tol + tol_margin)
+                        keep[0][:, sub] |= fwd_w
+                        keep[1][:, sub] |= rev_w
+                    both = hysteresis(on, far | ~keep, before, axis=-1)
+                ok[:, active], ok_rev[:, active] = both[0], both[1]
+                held[:, :, active] = both[..., -1]
+            state = held
+            live = set(active.tolist())
             for p, d, c in pair_cols:
-                out[c, rows] |= ok[d, p]
+                if p in live:
+                    out[c, rows] |= ok[d, p]
             for p, d, c in pair_cols_rev:
-                out[c, rows] |= ok_rev[d, p]
-            for p, (i, j) in enumerate(pairs):
+                if p in live:
+                    out[c, rows] |= ok_rev[d, p]
+            for p in active:
+                i, j = pairs[p]
                 has_nb[pos[i]] |= ok[:, p]
                 has_nb[pos[j]] |= ok_rev[:, p]
         if scene:
@@ -544,8 +568,7 @@ def _admitted(a: np.ndarray, b: np.ndarray, tol: float) -> tuple[np.ndarray, np.
         fwd, rev = _pair_indices(a[2 * k], a[2 * k + 1], b[2 * k], b[2 * k + 1], tol)
         code = code * m + codes[k][fwd]
         code_rev = code_rev * m + codes[k][rev]
-    return (np.stack([table[code] for table in admit]),
-            np.stack([table[code_rev] for table in admit]))
+    return admit[:, code], admit[:, code_rev]
 
 
 def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
