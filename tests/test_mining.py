@@ -244,6 +244,10 @@ def test_cli_scene_init_and_goal(tmp_path):
     assert {"cup_back_plate", "fork_left_cup", "spoon_left_fork"} <= prob.init
     assert {"cup_top_plate", "fork_left_plate", "spoon_right_plate"} <= prob.goal
     assert not any(g.endswith("_empty") for g in prob.goal) and prob.deadline == 40
+    # the initial scene names the agents it sees (a comment and agent_instance/2)
+    text = problem.read_text()
+    assert "% agents seen: hand_1 (hand)" in text and "agent_instance(hand_1, hand)." in text
+    assert "agent_instance(hand_1, hand)." not in goal.read_text()
 
 
 BAD_ROWS = {

@@ -13,6 +13,7 @@ from gstl.logic.ast import Child, Empty, Quant
 from gstl.mining.hands import Motion
 from gstl.mining.paper import TERMS, mined_names
 from gstl.mining.terms import (
+    DEFAULT_EPS,
     allen_codes,
     describe,
     shape_formula,
@@ -145,8 +146,8 @@ def test_terms_agree_with_the_monitor():
             if drop_hand:
                 rows = [r for r in table.rows() if r[2] != "hand"]
                 table = from_rows(rows)
-            signals = spatial_terms(table, ONTOLOGY, **plain(0.06))
-            monitor = Monitor(build_signal(table, ONTOLOGY, eps=0.06, tol=0.01))
+            signals = spatial_terms(table, ONTOLOGY, **plain(DEFAULT_EPS))
+            monitor = Monitor(build_signal(table, ONTOLOGY))  # the same default ε and δ
             kinds = ("empty",) if drop_hand else ("pair", "hand", "parthood", "general")
             for j, term in enumerate(signals.terms):
                 if term.kind not in kinds or (not drop_hand and "empty" in term.name):

@@ -59,15 +59,16 @@ from gstl.mining.hands import HandSignals, Motion, hand_signals, hysteresis
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
 from gstl.space.directions import DIRECTIONS
+from gstl.space.graph import DEFAULT_EPS as GRAPH_EPS
+from gstl.space.graph import DEFAULT_TOL as GRAPH_TOL
 
 E = Quant.EXISTS
 ANY = "any"
 #: Default agent types (besides every child of ``body_part`` in the ontology).
 DEFAULT_AGENTS = ("hand",)
-#: Defaults for the table-setting domain, in metres (design brief: ε ≈ 0.06, δ ≈ 0.01). Every
-#: command reads them from here.
-DEFAULT_EPS = 0.06
-DEFAULT_TOL = 0.01
+#: ε and δ: the one default of the package (gstl.space.graph), read by every command.
+DEFAULT_EPS = GRAPH_EPS
+DEFAULT_TOL = GRAPH_TOL
 #: Hysteresis margins of ε and δ (metres; derivation in the module docstring).
 DEFAULT_MARGIN = 0.02
 DEFAULT_TOL_MARGIN = 0.01
