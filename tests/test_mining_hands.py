@@ -352,3 +352,46 @@ def test_definition_4_fails_when_learned_bounds_contradict():
          "slow": parametric_formula(TERMS["s1"], TERMS["a1p"], below)},
         {"quick": Bounds((3, 4), ((Fraction(2, 5), Fraction(3, 5)), (1, 1))),
          "slow": Bounds((3, 4), ((1, Fraction(6, 5)), (1, 1)))}, single) == []
+
+
+def test_two_hands_at_once_plan_in_one_parallel_step():
+    """The right hand moves the spoon while the left hand moves the whisk to the bowl's other
+    side: each action learns only its own changes (the other hand's are no evidence), replay
+    explains both, and the planner runs the two moves in one step, one per hand."""
+    from dataclasses import replace
+
+    from gstl.mining.scene import common_goal, scene_terms
+    from gstl.planning.loop import Planner
+    from gstl.planning.proposer import Proposer
+    from gstl.theory import Problem
+
+    whisk_left: Box = (0.06, 0.08, 0.72, 0.84, 0.0, 0.03)  # 2 cm left of the bowl
+
+    def take() -> Take:
+        t = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                  "plate_1": ("plate", PLATE), "bowl_1": ("bowl", BOWL),
+                  "whisk_1": ("whisk", WHISK), "right_hand_1": ("hand", FAR),
+                  "left_hand_1": ("hand", FAR)})
+        carry(t, "right_hand_1", "spoon_1", 60, SPOON, SPOON_RIGHT_OF_PLATE)
+        carry(t, "left_hand_1", "whisk_1", 100, WHISK, whisk_left)
+        return t
+
+    result = mine([take().table(s) for s in (1, 2)], ONTOLOGY, fps=[FPS] * 2,
+                  names=["t1", "t2"])
+    spoon, whisk = (a.action for a in result.actions)
+    assert spoon.agent == "right_hand_1" and whisk.agent == "left_hand_1"
+    assert not any("whisk" in t or "bowl" in t for t in spoon.add | spoon.delete)
+    assert not any("spoon" in t for t in whisk.add | whisk.delete)
+    for demo in result.demos:
+        assert all(step.ok for step in replay(result, demo)), demo.name
+    first = result.demos[0].signals
+    init = scene_terms(first, first.first_frame, "init")
+    goal = common_goal([d.signals for d in result.demos])
+    theory = replace(result.theory, terms={**result.theory.terms, **init, **goal})
+    problem = Problem(frozenset(init), frozenset(goal), 40)
+    (candidate,) = Proposer(theory, problem).all_minimal()
+    assert candidate.steps == (frozenset({spoon.name, whisk.name}),)
+    plan = Planner(theory, problem, durations={n: (5, 5) for n in theory.actions}).plan()
+    assert plan.status == "feasible"
+    assert {s["agent"] for s in plan.plan} == {"right_hand_1", "left_hand_1"}
+    assert len({s["start"] for s in plan.plan}) == 1  # at the same time

@@ -411,8 +411,29 @@ def learn_effects(occs: Sequence[Occurrence], terms: Mapping[str, MinedTerm],
         return (shape.obj is None, not _canonical(shape, sizes), name)
 
     mentions = {n: terms[n].shape.objects for n in seen if n in terms}
-    observed = [Observed(o.before, o.after, o.moved) for o in occs]
+    observed = []
+    for o in occs:
+        others = (o.before ^ o.after) - scope(o, o.before | o.after, terms)
+        observed.append(Observed(o.before - others, o.after - others, o.moved))
     return sound_effects(observed, seen, mentions, rank)
+
+
+def scope(occ: Occurrence, names: Iterable[str], terms: Mapping[str, MinedTerm]
+          ) -> frozenset[str]:
+    """The terms among ``names`` that the occurrence's move can change: those about an object
+    it moved, and the ``empty`` terms of an object next to one (before or after). A change of
+    any other term — two objects that both stood still — is another agent's doing (or noise)
+    and is no evidence about this action: it is left out of both states."""
+    moved = occ.moved
+    near_moved = {x for n in occ.before | occ.after if n in terms
+                  for x in terms[n].shape.objects if terms[n].shape.objects & moved}
+    out = set()
+    for n in names:
+        shape = terms[n].shape if n in terms else None
+        if shape is None or shape.objects & moved or (shape.obj is None
+                                                      and shape.subject in near_moved):
+            out.add(n)
+    return frozenset(out)
 
 
 def generalise(demos: Sequence[DemoMining], settings: Settings = Settings(),
@@ -602,10 +623,17 @@ class ReplayStep:
     action: str | None
     predicted: frozenset[str]
     observed: frozenset[str]
+    #: the terms the step is judged on: those the move can change (:func:`scope`) and every
+    #: term at the last frame (None); other hands may be changing the rest meanwhile
+    judged: frozenset[str] | None = None
 
     @property
     def ok(self) -> bool:
-        return self.action is not None and self.predicted == self.observed
+        if self.action is None:
+            return False
+        if self.judged is None:
+            return self.predicted == self.observed
+        return self.predicted & self.judged == self.observed & self.judged
 
 
 def apply(action: Action, state: frozenset[str]) -> frozenset[str]:
@@ -635,6 +663,8 @@ def replay(result: MiningResult, demo: DemoMining) -> list[ReplayStep]:
         action = choose(by_key.get(occ.key, []), state, occ.agent)
         if action is not None:
             state = apply(action, state)
-        steps.append(ReplayStep(occ, None if action is None else action.name, state, occ.after))
+        judged = scope(occ, state | occ.after, result.terms)
+        steps.append(ReplayStep(occ, None if action is None else action.name, state, occ.after,
+                                judged))
     steps.append(ReplayStep(None, "end", state, demo.state(demo.signals.last_frame)))
     return steps

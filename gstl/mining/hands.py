@@ -20,8 +20,8 @@ up to 8 cm over a take; manipulations 50–620 frames):
 - ``contact`` = 1.5 cm: a grasping hand's box touches the object's (distance ≈ 0); the gap
   between two boxes varies frame to frame by up to ≈ 1.7 cm (the 95th percentile of y), so a
   touch is read below 1.5 cm and kept until the gap exceeds 1.5 + 1.5 = 3 cm
-  (``contact_margin`` = 1.5 cm ≈ that jitter), far below the neighbour distance ε (5 cm). Two objects
-  carried together stay within ``contact + contact_margin`` of each other;
+  (``contact_margin`` = 1.5 cm ≈ that jitter), far below the neighbour distance ε (5 cm).
+  Two objects carried together stay within ``contact + contact_margin`` of each other;
 - motion: the centre is averaged over ``window`` = 0.5 s (15 frames at 30 fps) and the speed is
   the difference of two such averages, before and after the frame, over the time between them.
   Jitter is correlated from frame to frame (the ratio of the frame-to-frame 95th percentile to

@@ -111,8 +111,8 @@ def to_json(result: MiningResult) -> dict:
                          for e in demo.episodes],
             "replay": {"ok": all(st.ok for st in steps),
                        "steps": [{"action": st.action, "ok": st.ok,
-                                  "missing": sorted(st.observed - st.predicted),
-                                  "unexpected": sorted(st.predicted - st.observed)}
+                                  "missing": sorted(_judged(st, st.observed - st.predicted)),
+                                  "unexpected": sorted(_judged(st, st.predicted - st.observed))}
                                  for st in steps]},
         })
     return {
@@ -129,6 +129,10 @@ def to_json(result: MiningResult) -> dict:
         "dropped_support": [a.name for a in result.dropped],
         "demos": demos,
     }
+
+
+def _judged(step, names: frozenset[str]) -> frozenset[str]:
+    return names if step.judged is None else names & step.judged
 
 
 def episode_action(result: MiningResult, demo, episode) -> str | None:
