@@ -223,8 +223,11 @@ def test_an_object_carried_through_another_is_moved_with_it():
     assert action.occurrences[0].moved == {"plate", "cup"}
     assert "cup_top_plate" not in action.action.delete  # seen surviving the move
     assert all(step.ok for step in replay(result, result.demos[0]))
-    kinds = {(e.object, e.kind) for e in result.demos[0].episodes}
-    assert kinds == {("cup_1", "moved"), ("plate_1", "moved")}
+    from gstl.mining.report import episode_action
+
+    demo = result.demos[0]
+    got = {(e.object, e.kind, episode_action(result, demo, e)) for e in demo.episodes}
+    assert got == {("cup_1", "moved", "move_plate_1"), ("plate_1", "moved", "move_plate_1")}
     # without carrying, the hand never handles the plate: the move is not explained
     rigid = hand_signals(table, {"hand"}, Motion(speed=1e9, fps=FPS))
     q = rigid.pairs.index((table.objects.index("right_hand_1"), table.objects.index("plate_1")))

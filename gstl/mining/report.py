@@ -136,12 +136,12 @@ def _judged(step, names: frozenset[str]) -> frozenset[str]:
 
 
 def episode_action(result: MiningResult, demo, episode) -> str | None:
-    """The kept action whose occurrence is this episode's hand run: same agent, a hand term
-    about the episode's object type, and the longest overlap in frames (then the name)."""
+    """The kept action whose occurrence explains this episode: the same agent, a move of the
+    episode's object type (the hand's object, or one carried with it), and the longest overlap
+    in frames (then the name)."""
     best: tuple[int, str] | None = None
     for occ in demo.occurrences:
-        term = result.terms[occ.hand].shape
-        if occ.agent != episode.agent or term.obj != episode.object_type:
+        if occ.agent != episode.agent or episode.object_type not in occ.moved:
             continue
         f = occ.frames
         overlap = min(f["t4"], episode.last) - max(f["t3"], episode.first) + 1
