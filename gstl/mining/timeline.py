@@ -2,7 +2,9 @@
 
 One panel per demonstration, one row per term, one bar per run; hand terms in one colour, scene
 terms in another, and the kept action occurrences shaded. Only terms that the theory uses are
-drawn (plus every hand term), so the picture stays readable.
+drawn (plus every hand term), so the picture stays readable. Below them, one row per hand
+instance and object with its episodes (held, moved and put back, moved), whether or not an
+action explains them.
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ from collections.abc import Iterable
 
 from gstl.errors import atomic_path
 from gstl.mining.generalise import MiningResult
+
+EPISODE_COLOURS = {"held": "tab:gray", "moved and put back": "tab:purple", "moved": "tab:green"}
 
 
 def plot_timeline(result: MiningResult, path: str | os.PathLike[str],
@@ -29,6 +33,7 @@ def plot_timeline(result: MiningResult, path: str | os.PathLike[str],
                         if r.term.name in wanted or r.term.kind == "hand"},
                        key=lambda n: (not n.startswith(tuple(a + "_" for a in _agents(demo))),
                                       n))
+        names += sorted({f"{e.agent} · {e.object}" for e in demo.episodes})
         rows_per_demo.append(names)
     heights = [max(1, len(r)) * 0.28 + 0.9 for r in rows_per_demo] or [1.0]
     fig, axes = plt.subplots(len(heights), 1, figsize=(11, sum(heights)),
@@ -41,6 +46,10 @@ def plot_timeline(result: MiningResult, path: str | os.PathLike[str],
             colour = "tab:orange" if run.term.kind == "hand" else "tab:blue"
             ax.broken_barh([(run.first, run.last - run.first + 1)],
                            (row[run.term.name] - 0.35, 0.7), facecolors=colour)
+        for e in demo.episodes:
+            ax.broken_barh([(e.first, e.last - e.first + 1)],
+                           (row[f"{e.agent} · {e.object}"] - 0.35, 0.7),
+                           facecolors=EPISODE_COLOURS[e.kind])
         for occ in demo.occurrences:
             f = occ.frames
             ax.axvspan(f["t3"], f["t4"] + 1, color="tab:orange", alpha=0.08)
