@@ -29,7 +29,8 @@ log = logging.getLogger("gstl.mining")
 DESCRIPTION = f"""\
 Mine action primitives from demonstrations (Algorithm 1 of the paper) and generalise them into a
 domain theory: terms with their GSTL text, actions with preconditions, add and delete effects
-(side effects included), agent, duration bounds in seconds, support, and each action's
+(side effects included, conditional ones as add_if/del_if), agent instance and type, bounds
+in seconds of the hand term and both overlap windows, support, and each action's
 parametric formula  []_[t1,t2] pre U^o_[alpha1,beta1] []_[t3,t4] hand U^o_[alpha2,beta2]
 []_[t5,t6] effect. Every pair of formulas is checked for consistency (Definition 4).
 
