@@ -1,0 +1,226 @@
+"""Who handles what: contact, motion and carrying, per hand instance and object instance.
+
+A hand near an object says little on a crowded table (both hands work over it; at ε = 6 cm some
+hand is "near" the bowl for most of a take). What marks a manipulation is **contact by one hand
+instance** while the object moves with that hand or is held. This module computes, vectorised
+over the time axis:
+
+- ``moving[t, k]``: object k moves (its smoothed centre speed is above a threshold; hysteresis
+  and a minimum run keep jitter from toggling it);
+- ``engaged[t, q]`` for every (agent instance, scene object) pair q: the hand touches the object
+  (box distance below ``contact``, released only beyond ``contact + contact_margin``), or the
+  object is **carried**: it moves, touches (same hysteresis) an object the hand engages, and
+  moves with it (their smoothed velocities differ by less than the motion threshold). Carrying is
+  followed through stacks (a cup on a plate on a tray) up to the number of objects.
+
+Defaults, derived from the noise figures of real RGB-D recordings (30 fps; static objects: std of
+the box centre 0.3/0.9/0.5 cm in x/y/z, frame-to-frame 95th percentile 0.5/1.7/0.6 cm, slow drift
+up to 8 cm over a take; manipulations 50–620 frames):
+
+- ``contact`` = 1.5 cm: a grasping hand's box touches the object's (distance ≈ 0); the gap
+  between two boxes varies frame to frame by up to ≈ 1.7 cm (the 95th percentile of y), so a
+  touch is read below 1.5 cm and kept until the gap exceeds 1.5 + 1.5 = 3 cm
+  (``contact_margin`` = 1.5 cm ≈ that jitter), far below the neighbour distance ε (5 cm).
+  Two objects carried together stay within ``contact + contact_margin`` of each other;
+- motion: the centre is averaged over ``window`` = 0.5 s (15 frames at 30 fps) and the speed is
+  the difference of two such averages, before and after the frame, over the time between them.
+  Jitter is correlated from frame to frame (the ratio of the frame-to-frame 95th percentile to
+  the std, 1.7/1.96/0.9 in y, gives an AR(1) coefficient ≈ 0.5; ≈ 0.6 in x, 0.8 in z), so
+  averaging 15 frames cuts the std only by ≈ 2 (y) to 1.3 (z): a still object's smoothed speed
+  then has std ≈ 1.6 cm/s (95th percentile 2.6, 99.9th 4.1 cm/s on tables with exactly these
+  figures). The threshold ``speed`` = 6 cm/s lies above that, while a manipulation (20 cm in
+  1–2 s, ≥ 10 cm/s) passes; drift (8 cm over 20 s, 0.4 cm/s) stays far below. Motion ends below
+  half the threshold (hysteresis), and runs shorter than ``min_motion`` = 0.2 s are dropped (a
+  jump of the detector is not a move).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from gstl.errors import GstlError
+from gstl.frames import FrameTable
+
+#: Hand–object contact distance and its release margin (metres); see the module docstring.
+DEFAULT_CONTACT = 0.015
+DEFAULT_CONTACT_MARGIN = 0.015
+#: Motion: speed threshold (m/s), averaging window (s), shortest motion run (s).
+DEFAULT_SPEED = 0.06
+DEFAULT_WINDOW = 0.5
+DEFAULT_MIN_MOTION = 0.2
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Thresholds of the contact and motion signals (units of the frame table, seconds)."""
+
+    contact: float = DEFAULT_CONTACT
+    contact_margin: float = DEFAULT_CONTACT_MARGIN
+    speed: float = DEFAULT_SPEED
+    window: float = DEFAULT_WINDOW
+    min_motion: float = DEFAULT_MIN_MOTION
+    fps: float = 30.0
+
+    def check(self) -> None:
+        for name in ("contact", "speed", "window", "fps"):
+            if not getattr(self, name) > 0:
+                raise GstlError(f"--{name.replace('_', '-')} must be positive, found "
+                                f"{getattr(self, name)}")
+        for name in ("contact_margin", "min_motion"):
+            if not getattr(self, name) >= 0:
+                raise GstlError(f"--{name.replace('_', '-')} must not be negative, found "
+                                f"{getattr(self, name)}")
+
+
+@dataclass(frozen=True, eq=False)
+class HandSignals:
+    """``engaged[t, q]``: agent instance ``pairs[q][0]`` handles scene object ``pairs[q][1]``
+    (indices into the table's objects); ``moving[t, k]``: object k moves."""
+
+    objects: tuple[str, ...]
+    pairs: tuple[tuple[int, int], ...]
+    engaged: np.ndarray
+    moving: np.ndarray
+
+    def with_engaged(self, engaged: np.ndarray) -> HandSignals:
+        return HandSignals(self.objects, self.pairs, engaged, self.moving)
+
+
+def hysteresis(on: np.ndarray, off: np.ndarray, initial: np.ndarray | None = None,
+               axis: int = 0) -> np.ndarray:
+    """Along ``axis``: true from a frame where ``on`` holds until the next frame where ``off``
+    holds (exclusive); before the first event, ``initial`` (default false). ``on`` wins where
+    both hold."""
+    on_t, off_t = np.moveaxis(on, axis, -1), np.moveaxis(off, axis, -1)
+    shape = on_t.shape
+    n = shape[-1]
+    on2, off2 = on_t.reshape(-1, n), off_t.reshape(-1, n)
+    state = on2.copy()
+    # only rows with a frame where neither event holds need the scan (most pairs are far apart)
+    rows = np.flatnonzero(~(on2 | off2).all(axis=1))
+    if len(rows):
+        sub_on, sub_off = on2[rows], off2[rows]
+        code = 2 * np.arange(n, dtype=np.int32) + sub_on  # the last event wins; on over off
+        last = np.maximum.accumulate(np.where(sub_on | sub_off, code, -1), axis=-1)
+        sub = (last & 1).astype(bool) & (last >= 0)
+        if initial is not None:
+            sub |= (last < 0) & initial.reshape(-1)[rows][:, None]
+        state[rows] = sub
+    return np.moveaxis(state.reshape(shape), -1, axis)
+
+
+def drop_short(signal: np.ndarray, min_len: int) -> np.ndarray:
+    """Along axis 0 of a (frames, columns) Boolean array: runs shorter than ``min_len`` go."""
+    if min_len <= 1 or signal.shape[0] == 0:
+        return signal
+    out = signal.copy()
+    padded = np.zeros((signal.shape[0] + 2, signal.shape[1]), dtype=np.int8)
+    padded[1:-1] = signal
+    for j in range(signal.shape[1]):
+        change = np.flatnonzero(np.diff(padded[:, j]))
+        for a, b in zip(change[0::2], change[1::2], strict=True):
+            if b - a < min_len:
+                out[a:b, j] = False
+    return out
+
+
+def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Squared minimal distance between boxes ``a[6, ...]`` and ``b[6, ...]`` (NaN if absent)."""
+    total = np.zeros(a.shape[1:])
+    for k in range(3):
+        gap = np.maximum(np.maximum(a[2 * k] - b[2 * k + 1], b[2 * k] - a[2 * k + 1]), 0.0)
+        total += gap * gap
+    return total
+
+
+def smoothed_velocity(table: FrameTable, motion: Motion) -> np.ndarray:
+    """``v[t, k, 3]``: difference of the centre averaged over ``window`` before and after t,
+    per second (NaN where the object is not seen on both sides)."""
+    b = table.boxes
+    centre = (b[..., 0::2] + b[..., 1::2]) / 2  # (frames, objects, 3)
+    w = max(1, int(round(motion.window * motion.fps)))
+    seen = ~np.isnan(centre)
+    filled = np.where(seen, centre, 0.0)
+    n = centre.shape[0]
+
+    def windows(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Sums over the w frames before t and the w frames after t, for every t."""
+        total = np.concatenate([np.zeros((1,) + values.shape[1:]), np.cumsum(values, axis=0)])
+        lo = np.concatenate([np.zeros((w,) + values.shape[1:]), total[:n + 1 - w]]) \
+            if w <= n else np.zeros_like(total)
+        hi = np.concatenate([total[w + 1:], np.repeat(total[-1:], min(w + 1, n + 1), axis=0)])
+        return total[:n] - lo[:n], hi[:n] - total[1:n + 1]
+
+    before_sum, after_sum = windows(filled)
+    if seen.all():  # every object seen in every frame: the counts follow from the positions
+        t = np.arange(n, dtype=float)
+        before_count = np.minimum(t, w).reshape(-1, 1, 1)
+        after_count = np.minimum(n - 1 - t, w).reshape(-1, 1, 1)
+    else:
+        before_count, after_count = windows(seen.astype(float))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        before = np.where(before_count > 0, before_sum / np.maximum(before_count, 1), np.nan)
+        after = np.where(after_count > 0, after_sum / np.maximum(after_count, 1), np.nan)
+    span = (w + 1) / motion.fps  # seconds between the two window centres
+    return (after - before) / span
+
+
+def moving_objects(velocity: np.ndarray, motion: Motion) -> np.ndarray:
+    """``moving[t, k]`` from the smoothed speed, with hysteresis and a minimum run."""
+    speed = np.linalg.norm(velocity, axis=-1)
+    known = ~np.isnan(speed)
+    speed = np.where(known, speed, 0.0)
+    state = hysteresis(speed > motion.speed, speed < motion.speed / 2)
+    return drop_short(state, int(round(motion.min_motion * motion.fps)))
+
+
+def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Motion()
+                 ) -> HandSignals:
+    """Contact and carrying for every (agent instance, scene object) pair of the table."""
+    motion.check()
+    agent_set = frozenset(agents)
+    types = table.types
+    hands = [k for k, t in enumerate(types) if t in agent_set]
+    scene = [k for k, t in enumerate(types) if t not in agent_set]
+    pairs = tuple((h, k) for h in hands for k in scene)
+    n = table.n_frames
+    velocity = smoothed_velocity(table, motion)
+    moving = moving_objects(velocity, motion)
+    if not pairs:
+        return HandSignals(table.objects, pairs, np.zeros((n, 0), dtype=bool), moving)
+    b = np.ascontiguousarray(table.boxes.transpose(2, 1, 0))  # (coordinate, object, frame)
+    near2, far2 = motion.contact ** 2, (motion.contact + motion.contact_margin) ** 2
+    H = [h for h, _ in pairs]
+    K = [k for _, k in pairs]
+    d2 = _distance2(b[:, H], b[:, K])
+    with np.errstate(invalid="ignore"):
+        on = d2 < near2
+        off = ~on if motion.contact_margin == 0 else ~(d2 <= far2)  # NaN (unseen) releases
+        engaged = hysteresis(on, off, axis=-1).T
+    rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
+    if len(scene) > 1 and len(rows):
+        obj_pairs = [(i, j) for i in scene for j in scene if i != j]
+        I = [i for i, _ in obj_pairs]
+        J = [j for _, j in obj_pairs]
+        sub = b[:, :, rows]
+        with np.errstate(invalid="ignore"):
+            touch = (_distance2(sub[:, I], sub[:, J]) <= far2).T  # (rows, obj pairs)
+            rel = np.linalg.norm(velocity[rows][:, I] - velocity[rows][:, J], axis=-1)
+            together = touch & (rel < motion.speed) & moving[rows][:, I] & moving[rows][:, J]
+        q_of = {p: q for q, p in enumerate(pairs)}
+        part = engaged[rows]
+        for _ in range(len(scene) - 1):  # follow stacks: carried by what is carried
+            grown = part.copy()
+            for c, (i, j) in enumerate(obj_pairs):  # i carried by j
+                if not together[:, c].any():
+                    continue
+                for h in hands:
+                    grown[:, q_of[(h, i)]] |= together[:, c] & part[:, q_of[(h, j)]]
+            if np.array_equal(grown, part):
+                break
+            part = grown
+        engaged[rows] = part
+    return HandSignals(table.objects, pairs, engaged, moving)
