@@ -107,6 +107,7 @@ class DemoRun:
     #: the planner's move durations (mined theories state none; written to durations.lp)
     durations: dict[str, tuple] = field(default_factory=dict)
     agents: dict[str, str] = field(default_factory=dict)  # agent instance → type, in the scene
+    boxes: list[str] = field(default_factory=list)  # box/8 facts of the initial scene
 
     @property
     def legend(self) -> dict[str, str]:
@@ -125,35 +126,14 @@ def demonstrated_orders(mining) -> list[tuple[str, ...]]:
     return orders
 
 
-def choose_plan(result, demonstrated: Sequence[tuple[str, ...]]):
-    """Among the feasible candidates of least makespan, prefer an order a person performed:
-    the demonstrations carry constraints the theory could not observe (the fork was never
-    moved while the spoon lay left of it). Among those, the order of the earliest demonstration
-    wins, and the order's names break what is left: the choice must not depend on the order in
-    which the solver happened to enumerate the candidates."""
-    from gstl.planning.loop import PlanResult
-
-    feasible = [v for v in result.verdicts if v.feasible]
-    if not feasible:
-        return result
-    first_shown = {}
-    for index, order in enumerate(demonstrated):
-        first_shown.setdefault(tuple(order), index)
-
-    def rank(verdict) -> tuple:
-        order = tuple(a for step in verdict.steps for a in step)
-        return (verdict.schedule.makespan, first_shown.get(order, len(demonstrated)), order)
-
-    best = min(feasible, key=rank)
-    return PlanResult(result.status, best.schedule, result.candidates_tried, result.reasons,
-                      result.verdicts, result.seconds)
-
-
 def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_seconds: float = 5,
              jobs: int = 2, scheduler: str | None = None, overlay: Path | None = None,
              progress: Progress | None = None) -> DemoRun:
     """Run every stage; ``progress`` receives one line per stage."""
+    from dataclasses import replace
+
     from gstl.mining.generalise import mine
+    from gstl.mining.placement import scene_box_facts
     from gstl.mining.scene import common_goal, scene_agents, scene_terms, term_signals
     from gstl.planning.loop import Planner
 
@@ -201,7 +181,9 @@ def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_secon
     say("      agents: " + (", ".join(f"{i} ({t})" for i, t in sorted(agents.items()))
                            or "none seen in the scene"))
     say("      goal: " + ", ".join(goal))
+    boxes = scene_box_facts(scene_table, scene_table.first_frame)
     theory = _with_scene_terms(mining.theory, {**init, **goal})
+    theory = replace(theory, extra=tuple(theory.extra) + tuple(boxes))
     problem = Problem(frozenset(init), frozenset(goal), _number(deadline), "demo")
     seconds["scene"] = time.perf_counter() - started
 
@@ -210,16 +192,11 @@ def run_demo(dataset: Dataset | None = None, *, deadline: float = 40, move_secon
         f"ψ = <>_[0,{deadline:g}] (goal), {move_seconds:g} s per move")
     durations = {name: (_number(move_seconds),) * 2 for name in theory.actions}
     planner = Planner(theory, problem, durations=durations, all_candidates=True)
-    result = choose_plan(planner.plan(), demonstrated)
-    if result.schedule is not None:  # the chosen plan's re-check (Planner.plan ran them all)
-        from gstl.planning.validation import recheck
-
-        chosen = [v for v in result.verdicts if v.schedule is result.schedule]
-        result.validation = recheck(planner, chosen, chosen[0])
+    result = planner.plan()  # ties broken by the planner's rule, from demonstrated/3 facts
     seconds["plan"] = time.perf_counter() - started
     seconds["total"] = sum(seconds.values())
     return DemoRun(data, demo_tables, scene_table, mining, init, goal, problem, result,
-                   demonstrated, seconds, overlay, durations, agents)
+                   demonstrated, seconds, overlay, durations, agents, boxes)
 
 
 def _number(value: float) -> int | Fraction:
@@ -240,8 +217,9 @@ def _with_scene_terms(theory, terms: dict[str, str]):
 # --------------------------------------------------------------------------- outputs
 
 
-def plan_lines(run: DemoRun) -> list[str]:
-    """The timed plan, with the paper's names beside the mined ones."""
+def plan_lines(run: DemoRun, folder: str | os.PathLike[str] | None = None) -> list[str]:
+    """The timed plan, with the paper's names beside the mined ones; every order that tied and
+    the rule that chose; the command that plans the written files again."""
     result = run.result
     if result.schedule is None:
         return [f"{result.status.replace('_', ' ')}:", *(f"  - {r}" for r in result.reasons)]
@@ -258,6 +236,21 @@ def plan_lines(run: DemoRun) -> list[str]:
     lines.append("in the paper's names: " + ", ".join(names))
     if result.validation is not None:
         lines.append(f"re-checked: {result.validation.summary()}")
+    if len(result.ties) > 1:
+        from gstl.planning.loop import TIE_RULE
+
+        lines.append(f"{len(result.ties)} orders tie at makespan {float(result.makespan):g} s:")
+        for steps in result.ties:
+            names = ", ".join(f"{a} ({legend[a]})" if a in legend else a
+                              for step in steps for a in step)
+            lines.append(f"  {names}")
+        lines.append(f"rule: {TIE_RULE}")
+        lines.append(f"chosen: {result.tie_choice}")
+    if folder is not None:
+        out = Path(folder)
+        lines.append("the same plan from the written files: gstl plan "
+                     f"{out / 'domain.lp'} {out / 'problem.lp'} --durations "
+                     f"{out / 'durations.lp'} --all")
     return lines
 
 
@@ -295,7 +288,9 @@ def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str
     text("problem.lp", scene_facts(run.init, "init", f"initial scene: first frame of "
                                    f"{run.dataset.scene.video.name}", agents=run.agents)
          + scene_facts(run.goal, "goal", "goal: the terms that hold at the end of every "
-                       "demonstration", deadline=float(run.problem.deadline)))
+                       "demonstration", deadline=float(run.problem.deadline))
+         + "% the initial scene's boxes (metres), for the metric check\n"
+         + "".join(f"{b}\n" for b in run.boxes))
     text("durations.lp", durations_facts(run.durations))
     text("plan.json", json.dumps(to_json(run), indent=2, ensure_ascii=False) + "\n")
     frames = out / "frames"

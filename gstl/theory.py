@@ -170,6 +170,9 @@ SCHEMA: tuple[Predicate, ...] = (
               "where an action leaves its object: reference and centre offset, metres"),
     Predicate("carries", 2, "extra", None, "an object that moves with the action's object"),
     Predicate("box", 8, "extra", 1, "an object of the scene: type and box, metres"),
+    Predicate("agent_instance", 2, "extra", 1, "an agent seen in the scene, and its type"),
+    Predicate("demonstrated", 3, "extra", 2,
+              "demonstration D performed action A as its K-th (mined theories)"),
 )
 _SIGNATURES = {(p.name, p.arity): p for p in SCHEMA}
 #: What a domain or problem file may state (a durations file: ``DURATION_FACTS``).

@@ -60,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(to_json(demo, outputs), indent=2, ensure_ascii=False))
     else:
-        print("\n".join(plan_lines(demo)))
+        print("\n".join(plan_lines(demo, out)))
         timing = ", ".join(f"{k} {v:.1f} s" for k, v in demo.seconds.items())
         print(f"stages: {timing}")
         print(f"outputs in {out}/: " + ", ".join(sorted(outputs)))

@@ -566,7 +566,47 @@ def mine(tables: Sequence[FrameTable], ontology: Ontology, *, fps: Sequence[floa
     work = [(t, ontology, n, r, settings, sizes)
             for t, n, r in zip(tables, names, fps, strict=True)]
     demos = run_all(_mine_demo_job, work, jobs=jobs, scheduler=scheduler)
-    return generalise(demos, settings, sizes, single_instance_types(tables))
+    result = generalise(demos, settings, sizes, single_instance_types(tables))
+    result = with_demonstrated_orders(result)
+    return with_metric_model(result, tables, ontology)
+
+
+def with_demonstrated_orders(result: MiningResult) -> MiningResult:
+    """``demonstrated(D, K, A)`` facts: demonstration D performed A as its K-th action. The
+    planner's tie rule reads them (among plans of equal makespan, prefer one a person did)."""
+    from dataclasses import replace
+
+    facts = []
+    for demo in result.demos:
+        k = 0
+        for step in replay(result, demo):
+            if step.occurrence is not None and step.action is not None:
+                k += 1
+                facts.append(f'demonstrated("{demo.name}", {k}, {step.action}).')
+    if facts:
+        result.theory = replace(result.theory, extra=tuple(result.theory.extra) + tuple(facts))
+    return result
+
+
+def with_metric_model(result: MiningResult, tables: Sequence[FrameTable],
+                      ontology: Ontology) -> MiningResult:
+    """The theory with its metric model (:mod:`gstl.mining.placement`) when every action has
+    a learned placement; otherwise unchanged, with a warning naming the actions without one."""
+    from dataclasses import replace
+
+    from gstl.mining.placement import learn_placements, metric_facts
+
+    if not result.actions:
+        return result
+    placements = learn_placements(result, tables)
+    missing = sorted(a.name for a in result.actions if a.name not in placements)
+    if missing:
+        log.warning("no metric model: no placement learned for %s (each needs a demonstration "
+                    "where its object and reference have one instance)", ", ".join(missing))
+        return result
+    facts = metric_facts(placements, ontology, result.settings.eps, result.settings.tol)
+    result.theory = replace(result.theory, extra=tuple(result.theory.extra) + tuple(facts))
+    return result
 
 
 def single_instance_types(tables: Iterable[FrameTable]) -> frozenset[str]:

@@ -60,6 +60,10 @@ class PlanResult:
     deadline_reading: DeadlineReading = DeadlineReading.MAKESPAN
     #: The independent re-check of the returned plan (gstl.planning.validation).
     validation: Validation | None = None
+    #: With every candidate verified: the feasible orders of least makespan, and the rule that
+    #: chose among them (``TIE_RULE``); one order when nothing tied.
+    ties: list[tuple[tuple[str, ...], ...]] = field(default_factory=list)
+    tie_choice: str | None = None
 
     @property
     def plan(self) -> list[dict]:
@@ -74,8 +78,13 @@ class PlanResult:
         reaches with the deadline relaxed, and every order that reaches it (ties are all
         named, in the order they were verified)."""
         if self.schedule is not None:
-            return (f"feasible plan ({self.candidates_tried} candidate(s) tried): "
+            line = (f"feasible plan ({self.candidates_tried} candidate(s) tried): "
                     + ", ".join(a["action"] for a in self.plan))
+            if len(self.ties) > 1:
+                line += (f"; {len(self.ties)} orders tie at makespan {show(self.makespan)}: "
+                         + "; ".join(_order_text(t) for t in self.ties)
+                         + f" — {TIE_RULE}: {self.tie_choice}")
+            return line
         if self.status is PlanStatus.NO_PLAN:
             return "no plan: " + (self.reasons[0] if self.reasons else "no candidate")
         relaxed = [v for v in self.verdicts if v.relaxed_makespan is not None]
@@ -103,6 +112,9 @@ class PlanResult:
                         "goal_time": sched["goal_time"], "origin": sched["origin"],
                         "notes": sched["notes"]})
         out["candidates"] = [_candidate_json(v) for v in self.verdicts]
+        out["ties"] = [[list(step) for step in t] for t in self.ties]
+        out["tie_rule"] = TIE_RULE if self.ties else None
+        out["tie_choice"] = self.tie_choice
         out["seconds"] = round(self.seconds, 4)
         if self.validation is not None:
             out["validation"] = self.validation.to_json()
@@ -127,6 +139,54 @@ class PlanResult:
             if not verbose and self.schedule is None:
                 lines.append("(-v gives each candidate's reasons)")
         return "\n".join(lines)
+
+
+TIE_RULE = ("among orders of least makespan, prefer one a demonstration performed (the "
+            "first such demonstration by name, from demonstrated/3 facts), then the order's "
+            "action names")
+
+
+def _order_text(steps: tuple[tuple[str, ...], ...]) -> str:
+    return ", ".join("+".join(step) for step in steps)
+
+
+def demonstrated_orders(theory: DomainTheory) -> dict[str, tuple[str, ...]]:
+    """Demonstration name → the actions it performed, from ``demonstrated(D, K, A)`` facts."""
+    import clingo
+
+    rows: dict[str, list[tuple[int, str]]] = {}
+    for fact in theory.extra:
+        try:
+            sym = clingo.parse_term(fact.rstrip().rstrip("."))
+        except RuntimeError:
+            continue
+        if sym.type != clingo.SymbolType.Function or sym.name != "demonstrated" \
+                or len(sym.arguments) != 3:
+            continue
+        d, k, a = sym.arguments
+        name = d.string if d.type == clingo.SymbolType.String else str(d)
+        action = a.string if a.type == clingo.SymbolType.String else str(a)
+        rows.setdefault(name, []).append((k.number if k.type == clingo.SymbolType.Number
+                                          else 0, action))
+    return {name: tuple(a for _, a in sorted(items)) for name, items in sorted(rows.items())}
+
+
+def break_tie(verdicts: Sequence[Verdict], theory: DomainTheory) -> tuple[Verdict, str]:
+    """The verdict ``TIE_RULE`` picks among feasible verdicts of equal makespan, and why."""
+    shown = demonstrated_orders(theory)
+
+    def rank(v: Verdict) -> tuple:
+        order = tuple(a for step in v.steps for a in step)
+        demos = [name for name, seq in shown.items() if seq == order]
+        return (0 if demos else 1, demos[0] if demos else "", [list(s) for s in v.steps])
+
+    chosen = min(verdicts, key=rank)
+    order = tuple(a for step in chosen.steps for a in step)
+    demos = [name for name, seq in shown.items() if seq == order]
+    why = (f"{_order_text(chosen.steps)}, performed in demonstration {demos[0]}" if demos
+           else f"{_order_text(chosen.steps)}, no demonstration performed any tied order; "
+           "first by action names")
+    return chosen, why
 
 
 def _candidate_json(verdict: Verdict) -> dict:
@@ -248,7 +308,15 @@ class Planner:
                     break
                 continue
             self._feedback(proposer, cand, verdict)
+        ties: list[Verdict] = []
+        choice = None
+        if best is not None and self.all_candidates:
+            ties = [v for v in verdicts if v.feasible
+                    and v.schedule.makespan == best.schedule.makespan]
+            best, choice = break_tie(ties, self.theory)
         result = self._result(proposer, verdicts, best)
+        result.ties = [v.steps for v in ties]
+        result.tie_choice = choice
         result.validation = recheck(self, verdicts, best)
         result.seconds = time.perf_counter() - started
         return result
