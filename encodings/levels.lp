@@ -1,16 +1,28 @@
 % levels.lp -- forward expansion of the planning graph (Algorithm 2 of the paper, first half).
 %
-% Reads the fact schema: term/1, action/1, pre/2, add/2, del/2, init/1.
+% Reads the fact schema: term/1, action/1, pre/2, add/2, del/2, init/1, and the conditional
+% effects as the driver normalises them (gstl/planning/proposer.py, conditional_facts): the
+% schema's add_if(A, T, C) / del_if(A, T, C), C a term or a tuple of terms, become
+%   cond_effect(E, A, T, add|del)   effect E of action A adds (deletes) T when its condition holds
+%   condition(E, C)                 C is one of the terms of E's condition (none: always fires)
+% (a tuple's members cannot be listed by a rule without knowing its length, hence the driver).
 % Derives, for every level t = 1, 2, ... (one #program step(t) per level):
 %   term_at(T, 0)        T is in the initial term level (init/1).
 %   action_at(A, t)      action A is in action level t: all its preconditions are in term level
 %                        t-1 (else lacks_pre(A, t)) and no two of them are mutex there (else
 %                        needs_mutex(A, t)).
 %   term_at(T, t)        T is in term level t: it persists from level t-1 by its no-op, or an
-%                        action of level t adds it.
+%                        action of level t adds it, or a conditional effect of level t does.
 %   new_term(T, t)       T appears for the first time in term level t.
 %   deletes(A, T)        A really removes T: del(A, T) without add(A, T) (adding wins, as in the
 %                        simulator: the next state is (state - del) + add).
+%   may_add(A, T), may_delete(A, T)   some execution of A adds (removes) T: its unconditional
+%                        effects and its conditional ones (gstl.theory.Action.may_add/may_delete).
+%   effect_pre(E, P)     P must hold for effect E to fire: a precondition of its action or a term
+%                        of its condition. cond_term(C): C is the condition of some effect.
+%   effect_at(E, t)      conditional effect E can fire at level t: its action is in level t, its
+%                        condition terms are in term level t-1, and no two of effect_pre(E, _)
+%                        are mutex there (no reachable state lets it fire otherwise).
 %   term_below(T, t+1)   (#program check(t)) T is in term level t, as seen from level t+1.
 %
 % Why term_below/2: step(t) reads the level below only through predicates that step(t) never
@@ -25,6 +37,13 @@
 #program base.
 
 deletes(A, T) :- del(A, T), not add(A, T).
+may_add(A, T) :- add(A, T).
+may_add(A, T) :- cond_effect(_, A, T, add).
+may_delete(A, T) :- deletes(A, T).
+may_delete(A, T) :- cond_effect(_, A, T, del), not add(A, T).
+effect_pre(E, P) :- cond_effect(E, A, _, _), pre(A, P).
+effect_pre(E, C) :- condition(E, C).
+cond_term(C) :- condition(_, C).
 term_at(T, 0) :- init(T).
 
 #program step(t).
@@ -35,6 +54,14 @@ action_at(A, t) :- action(A), not lacks_pre(A, t), not needs_mutex(A, t).
 
 term_at(T, t) :- term_below(T, t).                 % no-op persistence
 term_at(T, t) :- action_at(A, t), add(A, T).
+
+effect_lacks(E, t) :- cond_effect(E, A, _, _), action_at(A, t), condition(E, C),
+                      not term_below(C, t).
+effect_needs_mutex(E, t) :- cond_effect(E, A, _, _), action_at(A, t),
+                            effect_pre(E, P), effect_pre(E, Q), P < Q, mutex_below(P, Q, t).
+effect_at(E, t) :- cond_effect(E, A, _, _), action_at(A, t),
+                   not effect_lacks(E, t), not effect_needs_mutex(E, t).
+term_at(T, t) :- effect_at(E, t), cond_effect(E, _, T, add).
 new_term(T, t) :- term_at(T, t), not term_below(T, t).
 
 #program check(t).

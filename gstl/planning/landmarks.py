@@ -15,6 +15,11 @@ the horizon only. A term that holds at the start but is a landmark of a term who
 below is mutex with it must be made true again (the truck must come back) -- the encoding adds
 those once the planning graph says which pairs are mutex.
 
+Conditional effects: an effect that adds X is an achiever of X whose preconditions are the
+action's and the effect's condition (it fires only where both hold, so whatever every such
+achiever needs holds before X is first made true). An action counts once in the shares however
+many of its effects achieve landmarks.
+
 Computed here, in Python, because it is a worklist over the landmark graph: written as rules it
 is either not stratified or grounds every pair of terms against every achiever (miconic task30:
 a minute).
@@ -24,7 +29,7 @@ from __future__ import annotations
 
 from collections import defaultdict, deque
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from gstl.theory import Action, DomainTheory, Problem
 
@@ -79,28 +84,55 @@ def _shares(keys: Iterable[str | int], adders: Mapping[str | int, list[Action]],
             for key in keys if adders.get(key)}
 
 
+def achievers(theory: DomainTheory) -> dict[str, list[Action]]:
+    """Term -> the actions that may add it, one entry per action. An action that adds the term
+    only by conditional effects stands with the terms common to their conditions among its
+    preconditions: whichever of them fires, those held before."""
+    out: dict[str, list[Action]] = defaultdict(list)
+    for action in theory.actions.values():
+        for term in sorted(action.may_add):
+            if term in action.add:
+                out[term].append(action)
+                continue
+            conditions = [e.condition for e in action.conditional
+                          if e.positive and e.term == term]
+            out[term].append(replace(action, pre=action.pre | frozenset.intersection(*conditions)))
+    return dict(out)
+
+
 def _reachable_without(theory: DomainTheory, init: frozenset[str], goal: str,
                        ) -> tuple[set[str], set[str]]:
     """Relaxed reachability from init with no action adding goal applied: (terms, actions whose
-    preconditions are reachable)."""
+    preconditions are reachable). A conditional effect is a unit of its own, with the action's
+    preconditions and its condition; one that adds goal is not applied, the rest of its action
+    is (it may run with the condition false). Over-approximating what is reachable only weakens
+    the initial landmarks."""
     reached = set(init) - {goal}
-    missing = {a.name: len(a.pre - reached) for a in theory.actions.values()}
-    waiting: dict[str, list[Action]] = defaultdict(list)
+    units: list[tuple[str, frozenset[str], frozenset[str]]] = []   # (action, needs, adds)
     for action in theory.actions.values():
-        for term in action.pre - reached:
-            waiting[term].append(action)
-    ready = deque(a for a in theory.actions.values() if missing[a.name] == 0)
-    applicable: set[str] = set()
-    while ready:
-        action = ready.popleft()
-        applicable.add(action.name)
+        units.append((action.name, action.pre, frozenset() if goal in action.add else action.add))
         if goal in action.add:
             continue
-        for term in action.add - reached:
+        for effect in action.conditional:
+            if effect.positive and effect.term != goal:
+                units.append((action.name, action.pre | effect.condition,
+                              frozenset([effect.term])))
+    missing = [len(needs - reached) for _, needs, _ in units]
+    waiting: dict[str, list[int]] = defaultdict(list)
+    for i, (_, needs, _) in enumerate(units):
+        for term in needs - reached:
+            waiting[term].append(i)
+    ready = deque(i for i in range(len(units)) if missing[i] == 0)
+    applicable: set[str] = set()
+    while ready:
+        name, needs, adds = units[ready.popleft()]
+        if needs == theory.actions[name].pre:
+            applicable.add(name)
+        for term in adds - reached:
             reached.add(term)
             for other in waiting.pop(term, ()):
-                missing[other.name] -= 1
-                if missing[other.name] == 0:
+                missing[other] -= 1
+                if missing[other] == 0:
                     ready.append(other)
     return reached, applicable
 
@@ -110,10 +142,7 @@ def landmarks(theory: DomainTheory, problem: Problem,
     """The landmark graph from the goals, its groups (when ``predicates`` gives each term's PDDL
     predicate), the shares, and the initial landmarks with the terms that may be needed again."""
     predicates = predicates or {}
-    adders: dict[str, list[Action]] = defaultdict(list)
-    for action in theory.actions.values():
-        for term in action.add:
-            adders[term].append(action)
+    adders = achievers(theory)
 
     # the landmark graph, from the goals, for every state
     edges: set[tuple[str, str, str]] = set()

@@ -32,7 +32,7 @@ from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
 from gstl.resources import encodings_dir
-from gstl.theory import DomainTheory, Problem, clingo_error, load
+from gstl.theory import DomainTheory, Problem, clingo_error, effect_key, load
 
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
 #: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.
@@ -107,6 +107,23 @@ def planning_facts(theory: DomainTheory, problem: Problem) -> str:
     lines += [f"goal({q(t)})." for t in sorted(problem.goal)]
     lines += list(theory.extra)
     return "\n".join(lines) + "\n"
+
+
+def conditional_facts(theory: DomainTheory) -> str:
+    """The conditional effects, normalised for the encodings (``levels.lp``): effect E of action
+    A adds (deletes) T when every C of ``condition(E, C)`` holds, ``cond_effect(E, A, T, add)``.
+    The schema's ``add_if(A, T, (c1, c2))`` has a tuple whose members a rule cannot list without
+    knowing its length, so the driver writes one ``condition/2`` per member."""
+    q = _symbol_text
+    lines: list[str] = []
+    number = 0
+    for action in theory.actions.values():
+        for effect in sorted(action.conditional, key=effect_key):
+            number += 1
+            kind = "add" if effect.positive else "del"
+            lines.append(f"cond_effect({number}, {q(action.name)}, {q(effect.term)}, {kind}).")
+            lines += [f"condition({number}, {q(c)})." for c in sorted(effect.condition)]
+    return "\n".join(lines) + ("\n" if lines else "")
 
 
 def validate(theory: DomainTheory, problem: Problem) -> None:
@@ -185,7 +202,7 @@ class Proposer:
         for path in self.encodings + self.extra_encodings:
             if not path.is_file():
                 raise GstlError("encoding file not found", file=path)
-        self._facts = planning_facts(theory, problem)
+        self._facts = planning_facts(theory, problem) + conditional_facts(theory)
         #: interchangeable objects (none with extra encodings: their rules may name objects)
         self.symmetry = (object_symmetry(theory, problem) if symmetry and not extra_encodings
                          else ObjectSymmetry())

@@ -71,16 +71,52 @@ def minimal_plans(theory: DomainTheory, problem: Problem, max_horizon: int = 10,
     return h, plans
 
 
-def prune(theory: DomainTheory, problem: Problem, plan: Sequence[frozenset[str]]) -> Plan:
-    """Drop idle actions: going backward from the goals, keep an action only when it adds a
-    term still needed at its step; needed terms below are the kept actions' preconditions and
-    the needed terms no kept action adds."""
-    needed = set(problem.goal)
+def _kept(theory: DomainTheory, problem: Problem, plan: Sequence[frozenset[str]]) -> Plan:
+    """One backward pass of ``prune``, with the states of ``plan`` itself."""
+    states = [frozenset(problem.init)]
+    for step in plan:
+        states.append(apply_step(theory, states[-1], step))
+    needed, needed_false = set(problem.goal), set()
     kept: list[frozenset[str]] = []
-    for step in reversed(plan):
-        keep = frozenset(n for n in step if theory.actions[n].add & needed)
-        adds = set().union(*(theory.actions[n].add for n in keep))
-        pres = set().union(*(theory.actions[n].pre for n in keep))
-        needed = (needed - adds) | pres
+    for k in range(len(plan), 0, -1):
+        before = states[k - 1]
+        fired = {n: theory.actions[n].effects_in(before) for n in plan[k - 1]}
+        added = set().union(*(adds for adds, _ in fired.values()))
+        deleted = set().union(*(dels for _, dels in fired.values()))
+        keep = frozenset(n for n, (adds, dels) in fired.items()
+                         if adds & needed or dels & needed_false)
+        below = {t for t in needed if t not in added}
+        below_false = {c for c in needed_false if c not in deleted}
+        for name in plan[k - 1]:
+            action = theory.actions[name]
+            if name in keep:
+                below |= action.pre
+            for effect in action.conditional:
+                fires = effect.condition <= before
+                target = needed if effect.positive else needed_false
+                threat = needed_false if effect.positive else needed
+                if fires and name in keep and effect.term in target:
+                    below |= effect.condition     # the effect supports: its condition too
+                if effect.term in threat:
+                    below_false |= effect.condition - before   # it must not fire
         kept.append(keep)
+        needed, needed_false = below, below_false
     return tuple(reversed(kept))
+
+
+def prune(theory: DomainTheory, problem: Problem, plan: Sequence[frozenset[str]]) -> Plan:
+    """Drop idle actions: going backward from the goals, keep an action only when, in the state
+    where it runs, it adds a term still needed at its step or removes one needed false there.
+    Needed below: the kept actions' preconditions, the needed terms nothing adds, and the
+    conditions of the effects that add needed terms (remove terms needed false). Needed false
+    below: for an effect of a chosen action that would delete a needed term (add a term needed
+    false), every term of its condition that is false before the step; and the terms needed
+    false that nothing removes. The shorter plan passes through other states, so its effects may
+    fire differently: the pass is repeated until nothing is dropped (once without conditional
+    effects). Mirrors the relevance of ``encodings/extraction.lp``."""
+    current = tuple(frozenset(step) for step in plan)
+    while True:
+        kept = _kept(theory, problem, current)
+        if kept == current:
+            return kept
+        current = kept

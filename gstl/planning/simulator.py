@@ -2,9 +2,13 @@
 
 It shares nothing with the encodings, so it can check what the proposer returns. A step is a
 set of actions run in parallel; it is executable in a state when every action's preconditions
-hold there and no two of its actions interfere (same agent, or one deletes a precondition or an
-add effect of the other). Then every order of the step gives the same state,
-``(state - deletes) | adds``, where an action's deletes exclude what it also adds.
+hold there and no two of its actions interfere: same agent, or one may delete a precondition or
+a possible add of the other, or may change a term of the condition of one of the other's
+conditional effects ("may": whatever the conditions, ``Action.may_add``/``may_delete``). Then
+every order of the step gives the same state, ``(state - deletes) | adds``, with each action's
+effects as they fire in the state before the step (``Action.effects_in``) and its deletes
+excluding what it also adds. Over-approximating only forbids parallel steps; sequential plans
+are unaffected.
 """
 
 from __future__ import annotations
@@ -18,21 +22,31 @@ State = frozenset[str]
 
 
 def deletes(action: Action) -> frozenset[str]:
-    """What the action really removes: adding wins over deleting."""
+    """What the action removes unconditionally: adding wins over deleting."""
     return action.delete - action.add
 
 
+def conditions(action: Action) -> frozenset[str]:
+    """The terms some conditional effect of the action reads."""
+    return frozenset().union(*(e.condition for e in action.conditional))
+
+
 def interference(a: Action, b: Action) -> str | None:
-    """Why ``a`` and ``b`` cannot share a step, or None."""
+    """Why ``a`` and ``b`` cannot share a step, or None (``encodings/action_mutex.lp`` has the
+    same rules, apart from competing needs, which no state holding both preconditions meets)."""
     if a.agent is not None and a.agent == b.agent:
         return f"{a.name} and {b.name} both occupy agent {a.agent}"
     for x, y in ((a, b), (b, a)):
-        hit = deletes(x) & y.pre
+        hit = x.may_delete & y.pre
         if hit:
-            return f"{x.name} deletes {', '.join(sorted(hit))}, a precondition of {y.name}"
-        hit = deletes(x) & y.add
+            return f"{x.name} may delete {', '.join(sorted(hit))}, a precondition of {y.name}"
+        hit = x.may_delete & y.may_add
         if hit:
-            return f"{x.name} deletes {', '.join(sorted(hit))}, which {y.name} adds"
+            return f"{x.name} may delete {', '.join(sorted(hit))}, which {y.name} may add"
+        hit = (x.may_add | x.may_delete) & conditions(y)
+        if hit:
+            return (f"{x.name} may change {', '.join(sorted(hit))}, a condition of an effect "
+                    f"of {y.name}")
     return None
 
 
@@ -71,10 +85,11 @@ def step_problems(theory: DomainTheory, state: State, step: Iterable[str], level
 
 
 def apply_step(theory: DomainTheory, state: State, step: Iterable[str]) -> State:
-    """The state after a step (no checks: see ``step_problems``)."""
-    actions = [theory.actions[n] for n in step]
-    removed = frozenset().union(*(deletes(a) for a in actions))
-    added = frozenset().union(*(a.add for a in actions))
+    """The state after a step (no checks: see ``step_problems``); every action's effects are
+    those that fire in ``state``."""
+    effects = [theory.actions[n].effects_in(state) for n in step]
+    added = frozenset().union(*(adds for adds, _ in effects))
+    removed = frozenset().union(*(dels for _, dels in effects))
     return frozenset((state - removed) | added)
 
 

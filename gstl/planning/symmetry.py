@@ -1,10 +1,11 @@
 """Interchangeable objects of a grounded task, for breaking symmetry while horizons are refuted.
 
 Two objects are interchangeable when exchanging them in every name maps the task onto itself:
-each action onto an action with the exchanged preconditions, effects, agent and duration, the
-initial terms and the goals onto themselves (gripper's balls, all in room A and wanted in room
-B; its two grippers). Such swaps compose, so the objects fall into classes whose members can be
-permuted at will, and ``encodings/symmetry.lp`` may ask them to be first touched in order.
+each action onto an action with the exchanged preconditions, effects (conditional ones with
+their conditions), agent and duration, the initial terms and the goals onto themselves
+(gripper's balls, all in room A and wanted in room B; its two grippers). Such swaps compose,
+so the objects fall into classes whose members can be permuted at will, and
+``encodings/symmetry.lp`` may ask them to be first touched in order.
 
 The structure comes from the ``pddl_atom/2`` and ``pddl_action/2`` facts that ``gstl import-pddl``
 writes ("(pick ball1 rooma left)"): the arguments are the objects. Each swap is checked on the
@@ -98,12 +99,19 @@ class _Task:
         if terms(self.problem.goal) != self.problem.goal:
             return False
         durations = self.problem.durations
+
+        def conditional(a: Action) -> frozenset[tuple]:
+            return frozenset((term(e.term), terms(e.condition), e.positive)
+                             for e in a.conditional)
+
         for name in self.by_object[o] | self.by_object[p]:
             if name not in self.theory.actions:
                 continue
             a: Action = self.theory.actions[name]
             b: Action = self.theory.actions[moved[name]]
             if (terms(a.pre) != b.pre or terms(a.add) != b.add or terms(a.delete) != b.delete
+                    or conditional(a) != {(e.term, e.condition, e.positive)
+                                          for e in b.conditional}
                     or a.agent != b.agent or a.duration != b.duration
                     or (a.hand_term and term(a.hand_term)) != b.hand_term
                     or durations.get(a.name) != durations.get(b.name)):
