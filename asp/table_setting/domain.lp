@@ -5,12 +5,8 @@
 %
 % s4 is only true in one context: the fork stood next to the cup alone (s2), as in approach B
 % (a1 first). In a3,a2,a1 the fork already stands left of the plate (s2star) when a1 runs, and
-% "fork left of plate" and "fork left of empty" have no common layout: the unconditional
-% add(a1, s4) is then wrong, an inconsistency of the paper's own domain. The schema has no
-% conditional effects, so the facts stay as the paper has them and the verifier reads side
-% effects by the frame axiom: a side effect that contradicts a term the action does not delete
-% (here s2star) is not added, and the plan's notes say so (gstl/planning/temporal.py). Main
-% effects (the effect window of the formula, s1star for a1) are never dropped this way.
+% "fork left of plate" and "fork left of empty" have no common layout. So a1 adds s4 only where
+% s2 held just before it: the conditional effect add_if(a1, s4, s2).
 
 term(s1).      gstl(s1,     "C_E^2 (cup & N_E^back plate)").
 term(s2).      gstl(s2,     "C_E^2 (fork & N_E^left cup)").
@@ -26,7 +22,7 @@ term(a4p).     gstl(a4p,    "C_E^2 (hand & N_E^<*,*,*> plate)").
 
 % a1: the hand puts the cup on the plate.
 action(a1).  agent(a1, hand).  hand_term(a1, a1p).
-pre(a1, s1).  add(a1, s1star).  add(a1, s4).  del(a1, s1).  del(a1, s2).
+pre(a1, s1).  add(a1, s1star).  add_if(a1, s4, s2).  del(a1, s1).  del(a1, s2).
 duration(a1, 5, 5).
 formula(a1, "[]_[t1,t2] C_E^2 (cup & N_E^back plate) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> cup) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (cup & N_E^top plate)").
 
