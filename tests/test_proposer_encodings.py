@@ -5,8 +5,9 @@ from __future__ import annotations
 import clingo
 import pytest
 
-from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES
+from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES, conditional_facts, planning_facts
 from gstl.resources import encodings_dir
+from gstl.theory import load
 
 
 def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:
@@ -40,7 +41,9 @@ def facts(ctl: clingo.Control, name: str, level: int | None = None) -> set[tuple
 
 @pytest.fixture
 def table(table_setting) -> str:
-    return (table_setting / "domain.lp").read_text() + (table_setting / "problem.lp").read_text()
+    """The paper's task as the driver passes it (add_if(a1, s4, s2) normalised)."""
+    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+    return planning_facts(theory, problem) + conditional_facts(theory)
 
 
 def no_hand(text: str) -> str:
@@ -75,8 +78,11 @@ def test_term_mutexes(table):
     assert {("s1star", "s2star"), ("s2star", "s3star"), ("s1star", "s3star")} <= level1
     assert ("s2star", "s3") in level1           # why {a1, noop, a3} fails at level 2
     assert facts(ctl, "goal_mutex", 1) and not facts(ctl, "goal_mutex", 2)
+    # s2star and s4: a1 adds s4 only where s2 held, a2 (the other way to s2star) deletes s2,
+    # and a4 (the third) deletes s4 -- no state has both
     assert facts(ctl, "term_mutex", 2) == {("s1", "s1star"), ("s1", "s4"), ("s1star", "s2"),
-                                           ("s2", "s2star"), ("s2", "s4"), ("s3", "s3star")}
+                                           ("s2", "s2star"), ("s2", "s4"), ("s3", "s3star"),
+                                           ("s2star", "s4")}
 
 
 def test_level_off(table):

@@ -8,23 +8,34 @@ from hypothesis import strategies as st
 from gstl.planning.proposer import Proposer
 from gstl.planning.reference import executable_steps, minimal_plans, prune
 from gstl.planning.simulator import apply_step, simulate
-from gstl.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem
 
 TERMS = ("p", "q", "r", "s", "u")
 
 
 @st.composite
-def tasks(draw, max_actions: int = 4):
+def tasks(draw, max_actions: int = 4, conditional: bool = False):
     terms = TERMS[: draw(st.integers(3, len(TERMS)))]
     subset = st.frozensets(st.sampled_from(terms), max_size=2)
+    effects = st.builds(ConditionalEffect, st.sampled_from(terms),
+                        st.frozensets(st.sampled_from(terms), min_size=1, max_size=2),
+                        st.booleans())
     actions = {}
-    for i in range(draw(st.integers(1, max_actions))):
+    for i in range(draw(st.integers(2 if conditional else 1, max_actions))):
         name = f"a{i}"
-        add = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=2))
+        add = draw(st.frozensets(st.sampled_from(terms), min_size=0 if conditional else 1,
+                                 max_size=2))
+        cond = draw(st.frozensets(effects, max_size=2)) if conditional else frozenset()
         actions[name] = Action(name, draw(subset), add, draw(subset),
-                               agent=draw(st.sampled_from([None, "left", "right"])))
+                               agent=draw(st.sampled_from([None, "left", "right"])),
+                               conditional=cond)
     init = draw(st.frozensets(st.sampled_from(terms), max_size=3))
-    goal = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=3))
+    goal = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=2 if conditional else 3))
+    if conditional and goal <= init:
+        init = init - {min(goal)}       # something to do
+    if conditional and not any(a.pre or a.add or a.delete or a.conditional
+                               for a in actions.values()):
+        actions["a0"] = Action("a0", frozenset(), frozenset(goal), frozenset())
     return DomainTheory({t: None for t in terms}, actions), Problem(init, goal)
 
 
@@ -45,6 +56,14 @@ def test_minimal_plans_match_the_reference(task, sequential):
     for cand in found:
         assert simulate(theory, problem, cand.steps).valid, cand
     assert {c.steps for c in found} == {prune(theory, problem, p) for p in reference}
+
+
+@SETTINGS
+@given(tasks(max_actions=5, conditional=True), st.booleans())
+def test_minimal_plans_with_conditional_effects(task, sequential):
+    """Conditional effects (some deleting, some conditions of other effects): the same minimal
+    horizon as the breadth-first search, and exactly its plans with the idle actions dropped."""
+    test_minimal_plans_match_the_reference.hypothesis.inner_test(task, sequential)
 
 
 @SETTINGS
@@ -73,8 +92,8 @@ def test_forbidden_plans_never_return(task, feedback):
         assert cand not in forbidden
 
 
-def relevant_plans(theory, problem, horizon):
-    """Every valid sequential plan of ``horizon`` steps without idle actions (the reference for
+def relevant_plans(theory, problem, horizon, sequential=True):
+    """Every valid plan of ``horizon`` steps without idle actions (the reference for
     extraction beyond the minimal horizon)."""
     out = set()
 
@@ -83,7 +102,7 @@ def relevant_plans(theory, problem, horizon):
             if problem.goal <= state and prune(theory, problem, prefix) == prefix:
                 out.add(prefix)
             return
-        for step in executable_steps(theory, state, sequential=True):
+        for step in executable_steps(theory, state, sequential=sequential):
             extend(apply_step(theory, state, step), prefix + (step,))
 
     extend(frozenset(problem.init), ())
@@ -102,6 +121,25 @@ def test_sequential_candidates_at_every_horizon(task):
     first = min(found, default=None)
     for h in range(4):
         expected = relevant_plans(theory, problem, h)
+        if first is None or h < first:
+            assert not expected
+        else:
+            assert found.get(h, set()) == expected, h
+
+
+@SETTINGS
+@given(tasks(max_actions=3, conditional=True), st.booleans())
+def test_conditional_candidates_at_every_horizon(task, sequential):
+    """With conditional effects, sequential and parallel: the candidates of every horizon up to
+    3 are exactly the valid plans without idle actions, each valid in the simulator."""
+    theory, problem = task
+    found = {}
+    for cand in Proposer(theory, problem, max_horizon=3, sequential=sequential).candidates():
+        assert simulate(theory, problem, cand.steps).valid, cand
+        found.setdefault(cand.horizon, set()).add(cand.steps)
+    first = min(found, default=None)
+    for h in range(4):
+        expected = relevant_plans(theory, problem, h, sequential)
         if first is None or h < first:
             assert not expected
         else:

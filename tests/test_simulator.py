@@ -18,7 +18,7 @@ def test_paper_plans_reach_the_goals(table_setting):
         assert problem.goal <= run.states[-1]
     run = simulate_sequence(theory, problem, ["a3", "a2", "a1"])
     assert run.states[1] == {"s1", "s2", "s3star"}
-    assert run.states[3] == {"s1star", "s2star", "s3star", "s4"}
+    assert run.states[3] == {"s1star", "s2star", "s3star"}   # s2 gone: a1 adds no s4
 
 
 def test_missing_precondition_is_reported(table_setting):
@@ -46,7 +46,7 @@ def test_two_hands_share_a_step(table_setting):
     assert simulate(theory, problem, [{"a1_left", "a3_right"}, {"a4_left"}]).valid
     # a1 deletes s2, the precondition of a2: interference even with two hands
     problems = step_problems(theory, problem.init, {"a1_left", "a2_right"}, 1)
-    assert problems and "deletes s2" in problems[0]
+    assert problems and "delete s2" in problems[0]
 
 
 def test_unknown_action(table_setting):

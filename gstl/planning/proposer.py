@@ -139,7 +139,7 @@ def validate(theory: DomainTheory, problem: Problem) -> None:
                 raise GstlError(f"{what}({term}) mentions undeclared term {term} "
                                 f"(add term({term}).)", file=where)
     for action in theory.actions.values():
-        if not (action.pre or action.add or action.delete):
+        if not (action.pre or action.add or action.delete or action.conditional):
             raise GstlError(f"action {action.name} has no preconditions and no effects",
                             file=theory.source)
         for pred, names in (("pre", action.pre), ("add", action.add), ("del", action.delete)):
