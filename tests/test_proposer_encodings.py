@@ -4,10 +4,15 @@ from __future__ import annotations
 
 import clingo
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES, conditional_facts, planning_facts
+from gstl.planning.reference import executable_steps
+from gstl.planning.simulator import apply_step
 from gstl.resources import encodings_dir
 from gstl.theory import load
+from tests.test_proposer_properties import tasks
 
 
 def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:
@@ -149,3 +154,27 @@ def test_feedback_parts(table):
     ctl.ground([("feedback_2", []), ("nogood", [clingo.Number(2)])])
     assert models(ctl, 3) == sorted([["do(a1,1)", "do(a3,2)", "do(a4,3)"],
                                      ["do(a1,2)", "do(a3,1)", "do(a4,3)"]])
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tasks(max_actions=5, conditional=True), st.booleans())
+def test_conditional_graph_is_computed_and_sound(task, sequential):
+    """With conditional effects the graph stays stratified (every term_at, action_at,
+    effect_at, term_mutex is a fact before solving), and no state that some plan reaches in k
+    steps (breadth-first, the simulator's semantics) lacks a term of level k or holds a mutex
+    pair of level k."""
+    theory, problem = task
+    horizon = 3
+    ctl = ground(planning_facts(theory, problem) + conditional_facts(theory), horizon,
+                 SEQUENTIAL_PHASES if sequential else PHASES)
+    levels = {k: {t for (t,) in facts(ctl, "term_at", k)} for k in range(horizon + 1)}
+    mutexes = {k: facts(ctl, "term_mutex", k) for k in range(horizon + 1)}
+    for name in ("action_at", "effect_at"):
+        facts(ctl, name)
+    frontier = {frozenset(problem.init)}
+    for k in range(horizon + 1):
+        for state in frontier:
+            assert state <= levels[k], (k, sorted(state))
+            assert not {(a, b) for a in state for b in state} & mutexes[k], (k, sorted(state))
+        frontier = {apply_step(theory, state, step) for state in frontier
+                    for step in executable_steps(theory, state, sequential)}
