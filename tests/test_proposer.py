@@ -211,3 +211,30 @@ def test_competing_solvers_find_the_same_candidates(table):
     assert Proposer(theory, problem, threads=2).all_minimal() == single
     with pytest.raises(GstlError, match="at least 1"):
         Proposer(theory, problem, threads=0)
+
+
+def test_an_action_that_makes_a_condition_false_is_not_idle():
+    """use_g needs g and deletes it where c holds; only clear_c (which adds nothing needed)
+    makes c false. Dropping it as idle would break the plan: relevance keeps it, since c is
+    needed false before use_g (extraction.lp, needed_false/2)."""
+    from gstl.theory import Action, ConditionalEffect
+
+    actions = {
+        "make_g": Action("make_g", frozenset({"p"}), frozenset({"g"}), frozenset()),
+        "use_g": Action("use_g", frozenset({"g"}), frozenset({"q"}), frozenset(),
+                        conditional=frozenset({ConditionalEffect("g", frozenset({"c"}), False)})),
+        "clear_c": Action("clear_c", frozenset(), frozenset({"r"}), frozenset({"c"})),
+    }
+    theory = DomainTheory({t: None for t in "cgpqr"}, actions)
+    problem = Problem(frozenset({"p", "c"}), frozenset({"g", "q"}))
+    for sequential, horizon in ((True, 3), (False, 2)):
+        found = Proposer(theory, problem, sequential=sequential).all_minimal()
+        h, reference = minimal_plans(theory, problem, max_horizon=4, sequential=sequential)
+        assert h == horizon and {c.horizon for c in found} == {horizon}
+        assert any("clear_c" in c.actions() for c in found)   # (or make g again)
+        assert {prune(theory, problem, p) for p in reference} == {c.steps for c in found}
+        for cand in found:
+            assert simulate(theory, problem, cand.steps).valid
+    parallel = Proposer(theory, problem).all_minimal()
+    assert {c.steps for c in parallel} == {(frozenset({"make_g", "clear_c"}),
+                                            frozenset({"use_g"}))}

@@ -53,3 +53,42 @@ def test_unknown_action(table_setting):
     theory, problem = _table(table_setting)
     run = simulate(theory, problem, [{"fly"}])
     assert "unknown action fly" in run.problems[0]
+
+
+def test_a1_adds_s4_only_where_s2_held(table_setting):
+    theory, problem = _table(table_setting)
+    assert "s4" in simulate_sequence(theory, problem, ["a1"]).states[1]
+    run = simulate_sequence(theory, problem, ["a3", "a2", "a1"])
+    assert "s4" not in run.states[3]          # a2 deleted s2 before a1
+    assert not simulate_sequence(theory, problem, ["a3", "a2", "a1", "a4"]).valid
+
+
+def _cond(name, pre=(), add=(), delete=(), cond=(), agent=None):
+    from gstl.theory import Action, ConditionalEffect
+
+    effects = frozenset(ConditionalEffect(t, frozenset(c), positive) for t, c, positive in cond)
+    return Action(name, frozenset(pre), frozenset(add), frozenset(delete), agent=agent,
+                  conditional=effects)
+
+
+def test_conditional_effects_interfere_by_what_they_may_do():
+    moves = _cond("move", pre=["at_a"], add=["at_b"], delete=["at_a"],
+                  cond=[("in_b", ["held"], True), ("in_a", ["held"], False)])
+    grab = _cond("grab", add=["held"])
+    read = _cond("read", pre=["in_a"], add=["seen"])
+    other = _cond("other", add=["x"])
+    why = interference(moves, grab)             # grab changes move's condition: order matters
+    assert why is not None and "held, a condition" in why
+    why = interference(moves, read)             # move may delete in_a, read's precondition
+    assert why is not None and "may delete in_a" in why
+    assert interference(moves, other) is None
+    # the step's effects fire as in the state before it
+    from gstl.theory import DomainTheory, Problem
+
+    theory = DomainTheory({t: None for t in ["at_a", "at_b", "in_a", "in_b", "held", "x"]},
+                          {a.name: a for a in (moves, other)})
+    run = simulate(theory, Problem(frozenset({"at_a", "in_a", "held"}), frozenset({"in_b"})),
+                   [{"move", "other"}])
+    assert run.valid and run.states[1] == {"at_b", "in_b", "held", "x"}
+    run = simulate(theory, Problem(frozenset({"at_a", "in_a"}), frozenset({"in_b"})), [{"move"}])
+    assert not run.reached and run.states[1] == {"at_b", "in_a"}
