@@ -102,10 +102,26 @@ def test_the_lift_plan_has_four_steps(tmp_path):
     assert cand is not None and cand.actions() == ("up_f0_f1", "board", "up_f1_f2", "depart")
 
 
+def test_a_conditional_achiever_needs_its_condition():
+    """g comes only from push's effect where c holds: c is a landmark of g; make's adds are
+    unconditional, so nothing else is; the count then rules out one step."""
+    task = """
+    term(c). term(g). term(p). term(h).
+    action(push). pre(push, p). add_if(push, g, c). add_if(push, h, (c, p)).
+    action(make). add(make, c). add(make, p).
+    init(p). goal(g).
+    """
+    theory, problem = load_text(task)
+    found = landmarks(theory, problem)
+    assert found.edges == {("c", "g", "root"), ("p", "g", "root")}
+    assert found.initial == {"g", "c"}
+    assert Proposer(theory, problem, sequential=True).first().actions() == ("make", "push")
+
+
 @st.composite
-def labelled_tasks(draw):
+def labelled_tasks(draw, conditional=False):
     """A random task whose terms carry random PDDL predicates, so groups form at random."""
-    theory, problem = draw(tasks(max_actions=5))
+    theory, problem = draw(tasks(max_actions=5, conditional=conditional))
     heads = {t: draw(st.sampled_from(["p", "q"])) for t in theory.terms}
     extra = tuple(f'pddl_atom({t}, "({heads[t]} {t})").' for t in sorted(theory.terms))
     return DomainTheory(theory.terms, theory.actions, extra=extra), problem
@@ -118,3 +134,10 @@ def test_the_count_never_cuts_a_horizon_with_a_plan(task):
     expected = minimal_horizon(theory, problem, max_horizon=6, sequential=True)
     cand = Proposer(theory, problem, max_horizon=6, sequential=True).first()
     assert (cand.horizon if cand else None) == expected
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(labelled_tasks(conditional=True))
+def test_the_count_never_cuts_a_horizon_with_conditional_effects(task):
+    """Conditional achievers (preconditions plus condition) keep the count sound."""
+    test_the_count_never_cuts_a_horizon_with_a_plan.hypothesis.inner_test(task)

@@ -26,6 +26,8 @@ def tasks(draw, max_actions: int = 4, conditional: bool = False):
         add = draw(st.frozensets(st.sampled_from(terms), min_size=0 if conditional else 1,
                                  max_size=2))
         cond = draw(st.frozensets(effects, max_size=2)) if conditional else frozenset()
+        if not add and not cond:
+            add = frozenset({draw(st.sampled_from(terms))})
         actions[name] = Action(name, draw(subset), add, draw(subset),
                                agent=draw(st.sampled_from([None, "left", "right"])),
                                conditional=cond)
@@ -33,9 +35,6 @@ def tasks(draw, max_actions: int = 4, conditional: bool = False):
     goal = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=2 if conditional else 3))
     if conditional and goal <= init:
         init = init - {min(goal)}       # something to do
-    if conditional and not any(a.pre or a.add or a.delete or a.conditional
-                               for a in actions.values()):
-        actions["a0"] = Action("a0", frozenset(), frozenset(goal), frozenset())
     return DomainTheory({t: None for t in terms}, actions), Problem(init, goal)
 
 

@@ -71,6 +71,30 @@ def test_an_edited_action_breaks_the_class():
     assert object_symmetry(edited, problem).classes == (("b1", "b2"),)
 
 
+def test_conditional_effects_are_swapped_too():
+    from dataclasses import replace
+
+    from gstl.theory import ConditionalEffect
+
+    theory, problem = gripper({"b1": ("ra", "rb"), "b2": ("ra", "rb"), "b3": ("ra", "rb")})
+
+    def with_effect(names, effect_of):
+        actions = dict(theory.actions)
+        for name in names:
+            actions[name] = replace(actions[name], conditional=frozenset({effect_of(name)}))
+        return DomainTheory(theory.terms, actions, extra=theory.extra)
+
+    # every move drops ball b3 where the robot carries it in g1: b3 is no longer like b1, b2
+    drop = ConditionalEffect("carry_b3_g1", frozenset({"carry_b3_g1"}), False)
+    edited = with_effect(["move_ra_rb", "move_rb_ra"], lambda _: drop)
+    assert object_symmetry(edited, problem).classes == (("b1", "b2"),)
+    # the same effect for each ball's own pick (renamed with it): the class stays
+    picks = [n for n in theory.actions if n.startswith("pick_") and n.endswith("_ra_g1")]
+    same = with_effect(picks, lambda n: ConditionalEffect(
+        "at_robby_rb", frozenset({f"carry_{n.split('_')[1]}_g2"}), True))
+    assert object_symmetry(same, problem).classes[0] == ("b1", "b2", "b3")
+
+
 def test_no_pddl_texts_no_symmetry(table_setting):
     from gstl.theory import load
 

@@ -63,6 +63,15 @@ class _Task:
         for name, objects in self.args.items():
             for obj in objects:
                 self.by_object[obj].add(name)
+        #: term -> the actions whose facts name it (an action may name terms of objects it does
+        #: not take as arguments: a conditional effect, or an edited fact file)
+        self.mentioned_by: dict[str, set[str]] = defaultdict(set)
+        for action in theory.actions.values():
+            named = action.pre | action.add | action.delete
+            for effect in action.conditional:
+                named |= effect.condition | {effect.term}
+            for term in named:
+                self.mentioned_by[term].add(action.name)
 
     def signature(self, obj: str) -> tuple:
         """What a swap must preserve, as a cheap filter: the (head, position) places of the
@@ -99,16 +108,18 @@ class _Task:
         if terms(self.problem.goal) != self.problem.goal:
             return False
         durations = self.problem.durations
+        touched = self.by_object[o] | self.by_object[p]
+        touched |= {a for t in touched if t in self.atom_text for a in self.mentioned_by[t]}
 
         def conditional(a: Action) -> frozenset[tuple]:
             return frozenset((term(e.term), terms(e.condition), e.positive)
                              for e in a.conditional)
 
-        for name in self.by_object[o] | self.by_object[p]:
+        for name in touched:
             if name not in self.theory.actions:
                 continue
             a: Action = self.theory.actions[name]
-            b: Action = self.theory.actions[moved[name]]
+            b: Action = self.theory.actions[moved.get(name, name)]
             if (terms(a.pre) != b.pre or terms(a.add) != b.add or terms(a.delete) != b.delete
                     or conditional(a) != {(e.term, e.condition, e.positive)
                                           for e in b.conditional}
