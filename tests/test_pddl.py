@@ -6,6 +6,7 @@ the optimal length that unified-planning's validator accepts on the original PDD
 
 from __future__ import annotations
 
+import warnings
 from collections import deque
 from pathlib import Path
 
@@ -18,7 +19,7 @@ from gstl.errors import NoPlan
 from gstl.pddl.exporter import export_pddl
 from gstl.pddl.importer import import_pddl, pddl_actions, write_facts
 from gstl.pddl.validate import validate_sequence, validate_steps
-from gstl.theory import Action, DomainTheory, Problem, load
+from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem, load
 
 BENCH = Path(__file__).resolve().parent.parent.parent / "shared" / "benchmarks" / "pddl"
 if not BENCH.exists():  # the working tree may live elsewhere; the benchmarks stay in /work/shared
@@ -41,7 +42,8 @@ def bfs(theory: DomainTheory, problem: Problem, limit: int = 200_000) -> list[st
             return plan[::-1]
         for action in theory.actions.values():
             if action.pre <= state:
-                nxt = (state - action.delete) | action.add
+                adds, dels = action.effects_in(state)
+                nxt = (state - dels) | adds
                 if nxt not in parent:
                     parent[nxt] = (state, action.name)
                     queue.append(nxt)
@@ -167,8 +169,6 @@ BASE = """(define (domain d) (:requirements :strips :typing) (:types x)
  {action})"""
 TASK = "(define (problem t) (:domain d) (:objects a b - x) (:init (p a)) (:goal (q a)))"
 REFUSED = {
-    "conditional effects": ("", "(:action go :parameters (?a - x) :precondition (p ?a)"
-                                " :effect (when (p ?a) (q ?a)))"),
     "disjunctive conditions": ("", "(:action go :parameters (?a - x)"
                                    " :precondition (or (p ?a) (q ?a)) :effect (q ?a))"),
     "universally quantified conditions": ("", "(:action go :parameters (?a - x) :precondition"
@@ -241,13 +241,19 @@ def test_table_setting_export_round_trip(table_setting, tmp_path, capsys):
 
 
 def test_pyperplan_solves_exported_table_setting(table_setting, tmp_path):
+    """pyperplan reads STRIPS only (no when): the paper's original domain, a1 adding s4 always."""
+    from dataclasses import replace
+
     from pyperplan.planner import search_plan
     from pyperplan.search import breadth_first_search
 
     theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
-    domain, task = export_pddl(theory, problem, tmp_path, name="table-setting")
+    a1 = theory.actions["a1"]
+    strips = replace(theory, actions={**theory.actions, "a1": replace(
+        a1, add=a1.add | {"s4"}, conditional=frozenset())})
+    domain, task = export_pddl(strips, problem, tmp_path, name="table-setting")
     plan = search_plan(str(domain), str(task), breadth_first_search, None)
-    assert plan is not None and len(plan) == len(bfs(theory, problem)) == 3
+    assert plan is not None and len(plan) == len(bfs(strips, problem)) == 3
     assert validate_sequence(domain, task, [op.name for op in plan]).valid
 
 
@@ -263,15 +269,91 @@ def test_export_error_paths(tmp_path, capsys):
 NAMES = st.sampled_from(["s1", "s2", "sA", "and", "at", "x_y", "x-y", "on_a_b", "t9", "goal"])
 
 
+# --------------------------------------------------------------------------- conditional effects
+
+DATA = Path(__file__).resolve().parent / "data" / "pddl"
+
+
+def fd_blind(domain: Path, task: Path) -> list[str]:
+    """Fast Downward's A* with the blind heuristic: optimal, and it supports conditional effects
+    (its LM-cut configuration, fast-downward-opt, does not)."""
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        problem = PDDLReader().parse_problem(str(domain), str(task))
+    with OneshotPlanner(name="fast-downward",
+                        params={"fast_downward_search_config": "astar(blind())"}) as planner:
+        result = planner.solve(problem)
+    return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
+            for a in result.plan.actions]
+
+
+def test_briefcase_when_and_forall_become_conditional_facts():
+    domain, task = DATA / "briefcase" / "domain.pddl", DATA / "briefcase" / "task01.pddl"
+    grounded = import_pddl(domain, task)
+    move = grounded.theory.actions["move_home_office"]
+    assert move.pre == {"at_b_home"} and move.add == {"at_b_office"}
+    assert {(e.term, tuple(e.condition), e.positive) for e in move.conditional} == {
+        ("at_paper_office", ("in_paper",), True), ("at_paper_home", ("in_paper",), False),
+        ("at_pen_office", ("in_pen",), True), ("at_pen_home", ("in_pen",), False)}
+    assert grounded.theory.actions["put_in_pen_home"].pre >= {"not_in_pen"}   # the complement
+    plan = bfs(grounded.theory, grounded.problem)
+    assert len(plan) == len(fd_blind(domain, task)) == 7
+    assert validate_sequence(domain, task, [grounded.actions[a] for a in plan]).valid
+
+
+def test_negative_conditions_read_the_complement():
+    domain, task = DATA / "lights" / "domain.pddl", DATA / "lights" / "task01.pddl"
+    grounded = import_pddl(domain, task)
+    toggle = grounded.theory.actions["toggle_l1"]
+    assert {(e.term, tuple(e.condition), e.positive) for e in toggle.conditional} == {
+        ("on_l1", ("not_on_l1",), True), ("not_on_l1", ("not_on_l1",), False),
+        ("on_l1", ("on_l1",), False), ("not_on_l1", ("on_l1",), True)}
+    plan = bfs(grounded.theory, grounded.problem)
+    assert len(plan) == len(fd_blind(domain, task)) == 2
+    assert validate_sequence(domain, task, [grounded.actions[a] for a in plan]).valid
+
+
+def test_adding_and_deleting_a_negated_atom_together_is_refused(tmp_path, capsys):
+    action = ("(:action go :parameters (?a - x) :precondition (p ?a)"
+              " :effect (and (not (p ?a)) (when (q ?a) (p ?a))))"
+              " (:action mk :parameters (?a - x) :precondition (p ?a) :effect (q ?a))")
+    (tmp_path / "d.pddl").write_text(BASE.format(extra="", action=action).replace(
+        ":strips", ":strips :conditional-effects :negative-preconditions"))
+    (tmp_path / "t.pddl").write_text(TASK.replace("(:goal (q a))", "(:goal (not (p a)))"))
+    code = main(["import-pddl", str(tmp_path / "d.pddl"), str(tmp_path / "t.pddl"), "-o",
+                 str(tmp_path / "f.lp")])
+    err = capsys.readouterr().err
+    assert code == 2 and "may both add and delete (p a)" in err and "d.pddl" in err
+    assert not (tmp_path / "f.lp").exists()
+
+
+def test_export_writes_when(table_setting, tmp_path):
+    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+    domain, task = export_pddl(theory, problem, tmp_path)
+    text = domain.read_text()
+    assert ":conditional-effects" in text and "(when (and (s2)) (s4))" in text
+    plan = fd_blind(domain, task)
+    assert len(plan) == 3 and validate_sequence(domain, task, plan).valid
+
+
 @st.composite
-def strips_tasks(draw):
+def strips_tasks(draw, conditional=False):
     terms = draw(st.lists(NAMES, min_size=2, max_size=6, unique=True))
     subsets = st.frozensets(st.sampled_from(terms), max_size=3)
     actions = {}
     for i in range(draw(st.integers(1, 5))):
         pre, add, delete = draw(subsets), draw(subsets), draw(subsets)
-        if pre or add or delete:
-            actions[f"a{i}"] = Action(f"a{i}", pre, add, delete)
+        effects = frozenset()
+        if conditional:
+            effects = draw(st.frozensets(st.builds(
+                ConditionalEffect, st.sampled_from(terms),
+                st.frozensets(st.sampled_from(terms), min_size=1, max_size=2), st.booleans()),
+                max_size=2))
+        if pre or add or delete or effects:
+            actions[f"a{i}"] = Action(f"a{i}", pre, add, delete, conditional=effects)
     if not actions:
         actions["a0"] = Action("a0", frozenset(), frozenset(terms[:1]), frozenset())
     init = draw(subsets)
@@ -297,3 +379,12 @@ def test_export_import_keeps_optimal_plans(tmp_path, task):
     if reference is not None:
         assert len(again) == len(reference)
         assert validate_sequence(domain, pddl_task, [grounded.actions[a] for a in again]).valid
+
+
+@settings(max_examples=25, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(strips_tasks(conditional=True))
+def test_export_import_keeps_optimal_plans_with_when(tmp_path, task):
+    """Conditional effects survive export (when) and import (add_if/del_if): the optimal length
+    is kept and unified-planning's validator accepts the re-imported plan on the exported PDDL."""
+    test_export_import_keeps_optimal_plans.hypothesis.inner_test(tmp_path, task)

@@ -1,7 +1,9 @@
 """Write a domain theory and a problem (the fact schema) as one propositional PDDL domain + task.
 
 Every term becomes a 0-ary predicate, every action a parameterless action with its preconditions,
-add and delete effects, so any STRIPS planner can take a mined or hand-written theory. What PDDL
+add and delete effects, so any STRIPS planner can take a mined or hand-written theory; a
+conditional effect becomes ``(when (and C...) T)`` (and the domain requires
+``:conditional-effects``). What PDDL
 has no word for (agents, hand terms, durations, supports, GSTL texts and formulas, the deadline)
 is written as comment lines ``; gstl: FACT.``: planners ignore them, and
 :func:`gstl.pddl.importer.import_pddl` reads them back, so an exported theory re-imports whole
@@ -20,7 +22,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from gstl.errors import atomic_output
-from gstl.theory import DomainTheory, Problem, _num_text, _quote
+from gstl.theory import DomainTheory, Problem, _num_text, _quote, effect_key
 
 _PDDL_NAME = re.compile(r"^[a-z][a-z0-9_-]*$")
 _RESERVED = {"and", "not", "or", "either", "object", "number", "at", "over", "start", "end",
@@ -67,7 +69,10 @@ def domain_text(theory: DomainTheory, name: str = "gstl") -> tuple[str, dict[str
     for term, text in theory.terms.items():
         if text is not None:
             lines.append(_annotation(f"gstl({terms[term]}, {_quote(text)})."))
-    lines += [f"(define (domain {_pddl_name(name)})", "  (:requirements :strips)", "  (:predicates"]
+    conditional = any(a.conditional for a in theory.actions.values())
+    requirements = ":strips :conditional-effects" if conditional else ":strips"
+    lines += [f"(define (domain {_pddl_name(name)})", f"  (:requirements {requirements})",
+              "  (:predicates"]
     lines += [f"    ({terms[t]})" for t in theory.terms]
     lines.append("  )")
     for action in theory.actions.values():
@@ -88,6 +93,10 @@ def domain_text(theory: DomainTheory, name: str = "gstl") -> tuple[str, dict[str
         # PDDL deletes before it adds; the schema's "adding wins" is the same rule.
         effects = [f"({terms[t]})" for t in sorted(action.add)]
         effects += [f"(not ({terms[t]}))" for t in sorted(action.delete - action.add)]
+        for effect in sorted(action.conditional, key=effect_key):
+            condition = " ".join(f"({terms[t]})" for t in sorted(effect.condition))
+            term = f"({terms[effect.term]})" if effect.positive else f"(not ({terms[effect.term]}))"
+            effects.append(f"(when (and {condition}) {term})".replace("(and )", "(and)"))
         lines += [f"  (:action {a}",
                   "    :parameters ()",
                   f"    :precondition (and {pre})".replace("(and )", "(and)"),

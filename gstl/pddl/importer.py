@@ -1,4 +1,4 @@
-"""Ground a STRIPS PDDL task into the fact schema of ``asp/README.md``.
+"""Ground a STRIPS PDDL task (with conditional effects) into the fact schema of ``asp/README.md``.
 
 Parsing and grounding are unified-planning's (``PDDLReader`` and its grounding compiler; with
 up-fast-downward installed that is Fast Downward's reachability grounder, which keeps only the
@@ -13,9 +13,15 @@ Negative preconditions (and negative goals) are compiled away: an atom p used ne
 complement term ``not_p`` (``pddl_atom(not_p, "(not (p))")``) that holds initially iff p does not,
 and every action that adds p deletes ``not_p`` and vice versa.
 
-Only STRIPS is accepted; anything else (conditional effects, numeric fluents and action costs,
-durative actions, disjunctive or quantified conditions, derived predicates) is refused naming the
-feature and the file. Comment lines ``; gstl: FACT.`` (written by :mod:`gstl.pddl.exporter`) carry
+Conditional effects (``when``, with a conjunction of literals as condition) become ``add_if`` /
+``del_if`` facts; a negative literal in a condition reads the complement term, and the complement
+of an atom a conditional effect changes changes with it under the same condition. ``forall`` in
+an effect is expanded over the task's objects by unified-planning's quantifier remover before
+grounding (exact: the objects are finite). An action that may add and delete one atom that has a
+complement, under conditions that can hold together, is refused: "adding wins" would leave both
+the atom and its complement true. Anything else (numeric fluents and action costs, durative
+actions, disjunctive or quantified conditions, derived predicates) is refused naming the feature
+and the file. Comment lines ``; gstl: FACT.`` (written by :mod:`gstl.pddl.exporter`) carry
 the schema facts PDDL has no word for (agents, hand terms, durations, GSTL texts, the deadline),
 so an exported theory comes back whole.
 """
@@ -43,7 +49,7 @@ from gstl.theory import (
 
 #: Problem-kind features of unified-planning that a STRIPS task may have.
 ALLOWED = frozenset({"ACTION_BASED", "FLAT_TYPING", "HIERARCHICAL_TYPING", "NEGATIVE_CONDITIONS",
-                     "EQUALITIES", "PLAN_LENGTH"})
+                     "EQUALITIES", "PLAN_LENGTH", "CONDITIONAL_EFFECTS", "FORALL_EFFECTS"})
 
 #: The words a user knows for unified-planning's feature names.
 FEATURE_WORDS = {
@@ -172,6 +178,22 @@ def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
     return problem
 
 
+def remove_quantifiers(problem):
+    """``forall`` effects expanded over the objects (unified-planning's quantifier remover);
+    returns (problem, map back to the original action instances or None)."""
+    if "FORALL_EFFECTS" not in problem.kind.features:
+        return problem, None
+    from unified_planning.engines import CompilationKind
+    from unified_planning.shortcuts import Compiler
+
+    kind = CompilationKind.QUANTIFIERS_REMOVING
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with Compiler(problem_kind=problem.kind, compilation_kind=kind) as remover:
+            result = remover.compile(problem, kind)
+    return result.problem, result.map_back_action_instance
+
+
 def refuse_non_strips(problem, source: str | os.PathLike[str] | None = None) -> None:
     """Raise a GstlError naming the first feature of ``problem`` outside (typed) STRIPS."""
     extra = sorted(set(problem.kind.features) - ALLOWED)
@@ -250,6 +272,23 @@ def _literals(node, source) -> Iterable[tuple[bool, tuple[str, tuple[str, ...]]]
 # --------------------------------------------------------------------------- import
 
 
+def _refuse_clash(text: str, add: set, delete: set, conditional: set, negated: set,
+                  source: Path) -> None:
+    """An atom with a complement that the action may both add and delete, under conditions that
+    can hold together: adding wins for the atom, and would win for its complement as well."""
+    adds = [(frozenset(), frozenset(), a) for a in add]
+    dels = [(frozenset(), frozenset(), a) for a in delete]
+    for c_pos, c_neg, atom, positive in conditional:
+        (adds if positive else dels).append((c_pos, c_neg, atom))
+    for a_pos, a_neg, atom in adds:
+        for d_pos, d_neg, other in dels:
+            if atom == other and atom in negated and not ((a_pos | d_pos) & (a_neg | d_neg)):
+                raise GstlError(f"{text} may both add and delete {pddl_text(atom[0], atom[1])}, "
+                                "which is also used negated: not supported (make the "
+                                "conditions exclusive)", file=source)
+
+
+
 def _annotations(paths: Iterable[Path]) -> list[clingo.Symbol]:
     """The ``; gstl: FACT.`` comment lines, parsed by clingo, schema facts only."""
     facts = []
@@ -276,27 +315,43 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
     from unified_planning.plans import ActionInstance
 
     domain, task = Path(domain), Path(task)
-    lifted = read_pddl(domain, task)
+    lifted, unquantify = remove_quantifiers(read_pddl(domain, task))
     result, grounder = ground(lifted)
     grounded = result.problem
 
-    ground_actions = []  # (ground name parts, pddl text, pre+, pre-, add, del)
+    ground_actions = []  # (ground name parts, pddl text, pre+, pre-, add, del, conditional)
     for action in grounded.actions:
         original = result.map_back_action_instance(ActionInstance(action))
+        if unquantify is not None:
+            original = unquantify(original)
         args = tuple(str(p.object().name) for p in original.actual_parameters)
+        text = pddl_text(original.action.name, args)
         pos, neg, add, delete = set(), set(), set(), set()
+        conditional: set[tuple[frozenset, frozenset, tuple, bool]] = set()  # (c+, c-, atom, add?)
         for condition in action.preconditions:
             for positive, atom in _literals(condition, domain):
                 (pos if positive else neg).add(atom)
         for effect in action.effects:
-            if effect.is_conditional() or not effect.value.is_bool_constant():
-                raise GstlError("PDDL feature outside STRIPS: conditional or computed effect "
-                                f"in {pddl_text(original.action.name, args)}", file=domain)
-            (add if effect.value.bool_constant_value() else delete).add(_atom(effect.fluent))
+            if not effect.value.is_bool_constant() or not effect.fluent.is_fluent_exp():
+                raise GstlError(f"PDDL feature outside STRIPS: computed effect in {text}",
+                                file=domain)
+            positive = effect.value.bool_constant_value()
+            if effect.is_conditional() and not (effect.condition.is_bool_constant()
+                                                and effect.condition.bool_constant_value()):
+                if effect.condition.is_bool_constant():
+                    continue  # its condition is false in every state: it never fires
+                c_pos, c_neg = set(), set()
+                for literal, atom in _literals(effect.condition, domain):
+                    (c_pos if literal else c_neg).add(atom)
+                if not c_pos & c_neg:  # else it can never fire
+                    conditional.add((frozenset(c_pos), frozenset(c_neg), _atom(effect.fluent),
+                                     positive))
+                continue
+            (add if positive else delete).add(_atom(effect.fluent))
         delete -= add  # PDDL applies deletes before adds
-        if add or delete:
-            ground_actions.append(((original.action.name, *args),
-                                   pddl_text(original.action.name, args), pos, neg, add, delete))
+        if add or delete or conditional:
+            ground_actions.append(((original.action.name, *args), text, pos, neg, add, delete,
+                                   conditional))
 
     goal_pos, goal_neg = set(), set()
     for goal in grounded.goals:
@@ -307,9 +362,14 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
 
     used = set(goal_pos) | goal_neg
     negated = set(goal_neg)
-    for _, _, pos, neg, add, delete in ground_actions:
+    for _, _, pos, neg, add, delete, conditional in ground_actions:
         used |= pos | neg | add | delete
         negated |= neg
+        for c_pos, c_neg, atom, _ in conditional:
+            used |= c_pos | c_neg | {atom}
+            negated |= c_neg
+    for _, text, _, _, add, delete, conditional in ground_actions:
+        _refuse_clash(text, add, delete, conditional, negated, domain)
 
     names = Names()
     term_of = {atom: names.fresh([atom[0], *atom[1]]) for atom in sorted(used)}
@@ -327,7 +387,8 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
         fact("term", term)
         fact("pddl_atom", term, clingo.String(text))
     actions: dict[str, str] = {}
-    for parts, text, pos, neg, add, delete in sorted(ground_actions, key=lambda g: g[1]):
+    for parts, text, pos, neg, add, delete, conditional in sorted(ground_actions,
+                                                                 key=lambda g: g[1]):
         name = names.fresh(parts)
         actions[name] = text
         fact("action", name)
@@ -344,6 +405,13 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
             fact("del", name, term_of[atom])
             if atom in complement:
                 fact("add", name, complement[atom])
+        for c_pos, c_neg, atom, positive in sorted(conditional, key=str):
+            names_ = sorted([term_of[a] for a in c_pos] + [complement[a] for a in c_neg])
+            condition = (clingo.Function(names_[0]) if len(names_) == 1 else
+                         clingo.Tuple_([clingo.Function(n) for n in names_]))
+            fact("add_if" if positive else "del_if", name, term_of[atom], condition)
+            if atom in complement:
+                fact("del_if" if positive else "add_if", name, complement[atom], condition)
     for atom in sorted(used & true_init):
         fact("init", term_of[atom])
     for atom in sorted(negated - true_init):
