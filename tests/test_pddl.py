@@ -388,3 +388,26 @@ def test_export_import_keeps_optimal_plans_with_when(tmp_path, task):
     """Conditional effects survive export (when) and import (add_if/del_if): the optimal length
     is kept and unified-planning's validator accepts the re-imported plan on the exported PDDL."""
     test_export_import_keeps_optimal_plans.hypothesis.inner_test(tmp_path, task)
+
+
+@pytest.mark.parametrize("name", ["briefcase", "lights"])
+def test_proposed_plans_with_when_pass_the_validator(name):
+    """Every candidate at the minimal horizon, sequential and parallel, is valid in the simulator
+    and for unified-planning on the original PDDL (each parallel step in two orders); the
+    sequential optimum is Fast Downward's, the parallel one the breadth-first reference's."""
+    from gstl.planning.proposer import Proposer
+    from gstl.planning.reference import minimal_horizon
+    from gstl.planning.simulator import simulate as run
+
+    domain, task = DATA / name / "domain.pddl", DATA / name / "task01.pddl"
+    grounded = import_pddl(domain, task)
+    optimum = len(fd_blind(domain, task))
+    for sequential in (True, False):
+        found = Proposer(grounded.theory, grounded.problem, sequential=sequential).all_minimal()
+        expected = optimum if sequential else minimal_horizon(
+            grounded.theory, grounded.problem, max_horizon=optimum)
+        assert found and {c.horizon for c in found} == {expected}
+        for cand in found:
+            assert run(grounded.theory, grounded.problem, cand.steps).valid
+            verdict = validate_steps(domain, task, cand.steps, grounded.actions)
+            assert verdict.valid, (str(cand), verdict.reason)
