@@ -7,6 +7,7 @@
 %   nogood(p)      partial nogood p, given as facts nogood_atom(p, A, K): no plan (at any
 %                  horizon) contains all of these action-at-step atoms. The driver grounds it once
 %                  the horizon reaches its last step, so every do/2 atom it names already exists.
+% Both constrain do/2 only, so conditional effects change nothing here.
 
 #program forbid(p, h).
 

@@ -29,6 +29,9 @@
 % most 60 * (h - t), each open landmark needing its own achieving action in steps t+1 .. h; and
 % the initial landmarks with the terms needed again fit into h steps. Sound for every valid plan
 % (so under relevance and feedback too); t = 0 and the initial count are decided by the grounder.
+% Conditional effects: the driver counts an action that adds X by an effect as an achiever of X
+% needing the effect's condition as well (gstl/planning/landmarks.py); the rules here only read
+% the state holds/2, which extraction.lp computes with the effects that fire.
 
 #program base.
 

@@ -6,6 +6,8 @@
 % actions are mutex, only a no-op or one action adding both makes two terms compatible (mutex.lp),
 % and the term mutexes that extraction uses as state invariants are much stronger than the
 % parallel graph's.
+% Conditional effects need nothing here: with one action per step no two actions share a step,
+% so their effects fire as extraction.lp computes them from the state before the step.
 
 #program step(t).
 

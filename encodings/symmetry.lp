@@ -16,6 +16,8 @@
 % with it, only the first one (gripper task05, parallel: 12 s instead of over 100 s).
 % The driver sets break_symmetry only to refute horizons, and never with feedback or extra
 % encodings, whose constraints name objects and need not be symmetric.
+% Conditional effects: a swap is a symmetry only if it maps every conditional effect, term and
+% condition, onto one of the image action (checked by the driver), so the renaming argument holds.
 
 #program base.
 
