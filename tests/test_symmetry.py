@@ -138,3 +138,25 @@ def test_feedback_and_rules_switch_symmetry_breaking_off(tmp_path):
     rule.write_text("#program step(t).\n:- do(pick_b1_ra_g1, 1).\n")
     assert not Proposer(theory, problem, extra_encodings=[rule]).symmetry
     assert Proposer(theory, problem, sequential=True, extra_encodings=[rule]).first().horizon == 7
+
+
+def test_briefcase_objects_are_interchangeable_and_the_horizon_kept(tmp_path):
+    """Imported with when/forall: three papers at home, all wanted at the office. Moving the
+    briefcase moves each paper inside it (a conditional effect naming the paper, not an
+    argument of move); breaking the papers' symmetry keeps the breadth-first optimum."""
+    from gstl.pddl.importer import import_pddl
+    from tests.test_pddl import DATA
+
+    task = tmp_path / "task.pddl"
+    task.write_text("(define (problem three) (:domain briefcase)"
+                    " (:objects home office - location p1 p2 p3 - portable)"
+                    " (:init (at-b home) (at p1 home) (at p2 home) (at p3 home))"
+                    " (:goal (and (at p1 office) (at p2 office) (at p3 office))))")
+    grounded = import_pddl(DATA / "briefcase" / "domain.pddl", task)
+    theory, problem = grounded.theory, grounded.problem
+    assert object_symmetry(theory, problem).classes == (("p1", "p2", "p3"),)
+    for sequential in (True, False):
+        expected = minimal_horizon(theory, problem, max_horizon=6, sequential=sequential)
+        cand = Proposer(theory, problem, max_horizon=6, sequential=sequential).first()
+        assert cand.horizon == expected == (4 if sequential else 2)
+        assert simulate(theory, problem, cand.steps).valid
