@@ -6,6 +6,7 @@ import pytest
 
 from gstl.errors import GstlError
 from gstl.theory import (
+    ConditionalEffect,
     load,
     load_durations,
     load_facts,
@@ -20,7 +21,8 @@ def test_table_setting_loads(table_setting):
     theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
     assert set(theory.actions) == {"a1", "a2", "a3", "a4"}
     a1 = theory.actions["a1"]
-    assert a1.pre == {"s1"} and a1.add == {"s1star", "s4"} and a1.delete == {"s1", "s2"}
+    assert a1.pre == {"s1"} and a1.add == {"s1star"} and a1.delete == {"s1", "s2"}
+    assert a1.conditional == {ConditionalEffect("s4", frozenset({"s2"}))}   # add_if(a1, s4, s2)
     assert a1.agent == "hand" and a1.hand_term == "a1p" and a1.duration == (5, 5)
     assert theory.terms["s4"] == "C_E^2 (fork & N_E^left empty)"
     assert problem.init == {"s1", "s2", "s3"} and problem.deadline == 40
