@@ -178,3 +178,23 @@ def test_conditional_graph_is_computed_and_sound(task, sequential):
             assert not {(a, b) for a in state for b in state} & mutexes[k], (k, sorted(state))
         frontier = {apply_step(theory, state, step) for state in frontier
                     for step in executable_steps(theory, state, sequential)}
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tasks(max_actions=5, conditional=True))
+def test_action_mutexes_are_the_simulators_interference(task):
+    """Apart from competing needs (which no state holding both preconditions meets), two actions
+    of a level are mutex exactly when the simulator says they cannot share a step."""
+    from gstl.planning.simulator import interference
+
+    theory, problem = task
+    ctl = ground(planning_facts(theory, problem) + conditional_facts(theory), 3)
+    static = {"inconsistent_effects", "interference", "changes_condition", "same_agent"}
+    reasons = facts(ctl, "action_mutex_because")
+    for k in range(1, 4):
+        present = sorted(a for (a,) in facts(ctl, "action_at", k))
+        for i, a in enumerate(present):
+            for b in present[i + 1:]:
+                encoded = any((x, y, r) in reasons for x, y in ((a, b), (b, a)) for r in static)
+                why = interference(theory.actions[a], theory.actions[b])
+                assert encoded == (why is not None), (a, b, why)
