@@ -411,3 +411,33 @@ def test_proposed_plans_with_when_pass_the_validator(name):
             assert run(grounded.theory, grounded.problem, cand.steps).valid
             verdict = validate_steps(domain, task, cand.steps, grounded.actions)
             assert verdict.valid, (str(cand), verdict.reason)
+
+
+def test_conjunctive_negative_condition_round_trips_through_the_facts(tmp_path):
+    """(when (and (p ?a) (not (q ?a))) ...) becomes add_if(go_a, r_a, (not_q_a, p_a)); the facts
+    written by import-pddl load back to the same theory, and export writes the when again."""
+    domain = tmp_path / "d.pddl"
+    domain.write_text(
+        "(define (domain d) (:requirements :strips :typing :conditional-effects"
+        " :negative-preconditions) (:types x) (:predicates (p ?a - x) (q ?a - x) (r ?a - x))"
+        " (:action go :parameters (?a - x) :precondition (and)"
+        "  :effect (and (q ?a) (when (and (p ?a) (not (q ?a))) (r ?a))))"
+        " (:action mk :parameters (?a - x) :precondition (and) :effect (p ?a)))")
+    task = tmp_path / "t.pddl"
+    task.write_text("(define (problem t) (:domain d) (:objects a - x) (:init)"
+                    " (:goal (r a)))")
+    grounded = import_pddl(domain, task)
+    go = grounded.theory.actions["go_a"]
+    assert {(e.term, e.condition, e.positive) for e in go.conditional} == {
+        ("r_a", frozenset({"p_a", "not_q_a"}), True)}
+    assert go.add == {"q_a"} and go.delete == {"not_q_a"}
+    write_facts(grounded, tmp_path / "facts.lp")
+    assert "add_if(go_a, r_a, (not_q_a, p_a))." in (tmp_path / "facts.lp").read_text()
+    theory, problem = load(tmp_path / "facts.lp")
+    assert theory.actions == grounded.theory.actions and problem.goal == {"r_a"}
+    plan = bfs(theory, problem)
+    assert plan == ["mk_a", "go_a"]
+    assert validate_sequence(domain, task, [grounded.actions[a] for a in plan]).valid
+    out, pddl_task = export_pddl(theory, problem, tmp_path / "out")
+    assert "(when (and (not_q_a) (p_a)) (r_a))" in out.read_text()
+    assert len(fd_blind(out, pddl_task)) == 2
