@@ -92,3 +92,31 @@ def test_conditional_effects_interfere_by_what_they_may_do():
     assert run.valid and run.states[1] == {"at_b", "in_b", "held", "x"}
     run = simulate(theory, Problem(frozenset({"at_a", "in_a"}), frozenset({"in_b"})), [{"move"}])
     assert not run.reached and run.states[1] == {"at_b", "in_a"}
+
+
+def test_every_order_of_an_executable_step_gives_its_state():
+    """The claim behind parallel steps, on random tasks with conditional effects: for every
+    executable step in every state, each order of its actions, run one by one, ends in
+    apply_step's state."""
+    from itertools import permutations
+
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    from gstl.planning.reference import executable_steps
+    from gstl.planning.simulator import apply_step
+    from tests.test_proposer_properties import TERMS, tasks
+
+    @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(tasks(max_actions=5, conditional=True), st.frozensets(st.sampled_from(TERMS)))
+    def check(task, state):
+        theory, _ = task
+        state = state & set(theory.terms)
+        for step in executable_steps(theory, state):
+            for order in permutations(sorted(step)):
+                now = state
+                for name in order:
+                    now = apply_step(theory, now, [name])
+                assert now == apply_step(theory, state, step), (sorted(state), order)
+
+    check()
