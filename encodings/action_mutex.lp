@@ -8,7 +8,7 @@
 %       competing_needs       a precondition of A is mutex with a precondition of B at t-1;
 %       same_agent            A and B occupy the same agent (one hand does one thing at a time).
 %     (The paper's "one deletes the other's add effect" is inconsistent_effects read from B.)
-%     "May" counts conditional effects whatever their condition (may_add/2, may_delete/2): two
+%     "May" counts conditional effects whatever their condition (cond_adds/2, cond_deletes/2): two
 %     actions share a step only if every order gives the same state for every firing of their
 %     effects. Then each action's effects fire as in the state before the step (no other action
 %     of the step touches its condition), its preconditions survive, and no add meets a delete,
@@ -24,15 +24,21 @@
 #program step(t).
 
 action_mutex_because(A, B, t, inconsistent_effects) :-
-    action_at(A, t), may_add(A, T), may_delete(B, T), action_at(B, t), A != B.
+    action_at(A, t), add(A, T), deletes(B, T), action_at(B, t), A != B.
 action_mutex_because(A, B, t, interference) :-
-    action_at(A, t), may_delete(A, T), pre(B, T), action_at(B, t), A != B.
+    action_at(A, t), deletes(A, T), pre(B, T), action_at(B, t), A != B.
+% ... what conditional effects may do (cond_adds/2, cond_deletes/2, levels.lp)
+action_mutex_because(A, B, t, inconsistent_effects) :-
+    action_at(A, t), add(A, T), cond_deletes(B, T), action_at(B, t), A != B.
+action_mutex_because(A, B, t, inconsistent_effects) :-
+    action_at(A, t), cond_adds(A, T), deletes(B, T), action_at(B, t), A != B.
+action_mutex_because(A, B, t, inconsistent_effects) :-
+    action_at(A, t), cond_adds(A, T), cond_deletes(B, T), action_at(B, t), A != B.
+action_mutex_because(A, B, t, interference) :-
+    action_at(A, t), cond_deletes(A, T), pre(B, T), action_at(B, t), A != B.
 action_mutex_because(A, B, t, changes_condition) :-
-    action_at(A, t), may_add(A, T), condition(E, T), cond_effect(E, B, _, _), action_at(B, t),
+    action_at(A, t), changes(A, T), condition(E, T), cond_effect(E, B, _, _), action_at(B, t),
     A != B.
-action_mutex_because(A, B, t, changes_condition) :-
-    action_at(A, t), may_delete(A, T), condition(E, T), cond_effect(E, B, _, _),
-    action_at(B, t), A != B.
 action_mutex_because(A, B, t, competing_needs) :-
     action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q), action_at(B, t), A != B.
 action_mutex_because(A, B, t, same_agent) :-
@@ -50,6 +56,10 @@ compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
 
 #program base.
 
+changes(A, T) :- condition(_, T), add(A, T).          % A may change T, a condition term
+changes(A, T) :- condition(_, T), deletes(A, T).
+changes(A, T) :- condition(_, T), cond_adds(A, T).
+changes(A, T) :- condition(_, T), cond_deletes(A, T).
 conditional_task :- cond_effect(_, _, _, _).
 supporter_of(act(A), A) :- conditional_task, action(A).
 supporter_of(eff(E), A) :- cond_effect(E, A, _, _).

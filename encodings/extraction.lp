@@ -8,6 +8,11 @@
 %                     horizon); chosen actions are pairwise non-mutex in their level.
 %   fires(E, t)       conditional effect E fires in step t: its action is chosen and every term
 %                     of its condition holds at t-1 (cond_effect/4, condition/2, see levels.lp).
+%   held_below(C, t+1)  (#program check(t)) condition term C holds after step t, as seen from
+%                     step t+1. Read through it, not through holds(C, t-1): holds/2 depends on
+%                     deleted/2, which would depend on holds/2 again through fires/2, and gringo,
+%                     analysing step(t) before t is known, would see a loop and ground atoms of
+%                     the next step (the same reason as term_below/2 in levels.lp).
 %   added(T, t)       a chosen action of step t adds T, or a firing effect does.
 %   deleted(T, t)     one deletes T (deletes/2), or a firing effect does.
 %   holds(T, t)       T is true after step t: holds(T, 0) for the initial terms; then added, or
@@ -64,7 +69,7 @@ acting(t) :- do(_, t).
 :- do(A, t), do(B, t), A < B, action_mutex(A, B, t).
 :- do(A, t), pre(A, T), not holds(T, t-1).
 
-fires(E, t) :- do(A, t), cond_effect(E, A, _, _), holds(C, t-1) : condition(E, C).
+fires(E, t) :- do(A, t), cond_effect(E, A, _, _), held_below(C, t) : condition(E, C).
 added(T, t) :- do(A, t), add(A, T).
 added(T, t) :- fires(E, t), cond_effect(E, _, T, add).
 deleted(T, t) :- do(A, t), deletes(A, T).
@@ -86,9 +91,9 @@ required(C, t-1) :- fires(E, t), cond_effect(E, _, T, del), needed_false(T, t),
 { needed_false(C, t) : cond_term(C) } :- not any_plan.
 required_false(C, t-1) :- needed_false(C, t), not deleted(C, t).
 required_false(C, t-1) :- do(A, t), cond_effect(E, A, T, del), needed(T, t), condition(E, C),
-                          not holds(C, t-1).
+                          not held_below(C, t).
 required_false(C, t-1) :- do(A, t), cond_effect(E, A, T, add), needed_false(T, t),
-                          condition(E, C), not holds(C, t-1).
+                          condition(E, C), not held_below(C, t).
 :- required_false(C, t-1), not needed_false(C, t-1), not any_plan.
 :- needed_false(C, t-1), not required_false(C, t-1), not any_plan.
 
@@ -101,6 +106,7 @@ supports_subgoal(A, t) :- fires(E, t), cond_effect(E, A, T, del), needed_false(T
 #program check(t).
 
 #external query(t).
+held_below(C, t+1) :- cond_term(C), holds(C, t).
 :- query(t), not goals_ready(t).                   % level_off.lp: a necessary condition
 :- query(t), goal(G), not holds(G, t).
 :- query(t), goal(G), not needed(G, t), not any_plan.

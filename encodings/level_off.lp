@@ -9,8 +9,8 @@
 %   short_of_capacity(t)  t levels cannot add all open goals (goals not in init): every action
 %                         that adds one has an agent, an agent does one action per level, and
 %                         open_goals > t * capacity, where capacity sums over the agents the
-%                         most open goals one of its actions adds (may_add/2: conditional
-%                         effects count whatever their condition). This counting bound is what
+%                         most open goals one of its actions adds (conditional effects,
+%                         cond_adds/2, count whatever their condition). This counting bound is what
 %                         pairwise mutexes cannot see ("one hand, three things to move: three
 %                         levels"); without it the solver would have to refute every shorter
 %                         horizon by search, a pigeonhole argument that takes exponential time.
@@ -22,7 +22,8 @@
 
 open_goal(G) :- goal(G), not init(G).
 open_goals(N) :- N = #count{ G : open_goal(G) }.
-goal_gain(A, N) :- action(A), N = #count{ G : may_add(A, G), open_goal(G) }, N > 0.
+goal_gain(A, N) :- action(A), N = #count{ G : add(A, G), open_goal(G); G : cond_adds(A, G), open_goal(G) },
+                   N > 0.
 unbounded_gain :- goal_gain(A, _), not agent(A, _).
 agent_gain(G, M) :- agent(A, G), goal_gain(A, _), M = #max{ N, B : goal_gain(B, N), agent(B, G) }.
 capacity(C) :- C = #sum{ M, G : agent_gain(G, M) }.

@@ -16,8 +16,10 @@
 %   new_term(T, t)       T appears for the first time in term level t.
 %   deletes(A, T)        A really removes T: del(A, T) without add(A, T) (adding wins, as in the
 %                        simulator: the next state is (state - del) + add).
-%   may_add(A, T), may_delete(A, T)   some execution of A adds (removes) T: its unconditional
-%                        effects and its conditional ones (gstl.theory.Action.may_add/may_delete).
+%   cond_adds(A, T), cond_deletes(A, T)   a conditional effect of A adds (really removes) T.
+%                        What A may add is add/2 or cond_adds/2, what it may remove deletes/2 or
+%                        cond_deletes/2 (gstl.theory.Action.may_add/may_delete); kept apart so
+%                        that a task without conditional effects grounds as before.
 %   effect_pre(E, P)     P must hold for effect E to fire: a precondition of its action or a term
 %                        of its condition. cond_term(C): C is the condition of some effect.
 %   effect_at(E, t)      conditional effect E can fire at level t: its action is in level t, its
@@ -37,10 +39,8 @@
 #program base.
 
 deletes(A, T) :- del(A, T), not add(A, T).
-may_add(A, T) :- add(A, T).
-may_add(A, T) :- cond_effect(_, A, T, add).
-may_delete(A, T) :- deletes(A, T).
-may_delete(A, T) :- cond_effect(_, A, T, del), not add(A, T).
+cond_adds(A, T) :- cond_effect(_, A, T, add).
+cond_deletes(A, T) :- cond_effect(_, A, T, del), not add(A, T).
 effect_pre(E, P) :- cond_effect(E, A, _, _), pre(A, P).
 effect_pre(E, C) :- condition(E, C).
 cond_term(C) :- condition(_, C).
