@@ -4,9 +4,15 @@ from __future__ import annotations
 
 import clingo
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES
+from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES, conditional_facts, planning_facts
+from gstl.planning.reference import executable_steps
+from gstl.planning.simulator import apply_step
 from gstl.resources import encodings_dir
+from gstl.theory import load
+from tests.test_proposer_properties import tasks
 
 
 def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:
@@ -40,7 +46,9 @@ def facts(ctl: clingo.Control, name: str, level: int | None = None) -> set[tuple
 
 @pytest.fixture
 def table(table_setting) -> str:
-    return (table_setting / "domain.lp").read_text() + (table_setting / "problem.lp").read_text()
+    """The paper's task as the driver passes it (add_if(a1, s4, s2) normalised)."""
+    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+    return planning_facts(theory, problem) + conditional_facts(theory)
 
 
 def no_hand(text: str) -> str:
@@ -75,8 +83,11 @@ def test_term_mutexes(table):
     assert {("s1star", "s2star"), ("s2star", "s3star"), ("s1star", "s3star")} <= level1
     assert ("s2star", "s3") in level1           # why {a1, noop, a3} fails at level 2
     assert facts(ctl, "goal_mutex", 1) and not facts(ctl, "goal_mutex", 2)
+    # s2star and s4: a1 adds s4 only where s2 held, a2 (the other way to s2star) deletes s2,
+    # and a4 (the third) deletes s4 -- no state has both
     assert facts(ctl, "term_mutex", 2) == {("s1", "s1star"), ("s1", "s4"), ("s1star", "s2"),
-                                           ("s2", "s2star"), ("s2", "s4"), ("s3", "s3star")}
+                                           ("s2", "s2star"), ("s2", "s4"), ("s3", "s3star"),
+                                           ("s2star", "s4")}
 
 
 def test_level_off(table):
@@ -143,3 +154,47 @@ def test_feedback_parts(table):
     ctl.ground([("feedback_2", []), ("nogood", [clingo.Number(2)])])
     assert models(ctl, 3) == sorted([["do(a1,1)", "do(a3,2)", "do(a4,3)"],
                                      ["do(a1,2)", "do(a3,1)", "do(a4,3)"]])
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tasks(max_actions=5, conditional=True), st.booleans())
+def test_conditional_graph_is_computed_and_sound(task, sequential):
+    """With conditional effects the graph stays stratified (every term_at, action_at,
+    effect_at, term_mutex is a fact before solving), and no state that some plan reaches in k
+    steps (breadth-first, the simulator's semantics) lacks a term of level k or holds a mutex
+    pair of level k."""
+    theory, problem = task
+    horizon = 3
+    ctl = ground(planning_facts(theory, problem) + conditional_facts(theory), horizon,
+                 SEQUENTIAL_PHASES if sequential else PHASES)
+    levels = {k: {t for (t,) in facts(ctl, "term_at", k)} for k in range(horizon + 1)}
+    mutexes = {k: facts(ctl, "term_mutex", k) for k in range(horizon + 1)}
+    for name in ("action_at", "effect_at"):
+        facts(ctl, name)
+    frontier = {frozenset(problem.init)}
+    for k in range(horizon + 1):
+        for state in frontier:
+            assert state <= levels[k], (k, sorted(state))
+            assert not {(a, b) for a in state for b in state} & mutexes[k], (k, sorted(state))
+        frontier = {apply_step(theory, state, step) for state in frontier
+                    for step in executable_steps(theory, state, sequential)}
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tasks(max_actions=5, conditional=True))
+def test_action_mutexes_are_the_simulators_interference(task):
+    """Apart from competing needs (which no state holding both preconditions meets), two actions
+    of a level are mutex exactly when the simulator says they cannot share a step."""
+    from gstl.planning.simulator import interference
+
+    theory, problem = task
+    ctl = ground(planning_facts(theory, problem) + conditional_facts(theory), 3)
+    static = {"inconsistent_effects", "interference", "changes_condition", "same_agent"}
+    reasons = facts(ctl, "action_mutex_because")
+    for k in range(1, 4):
+        present = sorted(a for (a,) in facts(ctl, "action_at", k))
+        for i, a in enumerate(present):
+            for b in present[i + 1:]:
+                encoded = any((x, y, r) in reasons for x, y in ((a, b), (b, a)) for r in static)
+                why = interference(theory.actions[a], theory.actions[b])
+                assert encoded == (why is not None), (a, b, why)

@@ -71,6 +71,30 @@ def test_an_edited_action_breaks_the_class():
     assert object_symmetry(edited, problem).classes == (("b1", "b2"),)
 
 
+def test_conditional_effects_are_swapped_too():
+    from dataclasses import replace
+
+    from gstl.theory import ConditionalEffect
+
+    theory, problem = gripper({"b1": ("ra", "rb"), "b2": ("ra", "rb"), "b3": ("ra", "rb")})
+
+    def with_effect(names, effect_of):
+        actions = dict(theory.actions)
+        for name in names:
+            actions[name] = replace(actions[name], conditional=frozenset({effect_of(name)}))
+        return DomainTheory(theory.terms, actions, extra=theory.extra)
+
+    # every move drops ball b3 where the robot carries it in g1: b3 is no longer like b1, b2
+    drop = ConditionalEffect("carry_b3_g1", frozenset({"carry_b3_g1"}), False)
+    edited = with_effect(["move_ra_rb", "move_rb_ra"], lambda _: drop)
+    assert object_symmetry(edited, problem).classes == (("b1", "b2"),)
+    # the same effect for each ball's own pick (renamed with it): the class stays
+    picks = [n for n in theory.actions if n.startswith("pick_") and n.endswith("_ra_g1")]
+    same = with_effect(picks, lambda n: ConditionalEffect(
+        "at_robby_rb", frozenset({f"carry_{n.split('_')[1]}_g2"}), True))
+    assert object_symmetry(same, problem).classes[0] == ("b1", "b2", "b3")
+
+
 def test_no_pddl_texts_no_symmetry(table_setting):
     from gstl.theory import load
 
@@ -114,3 +138,25 @@ def test_feedback_and_rules_switch_symmetry_breaking_off(tmp_path):
     rule.write_text("#program step(t).\n:- do(pick_b1_ra_g1, 1).\n")
     assert not Proposer(theory, problem, extra_encodings=[rule]).symmetry
     assert Proposer(theory, problem, sequential=True, extra_encodings=[rule]).first().horizon == 7
+
+
+def test_briefcase_objects_are_interchangeable_and_the_horizon_kept(tmp_path):
+    """Imported with when/forall: three papers at home, all wanted at the office. Moving the
+    briefcase moves each paper inside it (a conditional effect naming the paper, not an
+    argument of move); breaking the papers' symmetry keeps the breadth-first optimum."""
+    from gstl.pddl.importer import import_pddl
+    from tests.test_pddl import DATA
+
+    task = tmp_path / "task.pddl"
+    task.write_text("(define (problem three) (:domain briefcase)"
+                    " (:objects home office - location p1 p2 p3 - portable)"
+                    " (:init (at-b home) (at p1 home) (at p2 home) (at p3 home))"
+                    " (:goal (and (at p1 office) (at p2 office) (at p3 office))))")
+    grounded = import_pddl(DATA / "briefcase" / "domain.pddl", task)
+    theory, problem = grounded.theory, grounded.problem
+    assert object_symmetry(theory, problem).classes == (("p1", "p2", "p3"),)
+    for sequential in (True, False):
+        expected = minimal_horizon(theory, problem, max_horizon=6, sequential=sequential)
+        cand = Proposer(theory, problem, max_horizon=6, sequential=sequential).first()
+        assert cand.horizon == expected == (4 if sequential else 2)
+        assert simulate(theory, problem, cand.steps).valid

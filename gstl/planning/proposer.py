@@ -32,7 +32,7 @@ from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
 from gstl.resources import encodings_dir
-from gstl.theory import DomainTheory, Problem, clingo_error, load
+from gstl.theory import DomainTheory, Problem, clingo_error, effect_key, load, symbol_text
 from gstl.theory import planning_facts as theory_planning_facts
 from gstl.theory import validate as theory_validate
 
@@ -80,13 +80,8 @@ class PlanningGraph:
 
 
 def _symbol_text(name: str) -> str:
-    """A term or action name as clingo text: the name itself when it reads back unchanged."""
-    try:
-        if str(clingo.parse_term(name)) == name:
-            return name
-    except (RuntimeError, ValueError):
-        pass
-    return '"' + name.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    """A term or action name as clingo text (the schema's one writer decides)."""
+    return symbol_text(name)
 
 
 def _name(sym: clingo.Symbol) -> str:
@@ -97,6 +92,23 @@ def planning_facts(theory: DomainTheory, problem: Problem) -> str:
     """The part of the fact schema the proposer reads, written by ``gstl.theory`` (the one
     writer of the schema)."""
     return theory_planning_facts(theory, problem)
+
+
+def conditional_facts(theory: DomainTheory) -> str:
+    """The conditional effects, normalised for the encodings (``levels.lp``): effect E of action
+    A adds (deletes) T when every C of ``condition(E, C)`` holds, ``cond_effect(E, A, T, add)``.
+    The schema's ``add_if(A, T, (c1, c2))`` has a tuple whose members a rule cannot list without
+    knowing its length, so the driver writes one ``condition/2`` per member."""
+    q = _symbol_text
+    lines: list[str] = []
+    number = 0
+    for action in theory.actions.values():
+        for effect in sorted(action.conditional, key=effect_key):
+            number += 1
+            kind = "add" if effect.positive else "del"
+            lines.append(f"cond_effect({number}, {q(action.name)}, {q(effect.term)}, {kind}).")
+            lines += [f"condition({number}, {q(c)})." for c in sorted(effect.condition)]
+    return "\n".join(lines) + ("\n" if lines else "")
 
 
 def validate(theory: DomainTheory, problem: Problem) -> None:
@@ -111,7 +123,7 @@ class Proposer:
     """Candidate plans for ``problem`` under ``theory``, minimal parallel horizon first.
 
     ``theory`` and ``problem`` may also be paths of fact files (read with ``theory.load``;
-    ``trust`` lets them contain ``#script`` or outside ``#include``). ``extra_encodings`` are
+    ``trust`` lets them ``#include`` files inside their own folder, nothing more). ``extra_encodings`` are
     rule files loaded as they are (domain rules such as ``asp/table_setting/plate_first.lp``).
     ``sequential=True`` allows one action per step (``encodings/sequential.lp``).
     ``symmetry=False`` never breaks object symmetry (``encodings/symmetry.lp``; it is off anyway
@@ -157,7 +169,7 @@ class Proposer:
         for path in self.encodings + self.extra_encodings:
             if not path.is_file():
                 raise GstlError("encoding file not found", file=path)
-        self._facts = planning_facts(theory, problem)
+        self._facts = planning_facts(theory, problem) + conditional_facts(theory)
         #: interchangeable objects (none with extra encodings: their rules may name objects)
         self.symmetry = (object_symmetry(theory, problem) if symmetry and not extra_encodings
                          else ObjectSymmetry())
