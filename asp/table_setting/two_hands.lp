@@ -23,7 +23,7 @@ term(a4p).     gstl(a4p,    "C_E^2 (hand & N_E^<*,*,*> plate)").
 % --- the one-hand actions (as in domain.lp): needs = pre, makes = add, ends = del
 
 % a1: the hand puts the cup on the plate.
-needs(a1, s1).  makes(a1, s1star).  makes(a1, s4).  ends(a1, s1).  ends(a1, s2).
+needs(a1, s1).  makes(a1, s1star).  makes_if(a1, s4, s2).  ends(a1, s1).  ends(a1, s2).
 at_hand(a1, a1p).  takes(a1, 5, 5).
 chain(a1, "[]_[t1,t2] C_E^2 (cup & N_E^back plate) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> cup) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (cup & N_E^top plate)").
 
@@ -54,6 +54,7 @@ agent(N, H)           :- per_hand(_, H, N).
 hand_term(N, T)       :- per_hand(A, _, N), at_hand(A, T).
 pre(N, T)             :- per_hand(A, _, N), needs(A, T).
 add(N, T)             :- per_hand(A, _, N), makes(A, T).
+add_if(N, T, C)       :- per_hand(A, _, N), makes_if(A, T, C).
 del(N, T)             :- per_hand(A, _, N), ends(A, T).
 duration(N, Min, Max) :- per_hand(A, _, N), takes(A, Min, Max).
 formula(N, F)         :- per_hand(A, _, N), chain(A, F).

@@ -123,8 +123,9 @@ class Proposer:
     """Candidate plans for ``problem`` under ``theory``, minimal parallel horizon first.
 
     ``theory`` and ``problem`` may also be paths of fact files (read with ``theory.load``;
-    ``trust`` lets them ``#include`` files inside their own folder, nothing more). ``extra_encodings`` are
-    rule files loaded as they are (domain rules such as ``asp/table_setting/plate_first.lp``).
+    ``trust`` lets them ``#include`` files inside their own folder, nothing more).
+    ``extra_encodings`` are rule files loaded as they are (domain rules such as
+    ``asp/table_setting/plate_first.lp``).
     ``sequential=True`` allows one action per step (``encodings/sequential.lp``).
     ``symmetry=False`` never breaks object symmetry (``encodings/symmetry.lp``; it is off anyway
     with extra encodings). ``threads=N`` runs N clasp solvers in competition (each with its own

@@ -1,5 +1,4 @@
-% The ground facts of asp/table_setting/two_hands.lp before it was rewritten as a lifted domain
-% (written by gstl.theory.theory_to_facts; test data of tests/test_fact_reader.py).
+% Ground facts of asp/table_setting/two_hands.lp (gstl ground).
 
 % spatial terms
 term(a1p).
@@ -31,9 +30,9 @@ agent(a1_left, left).
 hand_term(a1_left, a1p).
 pre(a1_left, s1).
 add(a1_left, s1star).
-add(a1_left, s4).
 del(a1_left, s1).
 del(a1_left, s2).
+add_if(a1_left, s4, s2).
 duration(a1_left, 5, 5).
 formula(a1_left, "[]_[t1,t2] C_E^2 (cup & N_E^back plate) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> cup) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (cup & N_E^top plate)").
 
@@ -43,9 +42,9 @@ agent(a1_right, right).
 hand_term(a1_right, a1p).
 pre(a1_right, s1).
 add(a1_right, s1star).
-add(a1_right, s4).
 del(a1_right, s1).
 del(a1_right, s2).
+add_if(a1_right, s4, s2).
 duration(a1_right, 5, 5).
 formula(a1_right, "[]_[t1,t2] C_E^2 (cup & N_E^back plate) U^o_[alpha1,beta1] []_[t3,t4] C_E^2 (hand & N_E^<*,*,*> cup) U^o_[alpha2,beta2] []_[t5,t6] C_E^2 (cup & N_E^top plate)").
 
