@@ -161,6 +161,8 @@ SCHEMA: tuple[Predicate, ...] = (
     Predicate("pddl_atom", 2, "extra", 1, "the PDDL atom a term stands for (gstl import-pddl)"),
     Predicate("pddl_action", 2, "extra", 1,
               "the PDDL action an action stands for (gstl import-pddl)"),
+    Predicate("pddl_source", 2, "extra", 0,
+              "the PDDL domain and task files a theory was imported from"),
     # The metric model (gstl/planning/metric.py): mined placements and the scene's boxes.
     Predicate("part_of", 2, "extra", 1, "the ontology's parthood, child and parent type"),
     Predicate("neighbour_distance", 1, "extra", 0, "ε of the metric model, metres"),

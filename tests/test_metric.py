@@ -112,6 +112,11 @@ def test_missing_placement_and_boxes_are_errors(tmp_path):
     theory, problem = load(DATA / "paper_metric.lp", no_boxes)
     with pytest.raises(GstlError, match="no box/8 facts"):
         metric_model(theory, problem)
+    # the verifier says so in every verdict rather than checking nothing in silence
+    from gstl.planning.verifier import Verifier
+
+    verdict = Verifier(theory, problem, spatial=False).verify([["a1"]])
+    assert any(n.startswith("metric check not run") for n in verdict.notes)
 
 
 def test_ambiguous_type_is_an_error(tmp_path):

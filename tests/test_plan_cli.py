@@ -74,8 +74,11 @@ def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path, checker):
     assert_sound(checker, [out])
     for c in out["candidates"]:  # every order that moves the plate misses the deadline
         if ["a4"] in c["order"]:
-            assert c["status"] == "temporal" and c["rule"] == "psi"
-            assert "ψ = <>_[0,40]" in c["reasons"][0] and c["relaxed_makespan"] == 48
+            # a4 last: the hand lets go after 40 s (makespan); a4 before a3: the goals come late
+            assert c["status"] == "temporal" and c["rule"] in ("psi", "makespan")
+            assert c["relaxed_makespan"] == 48
+            if c["rule"] == "psi":
+                assert "ψ = <>_[0,40]" in c["reasons"][0]
     assert gantt.read_bytes()[:4] == b"\x89PNG"
 
 
@@ -131,7 +134,8 @@ def test_a_task_fact_in_the_problem_file(root, capsys, tmp_path):
     assert {p["action"] for p in out["plan"]} == {"a1", "a3"} and out["deadline"] == 30
     problem.write_text(PROBLEM.read_text() + "\ntask(42).\n")
     assert main(_args(root, problem=problem)) == 2
-    assert 'task("<the task formula>")' in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "line 7" in err and "quoted GSTL text" in err and err.count("\n") == 1
 
 
 def test_maintained_terms_constrain_the_proposer(root, capsys):
@@ -226,7 +230,8 @@ def test_planner_api(checker):
     assert [p["action"] for p in result.plan] == ["a3", "a2", "a1"]
     assert result.to_json()["candidates_tried"] == result.candidates_tried >= 1
     assert result.to_json()["status"] == "feasible"
-    assert all(v.status == "temporal" and v.rule is Rule.PSI for v in result.verdicts[:-1])
+    assert all(v.status == "temporal" and v.rule in (Rule.PSI, Rule.MAKESPAN)
+               for v in result.verdicts[:-1])
     assert_sound(checker, [v.schedule for v in result.verdicts if v.schedule is not None])
     with pytest.raises(Exception, match="negative"):
         Planner(theory, problem, durations={"a4": -1})

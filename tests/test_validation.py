@@ -58,7 +58,10 @@ def test_paper_plan_is_valid_and_says_what_was_checked(table, paper):
     assert v.steps_simulated == 3 and v.formulas_monitored == 4  # three actions and ψ
     assert v.checks == ("states", "agents", "makespan", "durations", "occurrences", "formulas")
     assert v.summary() == "valid (simulated 3 steps, monitored 4 formulas)"
-    assert v.states[-1] == {"s1star", "s2star", "s3star", "s4"}
+    from gstl.planning.simulator import simulate
+
+    assert v.states[-1] == simulate(*table, paper.steps).states[-1]
+    assert "s4" not in v.states[-1]  # a1 adds s4 only where s2 held: a2 ended it
     assert v.to_json()["valid"] is True
 
 

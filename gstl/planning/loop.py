@@ -65,6 +65,9 @@ class PlanResult:
     ties: list[tuple[tuple[str, ...], ...]] = field(default_factory=list)
     tie_choice: str | None = None
 
+    def __post_init__(self) -> None:
+        self.status = PlanStatus(self.status)
+
     @property
     def plan(self) -> list[dict]:
         return self.schedule.plan_json() if self.schedule is not None else []
@@ -128,6 +131,10 @@ class PlanResult:
             lines.append(self.schedule.timeline())
             if self.validation is not None:
                 lines.append(f"re-checked: {self.validation.summary()}")
+            chosen = [v for v in self.verdicts if v.schedule is self.schedule]
+            for note in (chosen[0].notes if chosen else []):
+                if note not in self.schedule.notes:
+                    lines.append(f"note: {note}")
         elif self.status is PlanStatus.NO_PLAN:
             lines += [f"  - {r}" for r in self.reasons[1:]]
         if len(self.verdicts) > 1 or (self.verdicts and self.schedule is None):

@@ -97,6 +97,10 @@ class MetricOutcome:
 # --------------------------------------------------------------------------- reading the facts
 
 
+class NoScene(GstlError):
+    """A metric model without the scene to replay it on (the problem states no boxes)."""
+
+
 def _args(fact: str) -> tuple[str, list[clingo.Symbol]] | None:
     try:
         sym = clingo.parse_term(fact.rstrip().rstrip("."))
@@ -168,8 +172,8 @@ def metric_model(theory: DomainTheory, problem: Problem) -> MetricModel | None:
                             file=source)
         boxes[name], types[name] = box, _text(typ)  # type: ignore[assignment]
     if not boxes:
-        raise GstlError("the theory has placement facts but the problem has no box/8 facts "
-                        "(the initial scene's boxes, as gstl scene writes them)", file=source)
+        raise NoScene("the theory has placement facts but the problem has no box/8 facts "
+                      "(the initial scene's boxes, as gstl scene writes them)")
     carried: dict[str, set[str]] = {}
     for action, obj in facts["carries"]:
         carried.setdefault(_text(action), set()).add(_text(obj))
@@ -300,5 +304,5 @@ def replay(model: MetricModel, theory: DomainTheory, problem: Problem,
     return MetricOutcome(not failures, tuple(failures), tuple(states), tuple(trail), tuple(notes))
 
 
-__all__ = ["MetricFailure", "MetricModel", "MetricOutcome", "Placement", "metric_facts",
+__all__ = ["MetricFailure", "NoScene", "MetricModel", "MetricOutcome", "Placement", "metric_facts",
            "metric_model", "move", "replay"]

@@ -10,9 +10,8 @@ with other means, so that a defect of the encoding cannot pass unnoticed:
   goals in the last state.
 * **The schedule against the states.** Every occurrence starts at the origin (an initial term)
   or inside the hand term of an action that adds it, and ends inside the hand term of an action
-  that deletes it; every effect of an action has its occurrence, unless the term already held or
-  a standing term the action does not delete contradicts it (a defeated side effect, checked
-  again with the spatial SAT checker); every precondition holds when its action starts; every
+  that deletes it; every effect that fires has its occurrence unless the term already held (no
+  effect is ever dropped); every precondition holds when its action starts; every
   hand term occurrence is exactly its action's interval; one agent does one thing at a time (its
   hand terms stand in Allen ``b``); the makespan covers every window and, with a deadline, is
   within it.
@@ -37,7 +36,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from pathlib import Path
 
@@ -273,11 +272,13 @@ def _grid(value: Number, scale: int) -> int:
 
 def term_signals(schedule: Schedule, scale: int, length: int) -> dict[str, np.ndarray]:
     """``term → (length,) bool`` on the grid ``scale`` points per time unit: the union of the
-    term's occurrences; an occurrence nothing ends runs to the end of the signal."""
+    term's occurrences; an occurrence nothing ends runs to the end of the signal, and the
+    initial scene's terms hold from time 0 (the scene is there before the plan's origin, so a
+    task's □[0, b] reads it as the verifier does)."""
     out: dict[str, np.ndarray] = {}
     for occ in schedule.occurrences:
         arr = out.setdefault(occ.term, np.zeros(length, dtype=bool))
-        lo = _grid(occ.start, scale)
+        lo = 0 if occ.source == "init" else _grid(occ.start, scale)
         hi = length - 1 if occ.end is None else _grid(occ.end, scale)
         arr[max(lo, 0):hi + 1] = True
     return out
@@ -563,13 +564,8 @@ def _check_occurrences(run: _Run, schedule: Schedule, states: list[frozenset[str
                         continue
                     if term in before and term not in dels:
                         continue  # already holds: the add keeps the occurrence
-                    if checker is None:
-                        from gstl.planning.spatial import DEFAULT_SAT, checker_for
-
-                        checker = checker_for(theory, sat_solver or DEFAULT_SAT)
-                    if not _defeated(checker, a, term, occs, action):
-                        run.fail("effect", f"{a.label} adds {term}, but no occurrence of "
-                                 f"{term} starts with it", a, term)
+                    run.fail("effect", f"{a.label} adds {term}, but no occurrence of "
+                             f"{term} starts with it (no effect is ever dropped)", a, term)
     finally:
         if checker is not None:
             checker.close()
@@ -615,24 +611,6 @@ def _check_one_occurrence(run: _Run, schedule: Schedule, occ: Occurrence,
     elif occ.end is not None and not occ.hand:
         run.fail("occurrence", f"occurrence {occ.id} of {occ.term} ends at {_fmt(occ.end)} "
                  "but no action ends it", term=occ.term)
-
-
-def _defeated(checker, a: ActionTiming, term: str, occs: Sequence[Occurrence], action) -> bool:
-    """A side effect is not added when a term left standing by the step contradicts it (no
-    layout has both; asked of the SAT checker here, afresh). Main effects — the effect windows
-    of the action's formula — are never defeated. (The frame-axiom reading of
-    :mod:`gstl.planning.temporal`; the validator accepts it only where it is provable.)"""
-    if any(w.term == term and w.role == "effect" for w in a.windows):
-        return False
-    for o in occs:
-        if o.hand or o.term == term or o.term in action.delete or not o.covers(a.start):
-            continue
-        if o.ended_by is not None and o.ended_by.rpartition("@")[2] == str(a.step):
-            continue  # deleted by another action of the same step: not standing after it
-        ok, core = checker.check_terms([term, o.term])
-        if not ok and len(core) == 2:
-            return True
-    return False
 
 
 # --------------------------------------------------------------------------- monitoring
@@ -807,7 +785,8 @@ def recheck(planner, verdicts: Sequence, best) -> Validation | None:
         if not verdict.feasible or verdict.schedule is None:
             continue
         task = verifier.task
-        result = validate(planner.theory, planner.problem, verdict.steps, verdict.schedule,
+        problem = replace(planner.problem, goal=frozenset(task.goals))
+        result = validate(planner.theory, problem, verdict.steps, verdict.schedule,
                           deadline=verifier.deadline,
                           task=task.formula(verdict.schedule.makespan),
                           makespan_by_deadline=verifier.deadline_reading == "makespan",

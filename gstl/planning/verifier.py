@@ -30,7 +30,7 @@ from dataclasses import dataclass, field, replace
 
 from gstl.errors import GstlError
 from gstl.logic.ast import Formula
-from gstl.planning.metric import metric_model, replay
+from gstl.planning.metric import NoScene, metric_model, replay
 from gstl.planning.schedule import Schedule
 from gstl.planning.spatial import DEFAULT_SAT, SpatialChecker, SpatialOutcome, checker_for
 from gstl.planning.task import Task, default_task, read_task
@@ -198,7 +198,12 @@ class Verifier:
 
             check_sat_solver(sat_solver)
         self.use_spatial = spatial
-        self.metric = metric_model(theory, problem)
+        #: the metric model, and why there is none although the theory has placements
+        self.metric, self.metric_note = None, None
+        try:
+            self.metric = metric_model(theory, problem)
+        except NoScene as missing:
+            self.metric_note = f"metric check not run: {missing}"
 
     @property
     def checker(self) -> SpatialChecker:
@@ -223,6 +228,8 @@ class Verifier:
                                replayed.reasons, notes=list(replayed.notes),
                                timings={"metric": time.perf_counter() - t0}, rule=Rule.METRIC)
         verdict = self._verify(steps, self.task)
+        if self.metric_note is not None:
+            verdict.notes.append(self.metric_note)
         if verdict.rule in (Rule.PSI, Rule.MAKESPAN) and self.task.hi is not None:
             t0 = time.perf_counter()
             relaxed = self._verify(steps, self.task.relaxed())
