@@ -109,3 +109,58 @@ def test_no_plan_moves_the_fork_before_the_spoon(demo):
 def test_demo_reports_an_impossible_deadline(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--deadline", "-1"]) == 2
     assert "must be positive" in capsys.readouterr().err
+
+
+def test_every_plan_of_the_mined_theory_passes_the_metric_replay(demo):
+    """The metric replay as an oracle: every plan the proposer offers on the written files, and
+    every plan of up to four moves the simulator accepts, is replayable on the scene's boxes
+    with the learned placements; the order the theory once admitted wrongly (the fork before the
+    spoon) is not, so the check can fail."""
+    from gstl.planning.metric import metric_model, replay
+
+    _, report, out = demo
+    theory, problem = load(out / "domain.lp", out / "problem.lp")
+    model = metric_model(theory, problem)
+    assert model is not None and set(model.placements) == set(theory.actions)
+    for cand in Proposer(theory, problem).all_minimal():
+        outcome = replay(model, theory, problem, cand.steps)
+        assert outcome.feasible, (str(cand), outcome.reasons)
+    for n in range(1, 5):
+        for seq in itertools.product(sorted(theory.actions), repeat=n):
+            states = _run(theory, problem.init, seq)
+            if states is not None and problem.goal <= states[-1]:
+                assert replay(model, theory, problem, [[a] for a in seq]).feasible, seq
+    paper = {v: k for k, v in report["legend"].items()}
+    fork_first = [[paper["a2"]], [paper["a3"]], [paper["a1"]]]
+    outcome = replay(model, theory, problem, fork_first)
+    assert not outcome.feasible
+    assert [(f.step, f.term) for f in outcome.failures] == [(2, "spoon_left_fork")]
+
+
+def test_the_tie_set_and_makespans_come_from_the_files(demo):
+    """The demo's tied candidates are computed from the written files, independently: the
+    minimal plans of the BFS reference, verified one by one with the written durations; the
+    rule picks the one a demonstration performed, read from demonstrated/3 in domain.lp."""
+    from gstl.planning.loop import Planner, demonstrated_orders
+    from gstl.planning.reference import minimal_plans
+    from gstl.theory import load_durations
+
+    _, report, out = demo
+    theory, problem = load(out / "domain.lp", out / "problem.lp")
+    _, plans = minimal_plans(theory, problem, max_horizon=4, sequential=True)
+    # the verifier exactly as gstl plan --durations builds it
+    verifier = Planner(theory, problem, durations=load_durations(out / "durations.lp")).verifier
+    spans = {}
+    for plan in plans:
+        verdict = verifier.verify(plan)
+        if verdict.feasible:
+            spans[tuple(a for step in plan for a in sorted(step))] = verdict.schedule.makespan
+    best = min(spans.values())
+    tied = {order for order, span in spans.items() if span == best}
+    assert best == report["makespan"]
+    assert {tuple(a for step in t for a in step) for t in report["ties"]} == tied
+    shown = demonstrated_orders(theory)
+    performed = sorted(name for name, seq in shown.items() if seq in tied)
+    chosen = tuple(step["action"] for step in report["plan"])
+    assert chosen == shown[performed[0]]
+    assert report["tie_rule"] and report["tie_choice"].endswith(f"demonstration {performed[0]}")
