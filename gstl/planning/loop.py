@@ -129,12 +129,12 @@ class PlanResult:
         lines = [self.summary()]
         if self.schedule is not None:
             lines.append(self.schedule.timeline())
-            if self.validation is not None:
-                lines.append(f"re-checked: {self.validation.summary()}")
             chosen = [v for v in self.verdicts if v.schedule is self.schedule]
             for note in (chosen[0].notes if chosen else []):
                 if note not in self.schedule.notes:
                     lines.append(f"note: {note}")
+            if self.validation is not None:
+                lines.append(f"re-checked: {self.validation.summary()}")
         elif self.status is PlanStatus.NO_PLAN:
             lines += [f"  - {r}" for r in self.reasons[1:]]
         if len(self.verdicts) > 1 or (self.verdicts and self.schedule is None):

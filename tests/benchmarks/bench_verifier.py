@@ -4,8 +4,8 @@ Each chain domain has n actions c1..cn for one hand: ci needs p(i-1), adds p(i),
 the terms alternate between a few spatial relations of four objects, so the spatial check has
 real work. Times are reported separately for the temporal check (pySMT/z3, one solve), the
 makespan optimisation (lower bound + search + earliest schedule) and the spatial check (PySAT),
-and as ratios against the 10-action chain measured in the same run. Goal: a 20-action plan fully
-verified in under 0.5 s.
+the independent re-check (gstl.planning.validation), and as ratios against the 10-action chain
+measured in the same run. Goal: a 20-action plan fully verified and re-checked in under 0.5 s.
 
     /tmp/venv/bin/python tests/benchmarks/bench_verifier.py [--repeat 3]
 """
@@ -18,6 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from gstl.planning.validation import validate
 from gstl.planning.verifier import Verifier
 from gstl.theory import load
 
@@ -49,9 +50,16 @@ def measure(n: int, repeat: int) -> dict[str, float]:
         _ = verifier.checker  # the SAT instance of the domain, built once per domain
         t0 = time.perf_counter()
         verdict = verifier.verify(steps)
-        total = time.perf_counter() - t0
+        verified = time.perf_counter() - t0
         assert verdict.feasible, verdict.reasons
-        runs.append({**verdict.timings, "total": total})
+        t1 = time.perf_counter()  # the independent re-check every returned plan gets
+        check = validate(theory, problem, verdict.steps, verdict.schedule,
+                         deadline=verifier.deadline,
+                         task=verifier.task.formula(verdict.schedule.makespan))
+        recheck = time.perf_counter() - t1
+        assert check.valid, check.summary()
+        runs.append({**verdict.timings, "verify": verified, "recheck": recheck,
+                     "total": verified + recheck})
         verifier.close()
     return {k: statistics.median(r[k] for r in runs) for k in runs[0]}
 
@@ -63,14 +71,14 @@ def main() -> None:
     sizes = (10, 20, 50)
     results = {n: measure(n, args.repeat) for n in sizes}
     base = results[sizes[0]]
-    keys = ("encode", "temporal", "optimise", "spatial", "total")
+    keys = ("encode", "temporal", "optimise", "spatial", "verify", "recheck", "total")
     print(f"{'actions':>8} " + " ".join(f"{k:>10}" for k in keys) + "   ratio(total vs 10)")
     for n in sizes:
         r = results[n]
         print(f"{n:>8} " + " ".join(f"{r[k]:>9.3f}s" for k in keys)
               + f"   x{r['total'] / base['total']:.2f}")
     goal = results[20]["total"]
-    print(f"20-action plan fully verified in {goal:.3f} s "
+    print(f"20-action plan fully verified and re-checked in {goal:.3f} s "
           f"({'meets' if goal < 0.5 else 'misses'} the 0.5 s goal)")
 
 
