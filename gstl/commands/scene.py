@@ -23,7 +23,8 @@ that declare them, named as `gstl mine` names them (cup_back_plate, fork_left_em
 
 --as init writes the scene state: every relation between objects and every "empty" term.
 --as goal writes only the relations between objects (what must hold, not what must be absent).
---as init also lists the agents seen in the frame: a comment line and agent_instance(I, Type).
+--as init also lists the agents seen in the frame (a comment line and agent_instance(I, Type))
+and the boxes of every object seen (box/8, for the verifier's metric check).
 With --domain, only terms that the domain theory knows are written. The term signals are
 noise-filtered as in mining (--min-run {DEFAULT_MIN_RUN}, --max-gap {DEFAULT_MAX_GAP} frames).
 
@@ -91,6 +92,12 @@ def run(args: argparse.Namespace) -> int:
     agents = scene_agents(table, ontology, settings, frame) if args.role == "init" else None
     text = scene_facts(terms, args.role, f"{args.role} facts of frame {frame} of "
                        f"{signals.source or 'the frame table'}", args.deadline, agents)
+    if args.role == "init":  # the scene's boxes, for the verifier's metric check
+        from gstl.mining.placement import scene_box_facts
+
+        boxes = scene_box_facts(table, frame)
+        text += "% the scene's boxes (metres), for the metric check\n" + "".join(
+            f"{b}\n" for b in boxes)
     if args.output:
         with atomic_output(args.output) as handle:
             handle.write(text)
