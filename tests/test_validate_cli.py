@@ -241,7 +241,13 @@ def test_ipc_plan_of_an_imported_task(capsys, tmp_path, gripper):
                            "unified-planning)")
     assert main(["validate", str(facts), str(plan)]) == 0  # the problem is in the fact file
     capsys.readouterr()
+    # import-pddl names its PDDL files (pddl_source/2): the second opinion runs by itself
     code, out, _ = validate(capsys, plan, domain=str(facts), problem=str(facts))
+    assert code == 0 and "checked by unified-planning" in out
+    bare = tmp_path / "bare.lp"
+    bare.write_text("".join(line for line in facts.read_text().splitlines(keepends=True)
+                            if not line.startswith("pddl_source(")))
+    code, out, _ = validate(capsys, plan, domain=str(bare), problem=str(bare))
     assert code == 0 and "--pddl" in out  # says the second opinion did not run
     short = write(tmp_path, "short.ipc", "\n".join(GRIPPER_PLAN.splitlines()[:-1]))
     code, out, _ = validate(capsys, short, *pddl, domain=str(facts), problem=str(facts))

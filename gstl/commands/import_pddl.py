@@ -38,7 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     grounded = import_pddl(args.domain, args.task)
     write_facts(grounded, args.output, args.problem_out,
-                note=header(args.domain, args.task, grounded))
+                note=header(args.domain, args.task, grounded), source=(args.domain, args.task))
     log.info("%s: %d terms, %d actions, %d initial, %d goal terms (%s)", args.output,
              len(grounded.theory.terms), len(grounded.theory.actions), len(grounded.problem.init),
              len(grounded.problem.goal), grounded.grounder)

@@ -447,9 +447,20 @@ def header(domain: str | os.PathLike[str], task: str | os.PathLike[str], grounde
 
 def write_facts(grounded: GroundTask, path: str | os.PathLike[str],
                 problem_path: str | os.PathLike[str] | None = None, *, note: str | None = None,
+                source: tuple[str | os.PathLike[str], str | os.PathLike[str]] | None = None,
                 ) -> None:
-    """Write the theory (and the problem, into the same file unless ``problem_path``)."""
-    theory_text = theory_to_facts(grounded.theory, note)
+    """Write the theory (and the problem, into the same file unless ``problem_path``);
+    ``source`` (domain, task) becomes a ``pddl_source/2`` fact, so every plan of the task is
+    also checked by unified-planning's validator on the original PDDL."""
+    theory = grounded.theory
+    if source is not None:
+        import json
+        from dataclasses import replace
+
+        domain, task = (json.dumps(str(Path(f).resolve()), ensure_ascii=False) for f in source)
+        fact = f"pddl_source({domain}, {task})."
+        theory = replace(theory, extra=tuple(theory.extra) + (fact,))
+    theory_text = theory_to_facts(theory, note)
     problem_text = problem_to_facts(grounded.problem)
     if problem_path is None:
         with atomic_output(path) as handle:
