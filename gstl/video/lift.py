@@ -54,14 +54,7 @@ def _lift(d: np.ndarray, mask: np.ndarray, ray: np.ndarray, origin: np.ndarray,
     valid = mask & (d > 0)
     if np.count_nonzero(valid) < MIN_POINTS:
         return None
-    nearest = cv2.erode(np.where(valid, d, _INF), _KERNEL, borderType=cv2.BORDER_CONSTANT,
-                        borderValue=float("inf"))
-    farthest = cv2.dilate(np.where(valid, d, np.float32(0)), _KERNEL,
-                          borderType=cv2.BORDER_CONSTANT, borderValue=0.0)
-    nearest += jump
-    farthest -= jump
-    keep = (d <= nearest) & (d >= farthest)
-    keep &= valid
+    keep = _agreeing(d, valid, jump)
     if np.count_nonzero(keep) < MIN_POINTS:
         keep = valid
     points = ray * d  # every pixel of the box, then the kept ones: faster than two gathers
