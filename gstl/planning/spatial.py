@@ -27,7 +27,8 @@ Each required term is one assumption literal, so UNSAT names the terms in confli
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Sequence
+import os
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from gstl.errors import GstlError
@@ -41,14 +42,22 @@ from gstl.logic.ast import (
     NodeSet,
     Not,
     Or,
+    Parent,
     Quant,
     atoms,
+    is_spatial,
 )
+from gstl.ontology import Ontology
+from gstl.planning.closure import closure_for, default_ontology
 from gstl.planning.schedule import Schedule
+from gstl.planning.witness import Layout, layout_from, witness_signal
 from gstl.space.allen import ALL, Allen, composition_table
+from gstl.space.directions import Direction
 
 DEFAULT_SAT = "cadical153"
 _RELS: tuple[Allen, ...] = tuple(Allen)
+#: Relations with a gap between the intervals: boxes apart on that axis.
+_APART = (Allen.BEFORE, Allen.AFTER)
 
 
 def available_sat_solvers() -> list[str]:
@@ -81,23 +90,39 @@ class SpatialOutcome:
     at: tuple[float, float | None] | None = None
     reasons: list[str] = field(default_factory=list)
     refs: tuple[str, ...] = ()  # the requirements in the conflict (Requirement.ref)
+    #: Always empty (kept for callers): a term that cannot be encoded is a GstlError.
     unchecked: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        assert not self.unchecked, "the spatial check never skips a term"
 
 
 class SpatialChecker:
-    """One SAT instance per domain: the relation algebra once, one literal per term."""
+    """One SAT instance per domain: the closure's layout variables once, one literal per term.
 
-    def __init__(self, terms: dict[str, Formula | None], solver: str = DEFAULT_SAT) -> None:
+    ``ontology`` gives the layers (default: the bundled ``data/ontology.txt``); ``instances``
+    the instance nodes per leaf type (:func:`gstl.planning.closure.closure_for`). With
+    ``self_check`` (or ``GSTL_SPATIAL_SELF_CHECK=1``) every satisfiable answer is re-read by the
+    monitor on the model's scene, and a disagreement is an internal error."""
+
+    def __init__(self, terms: Mapping[str, Formula | None], solver: str = DEFAULT_SAT, *,
+                 ontology: Ontology | None = None, instances: int | Mapping[str, int] = 1,
+                 self_check: bool | None = None, source: str | None = None) -> None:
         from pysat.solvers import Solver
 
         check_sat_solver(solver)
         self.solver_name = solver
+        self.source = source
+        #: Terms without GSTL text say nothing about the layout: no constraint (not a skip).
+        self.textless = frozenset(k for k, v in terms.items() if v is None)
         self.terms = {k: v for k, v in terms.items() if v is not None}
-        types: set[str] = set()
-        for f in self.terms.values():
-            types |= atoms(f)
-        self.objects: tuple[str, ...] = tuple(sorted(types))
-        self.index = {o: i for i, o in enumerate(self.objects)}
+        self.ontology = ontology if ontology is not None else default_ontology(None)
+        self._validate()
+        self.closure = closure_for(self.ontology, self.terms, instances)
+        self.objects: tuple[str, ...] = self.closure.instances
+        if self_check is None:
+            self_check = os.environ.get("GSTL_SPATIAL_SELF_CHECK") == "1"
+        self.self_check = self_check
         self._top = 0
         self.clauses: list[list[int]] = []
         self.rel: dict[tuple[int, int, int, Allen], int] = {}
@@ -105,9 +130,29 @@ class SpatialChecker:
         self._algebra()
         self.solver = Solver(name=solver, bootstrap_with=self.clauses)
         self.clauses = []
-        self.literal: dict[str, int | bool | None] = {}
+        self.literal: dict[str, int | bool] = {}
+        self._memo: dict[tuple[Formula, int], int | bool] = {}
+        self._near_memo: dict[tuple[int, int, object], int | bool] = {}
+        self._expanding: set[str] = set()
         self._known: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
-        self.unchecked: set[str] = set()
+        #: Always empty: a term the checker cannot encode is a GstlError, never skipped.
+        self.unchecked: frozenset[str] = frozenset()
+
+    def _validate(self) -> None:
+        """Refuse what has no reading as a layout: temporal operators, unknown atoms."""
+        known = self.ontology.names | set(self.terms) | self.textless
+        for name, f in sorted(self.terms.items()):
+            where = f" ({self.source})" if self.source else ""
+            if not is_spatial(f):
+                raise GstlError(f"term {name}{where}: {f} is not a spatial term (it has a "
+                                "temporal operator), so no layout can be checked for it")
+            for atom in sorted(atoms(f) - known):
+                raise GstlError(
+                    f"term {name}{where}: unknown atomic predicate {atom!r} (expected a name "
+                    f"of the ontology, {', '.join(sorted(self.ontology.names))}, or a term)")
+            for atom in sorted(atoms(f) & self.textless):
+                raise GstlError(f"term {name}{where}: it names term {atom}, which has no GSTL "
+                                "text to read as a layout")
 
     # ------------------------------------------------------------------ variables
 
@@ -116,17 +161,19 @@ class SpatialChecker:
         return self._top
 
     def r(self, u: int, v: int, k: int, rel: Allen) -> int:
+        """Instance u stands in ``rel`` to instance v on axis k (instance indices)."""
         if u < v:
             return self.rel[u, v, k, rel]
         return self.rel[v, u, k, rel.converse]
 
-    def a(self, u: int, v: int) -> int:
-        return self.adj[min(u, v), max(u, v)]
+    def a(self, u: int, v: int) -> int | bool:
+        """Instances u and v are neighbours (False across layers: never neighbours)."""
+        return self.adj.get((min(u, v), max(u, v)), False)
 
     def _algebra(self) -> None:
         n = len(self.objects)
+        c = self.closure.n_categories
         for u, v in itertools.combinations(range(n), 2):
-            self.adj[u, v] = self._new()
             for k in range(3):
                 lits = []
                 for rel in _RELS:
@@ -134,6 +181,11 @@ class SpatialChecker:
                     lits.append(lit)
                 self.clauses.append(lits)
                 self.clauses.extend([-x, -y] for x, y in itertools.combinations(lits, 2))
+            if self.closure.layer(c + u) == self.closure.layer(c + v):
+                self.adj[u, v] = adj = self._new()
+                # boxes that share a point on every axis are at distance 0 < ε: neighbours
+                self.clauses.append([adj] + [self.rel[u, v, k, rel] for k in range(3)
+                                             for rel in _APART])
         table = composition_table()
         for u, v, w in itertools.permutations(range(n), 3):
             if u > w:
@@ -146,7 +198,6 @@ class SpatialChecker:
                             continue
                         self.clauses.append([-self.r(u, v, k, r1), -self.r(v, w, k, r2)]
                                             + [self.r(u, w, k, r3) for r3 in comp])
-
     # ------------------------------------------------------------------ Tseitin over terms
 
     def _and(self, lits: Iterable[int | bool]) -> int | bool:
@@ -156,86 +207,109 @@ class SpatialChecker:
                 return False
             if x is not True:
                 out.append(x)
+        out = sorted(set(out))
         if not out:
             return True
         if len(out) == 1:
             return out[0]
+        if any(-x in out for x in out):
+            return False
         g = self._new()
         self.clauses.extend([-g, x] for x in out)
         self.clauses.append([g] + [-x for x in out])
         return g
 
     def _or(self, lits: Iterable[int | bool]) -> int | bool:
-        out: list[int] = []
-        for x in lits:
-            if x is True:
-                return True
-            if x is not False:
-                out.append(x)
-        if not out:
-            return False
-        if len(out) == 1:
-            return out[0]
-        g = self._new()
-        self.clauses.extend([g, -x] for x in out)
-        self.clauses.append([-g] + out)
-        return g
+        return self._not(self._and(self._not(x) for x in lits))
 
     @staticmethod
     def _not(x: int | bool) -> int | bool:
         return (not x) if isinstance(x, bool) else -x
 
-    def _in_dir(self, v: int, u: int, direction) -> int | bool:
-        axes = []
-        for k, allowed in enumerate(direction):
-            if frozenset(allowed) == ALL:
-                continue
-            axes.append(self._or(self.r(v, u, k, rel) for rel in allowed))
-        return self._and(axes)
+    def near(self, v: int, u: int, direction: Direction) -> int | bool:
+        """Instance u is a neighbour of instance v and v stands in ``direction`` to u."""
+        key = (v, u, direction)
+        if key not in self._near_memo:
+            axes = [self.a(v, u)]
+            for k, allowed in enumerate(direction):
+                if frozenset(allowed) != ALL:
+                    axes.append(self._or(self.r(v, u, k, rel) for rel in allowed))
+            self._near_memo[key] = self._and(axes)
+        return self._near_memo[key]
+
+    def enc(self, f: Formula, v: int) -> int | bool:
+        """The literal that is true iff ``f`` holds at node v (closure index) of the layout:
+        Definition 3 as the monitor reads it (module docstring of :mod:`gstl.monitor`)."""
+        key = (f, v)
+        if key not in self._memo:
+            self._memo[key] = self._enc(f, v)
+        return self._memo[key]
 
     def _enc(self, f: Formula, v: int) -> int | bool:
+        cl = self.closure
         if isinstance(f, Atom):
-            return self.objects[v] == f.name
+            if f.name in self.terms and f.name not in cl.ontology.names:
+                if f.name in self._expanding:
+                    raise GstlError(f"term {f.name} is defined through itself")
+                self._expanding.add(f.name)
+                try:
+                    return self.enc(self.terms[f.name], v)
+                finally:
+                    self._expanding.discard(f.name)
+            return cl.is_a(v, f.name)
         if isinstance(f, Empty):
             return False
         if isinstance(f, Not):
-            return self._not(self._enc(f.arg, v))
+            return self._not(self.enc(f.arg, v))
         if isinstance(f, And):
-            return self._and([self._enc(f.left, v), self._enc(f.right, v)])
+            return self._and([self.enc(f.left, v), self.enc(f.right, v)])
         if isinstance(f, Or):
-            return self._or([self._enc(f.left, v), self._enc(f.right, v)])
+            return self._or([self.enc(f.left, v), self.enc(f.right, v)])
+        if isinstance(f, Child | Parent):
+            if isinstance(f, Child):
+                related = cl.children(v)
+            else:
+                related = [cl.parent[v]] if cl.parent[v] >= 0 else []
+            return self._quantify(f.scope, related, lambda u: self.enc(f.arg, u))
         if isinstance(f, Neighbor):
-            others = [u for u in range(len(self.objects)) if u != v]
+            if not cl.is_instance(v):
+                # categories have no neighbours: ∃ fails, ∀, node sets and empty hold vacuously
+                return f.scope is not Quant.EXISTS or isinstance(f.arg, Empty)
+            c = cl.n_categories
+            others = [u for u in range(c, len(cl.nodes))
+                      if u != v and cl.layer(u) == cl.layer(v)]
+            direction = f.direction.relations
             if isinstance(f.scope, NodeSet):
-                others = [u for u in others if self.objects[u] in f.scope.nodes]
-            near = {u: self._and([self.a(v, u), self._in_dir(v, u, f.direction.relations)])
-                    for u in others}
-            if isinstance(f.arg, Empty):
+                others = [u for u in others if cl.nodes[u] in f.scope.nodes]
+            near = {u: self.near(v - c, u - c, direction) for u in others}
+            if isinstance(f.arg, Empty):  # no such neighbour, whatever the quantifier
                 return self._and(self._not(near[u]) for u in others)
             if f.scope is Quant.EXISTS:
-                return self._or(self._and([near[u], self._enc(f.arg, u)]) for u in others)
-            return self._and(self._or([self._not(near[u]), self._enc(f.arg, u)])
+                return self._or(self._and([near[u], self.enc(f.arg, u)]) for u in others)
+            return self._and(self._or([self._not(near[u]), self.enc(f.arg, u)])
                              for u in others)
-        raise _Unsupported(type(f).__name__)
+        raise GstlError(f"{f} is not a spatial term: temporal operators cannot appear inside "
+                        "P, C or N")
 
-    def term_literal(self, name: str) -> int | bool | None:
-        """The literal that is true iff term ``name`` holds (None: not checkable here)."""
+    def _quantify(self, scope, related: list[int], holds) -> int | bool:
+        """P_A / C_A over the related nodes: some (∃), every (∀), every one in the node set."""
+        if isinstance(scope, NodeSet):
+            related = [u for u in related if self.closure.nodes[u] in scope.nodes]
+        if scope is Quant.EXISTS:
+            return self._or(holds(u) for u in related)
+        return self._and(holds(u) for u in related)
+
+    def term_literal(self, name: str) -> int | bool:
+        """The literal that is true iff term ``name`` holds at the root of the layout."""
         if name in self.literal:
             return self.literal[name]
-        f = self.terms.get(name)
-        lit: int | bool | None
-        if f is None:
-            lit = None
+        if name in self.textless:
+            lit: int | bool = True
+        elif name in self.terms:
+            lit = self.enc(self.terms[name], 0)
         else:
-            inner = f
-            while isinstance(inner, Child) and inner.scope is Quant.EXISTS:
-                inner = inner.arg
-            try:
-                lit = self._or(self._enc(inner, v) for v in range(len(self.objects)))
-            except _Unsupported:
-                lit = None
-        if lit is None:
-            self.unchecked.add(name)
+            raise GstlError(f"spatial check: unknown term {name!r} (expected one of "
+                            f"{', '.join(sorted(set(self.terms) | self.textless))})")
         if self.clauses:
             for clause in self.clauses:
                 self.solver.add_clause(clause)
@@ -258,12 +332,38 @@ class SpatialChecker:
             lit = self.term_literal(name)
             if lit is False:
                 return False, (name,)
-            if isinstance(lit, int) and not isinstance(lit, bool):
+            if lit is not True:
                 lits.setdefault(lit, name)
         if self.solver.solve(assumptions=list(lits)):
+            if self.self_check:
+                self._confirm(names)
             return True, ()
         core = self.solver.get_core() or list(lits)
         return False, tuple(sorted({lits[x] for x in core if x in lits}))
+
+    def layout(self, names: Sequence[str]) -> Layout | None:
+        """A scene where all these terms hold (boxes and neighbours), or None if there is none."""
+        lits = [lit for lit in map(self.term_literal, names) if lit is not True]
+        if False in lits or not self.solver.solve(assumptions=lits):
+            return None
+        return self._model_layout()
+
+    def _model_layout(self) -> Layout:
+        true = {x for x in self.solver.get_model() if x > 0}
+        rel = {(u, v, k): r for (u, v, k, r), x in self.rel.items() if x in true}
+        adj = [pair for pair, x in self.adj.items() if x in true]
+        return layout_from(self.closure, rel, adj)
+
+    def _confirm(self, names: Sequence[str]) -> None:
+        """The monitor must read every term as true on the model's scene (self-check)."""
+        from gstl.monitor import Monitor
+
+        monitor = Monitor(witness_signal(self.closure, self._model_layout()), self.terms)
+        wrong = [n for n in names if n in self.terms
+                 and not monitor.spatial(self.terms[n])[0, 0]]
+        if wrong:
+            raise AssertionError(f"spatial self-check: the SAT model's scene falsifies "
+                                 f"{', '.join(wrong)}")
 
     def check(self, schedule: Schedule, goals: Iterable[str] = ()) -> SpatialOutcome:
         """Every stretch between consecutive events of the schedule: all term occurrences that
@@ -288,9 +388,8 @@ class SpatialChecker:
                 whence = "; ".join(r.describe() for r in active if r.term in conflict)
                 reason = (f"spatial: at [{_fmt(t)}, {_fmt(end)}] no layout satisfies "
                           f"{' and '.join(conflict)} together ({texts}; {whence})")
-                return SpatialOutcome(False, stretches, conflict, (t, end), [reason], refs,
-                                      tuple(sorted(self.unchecked)))
-        return SpatialOutcome(True, stretches, unchecked=tuple(sorted(self.unchecked)))
+                return SpatialOutcome(False, stretches, conflict, (t, end), [reason], refs)
+        return SpatialOutcome(True, stretches)
 
     def _verdicts(self, keys: Iterable[frozenset[str]]
                   ) -> dict[frozenset[str], tuple[bool, tuple[str, ...]]]:
@@ -344,19 +443,31 @@ def requirements(schedule: Schedule, goals: Iterable[str] = ()) -> list[Requirem
     return out
 
 
-class _Unsupported(Exception):
-    pass
-
-
 def _fmt(x) -> str:
     if x is None:
         return "…"
     return str(int(x)) if float(x).is_integer() else f"{float(x):g}"
 
 
-def checker_for(theory, solver: str = DEFAULT_SAT) -> SpatialChecker:
-    """A checker over the theory's terms (parsed from their GSTL text; unparsed ones skipped)."""
-    from gstl.planning.temporal import TermIndex
+def checker_for(theory, solver: str = DEFAULT_SAT, *, ontology: Ontology | None = None,
+                instances: int | Mapping[str, int] = 1,
+                self_check: bool | None = None) -> SpatialChecker:
+    """A checker over the theory's terms, read from their GSTL text; a text that does not
+    parse is an error here (the temporal check may not need it, the layout does). The
+    ontology defaults to the domain's (:func:`gstl.planning.closure.default_ontology`)."""
+    from gstl.logic import parse
 
-    index = TermIndex(theory)
-    return SpatialChecker(dict(index.ast), solver)
+    terms: dict[str, Formula | None] = {}
+    for name, text in sorted(theory.terms.items()):
+        if text is None:
+            terms[name] = None
+            continue
+        try:
+            terms[name] = parse(text)
+        except GstlError as error:
+            raise GstlError(f"term {name}: its GSTL text does not parse ({error.message})",
+                            file=theory.source) from None
+    if ontology is None:
+        ontology = default_ontology(theory.source)
+    return SpatialChecker(terms, solver, ontology=ontology, instances=instances,
+                          self_check=self_check, source=theory.source)
