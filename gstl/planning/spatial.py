@@ -142,17 +142,18 @@ class SpatialChecker:
         """Refuse what has no reading as a layout: temporal operators, unknown atoms."""
         known = self.ontology.names | set(self.terms) | self.textless
         for name, f in sorted(self.terms.items()):
-            where = f" ({self.source})" if self.source else ""
             if not is_spatial(f):
-                raise GstlError(f"term {name}{where}: {f} is not a spatial term (it has a "
-                                "temporal operator), so no layout can be checked for it")
+                raise GstlError(f"term {name}: {f} is not a spatial term (it has a temporal "
+                                "operator), so no layout can be checked for it",
+                                file=self.source)
             for atom in sorted(atoms(f) - known):
                 raise GstlError(
-                    f"term {name}{where}: unknown atomic predicate {atom!r} (expected a name "
-                    f"of the ontology, {', '.join(sorted(self.ontology.names))}, or a term)")
+                    f"term {name}: unknown atomic predicate {atom!r} (expected a name of the "
+                    f"ontology, {', '.join(sorted(self.ontology.names))}, or a term)",
+                    file=self.source)
             for atom in sorted(atoms(f) & self.textless):
-                raise GstlError(f"term {name}{where}: it names term {atom}, which has no GSTL "
-                                "text to read as a layout")
+                raise GstlError(f"term {name}: it names term {atom}, which has no GSTL text to "
+                                "read as a layout", file=self.source)
 
     # ------------------------------------------------------------------ variables
 
