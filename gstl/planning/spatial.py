@@ -1,27 +1,48 @@
 """The verifier's spatial check (Section 6.2.2, eq. "sat"): can the layout a schedule demands exist?
 
 For each stretch of time between consecutive events of the schedule (an occurrence starts or
-ends), the spatial terms that hold there become CNF (design brief, "Spatial SAT check") solved by
-PySAT (CaDiCaL by default). "Hold" means every term occurrence of the schedule over its whole
-interval — the initial scene, main and side effects, hand terms, persisting ones to the end of
-the plan — not only the windows the action formulas read; every window lies inside its
-occurrence, so this is the stronger check. The encoding:
+ends), the spatial terms that hold there become CNF (design brief, "Spatial SAT check"; the
+paper's hierarchical encoding, eq. CNF2) solved by PySAT (CaDiCaL by default). "Hold" means every
+term occurrence of the schedule over its whole interval — the initial scene, main and side
+effects, hand terms, persisting ones to the end of the plan — not only the windows the action
+formulas read; every window lies inside its occurrence, so this is the stronger check.
 
-* Boolean variables "pair (u, v) stands in basic relation R on axis k", exactly one per pair and
-  axis; only pairs u < v get variables, (v, u) reads the converse, so converses agree by
-  construction;
-* the Allen composition table (:func:`gstl.space.allen.composition_table`) as clauses over every
-  triple: r(u,v) = R₁ ∧ r(v,w) = R₂ → r(u,w) ∈ R₁∘R₂ — for basic relations this path consistency
-  is exactly realisability, axis by axis;
-* domain closure: the objects are one per type named by an atom of the theory's terms (``cup``,
-  ``plate``, …), each of exactly that type; ``adj(u, v)`` says u and v are neighbours (within ε),
-  free otherwise;
-* a required term is its GSTL read over these objects: ``C_E^2 (fork & N_E^left plate)`` is
-  adj(fork, plate) ∧ r(fork, plate) ∈ left (a disjunction over the relation triples the direction
-  admits, from :data:`gstl.space.directions.DIRECTIONS`); ``N_E^dir empty`` says no neighbour in
-  that direction; the hand terms' ⟨*,*,*⟩ only need adjacency.
+**Domain closure** (:mod:`gstl.planning.closure`): the nodes of a layout are the hierarchical
+graph of Definition 1 over the domain's ontology (``ontology.txt`` beside the domain file, else
+the bundled ``data/ontology.txt``, or one passed in): the root, every category, and ``instances``
+nodes per leaf type (one by default, more when a node set names ``cup_2`` or the caller asks),
+all present, each of exactly its type, each the child of its type's parent. Parthood is therefore
+fixed and needs no variables.
 
-Each required term is one assumption literal, so UNSAT names the terms in conflict (the core).
+**Variables and clauses**, over the instances:
+
+* "pair (u, v) stands in basic relation R on axis k", exactly one per pair and axis; only pairs
+  u < v get variables, (v, u) reads the converse, so converses agree by construction; the Allen
+  composition table (:func:`gstl.space.allen.composition_table`) over every triple — for basic
+  relations this path consistency is exactly realisability, axis by axis;
+* "u and v are neighbours" for instances of one layer (never across layers, as in
+  :func:`gstl.space.graph.build_signal`); boxes that share a point on every axis are at
+  distance 0 < ε, so they are neighbours (a clause); otherwise the distance is free.
+
+**Terms** are read at the root, operator by operator, exactly as the monitor reads Definition 3
+(:mod:`gstl.monitor`): an atom is a constant per node (its type or a category above it; a term
+name stands for that term's text), ∧ ∨ ¬ are Tseitin gates, ``P``/``C`` with ∃ / ∀ / a node set
+range over the node's parent / children, ``N`` over the instances of its layer that are
+neighbours and that the node stands in the direction to (categories have no neighbours), and
+``N^dir empty`` says there is none, whatever the quantifier. Nesting is free (C inside N inside
+C …). Each term is one literal, used as an assumption, so UNSAT names the terms in conflict (the
+core). A term that cannot be read this way — an unknown atom, a temporal operator, a node id the
+closure lacks, a text that does not parse — is a :class:`GstlError`, never skipped; a term with
+no GSTL text says nothing about the layout and constrains nothing.
+
+**Why the answers hold.** Every real scene of the closure (boxes, neighbours by distance < ε)
+satisfies all clauses with its own relations, so UNSAT means no scene has all the terms: the
+reasons are true. A SAT model has path-consistent basic relations per axis, which
+:func:`gstl.planning.witness.realize` turns into boxes (and checks); with ``self_check`` every
+SAT answer is re-read by the monitor on that scene, an independent check. The one relaxation:
+beyond "touching boxes are neighbours" the ε metric is not encoded (a pair whose boxes are apart
+may be neighbours or not, whatever the other pairs' gaps), so a SAT scene's neighbour edges are
+the model's, not always reproducible by one ε from the boxes alone.
 """
 
 from __future__ import annotations
