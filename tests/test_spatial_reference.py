@@ -64,41 +64,68 @@ def _block(blocks, r: Allen) -> int:
 
 
 @cache
-def arrangements(k: int, blocks: tuple[frozenset[Allen], ...]) -> np.ndarray:
-    """``(M, pairs)``: the class of each pair's relation (u < v), over every arrangement of k
-    intervals with endpoints in 0..2k-1."""
+def arrangements(k: int, blocks: tuple[frozenset[Allen], ...]
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Every arrangement of k intervals with endpoints in 0..2k-1 (which realises them all),
+    as ``(M, pairs)`` the class of each pair's relation (u < v), and ``(M, pairs)`` the gap
+    between the two intervals in one such arrangement: of each class the tightest and the
+    loosest (smallest and largest sum of gaps)."""
     spans = [(s, e) for s in range(2 * k) for e in range(s + 1, 2 * k)]
-    seen = set()
+    pairs = list(itertools.combinations(range(k), 2))
+    by_class: dict[tuple, set[tuple]] = {}
     for combo in itertools.product(spans, repeat=k):
-        seen.add(tuple(_block(blocks, relation(combo[u], combo[v]))
-                       for u, v in itertools.combinations(range(k), 2)))
-    return np.array(sorted(seen), dtype=np.int8)
+        cls = tuple(_block(blocks, relation(combo[u], combo[v])) for u, v in pairs)
+        gaps = tuple(max(combo[v][0] - combo[u][1], combo[u][0] - combo[v][1], 0)
+                     for u, v in pairs)
+        by_class.setdefault(cls, set()).add(gaps)
+    rows = sorted({(cls, g) for cls, gs in by_class.items()
+                   for g in (min(gs, key=sum), max(gs, key=sum))})
+    return (np.array([c for c, _ in rows], dtype=np.int8).reshape(len(rows), -1),
+            np.array([g for _, g in rows], dtype=np.int64).reshape(len(rows), -1))
+
+
+#: Neighbour thresholds of the metric reference (grid units).
+EPS = (1.5, 2.5, 4.0)
 
 
 class Scenes:
-    """Every scene of instances ``objects`` (one layer), as broadcast numpy axes."""
+    """Every scene of instances ``objects`` (one layer), as broadcast numpy axes.
 
-    def __init__(self, objects: tuple[str, ...], blocks) -> None:
+    ``metric=False``: every arrangement with every choice of neighbours, touching boxes always
+    neighbours (more than real boxes can do: the ε rule is relaxed). ``metric=True``: the
+    sample arrangements with their gaps and neighbours by distance < ε for each ε of
+    :data:`EPS` (less than real boxes can do: a grid)."""
+
+    def __init__(self, objects: tuple[str, ...], blocks, metric: bool = False) -> None:
         self.objects = objects
         self.nodes = CATEGORIES + objects
         self.blocks = blocks
         self.converse = [_block(blocks, next(iter(b)).converse) for b in blocks]
         k = len(objects)
         self.pairs = list(itertools.combinations(range(k), 2))
-        arr = arrangements(k, blocks)
-        n_adj = 2 ** len(self.pairs)
-        shape = (len(arr),) * 3 + (n_adj,)
-        self.shape = shape
+        arr, gaps = arrangements(k, blocks)
+        if not metric:  # the classes alone; gaps do not matter
+            arr = np.unique(arr, axis=0)
+        n_last = len(EPS) if metric else 2 ** len(self.pairs)
+        shape = (len(arr),) * 3 + (n_last,)
         self.axis = []  # per axis: (pairs, broadcastable) class codes
         for a in range(3):
             view = [1, 1, 1, 1]
             view[a] = len(arr)
             self.axis.append([arr[:, p].reshape(view) for p in range(len(self.pairs))])
-        bits = np.arange(n_adj).reshape(1, 1, 1, n_adj)
+        self.valid = np.ones(shape, dtype=bool)
+        if metric:
+            eps2 = np.array(EPS).reshape(1, 1, 1, -1) ** 2
+            self.adj = []
+            for p in range(len(self.pairs)):
+                d2 = sum(gaps[:, p].reshape([-1 if i == a else 1 for i in range(4)]) ** 2
+                         for a in range(3))
+                self.adj.append(d2 < eps2)
+            return
+        bits = np.arange(n_last).reshape(1, 1, 1, n_last)
         self.adj = [(bits >> p) & 1 == 1 for p in range(len(self.pairs))]
         apart = {_block(blocks, A.BEFORE), _block(blocks, A.AFTER)}
         assert all(len(blocks[b]) == 1 for b in apart)
-        self.valid = np.ones(shape, dtype=bool)
         for p in range(len(self.pairs)):
             touching = np.ones(shape, dtype=bool)
             for a in range(3):
@@ -173,8 +200,8 @@ def _all(values):
 
 
 @cache
-def scenes(objects: tuple[str, ...], fine: bool) -> Scenes:
-    return Scenes(objects, FINE if fine else COARSE)
+def scenes(objects: tuple[str, ...], fine: bool, metric: bool = False) -> Scenes:
+    return Scenes(objects, FINE if fine else COARSE, metric)
 
 
 # --------------------------------------------------------------------------- random terms
@@ -223,17 +250,23 @@ def _prefixed(prefix: str, body: Formula) -> Formula:
 
 
 def _agree(objects: tuple[str, ...], fine: bool, fs: list[Formula]) -> None:
+    """grid scene ⇒ SAT ⇒ relaxed scene, and a SAT scene the monitor accepts (self-check)."""
     named = {f"t{i}": f for i, f in enumerate(fs)}
     ontology = ONTOLOGY if objects == OBJECTS else TWO
     checker = SpatialChecker(named, ontology=ontology, self_check=True)
     try:
         assert checker.objects == tuple(sorted(objects))
         ok, core = checker.check_terms(sorted(named))
-        ref = scenes(tuple(sorted(objects)), fine)
-        assert ok == ref.satisfiable(fs), [str(f) for f in fs]
-        if not ok:
+        grid = scenes(tuple(sorted(objects)), fine, metric=True)
+        relaxed = scenes(tuple(sorted(objects)), fine)
+        text = [str(f) for f in fs]
+        if grid.satisfiable(fs):
+            assert ok, text
+        if ok:
+            assert relaxed.satisfiable(fs), text
+        else:
             assert core and set(core) <= set(named)
-            assert not ref.satisfiable([named[c] for c in core])
+            assert not grid.satisfiable([named[c] for c in core]), text
     finally:
         checker.close()
 
@@ -298,6 +331,30 @@ def test_boxes_that_touch_are_neighbours():
     assert checker.check_terms(["holds", "in", "only_plates"]) == (
         False, ("holds", "in", "only_plates"))
     assert checker.check_terms(["in", "only_plates"]) == (True, ())
+
+
+def test_neighbours_follow_distances():
+    """hand is right of cup and of plate, all three level on y and z, and the hand is within ε
+    of both; then cup and plate are within ε too, whatever their order on x (or they touch),
+    so "every neighbour of the cup is a hand" fails. Free neighbour choices would allow it;
+    the check asks z3 for real boxes and learns that no scene has these facts."""
+    level = frozenset({A.EQUAL})
+
+    def beside(r):
+        return Neighbourhood(axes=(frozenset({r}), level, level))
+
+    terms = {
+        "cup_hand": _c2("hand", Neighbor(Quant.EXISTS, beside(A.AFTER), Atom("cup"))),
+        "plate_hand": _c2("hand", Neighbor(Quant.EXISTS, beside(A.AFTER), Atom("plate"))),
+        "only_hands": _c2("cup", Neighbor(Quant.FORALL, Neighbourhood(name="any"),
+                                          Atom("hand"))),
+    }
+    checker = SpatialChecker(terms, ontology=ONTOLOGY, self_check=True)
+    assert checker.check_terms(["cup_hand", "plate_hand"]) == (True, ())
+    assert checker.check_terms(["cup_hand", "only_hands"]) == (True, ())
+    assert checker.check_terms(["cup_hand", "only_hands", "plate_hand"]) == (
+        False, ("cup_hand", "only_hands", "plate_hand"))
+    assert checker.metric_clauses > 0
 
 
 def test_two_instances_of_one_type_through_a_node_set():

@@ -17,7 +17,7 @@ from gstl.ontology import parse_ontology
 from gstl.planning.loop import Planner
 from gstl.planning.spatial import SpatialChecker, SpatialOutcome, checker_for
 from gstl.planning.verifier import SPATIAL, Verifier
-from gstl.planning.witness import witness_signal
+from gstl.planning.witness import falsified, witness_signal
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
 from gstl.theory import load
@@ -160,15 +160,17 @@ def test_nested_children_and_neighbours():
 
 
 def test_a_satisfiable_answer_comes_with_a_scene_the_monitor_accepts(table_setting):
+    """Real boxes: relations and neighbours (distance < ε) come from the boxes themselves."""
     theory, _ = load(table_setting / "domain.lp", table_setting / "problem.lp")
     checker = checker_for(theory)
     names = ["s3star", "s2star", "s1star", "a4p"]
-    layout = checker.layout(names)
-    assert layout is not None
-    monitor = Monitor(witness_signal(checker.closure, layout), checker.terms)
+    scene = checker.scene(names)
+    assert scene is not None
+    monitor = Monitor(witness_signal(checker.closure, scene), checker.terms)
     for name in names:
         assert monitor.spatial(checker.terms[name])[0, 0], name
-    assert checker.layout(["s2star", "s4"]) is None
+    assert falsified(checker.closure, scene, checker.terms, ["s3star", "s3"]) == ["s3"]
+    assert checker.scene(["s2star", "s4"]) is None
 
 
 def test_instances_per_type():

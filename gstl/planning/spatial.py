@@ -70,8 +70,9 @@ from gstl.logic.ast import (
 )
 from gstl.ontology import Ontology
 from gstl.planning.closure import closure_for, default_ontology
+from gstl.planning.metric import Scene, place
 from gstl.planning.schedule import Schedule
-from gstl.planning.witness import Layout, layout_from, witness_signal
+from gstl.planning.witness import falsified
 from gstl.space.allen import ALL, Allen, composition_table
 from gstl.space.directions import Direction
 
@@ -156,6 +157,8 @@ class SpatialChecker:
         self._near_memo: dict[tuple[int, int, object], int | bool] = {}
         self._expanding: set[str] = set()
         self._known: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
+        #: Clauses learnt from models no boxes realise (the ε rule), for reports and tests.
+        self.metric_clauses = 0
         #: Always empty: a term the checker cannot encode is a GstlError, never skipped.
         self.unchecked: frozenset[str] = frozenset()
 
@@ -356,36 +359,43 @@ class SpatialChecker:
                 return False, (name,)
             if lit is not True:
                 lits.setdefault(lit, name)
-        if self.solver.solve(assumptions=list(lits)):
+        scene = self._solve(list(lits))
+        if scene is not None:
             if self.self_check:
-                self._confirm(names)
+                wrong = falsified(self.closure, scene, self.terms, names)
+                if wrong:
+                    raise AssertionError("spatial self-check: the scene of the SAT model "
+                                         f"falsifies {', '.join(wrong)}")
             return True, ()
         core = self.solver.get_core() or list(lits)
         return False, tuple(sorted({lits[x] for x in core if x in lits}))
 
-    def layout(self, names: Sequence[str]) -> Layout | None:
-        """A scene where all these terms hold (boxes and neighbours), or None if there is none."""
+    def scene(self, names: Sequence[str]) -> Scene | None:
+        """Boxes where all these terms hold (units of ε), or None if there are none."""
         lits = [lit for lit in map(self.term_literal, names) if lit is not True]
-        if False in lits or not self.solver.solve(assumptions=lits):
-            return None
-        return self._model_layout()
+        return None if False in lits else self._solve(lits)
 
-    def _model_layout(self) -> Layout:
-        true = {x for x in self.solver.get_model() if x > 0}
-        rel = {(u, v, k): r for (u, v, k, r), x in self.rel.items() if x in true}
-        adj = [pair for pair, x in self.adj.items() if x in true]
-        return layout_from(self.closure, rel, adj)
-
-    def _confirm(self, names: Sequence[str]) -> None:
-        """The monitor must read every term as true on the model's scene (self-check)."""
-        from gstl.monitor import Monitor
-
-        monitor = Monitor(witness_signal(self.closure, self._model_layout()), self.terms)
-        wrong = [n for n in names if n in self.terms
-                 and not monitor.spatial(self.terms[n])[0, 0]]
-        if wrong:
-            raise AssertionError(f"spatial self-check: the SAT model's scene falsifies "
-                                 f"{', '.join(wrong)}")
+    def _solve(self, assumptions: list[int]) -> Scene | None:
+        """A model whose relations and neighbours real boxes have: a model that has none
+        (:func:`gstl.planning.metric.place`) gets the facts of z3's core excluded, a clause
+        true of every scene, and the solver goes on."""
+        while self.solver.solve(assumptions=assumptions):
+            true = {x for x in self.solver.get_model() if x > 0}
+            rel = {(u, v, k): r for (u, v, k, r), x in self.rel.items() if x in true}
+            adj = [pair for pair, x in self.adj.items() if x in true]
+            placed = place(len(self.objects), rel, adj, self.adj)
+            if isinstance(placed, Scene):
+                return placed
+            clause = []
+            for fact in placed:
+                if fact[0] == "rel":
+                    clause.append(-self.rel[(*fact[1:], rel[fact[1:]])])
+                else:
+                    x = self.adj[fact[1:]]
+                    clause.append(-x if x in true else x)
+            self.solver.add_clause(clause)
+            self.metric_clauses += 1
+        return None
 
     def check(self, schedule: Schedule, goals: Iterable[str] = ()) -> SpatialOutcome:
         """Every stretch between consecutive events of the schedule: all term occurrences that
