@@ -22,7 +22,7 @@ fixed and needs no variables.
   relations this path consistency is exactly realisability, axis by axis;
 * "u and v are neighbours" for instances of one layer (never across layers, as in
   :func:`gstl.space.graph.build_signal`); boxes that share a point on every axis are at
-  distance 0 < ε, so they are neighbours (a clause); otherwise the distance is free.
+  distance 0 < ε, so they are neighbours (a clause); the rest of the ε rule is below.
 
 **Terms** are read at the root, operator by operator, exactly as the monitor reads Definition 3
 (:mod:`gstl.monitor`): an atom is a constant per node (its type or a category above it; a term
@@ -35,14 +35,19 @@ core). A term that cannot be read this way — an unknown atom, a temporal opera
 closure lacks, a text that does not parse — is a :class:`GstlError`, never skipped; a term with
 no GSTL text says nothing about the layout and constrains nothing.
 
+**Distances** (:mod:`gstl.planning.metric`): a SAT model fixes relations and neighbours but not
+distances, and not every such model has boxes (u before v before w on x, level on y and z, u
+within ε of w but not of v). So every model is placed as real boxes by z3 (nonlinear real
+arithmetic, complete): neighbours exactly the pairs at Euclidean distance below ε. A model with
+no boxes yields z3's core, a set of facts no scene has together; its negation is added as a
+clause and the SAT solver goes on. Scenes scale, so the answer does not depend on ε.
+
 **Why the answers hold.** Every real scene of the closure (boxes, neighbours by distance < ε)
-satisfies all clauses with its own relations, so UNSAT means no scene has all the terms: the
-reasons are true. A SAT model has path-consistent basic relations per axis, which
-:func:`gstl.planning.witness.realize` turns into boxes (and checks); with ``self_check`` every
-SAT answer is re-read by the monitor on that scene, an independent check. The one relaxation:
-beyond "touching boxes are neighbours" the ε metric is not encoded (a pair whose boxes are apart
-may be neighbours or not, whatever the other pairs' gaps), so a SAT scene's neighbour edges are
-the model's, not always reproducible by one ε from the boxes alone.
+satisfies all clauses with its own relations and neighbours — the learnt ones too — so UNSAT
+means no scene has all the terms: the reasons are true. SAT comes with a scene, real boxes; with
+``self_check`` (or ``GSTL_SPATIAL_SELF_CHECK=1``) the scene is written as a one-frame frame
+table, built into a graph by :func:`gstl.space.graph.build_signal` and every term re-read by the
+monitor, an independent check of every SAT answer. Relations are exact (no tolerance δ).
 """
 
 from __future__ import annotations
