@@ -59,46 +59,60 @@ def distance2(box_u: tuple, box_v: tuple):
 def place(n: int, rel: Mapping[tuple[int, int, int], Allen], adj: Iterable[tuple[int, int]],
           pairs: Iterable[tuple[int, int]]) -> Scene | list[Fact]:
     """Boxes for instances 0..n-1 with ``rel[u, v, axis]`` (u < v) and, among ``pairs``,
-    neighbours exactly ``adj``; or the facts of an unsat core when no such boxes exist."""
+    neighbours exactly ``adj``; or the facts of an unsat core when no such boxes exist.
+
+    First linear arithmetic with stronger demands (each gap of a neighbour pair at most 1/2, so
+    its distance is below 1; some gap of any other pair at least 1): boxes found there are
+    boxes, and it is fast; only when it finds none does the exact nonlinear query decide."""
     return z3_section(_place, n, dict(rel), frozenset(adj), sorted(pairs))
 
 
 def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]:
     import z3
 
-    solver = z3.SolverFor("QF_NRA")  # nlsat: complete for real arithmetic
-    lo = [[z3.Real(f"lo_{u}_{k}") for k in range(3)] for u in range(n)]
-    hi = [[z3.Real(f"hi_{u}_{k}") for k in range(3)] for u in range(n)]
-    for u in range(n):
-        for k in range(3):
-            solver.add(lo[u][k] < hi[u][k])
-    track: dict[str, Fact] = {}
+    for exact in (False, True):
+        # nlsat is complete for real arithmetic; the linear pass is only a shortcut
+        solver = z3.SolverFor("QF_NRA" if exact else "QF_LRA")
+        lo = [[z3.Real(f"lo_{u}_{k}") for k in range(3)] for u in range(n)]
+        hi = [[z3.Real(f"hi_{u}_{k}") for k in range(3)] for u in range(n)]
+        for u in range(n):
+            for k in range(3):
+                solver.add(lo[u][k] < hi[u][k])
+        track: dict[str, Fact] = {}
 
-    def tracked(fact: Fact, condition) -> None:
-        name = "_".join(map(str, fact))
-        track[name] = fact
-        solver.assert_and_track(condition, z3.Bool(name))
+        def tracked(fact: Fact, condition, solver=solver, track=track) -> None:
+            name = "_".join(map(str, fact))
+            track[name] = fact
+            solver.assert_and_track(condition, z3.Bool(name))
 
-    for (u, v, k), r in sorted(rel.items()):
-        ends = ((lo[u][k], lo[v][k]), (lo[u][k], hi[v][k]), (hi[u][k], lo[v][k]),
-                (hi[u][k], hi[v][k]))
-        order = [a < b if s < 0 else (a == b if s == 0 else a > b)
-                 for (a, b), s in zip(ends, endpoint_order(r), strict=True)]
-        tracked(("rel", u, v, k), z3.And(order))
-    for u, v in pairs:
-        squares = []
-        for k in range(3):
-            if rel[u, v, k] is Allen.BEFORE:
-                squares.append((lo[v][k] - hi[u][k]) ** 2)
-            elif rel[u, v, k] is Allen.AFTER:
-                squares.append((lo[u][k] - hi[v][k]) ** 2)
-        d2 = z3.Sum(squares) if squares else z3.RealVal(0)
-        tracked(("adj", u, v), d2 < 1 if (u, v) in adj else d2 >= 1)
-    answer = solver.check()
-    if answer == z3.unsat:
-        return sorted(track[str(b)] for b in solver.unsat_core())
-    if answer != z3.sat:
-        raise RuntimeError(f"z3 could not decide a layout ({solver.reason_unknown()})")
+        for (u, v, k), r in sorted(rel.items()):
+            ends = ((lo[u][k], lo[v][k]), (lo[u][k], hi[v][k]), (hi[u][k], lo[v][k]),
+                    (hi[u][k], hi[v][k]))
+            order = [a < b if s < 0 else (a == b if s == 0 else a > b)
+                     for (a, b), s in zip(ends, endpoint_order(r), strict=True)]
+            tracked(("rel", u, v, k), z3.And(order))
+        for u, v in pairs:
+            gaps = []
+            for k in range(3):
+                if rel[u, v, k] is Allen.BEFORE:
+                    gaps.append(lo[v][k] - hi[u][k])
+                elif rel[u, v, k] is Allen.AFTER:
+                    gaps.append(lo[u][k] - hi[v][k])
+            if exact:
+                d2 = z3.Sum([g * g for g in gaps]) if gaps else z3.RealVal(0)
+                condition = d2 < 1 if (u, v) in adj else d2 >= 1
+            elif (u, v) in adj:
+                condition = z3.And([g <= z3.RealVal("1/2") for g in gaps])
+            else:
+                condition = z3.Or([g >= 1 for g in gaps])
+            tracked(("adj", u, v), condition)
+        answer = solver.check()
+        if answer == z3.sat:
+            break
+        if answer == z3.unsat and exact:
+            return sorted(track[str(b)] for b in solver.unsat_core())
+        if answer != z3.unsat:
+            raise RuntimeError(f"z3 could not decide a layout ({solver.reason_unknown()})")
     model = solver.model()
 
     def value(x) -> Fraction:
