@@ -36,6 +36,14 @@ def endpoint_order(rel: Allen) -> tuple[int, int, int, int]:
     raise AssertionError(f"no sample intervals for {rel}")
 
 
+#: Time z3 may take for one placement (milliseconds); past it the placement is undecided.
+TIMEOUT_MS = 5000
+
+
+class Undecided(Exception):
+    """z3 gave no answer in time: neither boxes nor a core."""
+
+
 @dataclass(frozen=True)
 class Scene:
     """Boxes ``(x0, x1, y0, y1, z0, z1)`` in units of ε, one per instance, and the neighbour
@@ -73,6 +81,7 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
     for exact in (False, True):
         # nlsat is complete for real arithmetic; the linear pass is only a shortcut
         solver = z3.SolverFor("QF_NRA" if exact else "QF_LRA")
+        solver.set("timeout", TIMEOUT_MS)
         lo = [[z3.Real(f"lo_{u}_{k}") for k in range(3)] for u in range(n)]
         hi = [[z3.Real(f"hi_{u}_{k}") for k in range(3)] for u in range(n)]
         for u in range(n):
@@ -112,7 +121,7 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
         if answer == z3.unsat and exact:
             return sorted(track[str(b)] for b in solver.unsat_core())
         if answer != z3.unsat:
-            raise RuntimeError(f"z3 could not decide a layout ({solver.reason_unknown()})")
+            raise Undecided(solver.reason_unknown())
     model = solver.model()
 
     def value(x) -> Fraction:

@@ -75,7 +75,7 @@ from gstl.logic.ast import (
 )
 from gstl.ontology import Ontology
 from gstl.planning.closure import closure_for, default_ontology
-from gstl.planning.metric import Scene, place
+from gstl.planning.metric import TIMEOUT_MS, Scene, Undecided, place
 from gstl.planning.schedule import Schedule
 from gstl.planning.witness import falsified
 from gstl.space.allen import ALL, Allen, composition_table
@@ -388,7 +388,13 @@ class SpatialChecker:
             true = {x for x in self.solver.get_model() if x > 0}
             rel = {(u, v, k): r for (u, v, k, r), x in self.rel.items() if x in true}
             adj = [pair for pair, x in self.adj.items() if x in true]
-            placed = place(len(self.objects), rel, adj, self.adj)
+            try:
+                placed = place(len(self.objects), rel, adj, self.adj)
+            except Undecided as error:
+                terms = ", ".join(sorted(n for n, x in self.literal.items() if x in assumptions))
+                raise GstlError(f"spatial check undecided: z3 found neither boxes nor a proof "
+                                f"that none exist within {TIMEOUT_MS} ms ({error}) for the "
+                                f"layout of {terms}", file=self.source) from None
             if isinstance(placed, Scene):
                 return placed
             clause = []
