@@ -69,17 +69,19 @@ def place(n: int, rel: Mapping[tuple[int, int, int], Allen], adj: Iterable[tuple
     """Boxes for instances 0..n-1 with ``rel[u, v, axis]`` (u < v) and, among ``pairs``,
     neighbours exactly ``adj``; or the facts of an unsat core when no such boxes exist.
 
-    First linear arithmetic with stronger demands (each gap of a neighbour pair at most 1/2, so
-    its distance is below 1; some gap of any other pair at least 1): boxes found there are
-    boxes, and it is fast; only when it finds none does the exact nonlinear query decide."""
+    Two fast linear passes first: stronger demands (each gap of a neighbour pair at most 1/2,
+    so its distance is below 1; some gap of any other pair at least 1), whose boxes are boxes;
+    weaker ones (every gap of a neighbour pair below 1; the gaps of any other pair summing to
+    at least 1), whose core is a core. Only when neither answers does the exact nonlinear
+    query decide."""
     return z3_section(_place, n, dict(rel), frozenset(adj), sorted(pairs))
 
 
 def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]:
     import z3
 
-    for exact in (False, True):
-        # nlsat is complete for real arithmetic; the linear pass is only a shortcut
+    for mode in ("inner", "outer", "exact"):
+        exact = mode == "exact"
         solver = z3.SolverFor("QF_NRA" if exact else "QF_LRA")
         solver.set("timeout", TIMEOUT_MS)
         lo = [[z3.Real(f"lo_{u}_{k}") for k in range(3)] for u in range(n)]
@@ -110,17 +112,19 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
             if exact:
                 d2 = z3.Sum([g * g for g in gaps]) if gaps else z3.RealVal(0)
                 condition = d2 < 1 if (u, v) in adj else d2 >= 1
-            elif (u, v) in adj:
-                condition = z3.And([g <= z3.RealVal("1/2") for g in gaps])
-            else:
-                condition = z3.Or([g >= 1 for g in gaps])
+            elif mode == "inner":  # stronger than the ε rule: boxes found are boxes
+                condition = (z3.And([g <= z3.RealVal("1/2") for g in gaps]) if (u, v) in adj
+                             else z3.Or([g >= 1 for g in gaps]))
+            else:  # weaker (each gap ≤ distance ≤ sum of gaps): no boxes, no scene
+                condition = (z3.And([g < 1 for g in gaps]) if (u, v) in adj
+                             else z3.Sum(gaps) >= 1 if gaps else z3.BoolVal(False))
             tracked(("adj", u, v), condition)
         answer = solver.check()
-        if answer == z3.sat:
+        if answer == z3.sat and mode != "outer":
             break
-        if answer == z3.unsat and exact:
+        if answer == z3.unsat and mode != "inner":
             return sorted(track[str(b)] for b in solver.unsat_core())
-        if answer != z3.unsat:
+        if answer == z3.unknown and mode != "inner":
             raise Undecided(solver.reason_unknown())
     model = solver.model()
 
