@@ -383,18 +383,23 @@ class SpatialChecker:
     def _solve(self, assumptions: list[int]) -> Scene | None:
         """A model whose relations and neighbours real boxes have: a model that has none
         (:func:`gstl.planning.metric.place`) gets the facts of z3's core excluded, a clause
-        true of every scene, and the solver goes on."""
-        while self.solver.solve(assumptions=assumptions):
+        true of every scene, and the solver goes on. A model z3 cannot decide in time is set
+        aside for this question only (a guarded clause); if the answer is then "no" and the
+        core needs a guard, the question is undecided: a GstlError, never a guess."""
+        guards: list[int] = []
+        while self.solver.solve(assumptions=assumptions + guards):
             true = {x for x in self.solver.get_model() if x > 0}
             rel = {(u, v, k): r for (u, v, k, r), x in self.rel.items() if x in true}
             adj = [pair for pair, x in self.adj.items() if x in true]
             try:
                 placed = place(len(self.objects), rel, adj, self.adj)
-            except Undecided as error:
-                terms = ", ".join(sorted(n for n, x in self.literal.items() if x in assumptions))
-                raise GstlError(f"spatial check undecided: z3 found neither boxes nor a proof "
-                                f"that none exist within {TIMEOUT_MS} ms ({error}) for the "
-                                f"layout of {terms}", file=self.source) from None
+            except Undecided:
+                guard = self._new()
+                model = [self.rel[(*key, r)] for key, r in rel.items()]
+                model += [x if x in true else -x for x in self.adj.values()]
+                self.solver.add_clause([-guard] + [-x for x in model])
+                guards.append(guard)
+                continue
             if isinstance(placed, Scene):
                 return placed
             clause = []
@@ -406,6 +411,12 @@ class SpatialChecker:
                     clause.append(-x if x in true else x)
             self.solver.add_clause(clause)
             self.metric_clauses += 1
+        core = self.solver.get_core()
+        if guards and (core is None or set(core) & set(guards)):
+            terms = ", ".join(sorted(n for n, x in self.literal.items() if x in assumptions))
+            raise GstlError(f"spatial check undecided: z3 could neither place boxes nor show "
+                            f"that none exist within {TIMEOUT_MS} ms for {len(guards)} "
+                            f"model(s) of the layout of {terms}", file=self.source)
         return None
 
     def check(self, schedule: Schedule, goals: Iterable[str] = ()) -> SpatialOutcome:
