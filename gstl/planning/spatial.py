@@ -40,7 +40,10 @@ distances, and not every such model has boxes (u before v before w on x, level o
 within ε of w but not of v). So every model is placed as real boxes by z3 (nonlinear real
 arithmetic, complete): neighbours exactly the pairs at Euclidean distance below ε. A model with
 no boxes yields z3's core, a set of facts no scene has together; its negation is added as a
-clause and the SAT solver goes on. Scenes scale, so the answer does not depend on ε.
+clause and the SAT solver goes on. Scenes scale, so the answer does not depend on ε. Two
+linear passes answer most placements; the exact one has :data:`~gstl.planning.metric.TIMEOUT_MS`:
+a model it cannot decide is set aside for that question only, and a "no" that needed such a
+set-aside is a :class:`GstlError` (undecided), never a guess.
 
 **Why the answers hold.** Every real scene of the closure (boxes, neighbours by distance < ε)
 satisfies all clauses with its own relations and neighbours — the learnt ones too — so UNSAT
