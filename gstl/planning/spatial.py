@@ -35,13 +35,13 @@ core). A term that cannot be read this way — an unknown atom, a temporal opera
 closure lacks, a text that does not parse — is a :class:`GstlError`, never skipped; a term with
 no GSTL text says nothing about the layout and constrains nothing.
 
-**Distances** (:mod:`gstl.planning.metric`): a SAT model fixes relations and neighbours but not
+**Distances** (:mod:`gstl.planning.layout`): a SAT model fixes relations and neighbours but not
 distances, and not every such model has boxes (u before v before w on x, level on y and z, u
 within ε of w but not of v). So every model is placed as real boxes by z3 (nonlinear real
 arithmetic, complete): neighbours exactly the pairs at Euclidean distance below ε. A model with
 no boxes yields z3's core, a set of facts no scene has together; its negation is added as a
 clause and the SAT solver goes on. Scenes scale, so the answer does not depend on ε. Two
-linear passes answer most placements; the exact one has :data:`~gstl.planning.metric.TIMEOUT_MS`:
+linear passes answer most placements; the exact one has :data:`~gstl.planning.layout.TIMEOUT_MS`:
 a model it cannot decide is set aside for that question only, and a "no" that needed such a
 set-aside is a :class:`GstlError` (undecided), never a guess.
 
@@ -78,7 +78,7 @@ from gstl.logic.ast import (
 )
 from gstl.ontology import Ontology
 from gstl.planning.closure import closure_for, default_ontology
-from gstl.planning.metric import TIMEOUT_MS, Scene, Undecided, place
+from gstl.planning.layout import TIMEOUT_MS, Scene, Undecided, place
 from gstl.planning.schedule import Schedule
 from gstl.planning.witness import falsified
 from gstl.space.allen import ALL, Allen, composition_table
@@ -385,7 +385,7 @@ class SpatialChecker:
 
     def _solve(self, assumptions: list[int]) -> Scene | None:
         """A model whose relations and neighbours real boxes have: a model that has none
-        (:func:`gstl.planning.metric.place`) gets the facts of z3's core excluded, a clause
+        (:func:`gstl.planning.layout.place`) gets the facts of z3's core excluded, a clause
         true of every scene, and the solver goes on. A model z3 cannot decide in time is set
         aside for this question only (a guarded clause); if the answer is then "no" and the
         core needs a guard, the question is undecided: a GstlError, never a guess."""

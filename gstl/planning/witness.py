@@ -1,6 +1,6 @@
 """A scene of the spatial check as a frame, so the project's monitor can read it independently.
 
-:func:`witness_signal` writes the boxes of a :class:`~gstl.planning.metric.Scene` as a one-frame
+:func:`witness_signal` writes the boxes of a :class:`~gstl.planning.layout.Scene` as a one-frame
 frame table and builds its hierarchical graph with :func:`gstl.space.graph.build_signal` (ε = 1,
 the scene's unit; no tolerance), so relations and neighbours come from the boxes, not from the
 SAT model. :func:`falsified` lists the terms the monitor reads as false at the root there.
@@ -15,7 +15,7 @@ import numpy as np
 from gstl.frames import FrameTable
 from gstl.logic.ast import Formula
 from gstl.planning.closure import Closure
-from gstl.planning.metric import Scene
+from gstl.planning.layout import Scene
 from gstl.space.graph import SpatialSignal, build_signal
 
 
