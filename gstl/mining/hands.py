@@ -127,6 +127,23 @@ def drop_short(signal: np.ndarray, min_len: int) -> np.ndarray:
     return out
 
 
+def through_unseen(state: np.ndarray, unseen: np.ndarray) -> np.ndarray:
+    """Along axis 0: a contact held when the hand or the object drops out of view lasts through
+    the unseen frames only if it still holds at the next frame where both are seen (a hand
+    grasping an object occludes it: the detector loses one of them for a few frames, and
+    the grasp has not ended). Unseen frames after the last seen one end it."""
+    n = state.shape[0]
+    if n == 0 or not unseen.any():
+        return state & ~unseen
+    frames = np.arange(n).reshape(-1, 1)
+    # per frame: the index of the next frame where both are seen (n if none)
+    nxt = np.where(unseen, n, frames)
+    nxt = np.minimum.accumulate(nxt[::-1], axis=0)[::-1]
+    padded = np.concatenate([state & ~unseen, np.zeros((1, state.shape[1]), dtype=bool)])
+    ahead = np.take_along_axis(padded, nxt, axis=0)
+    return np.where(unseen, state & ahead, state)
+
+
 def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Squared minimal distance between boxes ``a[6, ...]`` and ``b[6, ...]`` (NaN if absent)."""
     total = np.zeros(a.shape[1:])
@@ -198,8 +215,14 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
     d2 = _distance2(b[:, H], b[:, K])
     with np.errstate(invalid="ignore"):
         on = d2 < near2
-        off = ~on if motion.contact_margin == 0 else ~(d2 <= far2)  # NaN (unseen) releases
-        engaged = hysteresis(on, off, axis=-1).T
+        off = (d2 >= near2) if motion.contact_margin == 0 else (d2 > far2)  # NaN: neither
+        # an object moving with the hand is held even where jitter opens the gap a little
+        hold2 = (motion.contact + 2 * motion.contact_margin) ** 2
+        moving_k = moving[:, K].T
+        if moving_k.any():
+            rel = np.linalg.norm(velocity[:, H] - velocity[:, K], axis=-1).T
+            off &= ~(moving_k & (rel < motion.speed) & (d2 <= hold2))
+        engaged = through_unseen(hysteresis(on, off, axis=-1).T, np.isnan(d2).T)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
     if len(scene) > 1 and len(rows):
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]
