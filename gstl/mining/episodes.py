@@ -9,9 +9,15 @@ the terms are). Its kind:
   started, inside the neighbourhood it came from;
 - ``moved``: it moved and ended elsewhere.
 
-Contact with a still object lying more than half inside a longer episode of the same hand is
-incidental (the hand gripping the spoon brushes the cup beside it) and is no episode, as in
-action mining.
+One hand grasps one thing at a time. A run of a hand with an object lying more than half inside
+a longer run of the same hand is no episode of its own: when the object stayed still, the contact
+was incidental (the hand gripping the spoon brushes the cup beside it), as in action mining; when
+it moved, it rode on what the hand held (the cup on the carried plate, a lid lifted with its jug)
+and the longer episode covers it.
+
+A run shorter than ``min_episode`` (1 s) is no manipulation: real manipulations last 50–620
+frames (1.7–21 s at 30 fps), while a hand passing over an object, or a box whose depth jumps
+towards a hand passing in front of it, touches it for a fraction of a second.
 
 The mined action explaining an episode is found later (the episode's hand run kept as an
 action occurrence), so every manipulation is reported, explained or not.
@@ -28,6 +34,8 @@ from gstl.mining.always import column_runs
 from gstl.mining.hands import HandSignals
 
 KINDS = ("held", "moved and put back", "moved")
+#: Shortest episode (seconds); see the module docstring.
+DEFAULT_MIN_EPISODE = 1.0
 
 
 @dataclass(frozen=True)
@@ -40,13 +48,18 @@ class Episode:
     kind: str
 
 
-def episodes(table: FrameTable, hands: HandSignals, eps: float) -> list[Episode]:
-    """Every run of ``hands.engaged`` (already noise-filtered), ordered by start frame."""
+def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.0,
+             min_episode: float = DEFAULT_MIN_EPISODE) -> list[Episode]:
+    """Every run of ``hands.engaged`` (already noise-filtered) lasting ``min_episode`` seconds
+    or more and not inside a longer run of the same hand, ordered by start frame."""
+    shortest = max(1, int(round(min_episode * fps)))
     b = table.boxes
     centre = (b[..., 0::2] + b[..., 1::2]) / 2
     out: list[Episode] = []
     for (h, k), (starts, ends) in zip(hands.pairs, column_runs(hands.engaged), strict=True):
         for s, e in zip(starts, ends, strict=True):
+            if e - s + 1 < shortest:
+                continue
             moved = bool(hands.moving[s:e + 1, k].any())
             if not moved:
                 kind = "held"
@@ -60,8 +73,7 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float) -> list[Episode]
 
 
 def _incidental(episode: Episode, all_episodes: list[Episode]) -> bool:
-    if episode.kind != "held":
-        return False
+    """Whether more than half of the episode lies inside longer episodes of the same hand."""
     length = episode.last - episode.first + 1
     covered = np.zeros(length, dtype=bool)
     for other in all_episodes:

@@ -317,7 +317,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
                 signals.at(h0, STATE_KINDS), signals.at(h1, STATE_KINDS), fps, agent,
                 type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
-    found_episodes = episodes(table, hands, settings.eps)
+    found_episodes = episodes(table, hands, settings.eps, fps)
     seen_agents = sorted({hands.objects[h] for h, _ in hands.pairs})
     return DemoMining(name, table.source, fps, signals, runs, prims, occurrences,
                       [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents)
