@@ -20,6 +20,7 @@ from gstl.cli import main
 from gstl.frames import FrameTable, write_frame_table
 from gstl.logic.ast import child2, near
 from gstl.mining.consistency import Bounds, inconsistent_pairs
+from gstl.mining.episodes import episodes
 from gstl.mining.generalise import (
     SHARED,
     MinedAction,
@@ -28,7 +29,7 @@ from gstl.mining.generalise import (
     parametric_formula,
     replay,
 )
-from gstl.mining.hands import Motion, hand_signals, hysteresis
+from gstl.mining.hands import Motion, hand_signals, hysteresis, through_unseen
 from gstl.mining.paper import TERMS
 from gstl.mining.terms import describe, make_term
 from gstl.ontology import parse_ontology
@@ -226,8 +227,10 @@ def test_an_object_carried_through_another_is_moved_with_it():
     from gstl.mining.report import episode_action
 
     demo = result.demos[0]
-    got = {(e.object, e.kind, episode_action(result, demo, e)) for e in demo.episodes}
-    assert got == {("cup_1", "moved", "move_plate_1"), ("plate_1", "moved", "move_plate_1")}
+    got = {(e.object, e.kind, episode_action(result, demo, e), e.carried)
+           for e in demo.episodes}
+    # one manipulation: the hand holds the cup, the plate rides along inside that episode
+    assert got == {("cup_1", "moved", "move_plate_1", ("plate_1",))}
     # without carrying, the hand never handles the plate: the move is not explained
     rigid = hand_signals(table, {"hand"}, Motion(speed=1e9, fps=FPS))
     q = rigid.pairs.index((table.objects.index("right_hand_1"), table.objects.index("plate_1")))
@@ -398,3 +401,97 @@ def test_two_hands_at_once_plan_in_one_parallel_step():
     assert plan.status == "feasible"
     assert {s["agent"] for s in plan.plan} == {"right_hand_1", "left_hand_1"}
     assert len({s["start"] for s in plan.plan}) == 1  # at the same time
+
+
+# --------------------------------------------------------------------------- detector dropouts
+
+
+def reference_through_unseen(state, unseen):
+    """A loop: an unseen frame keeps the contact iff the next seen frame has it."""
+    out = []
+    for t, (s, u) in enumerate(zip(state, unseen, strict=True)):
+        if not u:
+            out.append(s)
+            continue
+        nxt = next((k for k in range(t, len(state)) if not unseen[k]), None)
+        out.append(bool(s and nxt is not None and state[nxt]))
+    return out
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.tuples(st.booleans(), st.booleans()), min_size=1, max_size=40))
+def test_through_unseen_matches_a_loop(frames):
+    state = np.array([a for a, _ in frames])
+    unseen = np.array([b for _, b in frames])
+    got = through_unseen(state[:, None], unseen[:, None])[:, 0]
+    assert got.tolist() == reference_through_unseen(state.tolist(), unseen.tolist())
+
+
+def moved_cup(lost: tuple[int, int] | None = None, who: str = "right_hand_1") -> FrameTable:
+    take = Take({"cup_1": ("cup", CUP), "plate_1": ("plate", PLATE),
+                 "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "cup_1", 100, CUP, (0.60, 0.68, 0.40, 0.48, 0.02, 0.12))
+    table = take.table(11)
+    if lost is not None:  # the detector loses one box while the hand grips the cup
+        boxes = table.boxes.copy()
+        boxes[lost[0]:lost[1], table.objects.index(who)] = np.nan
+        table = FrameTable(1, table.objects, table.types, boxes)
+    return table
+
+
+@pytest.mark.parametrize("who", ["right_hand_1", "cup_1"])
+def test_a_grasp_survives_the_detector_losing_a_box(who):
+    """Frames 165-179 (0.5 s, mid-carry) without the hand's or the cup's box: one episode."""
+    table = moved_cup((165, 180), who)
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    q = hands.pairs.index((table.objects.index("right_hand_1"), table.objects.index("cup_1")))
+    assert hands.engaged[120:240, q].all()
+    found = [(e.object, e.kind) for e in episodes(table, hands, 0.05, FPS)]
+    assert found == [("cup_1", "moved")]
+
+
+def test_a_box_lost_after_the_release_ends_the_contact():
+    """The hand leaves at frame 240; losing the cup from 235 on does not extend the grasp."""
+    table = moved_cup((235, N), "cup_1")
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    q = hands.pairs.index((table.objects.index("right_hand_1"), table.objects.index("cup_1")))
+    assert not hands.engaged[235:, q].any()
+
+
+def test_an_object_moving_with_the_hand_stays_held_through_a_wider_gap():
+    """Mid-carry the boxes' gap opens to 3.5 cm (beyond the 3 cm release) for 8 frames while
+    cup and hand move together: still one grasp. The same gap at rest releases."""
+    take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "cup_1", 100, CUP, (0.70, 0.78, 0.40, 0.48, 0.0, 0.10))
+    # a 3.5 cm gap mid-carry (frames 170-177) and at rest in the grasp (frames 125-132)
+    for a, b in ((170, 178), (125, 133)):
+        hand = take.boxes["right_hand_1"][a:b]
+        cup_top = take.boxes["cup_1"][a:b, 5]
+        lift = cup_top + 0.035 - hand[:, 4]
+        hand[:, 4] += lift
+        hand[:, 5] += lift
+    table = take.table(3)
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    q = hands.pairs.index((table.objects.index("right_hand_1"), table.objects.index("cup_1")))
+    assert hands.moving[170:178, table.objects.index("cup_1")].all()
+    assert hands.engaged[170:178, q].all()
+    assert not hands.engaged[126:132, q].any()
+
+
+# --------------------------------------------------------------------------- episode rules
+
+
+def test_a_touch_shorter_than_a_second_is_no_episode():
+    """The hand brushes the plate for 20 frames on its way; only the cup's move is one."""
+    take = Take({"cup_1": ("cup", CUP), "plate_1": ("plate", PLATE),
+                 "right_hand_1": ("hand", FAR)})
+    take.hold("right_hand_1", 30, 49, grip(PLATE))
+    carry(take, "right_hand_1", "cup_1", 100, CUP, (0.40, 0.48, 0.20, 0.28, 0.0, 0.10))
+    table = take.table(5)
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    q = hands.pairs.index((table.objects.index("right_hand_1"), table.objects.index("plate_1")))
+    assert hands.engaged[32:48, q].all()  # a real contact...
+    found = [(e.object, e.kind) for e in episodes(table, hands, 0.05, FPS)]
+    assert found == [("cup_1", "moved")]  # ...but no manipulation
+    longer = [(e.object, e.kind) for e in episodes(table, hands, 0.05, FPS, min_episode=0.5)]
+    assert longer == [("plate_1", "held"), ("cup_1", "moved")]

@@ -25,7 +25,7 @@ action occurrence), so every manipulation is reported, explained or not.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -46,6 +46,8 @@ class Episode:
     first: int
     last: int
     kind: str
+    #: objects that moved with the episode's object inside it (riders, not episodes of their own)
+    carried: tuple[str, ...] = ()
 
 
 def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.0,
@@ -69,7 +71,15 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
             out.append(Episode(table.objects[h], table.objects[k], table.types[k],
                                int(s) + table.first_frame, int(e) + table.first_frame, kind))
     out.sort(key=lambda x: (x.first, x.agent, x.object))
-    return [e for e in out if not _incidental(e, out)]
+    kept = [e for e in out if not _incidental(e, out)]
+    return [replace(e, carried=tuple(sorted(
+        o.object for o in out if o not in kept and o.agent == e.agent and o.kind != "held"
+        and _inside(o, e)))) for e in kept]
+
+
+def _inside(inner: Episode, outer: Episode) -> bool:
+    shared = min(inner.last, outer.last) - max(inner.first, outer.first) + 1
+    return 2 * shared > inner.last - inner.first + 1
 
 
 def _incidental(episode: Episode, all_episodes: list[Episode]) -> bool:

@@ -106,7 +106,7 @@ def to_json(result: MiningResult) -> dict:
             "actions": [{"key": list(o.key), "agent": o.agent, "action": result.action_of(o),
                          **o.frames} for o in demo.occurrences],
             "episodes": [{"agent": e.agent, "object": e.object, "first": e.first,
-                          "last": e.last, "kind": e.kind,
+                          "last": e.last, "kind": e.kind, "carried": list(e.carried),
                           "action": episode_action(result, demo, e)}
                          for e in demo.episodes],
             "replay": {"ok": all(st.ok for st in steps),
