@@ -215,14 +215,21 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
     d2 = _distance2(b[:, H], b[:, K])
     with np.errstate(invalid="ignore"):
         on = d2 < near2
-        off = (d2 >= near2) if motion.contact_margin == 0 else (d2 > far2)  # NaN: neither
+        # a zero margin reads contact frame by frame (no memory: no release margin, no hold
+        # through unseen frames, no hold while moving together)
+        plain = motion.contact_margin == 0
+        off = ~on if plain else d2 > far2  # NaN: neither, with a margin
         # an object moving with the hand is held even where jitter opens the gap a little
         hold2 = (motion.contact + 2 * motion.contact_margin) ** 2
-        moving_k = moving[:, K].T
-        if moving_k.any():
-            rel = np.linalg.norm(velocity[:, H] - velocity[:, K], axis=-1).T
-            off &= ~(moving_k & (rel < motion.speed) & (d2 <= hold2))
-        engaged = through_unseen(hysteresis(on, off, axis=-1).T, np.isnan(d2).T)
+        cols = np.flatnonzero(moving[:, K].any(axis=1))  # frames where some object moves
+        if len(cols) and not plain:
+            v = velocity[cols]
+            rel = np.linalg.norm(v[:, H] - v[:, K], axis=-1).T
+            off[:, cols] &= ~(moving[cols][:, K].T & (rel < motion.speed)
+                              & (d2[:, cols] <= hold2))
+        engaged = hysteresis(on, off, axis=-1).T
+        if not plain:
+            engaged = through_unseen(engaged, np.isnan(d2).T)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
     if len(scene) > 1 and len(rows):
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]
