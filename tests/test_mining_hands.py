@@ -495,3 +495,36 @@ def test_a_touch_shorter_than_a_second_is_no_episode():
     assert found == [("cup_1", "moved")]  # ...but no manipulation
     longer = [(e.object, e.kind) for e in episodes(table, hands, 0.05, FPS, min_episode=0.5)]
     assert longer == [("plate_1", "held"), ("cup_1", "moved")]
+
+
+
+@pytest.fixture(scope="module")
+def spoon_signals():
+    from gstl.mining.always import denoise
+    from gstl.mining.terms import spatial_terms
+
+    take = Take({"plate_1": ("plate", PLATE), "spoon_1": ("spoon", SPOON),
+                 "cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "spoon_1", 60, SPOON, SPOON_RIGHT_OF_PLATE)
+    return denoise(spatial_terms(take.table(8), ONTOLOGY))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(-40, N + 40), st.integers(0, 60))
+def test_settled_state_is_the_majority_beside_a_frame(spoon_signals, lo, width):
+    """The state read beside a hand run: the state terms holding in more than half of the
+    frames lo..lo+width inside the table (the nearest frame when none is inside)."""
+    from gstl.mining.generalise import STATE_KINDS, settled
+
+    s = spoon_signals
+    hi = lo + width
+    frames = [f for f in range(lo, hi + 1) if s.first_frame <= f <= s.last_frame]
+    if not frames:
+        nearest = min(max(lo, s.first_frame), s.last_frame)
+        assert settled(s, lo, hi) == s.at(nearest, STATE_KINDS)
+        return
+    counts: dict[str, int] = {}
+    for f in frames:
+        for name in s.at(f, STATE_KINDS):
+            counts[name] = counts.get(name, 0) + 1
+    assert settled(s, lo, hi) == {n for n, c in counts.items() if 2 * c > len(frames)}

@@ -186,6 +186,27 @@ class DemoMining:
         return self.signals.at(frame, STATE_KINDS)
 
 
+#: Seconds over which the scene state just before and just after a hand run is read.
+SETTLE = 1.0
+
+
+def settled(signals: TermSignals, lo: int, hi: int) -> frozenset[str]:
+    """The state terms holding in most frames ``lo..hi`` (clipped to the table; the nearest
+    frame when nothing is left). At a grasp or a release the hand is at the object: its pixels
+    enter the object's depth for about ten frames (the box jumps towards the camera) and
+    relations near their thresholds flicker frame to frame. The state the move started from,
+    and the one it left, is what the scene shows over a second beside the hand run, not one
+    frame of it."""
+    first, last = signals.first_frame, signals.first_frame + signals.n_frames - 1
+    a, b = max(lo, first), min(hi, last)
+    if a > b:
+        return signals.at(min(max(lo, first), last), STATE_KINDS)
+    rows = signals.signals[a - first:b - first + 1]
+    held = 2 * rows.sum(axis=0) > len(rows)
+    return frozenset(t.name for j, t in enumerate(signals.terms)
+                     if held[j] and t.kind in STATE_KINDS)
+
+
 def object_sizes(tables: Iterable[FrameTable]) -> dict[str, float]:
     """Median box volume per type over all frames of all tables (figure/ground order)."""
     volumes: dict[str, list[np.ndarray]] = {}
@@ -297,6 +318,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     moved_of = {(a, r): m for a, r, m in per_agent}
     prims: list[Primitive] = []
     occurrences = []
+    w = max(1, int(round(SETTLE * fps)))
     agent_names = sorted({a for a, _, _ in per_agent})
     type_of = dict(zip(table.objects, table.types, strict=True))
     for agent in agent_names:
@@ -314,7 +336,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
             run = run_of[hand]
             occurrences.append(Occurrence(
                 name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
-                signals.at(h0, STATE_KINDS), signals.at(h1, STATE_KINDS), fps, agent,
+                settled(signals, h0 - w, h0 - 1), settled(signals, h1 + 1, h1 + w), fps, agent,
                 type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
     found_episodes = episodes(table, hands, settings.eps, fps)
