@@ -7,10 +7,12 @@ a bug in gstl and keeps its traceback.
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import IO
 
 
 class GstlError(Exception):
@@ -57,24 +59,125 @@ class NoPlan(Exception):
         self.reasons = list(reasons or [])
 
 
-@contextmanager
-def atomic_output(path: str | os.PathLike[str], mode: str = "w") -> Iterator:
-    """Write to a temporary file beside ``path`` and rename it into place only on success,
-    so a failed run never leaves a half-written output."""
-    target = Path(path)
-    if target.parent and not target.parent.exists():
-        target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".part")
-    os.close(fd)
+def _problem(path: Path, inputs: Iterable[str | os.PathLike[str]]) -> str | None:
+    """Why ``path`` cannot be an output file, or None when it can (so far as can be seen)."""
+    if path.is_dir():
+        return "is a folder; expected a file name"
+    target = Path(os.path.realpath(path))
+    for source in inputs:
+        source = Path(source)
+        if source.exists() and target.exists() and os.path.samefile(source, target):
+            return f"is also an input ({source}); name another output"
+    ancestor = target.parent
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir():
+        return f"cannot be created: {ancestor} is a file, not a folder"
+    return None
+
+
+def check_output(path: str | os.PathLike[str],
+                 inputs: Iterable[str | os.PathLike[str]] = ()) -> Path:
+    """Refuse, before any work, an output that is a folder, an input, or under a file."""
+    problem = _problem(Path(path), inputs)
+    if problem:
+        raise GstlError(problem, file=path)
+    return Path(path)
+
+
+def check_output_dir(path: str | os.PathLike[str]) -> Path:
+    """Make the output folder ``path`` now, so a command that writes into it fails before its
+    work rather than after."""
+    folder = Path(path)
+    if folder.exists() and not folder.is_dir():
+        raise GstlError("is a file; expected a folder for the outputs", file=folder)
     try:
-        with open(tmp, mode) as handle:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe, name = tempfile.mkstemp(dir=folder, prefix=".gstl-probe.")
+        os.close(probe)
+        os.unlink(name)
+    except OSError as error:
+        raise GstlError(f"cannot write here: {error.strerror}", file=folder) from None
+    return folder
+
+
+class Outputs:
+    """The output files of one command, written all or none.
+
+    Each file is first written under a unique temporary name beside its target; :meth:`commit`
+    renames them all into place, and a failure anywhere removes every temporary file. A symlink
+    is followed (its target is written); a device or FIFO is written into, never replaced."""
+
+    def __init__(self, inputs: Iterable[str | os.PathLike[str]] = ()) -> None:
+        self.inputs = [Path(p) for p in inputs]
+        self._staged: list[tuple[Path, Path, bool]] = []  # (temporary, target, special)
+
+    def _stage(self, path: str | os.PathLike[str]) -> Path:
+        check_output(path, self.inputs)
+        target = Path(os.path.realpath(path))
+        special = target.exists() and not target.is_file()
+        folder = Path(tempfile.gettempdir()) if special else target.parent
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.stem}.",
+                                       suffix=f".part{target.suffix}")
+        except OSError as error:
+            raise GstlError(f"cannot write here: {error.strerror}", file=path) from None
+        os.close(fd)
+        self._staged.append((Path(tmp), target, special))
+        return Path(tmp)
+
+    @contextmanager
+    def open(self, path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO]:
+        """A handle on the staged file for ``path``."""
+        with open(self._stage(path), mode) as handle:
             yield handle
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; outputs get the usual mode
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+
+    def path(self, path: str | os.PathLike[str]) -> Path:
+        """A staged file name for writers that want one (OpenCV, matplotlib); it keeps the
+        target's suffix, which those writers read the format from."""
+        return self._stage(path)
+
+    def commit(self) -> None:
+        mask = _umask()
+        for tmp, target, special in self._staged:
+            try:
+                if special:
+                    with open(tmp, "rb") as source, open(target, "wb") as sink:
+                        shutil.copyfileobj(source, sink)
+                    tmp.unlink()
+                else:
+                    os.chmod(tmp, 0o666 & ~mask)  # mkstemp makes 0600
+                    os.replace(tmp, target)
+            except OSError as error:
+                raise GstlError(f"cannot write: {error.strerror}", file=target) from None
+        self._staged.clear()
+
+    def discard(self) -> None:
+        for tmp, _, _ in self._staged:
+            if tmp.exists():
+                tmp.unlink()
+        self._staged.clear()
+
+
+@contextmanager
+def output_set(inputs: Iterable[str | os.PathLike[str]] = ()) -> Iterator[Outputs]:
+    """Several outputs committed together when the block ends without an error."""
+    outputs = Outputs(inputs)
+    try:
+        yield outputs
+        outputs.commit()
+    finally:
+        outputs.discard()
+
+
+@contextmanager
+def atomic_output(path: str | os.PathLike[str], mode: str = "w",
+                  inputs: Iterable[str | os.PathLike[str]] = ()) -> Iterator[IO]:
+    """Write to a temporary file beside ``path`` and move it into place only on success,
+    so a failed run never leaves a half-written output."""
+    with output_set(inputs) as outputs, outputs.open(path, mode) as handle:
+        yield handle
 
 
 def _umask() -> int:
@@ -84,15 +187,8 @@ def _umask() -> int:
 
 
 @contextmanager
-def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
+def atomic_path(path: str | os.PathLike[str],
+                inputs: Iterable[str | os.PathLike[str]] = ()) -> Iterator[Path]:
     """Like :func:`atomic_output` for writers that want a file name (OpenCV, matplotlib)."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = target.with_name(f".{target.stem}.part{target.suffix}")
-    try:
-        yield tmp
-        os.replace(tmp, target)
-    except BaseException:
-        if tmp.exists():
-            tmp.unlink()
-        raise
+    with output_set(inputs) as outputs:
+        yield outputs.path(path)
