@@ -23,7 +23,7 @@ def demo(tmp_path_factory):
 
     buffer = io.StringIO()
     with contextlib.redirect_stdout(buffer):
-        code = main(["-q", "demo", "--out", str(out), "--json"])
+        code = main(["-q", "demo", "-o", str(out), "--json"])
     capture.write_text(buffer.getvalue())
     return code, json.loads(buffer.getvalue()), out
 
@@ -107,7 +107,7 @@ def test_no_plan_moves_the_fork_before_the_spoon(demo):
 
 
 def test_demo_reports_an_impossible_deadline(tmp_path, capsys):
-    assert main(["demo", "--out", str(tmp_path), "--deadline", "-1"]) == 2
+    assert main(["demo", "-o", str(tmp_path), "--deadline", "-1"]) == 2
     assert "must be positive" in capsys.readouterr().err
 
 

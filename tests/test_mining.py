@@ -209,7 +209,7 @@ def test_read_fps(tmp_path):
 def test_cli_mine_writes_all_outputs(tmp_path, capsys):
     out, text, png = tmp_path / "domain.lp", tmp_path / "f.gstl", tmp_path / "t.png"
     code = main(["mine", str(A), str(B), "--ontology", str(ROOT / "data" / "ontology.txt"),
-                 "-o", str(out), "--gstl", str(text), "--plot", str(png)])
+                 "-o", str(out), "--gstl", str(text), "--plot-timeline", str(png)])
     assert code == 0
     facts = out.read_text()
     assert "legend: move_plate_1 = paper a4" in facts

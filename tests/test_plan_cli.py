@@ -67,7 +67,7 @@ def test_plan_json_five_seconds(root, capsys, checker, fork_path):
 def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path, checker):
     gantt = tmp_path / "plan.png"
     code = main(_args(root, "--durations", str(root / "asp/table_setting/slow_plate.lp"),
-                      "--all", "--json", "--gantt", str(gantt)))
+                      "--all", "--json", "--plot-gantt", str(gantt)))
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert [p["action"] for p in out["plan"]] == ["a3", "a2", "a1"] and out["makespan"] == 38
@@ -87,7 +87,7 @@ def test_text_timeline_and_infeasible_exit(root, capsys, tmp_path, fork_path):
     text = capsys.readouterr().out
     assert "makespan 38" in text and "s1star" in text and "note:" not in text
     gantt = tmp_path / "none.png"
-    assert main(_args(root, "--deadline", "30", "--gantt", str(gantt))) == 1
+    assert main(_args(root, "--deadline", "30", "--plot-gantt", str(gantt))) == 1
     captured = capsys.readouterr()
     assert not gantt.exists()
     assert main(_args(root, "--deadline", "30", "--json")) == 1
@@ -192,7 +192,7 @@ def test_deadline_reading_option(root, capsys, fork_path):
     (["--time-step", "0"], "--time-step must be positive"),
     (["--time-step", "fast"], "--time-step must be a number"),
     (["--max-horizon", "-1"], "--max-horizon"),
-    (["--gantt", "plan.txt"], ".png"),
+    (["--plot-gantt", "plan.txt"], ".png"),
 ])
 def test_bad_input_exit_2(root, capsys, extra, message):
     assert main(_args(root, *extra)) == 2

@@ -21,7 +21,7 @@ def test_all_candidates(table_setting, capsys):
 def test_json_and_graph(table_setting, tmp_path, capsys):
     png = tmp_path / "graph.png"
     assert propose(table_setting / "two_hands.lp", table_setting / "problem.lp", "--all",
-                   "--json", "--graph", png) == 0
+                   "--json", "--plot-graph", png) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["horizon"] == 2 and len(data["candidates"]) == 8
     assert png.read_bytes()[:4] == b"\x89PNG"
@@ -31,7 +31,7 @@ def test_json_and_graph(table_setting, tmp_path, capsys):
 def test_no_plan_exits_1_with_reasons(table_setting, tmp_path, capsys):
     png = tmp_path / "none.png"
     code = propose(table_setting / "domain.lp", table_setting / "problem.lp",
-                   "--max-horizon", "2", "--graph", png)
+                   "--max-horizon", "2", "--plot-graph", png)
     assert code == 1
     err = capsys.readouterr().err
     assert "no plan" in err and "s1star" in err
@@ -113,7 +113,7 @@ def test_bad_max_horizon_and_graph_suffix(table_setting, tmp_path, capsys):
     assert propose(table_setting / "domain.lp", table_setting / "problem.lp",
                    "--max-horizon", "-1") == 2
     assert propose(table_setting / "domain.lp", table_setting / "problem.lp",
-                   "--graph", tmp_path / "g.nosuchformat") == 2
+                   "--plot-graph", tmp_path / "g.nosuchformat") == 2
     assert "cannot write" in capsys.readouterr().err
     assert not list(tmp_path.iterdir())
 

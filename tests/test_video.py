@@ -157,7 +157,7 @@ def test_preprocess_writes_frame_table_and_overlay(clip, tmp_path, capsys):
     out, overlay, boxes = tmp_path / "f.csv", tmp_path / "o.mp4", tmp_path / "b.csv"
     code, err = _run(capsys, "-q", "preprocess", str(clip / "demo1.mp4"), "--depth",
                      str(clip / "demo1_depth.npz"), "--profile", str(PROFILE), "-o", str(out),
-                     "--overlay", str(overlay), "--save-boxes", str(boxes))
+                     "--plot-overlay", str(overlay), "--save-boxes", str(boxes))
     assert code == 0, err
     table = read_frame_table(out)
     assert table.n_frames == 12 and set(table.types) == {"cup", "plate", "fork", "spoon", "hand"}

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 from pathlib import Path
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, check_output_dir
 
 log = logging.getLogger("gstl")
 
@@ -37,8 +38,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="how many takes (default 8)")
     parser.add_argument("--seed", type=int, default=1, metavar="S",
                         help="seed of the first take (default 1)")
-    parser.add_argument("-o", "--out-dir", type=Path, required=True, metavar="DIR",
+    parser.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
                         help="output folder (created if missing)")
+    parser.add_argument("--out-dir", dest="output", type=Path, help=argparse.SUPPRESS)
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: each take's files and counts")
     parser.set_defaults(func=run)
 
 
@@ -49,11 +53,16 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--takes must be at least 1, found {args.takes}")
     if args.seed < 0:
         raise GstlError(f"--seed must not be negative, found {args.seed}")
-    if args.out_dir.exists() and not args.out_dir.is_dir():
-        raise GstlError("the output exists and is not a folder", file=args.out_dir)
+    check_output_dir(args.output)
+    report = []
     for seed in take_seeds(args.takes, args.seed):
         take = generate_take(seed)
-        csv_path, _ = write_take(take, args.out_dir)
+        csv_path, truth_path = write_take(take, args.output)
+        report.append({"table": str(csv_path), "truth": str(truth_path), "seed": seed,
+                       "frames": take.measured.n_frames,
+                       "manipulations": len(take.manipulations)})
         log.info("%s: %d frames, %d objects, %d manipulations", csv_path,
                  take.measured.n_frames, len(take.objects) - 2, len(take.manipulations))
+    if args.json:
+        print(json.dumps({"folder": str(args.output), "takes": report}, indent=2))
     return 0

@@ -6,9 +6,8 @@ import argparse
 import json
 import logging
 import sys
-from pathlib import Path
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, check_output_dir
 
 DESCRIPTION = """\
 Preprocess the six bundled RGB-D demonstrations of a person setting a dinner table, mine the
@@ -16,10 +15,10 @@ domain theory (spatial terms, Always formulas, action primitives), take the init
 recording of the unset table, learn the goal from the demonstrations (the terms that hold at the
 end of all of them), plan with psi = <>_[0,40] (goal) and 5 s per move, verify, and print the
 timed plan. Writes the mined theory (.lp and .gstl), the problem, the plan JSON, the Gantt chart,
-the mined-intervals timeline, the frame tables and one overlay video to --out.
+the mined-intervals timeline, the frame tables and one overlay video to -o/--output.
 
 Example:
-  gstl demo --out gstl-demo
+  gstl demo -o gstl-demo
   gstl demo --json --deadline 30 --move-seconds 4
 """
 
@@ -28,8 +27,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "demo", help="run the whole pipeline on the bundled table-setting data",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", metavar="DIR", default="gstl-demo",
+    parser.add_argument("-o", "--output", metavar="DIR", default="gstl-demo",
                         help="folder for the outputs (default: gstl-demo)")
+    parser.add_argument("--out", dest="output", help=argparse.SUPPRESS)
     parser.add_argument("--deadline", type=float, default=40.0, help="seconds (default 40)")
     parser.add_argument("--move-seconds", type=float, default=5.0,
                         help="duration of every move in seconds (default 5)")
@@ -46,9 +46,7 @@ def run(args: argparse.Namespace) -> int:
     if args.deadline <= 0 or args.move_seconds <= 0:
         raise GstlError("--deadline and --move-seconds must be positive")
     log = logging.getLogger("gstl")
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise GstlError("--out must be a folder", file=out)
+    out = check_output_dir(args.output)  # before the seconds of work, not after
     overlay = temporary_overlay()
     try:
         demo = run_demo(deadline=args.deadline, move_seconds=args.move_seconds, jobs=args.jobs,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 from pathlib import Path
 
@@ -30,6 +31,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("-o", "--output", required=True, metavar="DIR",
                         help="directory for domain.pddl and problem.pddl")
     parser.add_argument("--name", help="PDDL domain name (default: the domain file's folder)")
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: the files written and their counts")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder; "
                              "never #script")
@@ -42,4 +45,8 @@ def run(args: argparse.Namespace) -> int:
     domain_path, task_path = export_pddl(theory, problem, args.output, name=name)
     log.info("wrote %s and %s (%d predicates, %d actions)", domain_path, task_path,
              len(theory.terms), len(theory.actions))
+    if args.json:
+        print(json.dumps({"domain": str(domain_path), "problem": str(task_path),
+                          "predicates": len(theory.terms), "actions": len(theory.actions)},
+                         indent=2))
     return 0

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 
 from gstl.errors import atomic_output
@@ -26,6 +27,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("problem", metavar="PROBLEM.lp", nargs="?",
                         help="problem facts (init, goal, deadline)")
     parser.add_argument("-o", "--output", metavar="FILE", help="write the facts to FILE")
+    parser.add_argument("--json", action="store_true",
+                        help="print the ground facts as a JSON list")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder (read "
                              "by the same reader, same rules); nothing more: never #script or "
@@ -47,9 +50,13 @@ def ground_text(domain: str, problem: str | None = None, *, trust: bool = False)
 
 def run(args: argparse.Namespace) -> int:
     text = ground_text(args.domain, args.problem, trust=args.trust)
+    inputs = [p for p in (args.domain, args.problem) if p]
     if args.output:
-        with atomic_output(args.output) as handle:
+        with atomic_output(args.output, inputs=inputs) as handle:
             handle.write(text)
-    else:
+    if args.json:
+        facts = [line for line in text.splitlines() if line and not line.startswith("%")]
+        print(json.dumps({"facts": facts, "output": args.output}, indent=2, ensure_ascii=False))
+    elif not args.output:
         sys.stdout.write(text)
     return 0

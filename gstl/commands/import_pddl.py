@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 
+from gstl.errors import check_output
 from gstl.pddl.importer import header, import_pddl, write_facts
 
 log = logging.getLogger("gstl")
@@ -32,14 +34,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="fact file to write (domain theory and problem together)")
     parser.add_argument("--problem-out", metavar="FILE",
                         help="write the problem facts (init, goal) here instead of into -o")
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: the files written and their counts")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    for path in (args.output, args.problem_out):
+        if path:
+            check_output(path, (args.domain, args.task))
     grounded = import_pddl(args.domain, args.task)
     write_facts(grounded, args.output, args.problem_out,
                 note=header(args.domain, args.task, grounded), source=(args.domain, args.task))
     log.info("%s: %d terms, %d actions, %d initial, %d goal terms (%s)", args.output,
              len(grounded.theory.terms), len(grounded.theory.actions), len(grounded.problem.init),
              len(grounded.problem.goal), grounded.grounder)
+    if args.json:
+        print(json.dumps({"domain": args.output, "problem": args.problem_out,
+                          "terms": len(grounded.theory.terms),
+                          "actions": len(grounded.theory.actions),
+                          "init": len(grounded.problem.init), "goal": len(grounded.problem.goal),
+                          "grounder": grounded.grounder}, indent=2))
     return 0

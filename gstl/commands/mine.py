@@ -7,7 +7,7 @@ import logging
 import sys
 from pathlib import Path
 
-from gstl.errors import GstlError, atomic_output
+from gstl.errors import GstlError, check_output, output_set
 from gstl.frames import read_frame_table
 from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.generalise import DEFAULT_FPS, Settings, demo_names, mine, read_fps, replay
@@ -63,8 +63,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="also write the formulas in the GSTL text syntax")
     parser.add_argument("--json", action="store_true",
                         help="print a JSON report (terms, actions, Always runs, replay)")
-    parser.add_argument("--plot", type=Path, metavar="PNG",
+    parser.add_argument("--plot-timeline", type=Path, metavar="FILE.png",
                         help="draw the mined Always intervals per demonstration")
+    parser.add_argument("--plot", dest="plot_timeline", type=Path, help=argparse.SUPPRESS)
     parser.add_argument("--min-support", type=int, default=1, metavar="N",
                         help="keep actions seen in at least N demonstrations (default 1)")
     add_term_options(parser)
@@ -131,6 +132,10 @@ def run(args: argparse.Namespace) -> int:
     ontology = read_ontology(args.ontology or data_dir() / "ontology.txt")
     if args.fps is not None and not args.fps > 0:
         raise GstlError(f"--fps must be positive, found {args.fps}")
+    inputs = [*args.frames, *([args.ontology] if args.ontology else [])]
+    for path in (args.output, args.gstl, args.plot_timeline):
+        if path is not None:
+            check_output(path, inputs)
     tables = [read_frame_table(path) for path in args.frames]
     fps = []
     for path in args.frames:
@@ -147,16 +152,17 @@ def run(args: argparse.Namespace) -> int:
     facts = theory_to_facts(result.theory, header(result))
     texts = {args.gstl: gstl_text(result)} if args.gstl else {}
     report = json_text(result) if args.json else None
-    if args.output:
-        with atomic_output(args.output) as handle:
-            handle.write(facts)
-    for path, text in texts.items():
-        with atomic_output(path) as handle:
-            handle.write(text)
-    if args.plot:
-        from gstl.mining.timeline import plot_timeline
+    with output_set(inputs) as outputs:  # the theory, its text and the picture: all or none
+        if args.output:
+            with outputs.open(args.output) as handle:
+                handle.write(facts)
+        for path, text in texts.items():
+            with outputs.open(path) as handle:
+                handle.write(text)
+        if args.plot_timeline:
+            from gstl.mining.timeline import plot_timeline
 
-        plot_timeline(result, args.plot)
+            plot_timeline(result, outputs.path(args.plot_timeline))
     if report is not None:
         sys.stdout.write(report)
     elif not args.output:

@@ -8,7 +8,7 @@ import sys
 from fractions import Fraction
 from pathlib import Path
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, check_output
 
 DESCRIPTION = """\
 Plan for PROBLEM.lp with the actions of DOMAIN.lp: the proposer (clingo) offers candidate
@@ -68,7 +68,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="verify every candidate of the minimal horizon; keep the best")
     parser.add_argument("--sequential", action="store_true", help="one action per step")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    parser.add_argument("--gantt", metavar="FILE.png", help="draw the schedule")
+    parser.add_argument("--plot-gantt", metavar="FILE.png",
+                        help="draw the schedule as a Gantt chart (.png, .svg or .pdf)")
+    parser.add_argument("--gantt", dest="plot_gantt", help=argparse.SUPPRESS)
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
                              "(read by the same reader, same rules); nothing more: never "
@@ -97,8 +99,12 @@ def run(args: argparse.Namespace) -> int:
     time_step = parse_number(args.time_step, "--time-step")
     if time_step == 0:
         raise GstlError("--time-step must be positive, found 0")
-    if args.gantt and Path(args.gantt).suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise GstlError("--gantt needs a .png, .svg or .pdf file name", file=args.gantt)
+    if args.plot_gantt:
+        if Path(args.plot_gantt).suffix.lower() not in (".png", ".svg", ".pdf"):
+            raise GstlError("--plot-gantt needs a .png, .svg or .pdf file name",
+                            file=args.plot_gantt)
+        check_output(args.plot_gantt, [p for p in (args.domain, args.problem, args.durations)
+                                       if p])
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     durations = load_durations(args.durations, trust=args.trust) if args.durations else None
     task = None
@@ -112,17 +118,17 @@ def run(args: argparse.Namespace) -> int:
                       all_candidates=args.all, sequential=args.sequential, trust=args.trust,
                       deadline_reading=args.deadline_reading, time_step=time_step)
     result = planner.plan()
-    if args.gantt and result.schedule is not None:
+    if args.plot_gantt and result.schedule is not None:
         from gstl.planning.gantt import draw_gantt
 
-        draw_gantt(result.schedule, args.gantt,
+        draw_gantt(result.schedule, args.plot_gantt,
                    title=", ".join(a["action"] for a in result.plan))
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     else:
         print(result.text(verbose=args.verbose))
     if result.schedule is None:
-        if args.gantt:
-            print(f"gstl plan: no schedule, {args.gantt} not written", file=sys.stderr)
+        if args.plot_gantt:
+            print(f"gstl plan: no schedule, {args.plot_gantt} not written", file=sys.stderr)
         return 1
     return 0

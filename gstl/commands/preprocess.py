@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 import sys
 from pathlib import Path
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, check_output, check_output_dir
 
 log = logging.getLogger("gstl")
 
@@ -55,8 +56,9 @@ def register(subparsers) -> None:
                              "instead of detecting")
     parser.add_argument("--save-boxes", metavar="CSV",
                         help="also write the detected 2D boxes (the --boxes format); one video")
-    parser.add_argument("--overlay", metavar="PATH",
+    parser.add_argument("--plot-overlay", metavar="PATH",
                         help="video with boxes and labels drawn (a folder with several videos)")
+    parser.add_argument("--overlay", dest="plot_overlay", help=argparse.SUPPRESS)
     parser.add_argument("--lift", choices=("surface", "nearest"), default="surface",
                         help="surface: the object's own depth mode, boxes kept through "
                              "occlusion (default); nearest: the original lifting")
@@ -65,6 +67,8 @@ def register(subparsers) -> None:
     parser.add_argument("--jobs", type=int, default=1, help="videos processed in parallel")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="process the videos on a Dask cluster (needs gstl[dask])")
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: each video's frames, objects and outputs")
     parser.set_defaults(func=run)
 
 
@@ -108,12 +112,17 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--jobs {args.jobs}: expected at least 1")
     if args.hold < 0:
         raise GstlError(f"--hold {args.hold}: expected a number of frames ≥ 0")
+    inputs = [p for p in (*args.videos, *(args.depth or ()), args.profile, args.camera,
+                          args.boxes) if p]
     if args.boxes:
+        check_output(args.output, inputs)
         if not args.depth or len(args.depth) != 1:
             raise GstlError("--boxes needs exactly one --depth PATH")
         result = preprocess_boxes(args.boxes, args.depth[0], profile, camera,
                                   args.videos[0] if args.videos else None, args.lift)
         write_frame_table(result.table, args.output)
+        if args.json:
+            print(json.dumps({"videos": [_report(args.boxes, result.table, args.output, None)]}))
         return 0
     if not args.videos:
         raise GstlError("no VIDEO given (or use --boxes CSV with --depth)")
@@ -131,8 +140,16 @@ def run(args: argparse.Namespace) -> int:
         stem = Path(video).stem if Path(video).suffix else Path(video).name
         out = Path(args.output) / f"{stem}.csv" if several else Path(args.output)
         overlay = None
-        if args.overlay:
-            overlay = str(Path(args.overlay) / f"{stem}_overlay.mp4") if several else args.overlay
+        if args.plot_overlay:
+            overlay = (str(Path(args.plot_overlay) / f"{stem}_overlay.mp4") if several
+                       else args.plot_overlay)
+        if several:
+            check_output_dir(args.output)
+            if overlay:
+                check_output_dir(args.plot_overlay)
+        for path in (out, overlay, args.save_boxes):
+            if path:
+                check_output(path, inputs)
         jobs.append((video, depth, out, overlay))
     names = [j[2] for j in jobs]
     if len(set(names)) != len(names):
@@ -145,10 +162,19 @@ def run(args: argparse.Namespace) -> int:
     for _, _, error in results:
         if error:
             raise GstlError(error)
-    for (video, _, out, _), (table, boxes2d, _) in zip(jobs, results, strict=True):
+    reports = []
+    for (video, _, out, overlay), (table, boxes2d, _) in zip(jobs, results, strict=True):
         write_frame_table(table, out)
+        reports.append(_report(video, table, out, overlay))
         log.info("%s: %d frames, %d objects → %s", video, table.n_frames, len(table.objects),
                  out)
         if args.save_boxes:
             write_boxes(args.save_boxes, boxes2d)
+    if args.json:
+        print(json.dumps({"videos": reports}, indent=2, ensure_ascii=False))
     return 0
+
+
+def _report(video: str, table, out, overlay) -> dict:
+    return {"video": str(video), "frames": table.n_frames, "objects": list(table.objects),
+            "output": str(out), "overlay": None if overlay is None else str(overlay)}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from gstl.errors import GstlError, NoPlan
+from gstl.errors import GstlError, NoPlan, check_output
 from gstl.planning.proposer import Candidate, Proposer
 from gstl.theory import load
 
@@ -38,8 +38,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                              "candidate may then vary from run to run)")
     parser.add_argument("--encoding", action="append", default=[], metavar="EXTRA.lp",
                         help="extra rules (domain rules, constraints); repeatable")
-    parser.add_argument("--graph", metavar="FILE.png",
+    parser.add_argument("--plot-graph", metavar="FILE.png",
                         help="draw the planning graph with its mutex links")
+    parser.add_argument("--graph", dest="plot_graph", help=argparse.SUPPRESS)
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
@@ -56,6 +57,8 @@ def candidate_json(cand: Candidate) -> dict:
 def run(args: argparse.Namespace) -> int:
     if args.max_horizon < 0:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
+    if args.plot_graph:
+        check_output(args.plot_graph, [p for p in (args.domain, args.problem) if p])
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     proposer = Proposer(theory, problem, max_horizon=args.max_horizon,
                         extra_encodings=args.encoding, sequential=args.sequential,
@@ -65,11 +68,11 @@ def run(args: argparse.Namespace) -> int:
     else:
         first = proposer.first()
         found = [first] if first is not None else []
-    if args.graph:
+    if args.plot_graph:
         from gstl.planning.graph_plot import draw_planning_graph
 
         graph = proposer.graph(found[0].horizon if found else None)
-        draw_planning_graph(graph, args.graph, plans=found)
+        draw_planning_graph(graph, args.plot_graph, plans=found)
     if not found:
         raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))} "
                      f"within {args.max_horizon} step(s)", proposer.explain())

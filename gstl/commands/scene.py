@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
 from gstl.commands.mine import add_term_options, settings_from
-from gstl.errors import GstlError, atomic_output
+from gstl.errors import GstlError, atomic_output, check_output
 from gstl.frames import read_frame_table
 from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.generalise import DEFAULT_FPS, read_fps
@@ -48,6 +49,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--domain", type=Path, metavar="DOMAIN.lp",
                         help="keep only terms this domain theory declares")
     parser.add_argument("--deadline", type=float, help="also write deadline(D) (goal only)")
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: the frame, its terms and the facts")
     parser.add_argument("--ontology", type=Path, metavar="FILE",
                         help="parthood file (default: the bundled data/ontology.txt)")
     parser.add_argument("--fps", type=float, help="frames per second (default: FRAMES.json, "
@@ -74,6 +77,9 @@ def _frame(text: str, first: int, last: int, source: Path) -> int:
 
 def run(args: argparse.Namespace) -> int:
     ontology = read_ontology(args.ontology or data_dir() / "ontology.txt")
+    inputs = [p for p in (args.frames, args.domain, args.ontology) if p]
+    if args.output:
+        check_output(args.output, inputs)
     table = read_frame_table(args.frames)
     last = table.first_frame + table.n_frames - 1
     frame = _frame(args.frame, table.first_frame, last, args.frames)
@@ -99,8 +105,12 @@ def run(args: argparse.Namespace) -> int:
         text += "% the scene's boxes (metres), for the metric check\n" + "".join(
             f"{b}\n" for b in boxes)
     if args.output:
-        with atomic_output(args.output) as handle:
+        with atomic_output(args.output, inputs=inputs) as handle:
             handle.write(text)
-    else:
+    if args.json:
+        print(json.dumps({"frame": frame, "as": args.role, "terms": sorted(map(str, terms)),
+                          "facts": text, "output": None if args.output is None
+                          else str(args.output)}, indent=2, ensure_ascii=False))
+    elif not args.output:
         sys.stdout.write(text)
     return 0

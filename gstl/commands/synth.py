@@ -8,7 +8,7 @@ import logging
 import sys
 from pathlib import Path
 
-from gstl.errors import GstlError, atomic_output
+from gstl.errors import GstlError, atomic_output, check_output_dir
 
 log = logging.getLogger("gstl")
 
@@ -40,7 +40,10 @@ def register(subparsers) -> None:
     what.add_argument("--demo", help="1-6, 'unset', 'occlusion', 'occlusion-full', or 'all' "
                                      "(the six demos and 'unset')")
     what.add_argument("--script", help="a script JSON (the 'script' of a demo's sidecar)")
-    parser.add_argument("-o", "--out-dir", required=True, help="output folder")
+    parser.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
+    parser.add_argument("--out-dir", dest="output", help=argparse.SUPPRESS)
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: each demo's files and frame count")
     parser.add_argument("--size", default="640x480", help="colour WIDTHxHEIGHT (640x480)")
     parser.add_argument("--depth-step", type=int, default=2,
                         help="depth at 1/N of the colour size (2: 320x240 for 640x480)")
@@ -100,7 +103,8 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--demo {args.demo!r}: expected 1-{N_DEMOS}, 'unset', 'occlusion', "
                         "'occlusion-full' or 'all'")
     progress = sys.stderr.isatty() and not args.quiet
-    out = Path(args.out_dir)
+    out = check_output_dir(args.output)
+    report = []
     for script, seed in scripts:
         frames = args.frames
         if script.name == "unset" and frames is None:
@@ -108,7 +112,12 @@ def run(args: argparse.Namespace) -> int:
         meta = write_demo(script, out, camera, args.fps, seed, "." + args.format, frames,
                           progress, args.depth_step, args.noise)
         log.info("%s: %d frames → %s", script.name, meta["frames"], out / meta["video"])
+        report.append({"demo": script.name, "frames": meta["frames"],
+                       "video": str(out / meta["video"])})
     with atomic_output(out / "camera.json") as handle:
         json.dump(camera.to_dict(), handle, indent=1)
         handle.write("\n")
+    if args.json:
+        print(json.dumps({"folder": str(out), "demos": report,
+                          "camera": str(out / "camera.json")}, indent=2))
     return 0
