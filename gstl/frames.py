@@ -96,7 +96,7 @@ def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
     """Read and validate a frame-table CSV; every problem names the file and line."""
     name = str(path)
     try:
-        handle = open(path, newline="")
+        handle = open(path, newline="", encoding="utf-8-sig")  # a BOM (Excel) is not a column
     except OSError as error:
         raise GstlError(f"cannot read frame table ({error.strerror})", file=name) from None
     with handle:
