@@ -101,11 +101,11 @@ def _quiet_third_parties(verbose: bool) -> None:
 
 
 def _missing_extra(error: ModuleNotFoundError) -> GstlError | None:
-    extra = EXTRAS.get((error.name or "").split(".")[0])
+    module = (error.name or "").split(".")[0]
+    extra = EXTRAS.get(module)
     if extra is None:
         return None
-    return GstlError(f"needs gstl[{extra}] ({error.name} is not installed): "
-                     f"pip install 'gstl[{extra}]'")
+    return GstlError(f"needs gstl[{extra}]: pip install 'gstl[{extra}]' ({module} is missing)")
 
 
 def _run(args: argparse.Namespace) -> int:
