@@ -23,8 +23,11 @@ def test_readme_python_examples_run(root, capsys):
 
 
 def test_readme_names_the_two_commands(root):
+    """The quick start is the core install and the demo; CI runs the README's test command."""
     text = (root / "README.md").read_text()
-    assert "pip install '.[all]' && gstl demo" in text
-    ci = (root / ".ci" / "run").read_text()
-    test_command = re.search(r"^python -m pytest .*$", text, flags=re.M).group(0)
-    assert test_command in ci
+    assert "pip install . && gstl demo" in text
+    ci = (root / ".ci" / "run").read_text().splitlines()
+    test_command = re.search(r"^pip install '\.\[test\]' && python -m pytest .*$", text,
+                             flags=re.M).group(0)
+    for part in test_command.split(" && "):
+        assert part in ci, part
