@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+from tests.helpers.paths import ROOT
+from tests.helpers.recheck import RECHECKED
 
 
 @pytest.fixture
@@ -17,10 +18,6 @@ def root() -> Path:
 @pytest.fixture
 def table_setting() -> Path:
     return ROOT / "asp" / "table_setting"
-
-
-#: Plans ``Planner.plan`` returned in this test session, and how many of them were re-checked.
-RECHECKED = {"returned": 0, "rechecked": 0}
 
 
 @pytest.fixture(autouse=True, scope="session")

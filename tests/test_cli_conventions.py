@@ -17,7 +17,7 @@ import pytest
 from gstl.cli import build_parser, main
 from gstl.errors import Outputs
 from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL
-from tests.conftest import ROOT
+from tests.helpers.paths import ROOT
 
 PARSER = build_parser()
 SUBPARSERS = PARSER._subparsers._group_actions[0].choices  # noqa: SLF001

@@ -35,7 +35,7 @@ from gstl.theory import (
     problem_to_facts,
     theory_to_facts,
 )
-from tests.conftest import ROOT
+from tests.helpers.paths import ROOT
 
 TABLE = ROOT / "asp" / "table_setting"
 LIFTED = ROOT / "tests" / "data" / "lifted"

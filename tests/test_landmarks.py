@@ -11,8 +11,8 @@ from gstl.planning.landmarks import landmarks
 from gstl.planning.proposer import SEQUENTIAL_PHASES, Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.theory import DomainTheory, load
-from tests.test_proposer_encodings import ground
-from tests.test_proposer_properties import tasks
+from tests.helpers.grounding import ground
+from tests.helpers.tasks import tasks
 
 #: One passenger from floor f1 to floor f2, the lift at f0: move, board, move, depart.
 LIFT = """

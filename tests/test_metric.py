@@ -20,7 +20,7 @@ from gstl.frames import FrameTable
 from gstl.logic import parse
 from gstl.planning.metric import metric_model, move, replay
 from gstl.theory import load
-from tests.reference_monitor import ReferenceMonitor
+from tests.helpers.reference_monitor import ReferenceMonitor
 
 DATA = Path(__file__).parent / "data" / "metric"
 

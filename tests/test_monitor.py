@@ -27,8 +27,8 @@ from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.space.allen import Allen
 from gstl.space.graph import build_signal
-from tests.reference_monitor import ReferenceMonitor
-from tests.strategies import formulas, numeric_intervals, spatial_terms
+from tests.helpers.reference_monitor import ReferenceMonitor
+from tests.helpers.strategies import formulas, numeric_intervals, spatial_terms
 
 ONTOLOGY = read_ontology(data_dir() / "ontology.txt")
 OBJECTS = {"cup_1": "cup", "plate_2": "plate", "fork_1": "fork", "hand_0": "hand",

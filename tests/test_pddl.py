@@ -20,11 +20,7 @@ from gstl.pddl.exporter import export_pddl
 from gstl.pddl.importer import import_pddl, pddl_actions, write_facts
 from gstl.pddl.validate import validate_sequence, validate_steps
 from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem, load
-
-BENCH = Path(__file__).resolve().parent.parent.parent / "shared" / "benchmarks" / "pddl"
-if not BENCH.exists():  # the working tree may live elsewhere; the benchmarks stay in /work/shared
-    BENCH = Path("/work/shared/benchmarks/pddl")
-needs_bench = pytest.mark.skipif(not BENCH.exists(), reason="PDDL benchmarks not available")
+from tests.helpers.pddl import BENCH, DATA, fd_optimal, needs_bench
 
 
 def bfs(theory: DomainTheory, problem: Problem, limit: int = 200_000) -> list[str] | None:
@@ -91,18 +87,6 @@ def test_gripper_names_and_way_back():
     assert pick.pre == {"at_ball1_rooma", "at_robby_rooma", "free_left"}
     assert pick.add == {"carry_ball1_left"} and pick.delete == {"at_ball1_rooma", "free_left"}
     assert grounded.problem.goal == {f"at_ball{i}_roomb" for i in range(1, 5)}
-
-
-def fd_optimal(domain: Path, task: Path) -> list[str]:
-    """Fast Downward's optimal plan (A* with LM-cut) as PDDL action texts."""
-    from unified_planning.io import PDDLReader
-    from unified_planning.shortcuts import OneshotPlanner
-
-    problem = PDDLReader().parse_problem(str(domain), str(task))
-    with OneshotPlanner(name="fast-downward-opt") as planner:
-        result = planner.solve(problem)
-    return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
-            for a in result.plan.actions]
 
 
 def simulate(theory: DomainTheory, state: frozenset[str], plan: list[str]) -> frozenset[str]:
@@ -271,7 +255,6 @@ NAMES = st.sampled_from(["s1", "s2", "sA", "and", "at", "x_y", "x-y", "on_a_b", 
 
 # --------------------------------------------------------------------------- conditional effects
 
-DATA = Path(__file__).resolve().parent / "data" / "pddl"
 
 
 def fd_blind(domain: Path, task: Path) -> list[str]:

@@ -16,7 +16,7 @@ from gstl.pddl.validate import validate_steps
 from gstl.planning.proposer import Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.simulator import simulate
-from tests.test_pddl import BENCH, fd_optimal, needs_bench
+from tests.helpers.pddl import BENCH, fd_optimal, needs_bench
 
 pytestmark = needs_bench
 

@@ -16,8 +16,8 @@ from gstl.planning.reference import minimal_plans
 from gstl.planning.spatial import checker_for
 from gstl.planning.verifier import Rule
 from gstl.theory import Problem, load
-from tests.conftest import ROOT
-from tests.occurrence_checks import assert_sound
+from tests.helpers.occurrence_checks import assert_sound
+from tests.helpers.paths import ROOT
 
 DOMAIN = ROOT / "tests" / "data" / "table_setting" / "conditional.lp"
 PROBLEM = ROOT / "asp" / "table_setting" / "problem.lp"

@@ -10,23 +10,9 @@ from hypothesis import strategies as st
 from gstl.planning.proposer import PHASES, SEQUENTIAL_PHASES, conditional_facts, planning_facts
 from gstl.planning.reference import executable_steps
 from gstl.planning.simulator import apply_step
-from gstl.resources import encodings_dir
 from gstl.theory import load
-from tests.test_proposer_properties import tasks
-
-
-def ground(facts: str, horizon: int, phases=PHASES) -> clingo.Control:
-    """base, then step(t) and check(t) in separate calls, as the driver does."""
-    ctl = clingo.Control(["-Wno-atom-undefined", "0"])
-    ctl.add("base", [], facts)
-    for phase in phases:
-        ctl.load(str(encodings_dir() / f"{phase}.lp"))
-    ctl.ground([("base", [])])
-    ctl.ground([("check", [clingo.Number(0)])])
-    for t in range(1, horizon + 1):
-        ctl.ground([("step", [clingo.Number(t)])])
-        ctl.ground([("check", [clingo.Number(t)])])
-    return ctl
+from tests.helpers.grounding import ground
+from tests.helpers.tasks import tasks
 
 
 def facts(ctl: clingo.Control, name: str, level: int | None = None) -> set[tuple[str, ...]]:

@@ -8,35 +8,7 @@ from hypothesis import strategies as st
 from gstl.planning.proposer import Proposer
 from gstl.planning.reference import executable_steps, minimal_plans, prune
 from gstl.planning.simulator import apply_step, simulate
-from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem
-
-TERMS = ("p", "q", "r", "s", "u")
-
-
-@st.composite
-def tasks(draw, max_actions: int = 4, conditional: bool = False):
-    terms = TERMS[: draw(st.integers(3, len(TERMS)))]
-    subset = st.frozensets(st.sampled_from(terms), max_size=2)
-    effects = st.builds(ConditionalEffect, st.sampled_from(terms),
-                        st.frozensets(st.sampled_from(terms), min_size=1, max_size=2),
-                        st.booleans())
-    actions = {}
-    for i in range(draw(st.integers(2 if conditional else 1, max_actions))):
-        name = f"a{i}"
-        add = draw(st.frozensets(st.sampled_from(terms), min_size=0 if conditional else 1,
-                                 max_size=2))
-        cond = draw(st.frozensets(effects, max_size=2)) if conditional else frozenset()
-        if not add and not cond:
-            add = frozenset({draw(st.sampled_from(terms))})
-        actions[name] = Action(name, draw(subset), add, draw(subset),
-                               agent=draw(st.sampled_from([None, "left", "right"])),
-                               conditional=cond)
-    init = draw(st.frozensets(st.sampled_from(terms), max_size=3))
-    goal = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=2 if conditional else 3))
-    if conditional and goal <= init:
-        init = init - {min(goal)}       # something to do
-    return DomainTheory({t: None for t in terms}, actions), Problem(init, goal)
-
+from tests.helpers.tasks import tasks
 
 SETTINGS = settings(max_examples=60, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])

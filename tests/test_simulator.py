@@ -105,7 +105,7 @@ def test_every_order_of_an_executable_step_gives_its_state():
 
     from gstl.planning.reference import executable_steps
     from gstl.planning.simulator import apply_step
-    from tests.test_proposer_properties import TERMS, tasks
+    from tests.helpers.tasks import TERMS, tasks
 
     @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
     @given(tasks(max_actions=5, conditional=True), st.frozensets(st.sampled_from(TERMS)))

@@ -145,7 +145,7 @@ def test_briefcase_objects_are_interchangeable_and_the_horizon_kept(tmp_path):
     briefcase moves each paper inside it (a conditional effect naming the paper, not an
     argument of move); breaking the papers' symmetry keeps the breadth-first optimum."""
     from gstl.pddl.importer import import_pddl
-    from tests.test_pddl import DATA
+    from tests.helpers.pddl import DATA
 
     task = tmp_path / "task.pddl"
     task.write_text("(define (problem three) (:domain briefcase)"

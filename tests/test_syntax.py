@@ -39,7 +39,7 @@ from gstl.logic.ast import (
 )
 from gstl.logic.syntax import bound_text, parse, to_latex, to_text, to_unicode
 from gstl.space.allen import Allen
-from tests.strategies import bounds, formulas, spatial_terms
+from tests.helpers.strategies import bounds, formulas, spatial_terms
 
 A = Allen
 ANY = Neighbourhood(name="any")

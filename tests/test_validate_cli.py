@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from gstl.cli import main
-from tests.conftest import ROOT
+from tests.helpers.paths import ROOT
 
 TABLE = ROOT / "asp" / "table_setting"
 DOMAIN, PROBLEM = str(TABLE / "domain.lp"), str(TABLE / "problem.lp")

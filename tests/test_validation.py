@@ -15,8 +15,8 @@ from gstl.planning.schedule import Schedule
 from gstl.planning.validation import InvalidPlan, recheck, validate
 from gstl.planning.verifier import Verifier
 from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem, load, with_durations
-from tests import conftest
-from tests.conftest import ROOT
+from tests.helpers.paths import ROOT
+from tests.helpers.recheck import RECHECKED
 
 TABLE = ROOT / "asp" / "table_setting"
 BENCH = Path("/work/shared/benchmarks/pddl")
@@ -66,14 +66,14 @@ def test_paper_plan_is_valid_and_says_what_was_checked(table, paper):
 
 
 def test_planner_attaches_the_recheck(table):
-    before = dict(conftest.RECHECKED)
+    before = dict(RECHECKED)
     result = Planner(*table).plan()
     assert result.validation is not None and result.validation.valid
     assert result.to_json()["validation"]["formulas_monitored"] == 4
     assert "re-checked: valid (simulated 3 steps, monitored 4 formulas)" in result.text()
     # the suite-wide hook counted this plan: every returned plan was re-checked
-    assert conftest.RECHECKED["returned"] == before["returned"] + 1
-    assert conftest.RECHECKED["rechecked"] == conftest.RECHECKED["returned"]
+    assert RECHECKED["returned"] == before["returned"] + 1
+    assert RECHECKED["rechecked"] == RECHECKED["returned"]
 
 
 def test_no_plan_has_no_validation(table):

@@ -27,7 +27,7 @@ from gstl.planning.verifier import FEASIBLE, TEMPORAL, UNSUPPORTED, Rule, Verifi
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
 from gstl.theory import load, load_durations, with_durations
-from tests.occurrence_checks import assert_sound
+from tests.helpers.occurrence_checks import assert_sound
 
 PAPER = {  # Section 7.2.2, eq. (smt result)
     "a3": [("s3", 1, 7), ("a3p", 2, 13), ("s3star", 8, 14)],
@@ -38,7 +38,7 @@ PAPER = {  # Section 7.2.2, eq. (smt result)
 
 @pytest.fixture(scope="module")
 def table():
-    from tests.conftest import ROOT
+    from tests.helpers.paths import ROOT
 
     return load(ROOT / "tests/data/table_setting/conditional.lp",
                 ROOT / "asp/table_setting/problem.lp")
@@ -109,7 +109,7 @@ def test_paper_schedule_is_reproduced_exactly(paper_verdict):
 def _signal(schedule):
     n = schedule.length()
     rows = [(t, "cup_1", "cup", 0, 1, 0, 1, 0, 1) for t in range(n)]
-    from tests.conftest import ROOT
+    from tests.helpers.paths import ROOT
 
     ontology = read_ontology(ROOT / "data" / "ontology.txt")
     return build_signal(from_rows(rows), ontology), schedule.term_signals(n)
@@ -162,7 +162,7 @@ def test_paper_schedule_rechecked_by_monitor_and_simulator(table, paper_verdict)
 
 
 def test_slow_plate_makes_a1_a4_a3_infeasible_naming_the_deadline(table):
-    from tests.conftest import ROOT
+    from tests.helpers.paths import ROOT
 
     theory, problem = table
     slow = with_durations(theory, load_durations(ROOT / "asp/table_setting/slow_plate.lp"))
@@ -283,7 +283,7 @@ def test_no_effect_is_ever_dropped():
 def test_the_unconditional_s4_makes_the_paper_order_spatially_infeasible():
     """As the paper writes it, a1 adds s4 (fork left of empty) in every state: in a3,a2,a1 it
     stands beside s2star (fork left of plate), which nothing deletes. True reasons, both named."""
-    from tests.conftest import ROOT
+    from tests.helpers.paths import ROOT
 
     theory, problem = load(ROOT / "tests/data/table_setting/unconditional.lp",
                            ROOT / "asp/table_setting/problem.lp")
@@ -350,7 +350,7 @@ def test_solvers_by_name(table):
 
 
 def test_two_hands_work_in_parallel():
-    from tests.conftest import ROOT
+    from tests.helpers.paths import ROOT
 
     theory, problem = load(ROOT / "asp/table_setting/two_hands.lp",
                            ROOT / "asp/table_setting/problem.lp")

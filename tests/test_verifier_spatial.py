@@ -14,7 +14,7 @@ from gstl.planning.verifier import SPATIAL, Verifier
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
 from gstl.theory import load
-from tests.occurrence_checks import assert_sound
+from tests.helpers.occurrence_checks import assert_sound
 
 OBJECTS = ("cup", "fork", "plate")
 

@@ -20,7 +20,7 @@ from gstl.planning.simulator import apply_step, step_problems
 from gstl.planning.spatial import checker_for
 from gstl.planning.verifier import FEASIBLE, SPATIAL, UNSUPPORTED, Verifier
 from gstl.theory import Problem, load
-from tests.occurrence_checks import assert_sound, contradicting_overlaps, occurrences
+from tests.helpers.occurrence_checks import assert_sound, contradicting_overlaps, occurrences
 
 ROOT = Path(__file__).resolve().parent.parent
 CLEARING = ROOT / "asp" / "clearing_table"

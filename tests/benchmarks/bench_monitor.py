@@ -29,7 +29,7 @@ from gstl.monitor import Monitor  # noqa: E402
 from gstl.ontology import read_ontology  # noqa: E402
 from gstl.resources import data_dir  # noqa: E402
 from gstl.space.graph import build_signal  # noqa: E402
-from tests.reference_monitor import ReferenceMonitor  # noqa: E402
+from tests.helpers.reference_monitor import ReferenceMonitor  # noqa: E402
 
 FORMULA = gstl.parse(
     "[]_[0,40] C_E^2 (cup & N_E^back plate) U^o_[30,40] "

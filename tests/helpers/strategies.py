@@ -4,7 +4,7 @@ Size is controlled by ``max_leaves`` (the number of atoms/empties in a term or f
 defaults draw from the table-setting vocabulary so that random formulas also mean something on
 the bundled frame tables; ``weird_names=True`` adds names that need quoting in the text syntax.
 
-    from tests.strategies import formulas, spatial_terms
+    from tests.helpers.strategies import formulas, spatial_terms
     @given(formulas(max_leaves=6, parametric=False, max_time=20))
 """
 

@@ -1,0 +1,27 @@
+"""PDDL test inputs (the shared benchmarks, the bundled tasks) and Fast Downward as a reference."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tests.helpers.paths import ROOT
+
+BENCH = ROOT.parent / "shared" / "benchmarks" / "pddl"
+if not BENCH.exists():  # the working tree may live elsewhere; the benchmarks stay in /work/shared
+    BENCH = Path("/work/shared/benchmarks/pddl")
+needs_bench = pytest.mark.skipif(not BENCH.exists(), reason="PDDL benchmarks not available")
+DATA = ROOT / "tests" / "data" / "pddl"
+
+
+def fd_optimal(domain: Path, task: Path) -> list[str]:
+    """Fast Downward's optimal plan (A* with LM-cut) as PDDL action texts."""
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner
+
+    problem = PDDLReader().parse_problem(str(domain), str(task))
+    with OneshotPlanner(name="fast-downward-opt") as planner:
+        result = planner.solve(problem)
+    return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
+            for a in result.plan.actions]
