@@ -1,4 +1,5 @@
-"""Shared fixtures: paths of the repository's shipped folders."""
+"""Shared fixtures: paths of the repository's shipped folders, and one run of ``gstl demo`` for
+the whole session (its preprocessing takes seconds; every test that needs it shares it)."""
 
 from __future__ import annotations
 
@@ -18,6 +19,22 @@ def root() -> Path:
 @pytest.fixture
 def table_setting() -> Path:
     return ROOT / "asp" / "table_setting"
+
+
+@pytest.fixture(scope="session")
+def demo_run(tmp_path_factory) -> tuple[int, dict, Path]:
+    """``gstl -q demo -o DIR --json`` once: its exit code, its JSON and its output folder."""
+    import contextlib
+    import io
+    import json
+
+    from gstl.cli import main
+
+    out = tmp_path_factory.mktemp("demo") / "demo"
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        code = main(["-q", "demo", "-o", str(out), "--json"])
+    return code, json.loads(buffer.getvalue()), out
 
 
 @pytest.fixture(autouse=True, scope="session")

@@ -13,19 +13,12 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.simulator import simulate
 from gstl.theory import load
 
+pytestmark = pytest.mark.slow  # pixels to plan: the demo fixture preprocesses six videos
 
-@pytest.fixture(scope="module")
-def demo(tmp_path_factory):
-    out = tmp_path_factory.mktemp("demo") / "demo"
-    capture = out.parent / "stdout.json"
-    import contextlib
-    import io
 
-    buffer = io.StringIO()
-    with contextlib.redirect_stdout(buffer):
-        code = main(["-q", "demo", "-o", str(out), "--json"])
-    capture.write_text(buffer.getvalue())
-    return code, json.loads(buffer.getvalue()), out
+@pytest.fixture
+def demo(demo_run):
+    return demo_run
 
 
 def test_demo_plans_the_papers_order_from_pixels(demo, capsys):

@@ -31,8 +31,9 @@ def test_errors_reach_the_caller():
         run_all(square, [1], jobs=0)
 
 
+@pytest.mark.slow
 def test_local_dask_cluster_matches_serial():
-    distributed = pytest.importorskip("distributed")
+    distributed = pytest.importorskip("distributed", reason="needs gstl[dask]")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cluster:
         assert run_all(square, range(10), scheduler=cluster.scheduler_address) == \
@@ -40,6 +41,6 @@ def test_local_dask_cluster_matches_serial():
 
 
 def test_unreachable_scheduler():
-    pytest.importorskip("distributed")
+    pytest.importorskip("distributed", reason="needs gstl[dask]")
     with pytest.raises(GstlError, match="cannot reach"):
         run_all(square, [1], scheduler="tcp://127.0.0.1:1", connect_timeout=1)

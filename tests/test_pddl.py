@@ -20,7 +20,9 @@ from gstl.pddl.exporter import export_pddl
 from gstl.pddl.importer import import_pddl, pddl_actions, write_facts
 from gstl.pddl.validate import validate_sequence, validate_steps
 from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem, load
-from tests.helpers.pddl import BENCH, DATA, fd_optimal, needs_bench
+from tests.helpers.pddl import BENCH, DATA, fd_optimal, needs_bench, needs_pddl
+
+pytestmark = needs_pddl
 
 
 def bfs(theory: DomainTheory, problem: Problem, limit: int = 200_000) -> list[str] | None:

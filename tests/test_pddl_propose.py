@@ -16,9 +16,9 @@ from gstl.pddl.validate import validate_steps
 from gstl.planning.proposer import Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.simulator import simulate
-from tests.helpers.pddl import BENCH, fd_optimal, needs_bench
+from tests.helpers.pddl import BENCH, fd_optimal, needs_bench, needs_pddl
 
-pytestmark = needs_bench
+pytestmark = [needs_bench, needs_pddl]
 
 #: The two smallest tasks of each domain.
 SAMPLE = [(d, t) for d in ("blocks", "gripper", "logistics", "miconic")
@@ -32,6 +32,7 @@ SEQUENTIAL = SAMPLE + [("gripper", "task03"), ("logistics", "task03"), ("miconic
 #: The breadth-first reference enumerates every executable step: tiny tasks only.
 TINY = {("blocks", "task01"), ("blocks", "task02"), ("gripper", "task01"), ("gripper", "task02"),
         ("miconic", "task01"), ("miconic", "task02")}
+
 
 
 def paths(domain: str, task: str) -> tuple[Path, Path]:

@@ -9,7 +9,8 @@ import pytest
 
 from gstl.cli import main
 
-distributed = pytest.importorskip("distributed")
+distributed = pytest.importorskip("distributed", reason="needs gstl[dask]")
+pytestmark = pytest.mark.slow  # a local Dask cluster and video preprocessing
 
 
 @pytest.fixture(scope="module")

@@ -11,6 +11,7 @@ from gstl.planning.reference import minimal_horizon
 from gstl.planning.simulator import simulate
 from gstl.planning.symmetry import object_symmetry
 from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.pddl import needs_pddl
 
 
 def gripper(balls: dict[str, tuple[str, str]], grippers: int = 2, robot: str = "ra",
@@ -140,6 +141,7 @@ def test_feedback_and_rules_switch_symmetry_breaking_off(tmp_path):
     assert Proposer(theory, problem, sequential=True, extra_encodings=[rule]).first().horizon == 7
 
 
+@needs_pddl
 def test_briefcase_objects_are_interchangeable_and_the_horizon_kept(tmp_path):
     """Imported with when/forall: three papers at home, all wanted at the office. Moving the
     briefcase moves each paper inside it (a conditional effect naming the paper, not an

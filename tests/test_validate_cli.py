@@ -9,6 +9,7 @@ import pytest
 
 from gstl.cli import main
 from tests.helpers.paths import ROOT
+from tests.helpers.pddl import needs_pddl
 
 TABLE = ROOT / "asp" / "table_setting"
 DOMAIN, PROBLEM = str(TABLE / "domain.lp"), str(TABLE / "problem.lp")
@@ -231,6 +232,7 @@ GRIPPER_PLAN = """\
 """
 
 
+@needs_pddl
 def test_ipc_plan_of_an_imported_task(capsys, tmp_path, gripper):
     folder, facts = gripper
     pddl = ["--pddl", str(folder / "domain.pddl"), str(folder / "task01.pddl")]
@@ -258,6 +260,7 @@ def test_ipc_plan_of_an_imported_task(capsys, tmp_path, gripper):
     assert code == 2 and "line 2: unknown action (fly ball1)" in err
 
 
+@needs_pddl
 def test_pddl_source_fact_runs_the_pddl_validator(capsys, tmp_path, gripper):
     folder, facts = gripper
     named = tmp_path / "named.lp"

@@ -16,6 +16,7 @@ from gstl.planning.validation import InvalidPlan, recheck, validate
 from gstl.planning.verifier import Verifier
 from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem, load, with_durations
 from tests.helpers.paths import ROOT
+from tests.helpers.pddl import needs_pddl
 from tests.helpers.recheck import RECHECKED
 
 TABLE = ROOT / "asp" / "table_setting"
@@ -203,6 +204,7 @@ def test_planner_raises_on_a_plan_that_fails(table):
 # ---------------------------------------------------------------- the PDDL second opinion
 
 
+@needs_pddl
 @pytest.mark.skipif(not (BENCH / "gripper").exists(), reason="PDDL benchmarks not present")
 def test_pddl_validator_runs_with_the_original_files():
     from gstl.pddl.importer import import_pddl

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 import pytest
@@ -25,3 +26,8 @@ def fd_optimal(domain: Path, task: Path) -> list[str]:
         result = planner.solve(problem)
     return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
             for a in result.plan.actions]
+
+
+#: Tests that run unified-planning or Fast Downward; `pip install '.[test]'` brings them.
+needs_pddl = pytest.mark.skipif(importlib.util.find_spec("unified_planning") is None,
+                                reason="needs gstl[pddl] (pip install '.[pddl]')")
