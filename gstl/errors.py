@@ -90,7 +90,8 @@ def check_output_dir(path: str | os.PathLike[str]) -> Path:
     work rather than after."""
     folder = Path(path)
     if folder.exists() and not folder.is_dir():
-        raise GstlError("is a file; expected a folder for the outputs", file=folder)
+        raise GstlError("is a file, not a folder; expected a folder for the outputs",
+                        file=folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
         probe, name = tempfile.mkstemp(dir=folder, prefix=".gstl-probe.")
