@@ -18,7 +18,7 @@ from gstl.monitor import Monitor
 from gstl.ontology import Ontology, read_ontology
 from gstl.planning.loop import Planner
 from gstl.resources import data_dir
-from gstl.space.graph import SpatialSignal, build_signal
+from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL, SpatialSignal, build_signal
 from gstl.theory import load
 
 PathLike = str | os.PathLike[str]
@@ -59,8 +59,8 @@ def mine(tables: Sequence[FrameTable | PathLike], *, ontology: Ontology | PathLi
 
 
 def spatial_signal(table: FrameTable | PathLike, *,
-                   ontology: Ontology | PathLike | None = None, eps: float = 0.05,
-                   tol: float = 0.01) -> SpatialSignal:
+                   ontology: Ontology | PathLike | None = None, eps: float = DEFAULT_EPS,
+                   tol: float = DEFAULT_TOL) -> SpatialSignal:
     """The hierarchical graph of every frame of a frame table, for :class:`Monitor`."""
     frames = table if isinstance(table, FrameTable) else read_frame_table(table)
     onto = ontology if isinstance(ontology, Ontology) else globals()["ontology"](ontology)
