@@ -69,6 +69,12 @@ def test_eps_and_tol_have_one_default():
             if action.dest == "tol":
                 assert action.default == DEFAULT_TOL
     assert seen >= 3  # check, mine, scene
+    import inspect
+
+    from gstl.api import spatial_signal
+
+    defaults = inspect.signature(spatial_signal).parameters
+    assert (defaults["eps"].default, defaults["tol"].default) == (DEFAULT_EPS, DEFAULT_TOL)
 
 
 def test_readme_command_table_lists_every_command():
@@ -131,6 +137,23 @@ def test_output_that_is_an_input_is_refused(tmp_path, capsys):
     assert main(["scene", str(table), "--frame", "0", "--as", "init", "-o", str(table)]) == 2
     assert "input" in _one_error_line(capsys)
     assert table.read_bytes() == TABLE.read_bytes()
+
+
+@pytest.mark.parametrize("argv", [
+    ["mine", "{t}", "-o", "{t}"],
+    ["mine", "{t}", "-o", "m.lp", "--plot-timeline", "{t}"],
+    ["ground", "{d}", "-o", "{d}"],
+    ["import-pddl", "{d}", "{t}", "-o", "{t}"],
+    ["preprocess", "--boxes", "{t}", "--depth", "x", "--profile", "{d}", "-o", "{t}"],
+])
+def test_every_command_refuses_to_overwrite_an_input(tmp_path, capsys, argv):
+    table, domain = tmp_path / "t.csv", tmp_path / "d.lp"
+    table.write_bytes(TABLE.read_bytes())
+    domain.write_bytes(DOMAIN.read_bytes())
+    argv = [a.format(t=table, d=domain) for a in argv]
+    assert main(argv) == 2
+    assert "input" in _one_error_line(capsys)
+    assert table.read_bytes() == TABLE.read_bytes() and domain.read_bytes() == DOMAIN.read_bytes()
 
 
 def test_output_through_a_symlink_writes_the_target(tmp_path):

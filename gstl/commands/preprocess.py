@@ -105,6 +105,10 @@ def run(args: argparse.Namespace) -> int:
     from gstl.video.preprocess import find_depth, preprocess_boxes, write_boxes
     from gstl.video.profile import read_profile
 
+    inputs = [p for p in (*args.videos, *(args.depth or ()), args.profile, args.camera,
+                          args.boxes) if p]
+    if args.boxes or len(args.videos) == 1:
+        check_output(args.output, inputs)  # before any reading, so an input is never replaced
     profile = read_profile(args.profile)  # fail early on a bad profile
     camera = read_camera(args.camera) if args.camera else None
     progress = sys.stderr.isatty() and not args.quiet
@@ -112,10 +116,7 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--jobs {args.jobs}: expected at least 1")
     if args.hold < 0:
         raise GstlError(f"--hold {args.hold}: expected a number of frames ≥ 0")
-    inputs = [p for p in (*args.videos, *(args.depth or ()), args.profile, args.camera,
-                          args.boxes) if p]
     if args.boxes:
-        check_output(args.output, inputs)
         if not args.depth or len(args.depth) != 1:
             raise GstlError("--boxes needs exactly one --depth PATH")
         result = preprocess_boxes(args.boxes, args.depth[0], profile, camera,
