@@ -91,7 +91,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _quiet_third_parties(verbose: bool) -> None:
-    """Keep FFmpeg's, OpenCV's and numpy's chatter off stderr unless asked for with -v."""
+    """Keep FFmpeg's, OpenCV's and numpy's chatter off stderr unless asked for with -v (the
+    caller scopes the warning filter to one command)."""
     if verbose:
         logging.captureWarnings(True)
         return
@@ -132,9 +133,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
-    _quiet_third_parties(args.verbose)
     try:
-        code = _run(args)
+        with warnings.catch_warnings():
+            _quiet_third_parties(args.verbose)
+            code = _run(args)
         sys.stdout.flush()
         return code
     except GstlError as error:
