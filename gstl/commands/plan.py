@@ -22,7 +22,7 @@ candidate (-v: each candidate's reasons; --json: everything); exit 0 with a plan
 
 Example:
   gstl plan asp/table_setting/domain.lp asp/table_setting/problem.lp \\
-      --durations asp/table_setting/slow_plate.lp --all --gantt plan.png
+      --durations asp/table_setting/slow_plate.lp --all --plot-gantt plan.png
   gstl plan asp/table_setting/domain.lp asp/table_setting/problem.lp \\
       --task "<>_[0,30] (s1star & s3star) & []_[0,30] !s2star"
 """

@@ -16,7 +16,7 @@ candidate at the minimal horizon, or every one with --all. Exit 1 when there is 
 reasons name the goal terms), 2 on bad input.
 
 Example:
-  gstl propose asp/table_setting/domain.lp asp/table_setting/problem.lp --all --graph graph.png
+  gstl propose asp/table_setting/domain.lp asp/table_setting/problem.lp --all --plot-graph graph.png
 """
 
 
