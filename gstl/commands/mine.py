@@ -45,7 +45,7 @@ agents: actions are then named move_<object>_<n>_by_<instance>. A demonstration 
 action is found is a warning; its hand-object episodes are still in --json.
 
 Example:
-  gstl mine demo1.csv demo2.csv --ontology data/ontology.txt -o asp/mined/domain.lp \
+  gstl mine demo1.csv demo2.csv --ontology data/ontology.txt -o asp/mined/domain.lp \\
     --plot-timeline t.png
 """
 
