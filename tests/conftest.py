@@ -1,4 +1,5 @@
-"""Shared fixtures: paths of the repository's shipped folders."""
+"""Shared fixtures: paths of the repository's shipped folders, and one run of ``gstl demo`` for
+the whole session (its preprocessing takes seconds; every test that needs it shares it)."""
 
 from __future__ import annotations
 
@@ -6,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+from tests.helpers.paths import ROOT
+from tests.helpers.recheck import RECHECKED
 
 
 @pytest.fixture
@@ -19,8 +21,20 @@ def table_setting() -> Path:
     return ROOT / "asp" / "table_setting"
 
 
-#: Plans ``Planner.plan`` returned in this test session, and how many of them were re-checked.
-RECHECKED = {"returned": 0, "rechecked": 0}
+@pytest.fixture(scope="session")
+def demo_run(tmp_path_factory) -> tuple[int, dict, Path]:
+    """``gstl -q demo -o DIR --json`` once: its exit code, its JSON and its output folder."""
+    import contextlib
+    import io
+    import json
+
+    from gstl.cli import main
+
+    out = tmp_path_factory.mktemp("demo") / "demo"
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        code = main(["-q", "demo", "-o", str(out), "--json"])
+    return code, json.loads(buffer.getvalue()), out
 
 
 @pytest.fixture(autouse=True, scope="session")

@@ -13,19 +13,12 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.simulator import simulate
 from gstl.theory import load
 
+pytestmark = pytest.mark.slow  # pixels to plan: the demo fixture preprocesses six videos
 
-@pytest.fixture(scope="module")
-def demo(tmp_path_factory):
-    out = tmp_path_factory.mktemp("demo") / "demo"
-    capture = out.parent / "stdout.json"
-    import contextlib
-    import io
 
-    buffer = io.StringIO()
-    with contextlib.redirect_stdout(buffer):
-        code = main(["-q", "demo", "--out", str(out), "--json"])
-    capture.write_text(buffer.getvalue())
-    return code, json.loads(buffer.getvalue()), out
+@pytest.fixture
+def demo(demo_run):
+    return demo_run
 
 
 def test_demo_plans_the_papers_order_from_pixels(demo, capsys):
@@ -107,7 +100,7 @@ def test_no_plan_moves_the_fork_before_the_spoon(demo):
 
 
 def test_demo_reports_an_impossible_deadline(tmp_path, capsys):
-    assert main(["demo", "--out", str(tmp_path), "--deadline", "-1"]) == 2
+    assert main(["demo", "-o", str(tmp_path), "--deadline", "-1"]) == 2
     assert "must be positive" in capsys.readouterr().err
 
 
