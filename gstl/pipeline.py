@@ -305,7 +305,8 @@ def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str
         from gstl.planning.gantt import draw_gantt
 
         names = [run.legend.get(s["action"], s["action"]) for s in run.result.plan]
-        draw_gantt(run.result.schedule, out / "gantt.png", title=", ".join(names))
+        draw_gantt(run.result.schedule, out / "gantt.png", title=", ".join(names),
+                   goal=run.problem.goal)
         written["gantt.png"] = str(out / "gantt.png")
     if run.overlay is not None and run.overlay.exists():
         target = out / f"overlay_{run.dataset.demos[0].name}{run.overlay.suffix}"

@@ -69,6 +69,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--sequential", action="store_true", help="one action per step")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--gantt", metavar="FILE.png", help="draw the schedule")
+    parser.add_argument("--show-empty", action="store_true",
+                        help="draw the *_empty term rows in the --gantt chart too")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
                              "(read by the same reader, same rules); nothing more: never "
@@ -116,7 +118,8 @@ def run(args: argparse.Namespace) -> int:
         from gstl.planning.gantt import draw_gantt
 
         draw_gantt(result.schedule, args.gantt,
-                   title=", ".join(a["action"] for a in result.plan))
+                   title=", ".join(a["action"] for a in result.plan), goal=problem.goal,
+                   show_empty=args.show_empty)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     else:
