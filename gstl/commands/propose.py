@@ -40,6 +40,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="extra rules (domain rules, constraints); repeatable")
     parser.add_argument("--graph", metavar="FILE.png",
                         help="draw the planning graph with its mutex links")
+    parser.add_argument("--no-mutex", action="store_true",
+                        help="leave the mutex links out of the --graph drawing")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
@@ -69,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
         from gstl.planning.graph_plot import draw_planning_graph
 
         graph = proposer.graph(found[0].horizon if found else None)
-        draw_planning_graph(graph, args.graph, plans=found)
+        draw_planning_graph(graph, args.graph, plans=found, no_mutex=args.no_mutex)
     if not found:
         raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))} "
                      f"within {args.max_horizon} step(s)", proposer.explain())
