@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -309,11 +308,39 @@ def write_outputs(run: DemoRun, folder: str | os.PathLike[str]) -> dict[str, str
                    goal=run.problem.goal)
         written["gantt.png"] = str(out / "gantt.png")
     if run.overlay is not None and run.overlay.exists():
-        target = out / f"overlay_{run.dataset.demos[0].name}{run.overlay.suffix}"
-        if run.overlay != target:
-            shutil.move(str(run.overlay), target)
+        target = out / f"overlay_{run.dataset.demos[0].name}.webm"
+        from gstl.video.overlay import annotate_video
+
+        annotate_video(run.overlay, target, overlay_captions(run.mining, 0))
+        run.overlay.unlink()
         written[target.name] = str(target)
     return written
+
+
+def overlay_captions(mining, index: int):
+    """Frame → what the overlay says of demonstration ``index``: the kept action whose hand
+    run covers the frame (with the paper's name) and the terms that hold, as mined (the terms
+    the theory uses and the hand terms, without ``*_empty``)."""
+    from gstl.video.overlay import Caption
+
+    demo = mining.demos[index]
+    legend = mining.legend
+    wanted = set(mining.theory.terms)
+    runs = [r for r in demo.runs if (r.term.name in wanted or r.term.kind == "hand")
+            and not r.term.name.endswith("_empty")]
+    bands = []
+    for occ in demo.occurrences:
+        name = mining.action_of(occ) or "an unkept action"
+        label = f"{name} = paper's {legend[name]}" if name in legend else name
+        bands.append((occ.frames["t3"], occ.frames["t4"], f"{label} by {occ.agent}"))
+
+    def caption(frame: int) -> Caption:
+        actions = [label for lo, hi, label in bands if lo <= frame <= hi]
+        terms = sorted({r.term.name for r in runs if r.first <= frame <= r.last},
+                       key=lambda t: (not t.startswith("hand"), t))
+        return Caption("; ".join(actions) or None, tuple(terms))
+
+    return caption
 
 
 def durations_facts(durations: dict[str, tuple]) -> str:
@@ -329,8 +356,9 @@ def _fact_number(value) -> str:
     return str(value) if isinstance(value, int) else f'"{value}"'
 
 
-def temporary_overlay(suffix: str = ".mp4") -> Path:
-    """A fresh path for the overlay video until the outputs are written."""
+def temporary_overlay(suffix: str = ".avi") -> Path:
+    """A fresh path for the overlay video until the outputs are written (MJPG: fast, and the
+    demo re-encodes it with the mined captions)."""
     handle, name = tempfile.mkstemp(prefix="gstl-overlay-", suffix=suffix)
     os.close(handle)
     os.unlink(name)

@@ -132,7 +132,7 @@ def run(args: argparse.Namespace) -> int:
         out = Path(args.output) / f"{stem}.csv" if several else Path(args.output)
         overlay = None
         if args.overlay:
-            overlay = str(Path(args.overlay) / f"{stem}_overlay.mp4") if several else args.overlay
+            overlay = str(Path(args.overlay) / f"{stem}_overlay.webm") if several else args.overlay
         jobs.append((video, depth, out, overlay))
     names = [j[2] for j in jobs]
     if len(set(names)) != len(names):

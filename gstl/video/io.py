@@ -314,11 +314,14 @@ def check_aligned(color: ColorSource, depth: DepthSource) -> None:
 
 
 def fourcc_for(path: Path) -> str:
-    return "MJPG" if path.suffix.lower() == ".avi" else "mp4v"
+    """VP8 in WebM plays in browsers (VP9 too, but encodes ~7x slower here); MJPG for .avi."""
+    suffix = path.suffix.lower()
+    return {".avi": "MJPG", ".webm": "VP80"}.get(suffix, "mp4v")
 
 
 class VideoWriter:
-    """Writes a colour video whole or not at all (``mp4v`` for .mp4, ``MJPG`` for .avi)."""
+    """Writes a colour video whole or not at all (``mp4v`` for .mp4, ``MJPG`` for .avi, VP8
+    for .webm)."""
 
     def __init__(self, path: str | os.PathLike[str], fps: float) -> None:
         self.path = Path(path)

@@ -22,6 +22,7 @@ from gstl.video.camera import Camera
 from gstl.video.detect import Segmenter, Tracker
 from gstl.video.io import ColorSource, DepthSource, VideoWriter, check_aligned, prefetch
 from gstl.video.lift import MaskLifter, lift_box, lift_mask, lift_mask_2d
+from gstl.video.overlay import draw_overlay
 from gstl.video.profile import Profile
 
 BOX_COLUMNS = ("frame", "object", "type", "u0", "v0", "u1", "v1")
@@ -76,15 +77,6 @@ def resolve_camera(video: str | os.PathLike[str], profile: Profile,
         camera = Camera(width, height, camera.fx, camera.fy, camera.cx, camera.cy,
                         camera.position, camera.rotation, camera.depth_scale)
     return camera
-
-
-def _draw(image: np.ndarray, boxes: list[tuple]) -> np.ndarray:
-    out = image.copy()
-    for _, obj, _, u0, v0, u1, v1 in boxes:
-        cv2.rectangle(out, (int(u0), int(v0)), (int(u1) - 1, int(v1) - 1), (255, 255, 255), 1)
-        cv2.putText(out, obj, (int(u0), max(int(v0) - 3, 8)), cv2.FONT_HERSHEY_SIMPLEX, 0.35,
-                    (255, 255, 255), 1, cv2.LINE_AA)
-    return out
 
 
 class Amodal:
@@ -404,7 +396,7 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
                                 "and the depth)", file=str(video), frame=k)
             boxes2d += frame_boxes
             if writer:
-                writer.write(_draw(image, frame_boxes))
+                writer.write(draw_overlay(image, frame_boxes, k, fps))
             bar.update(1)
     except BaseException as error:
         if writer:
