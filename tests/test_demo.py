@@ -44,7 +44,7 @@ def test_demo_plans_the_papers_order_from_pixels(demo, capsys):
     assert {"cup_back_plate", "fork_left_cup", "spoon_left_fork"} <= set(report["init"])
     assert set(report["legend"].values()) == {"a1", "a2", "a3", "a4"}
     for name in ("domain.lp", "domain.gstl", "problem.lp", "durations.lp", "plan.json",
-                 "gantt.png", "timeline.png", "overlay_demo1.mp4", "frames/unset.csv"):
+                 "gantt.png", "timeline.png", "overlay_demo1.webm", "frames/unset.csv"):
         assert (out / name).stat().st_size > 0, name
     # the written files are ordinary fact files: gstl plan reads them again, with the durations
     # the demo planned with
