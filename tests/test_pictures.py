@@ -185,15 +185,15 @@ def _scene() -> tuple[np.ndarray, list[tuple]]:
 def _first_line(frame: int, fps: float, width: int) -> np.ndarray:
     """The header's first line drawn alone, to compare pixel for pixel."""
     reference = draw_header(np.zeros((10, width, 3), np.uint8), frame, fps)
-    return reference[:header_height(width) // 3]
+    return reference[:header_height(width, 1)]
 
 
 def test_overlay_frame_has_its_number_and_caption():
     image, boxes = _scene()
     out = draw_overlay(image, boxes, 7, fps=15)
-    top = header_height(320)
+    top = header_height(320, 1)
     assert out.shape == (240 + top, 320, 3)
-    line = out[:top // 3]
+    line = out[:top]
     assert line.any()
     assert np.array_equal(line, _first_line(7, 15, 320))
     assert not np.array_equal(line, _first_line(8, 15, 320))
@@ -201,14 +201,17 @@ def test_overlay_frame_has_its_number_and_caption():
     size = cv2.getTextSize("frame 7", FONT, 0.6 * 0.8, 1)[0]
     assert line[:, 6:6 + size[0]].max() == 255
     captioned = draw_overlay(image, boxes, 7, 15, Caption("move_cup_1", ("cup_top_plate",)))
-    assert np.array_equal(captioned[:top // 3], line)
-    assert not np.array_equal(captioned[top // 3:top], out[top // 3:top])
+    three = header_height(320)
+    assert captioned.shape == (240 + three, 320, 3)
+    assert np.array_equal(captioned[:top], line)
+    assert captioned[top:three].any()
+    assert np.array_equal(captioned[three:], out[top:])
 
 
 def test_overlay_labels_are_not_covered_by_the_hand_box():
     image, boxes = _scene()
-    out = draw_overlay(image, boxes, 7)[header_height(320):]
-    bare = draw_overlay(image, boxes[1:], 7)[header_height(320):]
+    out = draw_overlay(image, boxes, 7)[header_height(320, 1):]
+    bare = draw_overlay(image, boxes[1:], 7)[header_height(320, 1):]
     # the cup's label sits above its box, inside the hand's box: drawn on its own dark plate
     (w, h), _ = cv2.getTextSize("cup_1", FONT, 0.55 * 0.8, 1)
     label = out[80 - 4 - h:80 - 4, 100:100 + w]

@@ -65,6 +65,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="print a JSON report (terms, actions, Always runs, replay)")
     parser.add_argument("--plot", type=Path, metavar="PNG",
                         help="draw the mined Always intervals per demonstration")
+    parser.add_argument("--show-empty", action="store_true",
+                        help="draw the *_empty term rows in the --plot timeline too")
     parser.add_argument("--min-support", type=int, default=1, metavar="N",
                         help="keep actions seen in at least N demonstrations (default 1)")
     add_term_options(parser)
@@ -156,7 +158,7 @@ def run(args: argparse.Namespace) -> int:
     if args.plot:
         from gstl.mining.timeline import plot_timeline
 
-        plot_timeline(result, args.plot)
+        plot_timeline(result, args.plot, show_empty=args.show_empty)
     if report is not None:
         sys.stdout.write(report)
     elif not args.output:

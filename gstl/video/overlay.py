@@ -32,9 +32,11 @@ def _scale(width: int) -> float:
     return max(0.8, width / 800)
 
 
-def header_height(width: int) -> int:
-    """Three text lines; a function of the width alone, so a header can be found again."""
-    return int(round(3 * 24 * _scale(width) + 10))
+def header_height(width: int, lines: int = 3) -> int:
+    """Text lines (one: the frame alone; three: with a caption); a function of the width and
+    the lines alone, so a header can be found again and replaced; even, since video codecs
+    round odd heights."""
+    return 2 * int(round((lines * 24 * _scale(width) + 8) / 2))
 
 
 def _label(image: np.ndarray, text: str, x: int, y: int, scale: float, colour) -> None:
@@ -62,9 +64,10 @@ def draw_boxes(image: np.ndarray, boxes: Sequence[tuple]) -> np.ndarray:
 
 def draw_header(image: np.ndarray, frame: int, fps: float | None,
                 caption: Caption | None = None) -> np.ndarray:
-    """``image`` with the header strip on top (a new, taller array)."""
+    """``image`` with the header strip on top (a new, taller array): one line without a
+    caption, three with one."""
     h, w = image.shape[:2]
-    top = header_height(w)
+    top = header_height(w, 1 if caption is None else 3)
     out = np.zeros((h + top, w, 3), np.uint8)
     out[top:] = image
     scale = 0.6 * _scale(w)
@@ -100,12 +103,13 @@ def draw_overlay(image: np.ndarray, boxes: Sequence[tuple], frame: int,
 
 def annotate_video(source: str | os.PathLike[str], target: str | os.PathLike[str],
                    caption: Callable[[int], Caption], fps: float | None = None) -> None:
-    """Rewrite the header of every frame of an overlay video with ``caption(frame)``."""
+    """Replace the one-line header of every frame of a preprocess overlay video by the
+    three-line one with ``caption(frame)``."""
     from gstl.video.io import ColorSource, VideoWriter
 
     video = ColorSource(source)
     rate = fps or video.fps or 15.0
     with VideoWriter(target, rate) as writer:
         for k, image in enumerate(video, 1):
-            top = header_height(image.shape[1])
+            top = header_height(image.shape[1], 1)
             writer.write(draw_header(image[top:], k, rate, caption(k)))
