@@ -338,7 +338,7 @@ def overlay_captions(mining, index: int):
         actions = [label for lo, hi, label in bands if lo <= frame <= hi]
         terms = sorted({r.term.name for r in runs if r.first <= frame <= r.last},
                        key=lambda t: (not t.startswith("hand"), t))
-        return Caption("; ".join(actions) or None, tuple(terms))
+        return Caption("; ".join(actions) or None, tuple(terms), "holds (*_empty not shown)")
 
     return caption
 

@@ -26,6 +26,7 @@ class Caption:
 
     action: str | None = None
     terms: tuple[str, ...] = ()
+    heading: str = "holds"  # says which terms ``terms`` are, when a filter chose them
 
 
 def _scale(width: int) -> float:
@@ -78,7 +79,7 @@ def draw_header(image: np.ndarray, frame: int, fps: float | None,
         action = caption.action or "no action"
         cv2.putText(out, f"action: {action}", (6, 2 * line), FONT, scale, YELLOW, 1,
                     cv2.LINE_AA)
-        _wrapped(out, "holds: " + (", ".join(caption.terms) or "-"), 6, 3 * line,
+        _wrapped(out, f"{caption.heading}: " + (", ".join(caption.terms) or "-"), 6, 3 * line,
                  0.8 * scale, w - 12)
     return out
 
