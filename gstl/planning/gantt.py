@@ -5,7 +5,7 @@ terms, then the terms of the initial scene, then the terms the actions make. A p
 occurrence is drawn to the right edge, hatched (it holds to the end). The deadline and the
 makespan are vertical lines named in the legend; the axis is in seconds (the domain's unit).
 Terms ending in ``_empty`` ("nothing there") usually outnumber the rest two to one, so they are
-hidden unless asked for, and the chart says how many it hid.
+hidden unless asked for (a goal term never is), and the chart says how many it hid.
 """
 
 from __future__ import annotations
