@@ -67,6 +67,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--plot-timeline", type=Path, metavar="FILE.png",
                         help="draw the mined Always intervals per demonstration")
     parser.add_argument("--plot", dest="plot_timeline", type=Path, help=argparse.SUPPRESS)
+    parser.add_argument("--show-empty", action="store_true",
+                        help="draw the *_empty term rows in the --plot-timeline timeline too")
     parser.add_argument("--min-support", type=int, default=1, metavar="N",
                         help="keep actions seen in at least N demonstrations (default 1)")
     add_term_options(parser)
@@ -163,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
         if args.plot_timeline:
             from gstl.mining.timeline import plot_timeline
 
-            plot_timeline(result, outputs.path(args.plot_timeline))
+            plot_timeline(result, outputs.path(args.plot_timeline), show_empty=args.show_empty)
     if report is not None:
         sys.stdout.write(report)
     elif not args.output:

@@ -142,7 +142,7 @@ def run(args: argparse.Namespace) -> int:
         out = Path(args.output) / f"{stem}.csv" if several else Path(args.output)
         overlay = None
         if args.plot_overlay:
-            overlay = (str(Path(args.plot_overlay) / f"{stem}_overlay.mp4") if several
+            overlay = (str(Path(args.plot_overlay) / f"{stem}_overlay.webm") if several
                        else args.plot_overlay)
         if several:
             check_output_dir(args.output)
