@@ -8,12 +8,12 @@ from hypothesis import strategies as st
 
 import gstl
 from gstl.errors import GstlError
-from gstl.frames import read_frame_table
-from gstl.logic.ast import Always, Until, UntilLink
+from gstl.frames import from_rows, read_frame_table
+from gstl.logic.ast import Always, And, Atom, Bound, Eventually, Interval, Not, Or, Until, UntilLink
 from gstl.monitor import Monitor
 from gstl.monitor_online import OnlineMonitor, Verdict
 from gstl.resources import data_dir
-from gstl.space.allen import Allen
+from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
 from tests.reference_monitor import ReferenceMonitor
 from tests.strategies import formulas, numeric_intervals, spatial_terms
@@ -23,17 +23,54 @@ SETTINGS = settings(max_examples=100, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 
+#: Three propositions made of boxes: "some cup / plate / fork is seen".
+PROPS = [gstl.parse(f"C_E^2 {name}") for name in ("cup", "plate", "fork")]
+
+
 @st.composite
-def anchored_chains(draw):
-    """Until chains whose operands are often ``□_[a,b] τ`` over small spatial terms."""
-    n = draw(st.integers(2, 3))
+def presence_tables(draw):
+    """Cup, plate and fork each seen during one or two runs of frames: Boolean signals for PROPS
+    with the interval structure the Allen-until relates, so untils hold often enough."""
+    n = draw(st.integers(3, 14))
+    rows = [(t, "hand_0", "hand", 5, 6, 5, 6, 5, 6) for t in range(n)]
+    for obj, typ in (("cup_1", "cup"), ("plate_2", "plate"), ("fork_1", "fork")):
+        seen: set[int] = set()
+        for _ in range(draw(st.integers(1, 2))):
+            a = draw(st.integers(0, n - 1))
+            seen |= set(range(a, draw(st.integers(a, n - 1)) + 1))
+        rows += [(t, obj, typ, 0, 1, 0, 1, 0, 1) for t in sorted(seen)]
+    return from_rows(sorted(rows, key=lambda r: r[0]))
+
+
+@st.composite
+def anchored_chains(draw, terms=None):
+    """Until chains whose operands are often ``□_[a,b] τ`` (τ from ``terms``, or small random
+    spatial terms)."""
+    n = draw(st.integers(2, 3)) if terms is None else draw(st.sampled_from([2, 2, 3]))
     ops = []
     for _ in range(n):
-        term = draw(spatial_terms(2, node_sets=False))
+        term = draw(st.sampled_from(terms) if terms else spatial_terms(2, node_sets=False))
         ops.append(Always(draw(numeric_intervals(4)), term) if draw(st.booleans()) else term)
     links = [UntilLink(draw(st.sampled_from(list(Allen))), draw(numeric_intervals(4)))
              for _ in range(n - 1)]
     return Until(tuple(ops), tuple(links))
+
+
+def _over_props(f):
+    """Replace the bare atoms cup/plate/fork of a random formula by PROPS (seen or not)."""
+    def go(node):
+        if isinstance(node, Atom):
+            return PROPS[("cup", "plate", "fork").index(node.name)]
+        if isinstance(node, Not):
+            return Not(go(node.arg))
+        if isinstance(node, And | Or):
+            return type(node)(go(node.left), go(node.right))
+        if isinstance(node, Always | Eventually):
+            return type(node)(node.interval, go(node.arg))
+        if isinstance(node, Until):
+            return Until(tuple(go(op) for op in node.operands), node.links)
+        return node
+    return go(f)
 
 
 def _check_prefixes(table, eps, tol, named, block):
@@ -76,6 +113,64 @@ def test_online_verdicts_equal_offline_on_every_prefix(data, formula, block):
 def test_anchored_until_chains_online(data, first, second):
     table, eps, tol = data
     _check_prefixes(table, eps, tol, {"first": first, "second": second}, 1)
+
+
+@st.composite
+def modelled_chains(draw):
+    """A mined-style chain over PROPS and a table that nearly models it: operand k is seen on
+    t0 + I_k (then a few frames flipped), each link relates I_k to I_k+1 with the window the
+    relation names (their shared part; for b/bi the gap's end points), and an operand is
+    anchored (□_{I_k}) or plain at random."""
+    n_ops = draw(st.integers(2, 3))
+    spans = []
+    for _ in range(n_ops):
+        a = draw(st.integers(0, 6))
+        spans.append((a, draw(st.integers(a, a + 5))))
+    links, ops = [], []
+    for k, (a, b) in enumerate(spans):
+        ops.append(Always(Interval(Bound.of(a), Bound.of(b)), PROPS[k]) if draw(st.booleans())
+                   else PROPS[k])
+        if k + 1 < n_ops:
+            c, d = spans[k + 1]
+            rel = relation((a, b), (c, d))
+            if rel is Allen.BEFORE:
+                lo, hi = b, c
+            elif rel is Allen.AFTER:
+                lo, hi = d, a
+            else:
+                lo, hi = max(a, c), min(b, d)
+            links.append(UntilLink(rel, Interval(Bound.of(lo), Bound.of(hi))))
+    t0 = draw(st.integers(0, 3))
+    n = t0 + max(b for _, b in spans) + draw(st.integers(1, 3))
+    rows = [(t, "hand_0", "hand", 5, 6, 5, 6, 5, 6) for t in range(n)]
+    objects = (("cup_1", "cup"), ("plate_2", "plate"), ("fork_1", "fork"))
+    for k, (a, b) in enumerate(spans):
+        seen = set(range(t0 + a, t0 + b + 1))
+        seen ^= set(draw(st.lists(st.integers(0, n - 1), max_size=2)))
+        rows += [(t, *objects[k], 0, 1, 0, 1, 0, 1) for t in sorted(seen)]
+    table = from_rows(sorted(rows, key=lambda r: r[0]))
+    return table, Until(tuple(ops), tuple(links))
+
+
+@SETTINGS
+@given(modelled_chains(), st.integers(1, 3))
+def test_modelled_chains_online(data, block):
+    table, formula = data
+    _check_prefixes(table, 0.05, 0.0, {"chain": formula}, block)
+
+
+@SETTINGS
+@given(presence_tables(), anchored_chains(PROPS), st.integers(1, 3))
+def test_until_chains_over_propositions_online(table, formula, block):
+    _check_prefixes(table, 0.05, 0.0, {"chain": formula}, block)
+
+
+@SETTINGS
+@given(presence_tables(), formulas(max_leaves=4, parametric=False, max_time=4,
+                                   optional_windows=False, term_leaves=1,
+                                   atoms=("cup", "plate", "fork")).map(_over_props))
+def test_nested_formulas_over_propositions_online(table, formula):
+    _check_prefixes(table, 0.05, 0.0, {"phi": formula}, 1)
 
 
 def test_demo_action_formula_frame_by_frame_and_in_blocks():
