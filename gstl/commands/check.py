@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from pathlib import Path
 
 from gstl.errors import GstlError
@@ -12,6 +13,7 @@ from gstl.logic import parse
 from gstl.monitor import Monitor, intervals
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
+from gstl.robustness import Robustness
 from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL, build_signal
 
 DESCRIPTION = f"""\
@@ -43,6 +45,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--at", type=int, metavar="FRAME",
                         help="frame number whose truth sets the exit status (default: first)")
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    parser.add_argument("--robustness", action="store_true",
+                        help="also print the signed margin in metres at --at (how far boxes "
+                             "must move to flip the verdict; gstl.robustness)")
     parser.set_defaults(func=run)
 
 
@@ -60,9 +65,13 @@ def run(args: argparse.Namespace) -> int:
     truth = Monitor(signal).holds(formula)
     runs = [(first + a, first + b) for a, b in intervals(truth)]
     verdict = bool(truth[at - first])
+    margin = Robustness(signal).robustness(formula)[at - first] if args.robustness else None
     if args.json:
-        print(json.dumps({"formula": str(formula), "frames": [first, last],
-                          "intervals": [list(r) for r in runs], "at": at, "holds": verdict}))
+        result = {"formula": str(formula), "frames": [first, last],
+                  "intervals": [list(r) for r in runs], "at": at, "holds": verdict}
+        if margin is not None:  # ±inf as text: no move flips it
+            result["robustness"] = float(margin) if math.isfinite(margin) else str(margin)
+        print(json.dumps(result))
     else:
         if runs:
             for a, b in runs:
@@ -70,4 +79,6 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(f"never holds in frames {first}..{last}")
         print(f"at frame {at}: {'holds' if verdict else 'does not hold'}")
+        if margin is not None:
+            print(f"robustness at frame {at}: {margin:+.4f} m")
     return 0 if verdict else 1

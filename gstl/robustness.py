@@ -1,0 +1,313 @@
+"""Quantitative robustness of GSTL formulas: a signed margin in metres, as STL robustness is.
+
+ρ(φ, t) > 0 means φ holds at t and keeps holding however every box is *moved* (translated, by
+a vector shorter than ρ each); ρ < 0 means φ does not hold and no such move makes it hold.
+|ρ| is a lower bound on the move that flips the verdict, not always the least one; ρ = 0 says
+nothing. ±∞: no move flips it (a type, a node that is not seen, a window leaving the signal).
+
+Derivation for the spatial terms. Two box relations depend on positions (gstl.space.graph):
+
+* *neighbours*: ``box_distance(v, u) < ε``. Translating each box by less than r changes the
+  distance by less than 2r (the distance between sets is 1-Lipschitz in either translation), so
+  the verdict stays for r ≤ |ε − d| / 2.
+* *direction*: ``relation3(v, u, δ)`` admitted by the direction table (gstl.space.directions).
+  Per axis the Allen relation is a function of the four endpoint comparisons of
+  :func:`gstl.space.allen.relation` (p vs q: equal when |p − q| ≤ δ, else < or >). A comparison
+  keeps its outcome while p − q stays on its side of −δ and δ; a move below r changes p − q by
+  less than 2r, so the slack is (distance of p − q to the nearest of ±δ) / 2. If no comparison
+  changes, the relation does not, so an axis's margin is the least slack of its four
+  comparisons, signed by whether the relation is in the axis's set; an axis admitting all 13
+  relations (``<*,*,*>``) cannot flip (+∞).
+* v stands in the direction to a neighbour u: min of the neighbour margin and the three axes'.
+
+Then, as in STL: ¬ negates, ∧ is min, ∨ is max; ∃ over candidates u is the max of
+min(pair, τ(u)); ∀ (and a node set A, read as Definition 3 does) is the min of max(−pair, τ(u));
+``N empty`` is −(max over candidates of pair); P and C relate fixed nodes (parthood does not
+depend on boxes), so they are plain max/min. The candidates of N are the seen instances of v's
+layer other than v. Temporal operators: □ is the min over its window, ◇ the max, the
+Allen-until the max over windows of the min of its conditions (one per frame of the pattern in
+:data:`gstl.monitor.UNTIL_PATTERNS`), a condition (want_φ, want_ψ) being min(±ρφ, ±ρψ). Times
+outside the signal and the masked part of an anchored operand are false: −∞ (+∞ where false is
+wanted).
+
+Links without an interval cost O(T²) (O(T³) with anchored operands); the rest O(T·W).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from gstl.errors import GstlError
+from gstl.logic.ast import (
+    Always,
+    And,
+    Atom,
+    Child,
+    Empty,
+    Eventually,
+    Formula,
+    Neighbor,
+    NodeSet,
+    Not,
+    Or,
+    Parent,
+    Quant,
+    Until,
+    UntilLink,
+    is_spatial,
+    parameters,
+)
+from gstl.monitor import UNTIL_PATTERNS, bounds
+from gstl.space.allen import ALL, Allen, relation
+from gstl.space.directions import box_distance
+from gstl.space.graph import SpatialSignal
+
+INF = math.inf
+
+
+def comparison_slack(p: float, q: float, tol: float) -> float:
+    """How far p − q may move before ``allen``'s comparison of p and q changes outcome."""
+    d = p - q
+    if abs(d) <= tol:
+        return tol - abs(d)
+    return abs(d) - tol
+
+
+def axis_margin(a: tuple[float, float], b: tuple[float, float], allowed: frozenset[Allen],
+                tol: float) -> float:
+    """Signed margin (metres of move per box) of ``relation(a, b, tol) ∈ allowed``."""
+    if allowed == ALL:
+        return INF
+    slack = min(comparison_slack(x, y, tol) for x in a for y in b) / 2
+    return slack if relation(a, b, tol) in allowed else -slack
+
+
+class Robustness:
+    """Robustness of formulas on a :class:`SpatialSignal` (same node reading as the monitor)."""
+
+    def __init__(self, signal: SpatialSignal) -> None:
+        self.signal = signal
+        self.T = signal.n_frames
+        self.c = signal.n_categories
+        self.boxes = signal.table.boxes
+        self._cache: dict[Formula, np.ndarray] = {}
+        self._pairs: dict[object, dict[tuple[int, int, int], float]] = {}
+
+    # ------------------------------------------------------------------ spatial terms
+
+    def spatial(self, term: Formula) -> np.ndarray:
+        """``(T, N)`` float: the term's margin at every frame and node."""
+        if not is_spatial(term):
+            raise GstlError(f"{term} is not a spatial term")
+        got = self._cache.get(term)
+        if got is None:
+            got = self._cache[term] = self._spatial(term)
+        return got
+
+    def _spatial(self, f: Formula) -> np.ndarray:
+        sig = self.signal
+        present = sig.present
+        out = np.full(present.shape, -INF)
+        if isinstance(f, Atom):
+            if f.name not in sig.ontology.names:
+                raise GstlError(f"unknown atomic predicate {f.name!r} (robustness knows only "
+                                "the ontology's names)")
+            value = np.where(sig.is_a(f.name), INF, -INF)
+            out[:] = value[None, :]
+        elif isinstance(f, Empty):
+            pass
+        elif isinstance(f, Not):
+            out = -self.spatial(f.arg)
+        elif isinstance(f, And):
+            out = np.minimum(self.spatial(f.left), self.spatial(f.right))
+        elif isinstance(f, Or):
+            out = np.maximum(self.spatial(f.left), self.spatial(f.right))
+        elif isinstance(f, Parent | Child):
+            out = self._parthood(f)
+        elif isinstance(f, Neighbor):
+            out = self._neighbour(f)
+        return np.where(present, out, -INF)
+
+    def _scope_ok(self, scope: object, node: int) -> bool:
+        return not isinstance(scope, NodeSet) or self.signal.nodes[node] in scope.nodes
+
+    def _parthood(self, f: Parent | Child) -> np.ndarray:
+        sig = self.signal
+        x = self.spatial(f.arg)
+        out = np.empty(sig.present.shape)
+        parent = sig.parent
+        for v in range(sig.n_nodes):
+            if isinstance(f, Child):
+                related = [u for u in range(sig.n_nodes) if parent[u] == v]
+            else:
+                related = [int(parent[v])] if parent[v] >= 0 else []
+            related = [u for u in related if self._scope_ok(f.scope, u)]
+            for t in range(self.T):
+                vals = [x[t, u] for u in related if sig.present[t, u]]
+                if f.scope is Quant.EXISTS:
+                    out[t, v] = max(vals, default=-INF)
+                else:
+                    out[t, v] = min(vals, default=INF)
+        return out
+
+    def pair_margin(self, t: int, k: int, l: int, direction) -> float:  # noqa: ANN001
+        """Instance k neighbours instance l and stands in ``direction`` to it, at frame t."""
+        a, b = self.boxes[t, k], self.boxes[t, l]
+        gap = (self.signal.eps - box_distance(a, b)) / 2
+        out = gap
+        for axis, allowed in enumerate(direction):
+            ia = (float(a[2 * axis]), float(a[2 * axis + 1]))
+            ib = (float(b[2 * axis]), float(b[2 * axis + 1]))
+            out = min(out, axis_margin(ia, ib, allowed, self.signal.tol))
+        return out
+
+    def _neighbour(self, f: Neighbor) -> np.ndarray:
+        sig = self.signal
+        c, K = self.c, sig.n_nodes - self.c
+        direction = f.direction.relations
+        empty = isinstance(f.arg, Empty)
+        x = None if empty else self.spatial(f.arg)
+        out = np.empty(sig.present.shape)
+        exists = f.scope is Quant.EXISTS and not empty
+        out[:, :c] = INF if not exists else -INF  # categories have no neighbours
+        layer = sig.layer
+        for t in range(self.T):
+            for k in range(K):
+                vals = []
+                for l in range(K):
+                    u = c + l
+                    if (l == k or not sig.present[t, u] or not sig.present[t, c + k]
+                            or layer[u] != layer[c + k] or not self._scope_ok(f.scope, u)):
+                        continue
+                    pair = self.pair_margin(t, k, l, direction)
+                    if empty:
+                        vals.append(-pair)
+                    elif exists:
+                        vals.append(min(pair, x[t, u]))
+                    else:
+                        vals.append(max(-pair, x[t, u]))
+                if exists:
+                    out[t, c + k] = max(vals, default=-INF)
+                else:
+                    out[t, c + k] = min(vals, default=INF)
+        return out
+
+    # ------------------------------------------------------------------ formulas
+
+    def robustness(self, formula: Formula) -> np.ndarray:
+        """``(T,)`` float: the formula's margin at the root over time."""
+        params = parameters(formula)
+        if params:
+            raise GstlError(f"instantiate parameters first: {', '.join(sorted(params))}")
+        return self._tm(formula)
+
+    def _tm(self, f: Formula) -> np.ndarray:
+        if is_spatial(f):
+            return self.spatial(f)[:, self.signal.root]
+        if isinstance(f, Not):
+            return -self._tm(f.arg)
+        if isinstance(f, And):
+            return np.minimum(self._tm(f.left), self._tm(f.right))
+        if isinstance(f, Or):
+            return np.maximum(self._tm(f.left), self._tm(f.right))
+        if isinstance(f, Always | Eventually):
+            a, b = bounds(f.interval)
+            x = self._tm(f.arg)
+            out = np.full(self.T, -INF)
+            for t in range(self.T):
+                lo, hi = t + a, t + b
+                if isinstance(f, Always):
+                    if lo >= 0 and hi <= self.T - 1:
+                        out[t] = x[lo:hi + 1].min()
+                else:
+                    lo, hi = max(lo, 0), min(hi, self.T - 1)
+                    if lo <= hi:
+                        out[t] = x[lo:hi + 1].max()
+            return out
+        if isinstance(f, Until):
+            return self._until(f)
+        raise GstlError(f"{f}: not a formula robustness knows")
+
+    def _until(self, f: Until) -> np.ndarray:
+        ops = []
+        out = np.full(self.T, INF)
+        for op in f.operands:
+            if isinstance(op, Always):
+                a, b = bounds(op.interval)
+                ops.append((self._tm(op.arg), a, b))
+                out = np.minimum(out, self._tm(op))
+            else:
+                ops.append((self._tm(op), None, None))
+        for k, link in enumerate(f.links):
+            out = np.minimum(out, self._link(ops[k], link, ops[k + 1]))
+        return out
+
+    def _link(self, phi, link: UntilLink, psi) -> np.ndarray:  # noqa: ANN001
+        rel = link.relation
+        if rel not in UNTIL_PATTERNS:
+            rel, phi, psi = rel.converse, psi, phi
+        before, block, after = UNTIL_PATTERNS[rel]
+        T = self.T
+
+        def signal_at(op, t: int) -> np.ndarray:  # noqa: ANN001
+            x, a, b = op
+            if a is None:
+                return x
+            idx = np.arange(T)
+            return np.where((idx >= t + a) & (idx <= t + b), x, -INF)
+
+        def cond(want, p: np.ndarray, q: np.ndarray) -> np.ndarray:  # noqa: ANN001
+            return np.minimum(p if want[0] else -p, q if want[1] else -q)
+
+        def at(arr: np.ndarray, s: int) -> float:
+            return float(arr[s]) if 0 <= s < T else -INF
+
+        def block_min(arr: np.ndarray, lo: int, hi: int) -> float:
+            if lo > hi:
+                return INF
+            if lo < 0 or hi > T - 1:
+                return -INF
+            return float(arr[lo:hi + 1].min())
+
+        def windows(bf: np.ndarray, kf: np.ndarray, af: np.ndarray, lo: int, hi: int) -> float:
+            """The pattern on window [lo, hi] (b: [φ's last, ψ's first]; m: some meeting w)."""
+            if rel is Allen.BEFORE:
+                if lo >= hi:
+                    return -INF
+                return min(at(bf, lo), block_min(kf, lo + 1, hi - 1), at(af, hi))
+            if rel is Allen.MEETS:
+                return max((min(at(bf, w - 1), at(kf, w), at(af, w + 1))
+                            for w in range(lo, hi + 1)), default=-INF)
+            return min(at(bf, lo - 1), block_min(kf, lo, hi), at(af, hi + 1))
+
+        out = np.full(T, -INF)
+        anchored = phi[1] is not None or psi[1] is not None
+        conds = None
+        for t in range(T):
+            if conds is None or anchored:
+                p, q = signal_at(phi, t), signal_at(psi, t)
+                conds = (cond(before, p, q), cond(block, p, q), cond(after, p, q))
+            if link.interval is not None:
+                a, b = bounds(link.interval)
+                out[t] = windows(*conds, t + a, t + b)
+            elif anchored or t == 0:
+                starts = []  # per first point lo >= t, the best window starting there
+                for lo in range(t, T):
+                    his = range(lo, T if rel is not Allen.MEETS else lo + 1)
+                    starts.append(max(windows(*conds, lo, hi) for hi in his))
+                if anchored:
+                    out[t] = max(starts)
+                else:  # the operands do not depend on t: suffix maxima of the same starts
+                    out[:] = np.maximum.accumulate(np.array(starts)[::-1])[::-1]
+                    break
+        return out
+
+
+def robustness(signal: SpatialSignal, formula: Formula) -> np.ndarray:
+    """Shorthand: the formula's margin at the root over time, in the table's units."""
+    return Robustness(signal).robustness(formula)
+
+
+__all__ = ["Robustness", "axis_margin", "comparison_slack", "robustness"]
