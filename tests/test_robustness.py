@@ -10,7 +10,18 @@ from hypothesis import strategies as st
 
 import gstl
 from gstl.cli import main
-from gstl.frames import FrameTable, read_frame_table
+from gstl.frames import FrameTable, from_rows, read_frame_table
+from gstl.logic.ast import (
+    And,
+    Atom,
+    Empty,
+    Neighbor,
+    Neighbourhood,
+    Not,
+    Or,
+    Quant,
+    child2,
+)
 from gstl.monitor import Monitor
 from gstl.resources import data_dir
 from gstl.robustness import Robustness, axis_margin, comparison_slack
@@ -18,7 +29,7 @@ from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
 from gstl.space.graph import build_signal
 from tests.strategies import formulas, spatial_terms
-from tests.test_monitor import ONTOLOGY, tables
+from tests.test_monitor import OBJECTS, ONTOLOGY, tables
 
 SETTINGS = settings(max_examples=100, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
@@ -53,27 +64,62 @@ def _moved(table: FrameTable, shifts: np.ndarray) -> FrameTable:
     return FrameTable(table.first_frame, table.objects, table.types, boxes)
 
 
+@st.composite
+def scenes(draw):
+    """One to three frames of 2–5 boxes at real-valued positions (no ties, so margins are
+    rarely 0), eps and tol of the scale of the gaps."""
+    objs = draw(st.lists(st.sampled_from(sorted(OBJECTS)), min_size=2, max_size=5, unique=True))
+    n = draw(st.integers(1, 3))
+    rows = []
+    for t in range(n):
+        for obj in objs:
+            box = []
+            for _ in range(3):
+                lo = draw(st.floats(0, 1))
+                box += [lo, lo + draw(st.floats(0.05, 0.4))]
+            rows.append((t, obj, OBJECTS[obj], *box))
+    return from_rows(rows), draw(st.sampled_from([0.1, 0.3])), draw(st.sampled_from([0, 0.03]))
+
+
+def relation_terms():
+    """``C²∃`` of Boolean combinations of "x stands in dir to some/every/no y": terms whose
+    margin comes from boxes (random terms are mostly decided by types alone)."""
+    kinds = st.sampled_from(sorted(set(OBJECTS.values())))
+    neighbour = st.builds(
+        lambda scope, d, obj: Neighbor(scope, Neighbourhood(name=d), obj),
+        st.sampled_from(list(Quant)), st.sampled_from(sorted(DIRECTIONS)),
+        st.one_of(st.builds(Atom, kinds), st.just(Empty())))
+    leaf = st.builds(And, st.builds(Atom, kinds), neighbour)
+    term = st.recursive(leaf, lambda inner: st.one_of(
+        st.builds(Not, inner), st.builds(And, inner, inner), st.builds(Or, inner, inner)),
+        max_leaves=3)
+    return term.map(child2)
+
+
 @SETTINGS
-@given(tables(max_frames=3), spatial_terms(max_leaves=5, named_directions_only=True),
-       st.integers(0, 2**32 - 1), st.floats(0.05, 0.95))
+@given(scenes(), st.one_of(relation_terms(), spatial_terms(4).map(child2)),
+       st.integers(0, 2**32 - 1), st.floats(0.8, 0.99))
 def test_moves_shorter_than_the_margin_keep_the_verdict(data, term, seed, fraction):
-    """Every box translated by a random vector shorter than |ρ| (at that frame): no flip."""
+    """Every box translated by a vector shorter than |ρ| (at that frame) keeps the verdict. The
+    moves are the worst kind: all along one axis, each box by nearly |ρ| one way or the other,
+    so two boxes approach or part by nearly 2|ρ|; several random ones per frame."""
     table, eps, tol = data
     signal = build_signal(table, ONTOLOGY, eps, tol)
     rho = Robustness(signal).spatial(term)[:, signal.root]
     truth = Monitor(signal).spatial(term)[:, signal.root]
     rng = np.random.default_rng(seed)
+    K = len(table.objects)
     for t in range(table.n_frames):
         r = abs(rho[t])
         if r == 0 or math.isinf(r):
             continue
         one = table.slice(t, t + 1)
-        vectors = rng.normal(size=(1, len(table.objects), 3))
-        vectors /= np.linalg.norm(vectors, axis=2, keepdims=True)
-        vectors *= fraction * r * rng.uniform(0, 1, (1, len(table.objects), 1))
-        moved = _moved(one, vectors)
-        after = Monitor(build_signal(moved, ONTOLOGY, eps, tol)).spatial(term)[0, signal.root]
-        assert after == truth[t], (t, rho[t])
+        for _ in range(16):
+            vectors = np.zeros((1, K, 3))
+            vectors[0, :, rng.integers(0, 3)] = rng.choice([-1, 1], K)
+            moved = _moved(one, vectors * fraction * r)
+            after = Monitor(build_signal(moved, ONTOLOGY, eps, tol)).spatial(term)
+            assert after[0, signal.root] == truth[t], (t, rho[t])
 
 
 @given(st.floats(-3, 3), st.floats(-3, 3), st.floats(0, 1), st.floats(-3, 3),
