@@ -189,10 +189,11 @@ def test_demo_action_formula_frame_by_frame_and_in_blocks():
     got = list(by_block.feed(table, block=97))
     by_frame = OnlineMonitor(ONTOLOGY, named)
     single = []
+    present = table.present
     for t in range(min(table.n_frames, 260)):
         frame = {obj: (typ, table.boxes[t, k].tolist())
                  for k, (obj, typ) in enumerate(zip(table.objects, table.types, strict=True))
-                 if table.present[t, k]}
+                 if present[t, k]}
         single += by_frame.update(frame)
     for verdicts in (got, single):
         for v in verdicts:

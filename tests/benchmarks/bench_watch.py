@@ -47,10 +47,11 @@ def online_run(table, ontology, block: int) -> tuple[float, list]:
         verdicts = list(monitor.feed(table, block=block))
     else:
         verdicts = []
+        present = table.present  # a property over the whole table: read it once
+        objects = list(enumerate(zip(table.objects, table.types, strict=True)))
         for t in range(table.n_frames):
             frame = {obj: (typ, table.boxes[t, k].tolist())
-                     for k, (obj, typ) in enumerate(zip(table.objects, table.types, strict=True))
-                     if table.present[t, k]}
+                     for k, (obj, typ) in objects if present[t, k]}
             verdicts += monitor.update(frame)
     return time.process_time() - t0, verdicts
 
