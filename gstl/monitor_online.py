@@ -38,15 +38,21 @@ from dataclasses import dataclass
 import numpy as np
 
 from gstl.errors import GstlError
-from gstl.frames import FrameTable, from_rows
+from gstl.frames import FrameTable
 from gstl.logic.ast import (
     Always,
     And,
     Atom,
+    Child,
+    Empty,
     Eventually,
     Formula,
+    Neighbor,
+    NodeSet,
     Not,
     Or,
+    Parent,
+    Quant,
     Until,
     is_spatial,
     parameters,
@@ -54,6 +60,7 @@ from gstl.logic.ast import (
 from gstl.monitor import UNTIL_PATTERNS, Monitor, bounds
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen
+from gstl.space.directions import admits, box_distance, relation3
 from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL, build_signal
 
 #: One frame as a mapping: object id → (type, box ``(x0, x1, y0, y1, z0, z1)``).
@@ -310,6 +317,95 @@ class _Until(_Node):
                 and all(n.stream.at(t) for n in self.links))
 
 
+# --------------------------------------------------------------------------- one frame
+
+
+class _OneFrame:
+    """Spatial terms at the root of one frame's graph (Definition 1 and 3 as in gstl.monitor),
+    in plain Python: for a single frame the numpy arrays of a SpatialSignal cost more than the
+    few nodes do. Tested against the offline monitor (the block path) frame by frame."""
+
+    def __init__(self, ontology: Ontology, boxes: Mapping[str, tuple[str, Sequence[float]]],
+                 eps: float, tol: float, terms: Mapping[str, Formula]) -> None:
+        self.ontology, self.terms = ontology, terms
+        inner = set(ontology.parent.values())
+        self.type = {c: c for c in inner}
+        for obj, (typ, _) in boxes.items():
+            self.type[obj] = typ
+        self.children: dict[str, list[str]] = {v: [] for v in self.type}
+        for v, typ in self.type.items():
+            if typ in ontology.parent:
+                self.children[ontology.parent[typ]].append(v)
+        self.neighbours: dict[str, list[tuple[str, tuple]]] = {v: [] for v in self.type}
+        objs = sorted(boxes)
+        depth = {obj: ontology.depth(boxes[obj][0]) for obj in objs}
+        for i, v in enumerate(objs):
+            for u in objs[i + 1:]:
+                if depth[v] != depth[u]:
+                    continue
+                a, b = boxes[v][1], boxes[u][1]
+                if box_distance(a, b) < eps:
+                    self.neighbours[v].append((u, relation3(a, b, tol)))
+                    self.neighbours[u].append((v, relation3(b, a, tol)))
+        self.memo: dict[tuple[Formula, str], bool] = {}
+        self.expanding: set[str] = set()
+
+    def holds(self, f: Formula, v: str) -> bool:
+        key = (f, v)
+        got = self.memo.get(key)
+        if got is None:
+            got = self.memo[key] = self._eval(f, v)
+        return got
+
+    def _eval(self, f: Formula, v: str) -> bool:
+        if isinstance(f, Atom):
+            if f.name in self.terms:
+                if f.name in self.expanding:
+                    raise GstlError(f"term {f.name} is defined through itself")
+                self.expanding.add(f.name)
+                try:
+                    return self.holds(self.terms[f.name], v)
+                finally:
+                    self.expanding.discard(f.name)
+            if f.name not in self.ontology.names:
+                known = sorted(self.ontology.names | set(self.terms))
+                raise GstlError(f"unknown atomic predicate {f.name!r} (expected one of "
+                                f"{', '.join(known)})")
+            return self.ontology.is_a(self.type[v], f.name)
+        if isinstance(f, Empty):
+            return False
+        if isinstance(f, Not):
+            return not self.holds(f.arg, v)
+        if isinstance(f, And):
+            return self.holds(f.left, v) and self.holds(f.right, v)
+        if isinstance(f, Or):
+            return self.holds(f.left, v) or self.holds(f.right, v)
+        if isinstance(f, Parent | Child):
+            if isinstance(f, Child):
+                related = self.children[v]
+            else:
+                typ = self.type[v]
+                related = [self.ontology.parent[typ]] if typ in self.ontology.parent else []
+            return self._quantify(f.scope, related, f.arg)
+        if isinstance(f, Neighbor):
+            direction = f.direction.relations
+            related = [u for u, rel in self.neighbours[v] if admits(direction, rel)]
+            if isinstance(f.arg, Empty):
+                if isinstance(f.scope, NodeSet):
+                    related = [u for u in related if u in f.scope.nodes]
+                return not related
+            return self._quantify(f.scope, related, f.arg)
+        raise GstlError(f"{f} is not a spatial term: temporal operators cannot appear inside "
+                        "P, C or N")
+
+    def _quantify(self, scope: object, related: list[str], arg: Formula) -> bool:
+        if scope is Quant.EXISTS:
+            return any(self.holds(arg, u) for u in related)
+        if isinstance(scope, NodeSet):
+            related = [u for u in related if u in scope.nodes]
+        return all(self.holds(arg, u) for u in related)
+
+
 # --------------------------------------------------------------------------- the monitor
 
 
@@ -325,6 +421,7 @@ class OnlineMonitor:
                  terms: Mapping[str, Formula] | None = None) -> None:
         self.ontology, self.eps, self.tol = ontology, eps, tol
         self.terms = dict(terms or {})
+        self._spatial_terms = {k: v for k, v in self.terms.items() if is_spatial(v)}
         self._nodes: list[_Node] = []
         self._shared: dict[object, _Node] = {}
         self._leaves: dict[Formula, _Leaf] = {}
@@ -353,15 +450,23 @@ class OnlineMonitor:
 
     def update(self, frames: FrameTable | Frame) -> list[Verdict]:
         """Consume the next frame(s) and return the verdicts they decide, by time then name."""
-        table = frames if isinstance(frames, FrameTable) else _one_frame(frames)
-        n = table.n_frames
-        if n == 0:
-            return []
-        signal = build_signal(table, self.ontology, eps=self.eps, tol=self.tol)
-        offline = Monitor(signal)
-        for term, leaf in self._leaves.items():
-            leaf.current = offline.holds(term).tolist()
-            leaf.offset = self.n_frames
+        if isinstance(frames, FrameTable) and frames.n_frames != 1:
+            n = frames.n_frames
+            if n == 0:
+                return []
+            signal = build_signal(frames, self.ontology, eps=self.eps, tol=self.tol)
+            offline = Monitor(signal, self._spatial_terms)
+            for term, leaf in self._leaves.items():
+                leaf.current = offline.holds(term).tolist()
+                leaf.offset = self.n_frames
+        else:
+            n = 1
+            one = _OneFrame(self.ontology, self._frame(frames), self.eps, self.tol,
+                            self._spatial_terms)
+            root = self.ontology.root
+            for term, leaf in self._leaves.items():
+                leaf.current = [one.holds(term, root)]
+                leaf.offset = self.n_frames
         out: list[Verdict] = []
         roots = list(self.roots.items())
         nodes = self._nodes
@@ -376,6 +481,31 @@ class OnlineMonitor:
                     out.append(Verdict(name, t, root.stream.at(t)))
         self.n_frames += n
         return out
+
+    def _frame(self, frames: FrameTable | Frame) -> dict[str, tuple[str, tuple[float, ...]]]:
+        """One frame as object → (type, box), checked as build_signal checks a table."""
+        if isinstance(frames, FrameTable):
+            present = ~np.isnan(frames.boxes[0, :, 0])
+            frame = {obj: (typ, tuple(map(float, frames.boxes[0, k])))
+                     for k, (obj, typ) in enumerate(zip(frames.objects, frames.types,
+                                                        strict=True)) if present[k]}
+            source = frames.source
+        else:
+            frame, source = {}, "frame"
+            for obj, (typ, box) in frames.items():
+                values = tuple(map(float, box))
+                if len(values) != 6 or any(np.isnan(values)):
+                    raise GstlError(f"object {obj}: expected a box x0,x1,y0,y1,z0,z1, got "
+                                    f"{box!r}", file=source)
+                frame[obj] = (typ, values)
+        names, inner = self.ontology.names, set(self.ontology.parent.values())
+        for obj, (typ, _) in frame.items():
+            if typ not in names or typ in inner:
+                raise GstlError(f"object {obj} has type {typ!r}, which is not a leaf type of "
+                                f"the ontology", file=source)
+            if obj in names:
+                raise GstlError(f"object id {obj} clashes with an ontology name", file=source)
+        return frame
 
     def feed(self, table: FrameTable, block: int = 1) -> Iterable[Verdict]:
         """Every verdict of a whole table, fed ``block`` frames at a time."""
@@ -399,9 +529,11 @@ class OnlineMonitor:
             return type(f)(f.interval, self._expand(f.arg, seen))
         if isinstance(f, Until):
             return Until(tuple(self._expand(op, seen) for op in f.operands), f.links)
-        if is_spatial(f) and any(a in self.terms for a in _atom_names(f)):
-            raise GstlError(f"{f}: named terms inside P, C or N are not supported online; "
-                            "spell them out")
+        if is_spatial(f):
+            for name in _atom_names(f) & set(self.terms):
+                if not is_spatial(self.terms[name]):
+                    raise GstlError(f"{f}: term {name} is temporal, so it cannot be used "
+                                    "inside P, C or N online")
         return f
 
     def _share(self, node: _Node, key: object | None = None) -> _Node:
@@ -468,13 +600,6 @@ class OnlineMonitor:
 
 def _atom_names(f: Formula) -> set[str]:
     return {n.name for n in f.walk() if isinstance(n, Atom)}
-
-
-def _one_frame(frame: Frame) -> FrameTable:
-    rows = [(0, obj, typ, *map(float, box)) for obj, (typ, box) in sorted(frame.items())]
-    if not rows:
-        return FrameTable(0, (), (), np.zeros((1, 0, 6)))
-    return from_rows(rows, source="frame")
 
 
 __all__ = ["Frame", "OnlineMonitor", "Verdict"]
