@@ -11,7 +11,7 @@ from gstl.errors import GstlError
 from gstl.frames import from_rows, read_frame_table
 from gstl.logic.ast import Always, And, Atom, Bound, Eventually, Interval, Not, Or, Until, UntilLink
 from gstl.monitor import Monitor
-from gstl.monitor_online import OnlineMonitor, Verdict
+from gstl.monitor_online import OnlineMonitor, Verdict, _OneFrame
 from gstl.resources import data_dir
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
@@ -230,3 +230,32 @@ def test_named_terms_expand():
     got = list(online.feed(table, block=2))
     want = Monitor(build_signal(table, ONTOLOGY), terms).holds(gstl.parse("<>_[0,3] s1"))
     assert got == [Verdict("f", t, bool(want[t])) for t in range(table.n_frames - 3)]
+
+
+@SETTINGS
+@given(tables(), spatial_terms(max_leaves=6))
+def test_one_frame_terms_equal_the_offline_monitor_at_every_node(data, term):
+    """The plain-Python path of one-frame updates, node by node, against gstl.monitor."""
+    table, eps, tol = data
+    signal = build_signal(table, ONTOLOGY, eps, tol)
+    want = Monitor(signal).spatial(term)
+    online = OnlineMonitor(ONTOLOGY, {}, eps=eps, tol=tol)
+    for t in range(table.n_frames):
+        one = _OneFrame(ONTOLOGY, online._frame(table.slice(t, t + 1)), eps, tol, {})
+        for n, node in enumerate(signal.nodes):
+            if signal.present[t, n]:
+                assert one.holds(term, node) == want[t, n], (t, node)
+
+
+def test_one_frame_node_set_empties_and_layers():
+    """``N_A^dir empty`` looks only at neighbours in A; cup left of plate within eps."""
+    frame = {"cup_1": ("cup", (0, 1, 0, 1, 0, 1)), "plate_2": ("plate", (1.02, 2, 0, 1, 0, 1))}
+    table = from_rows([(0, obj, typ, *box) for obj, (typ, box) in frame.items()])
+    signal = build_signal(table, ONTOLOGY, 0.05, 0.01)
+    one = _OneFrame(ONTOLOGY, frame, 0.05, 0.01, {})
+    for text, want in (("N_{plate_2}^left empty", False), ("N_{fork_1}^left empty", True),
+                       ("N_E^left plate", True), ("N_A^right plate", True),
+                       ("N_E^right plate", False)):
+        term = gstl.parse(text)
+        assert one.holds(term, "cup_1") is want, text
+        assert Monitor(signal).spatial(term)[0, signal.index("cup_1")] == want, text
