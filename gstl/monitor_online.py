@@ -347,11 +347,13 @@ class _OneFrame:
                 if box_distance(a, b) < eps:
                     self.neighbours[v].append((u, relation3(a, b, tol)))
                     self.neighbours[u].append((v, relation3(b, a, tol)))
-        self.memo: dict[tuple[Formula, str], bool] = {}
+        #: keyed by the term object's id: hashing a frozen formula walks all of it, and the
+        #: terms outlive this one-frame evaluator
+        self.memo: dict[tuple[int, str], bool] = {}
         self.expanding: set[str] = set()
 
     def holds(self, f: Formula, v: str) -> bool:
-        key = (f, v)
+        key = (id(f), v)
         got = self.memo.get(key)
         if got is None:
             got = self.memo[key] = self._eval(f, v)
