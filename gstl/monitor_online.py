@@ -15,7 +15,10 @@ is decided at time t when frames ``0 … t + horizon(φ)`` have arrived, and the
 
 Why it is cheap. Spatial terms look at one frame only, so each block of frames is turned into a
 :class:`~gstl.space.graph.SpatialSignal` and the maximal spatial subformulas are evaluated there
-by the offline monitor (vectorised over the block). The temporal operators are then advanced one
+by the offline monitor (vectorised over the block); a single frame (a :data:`Frame` mapping or a
+one-frame table) is evaluated in plain Python instead, which is cheaper than numpy for a few
+nodes. Feed blocks when frames arrive in bunches: verdicts are the same, the cost per frame is
+lower (see tests/benchmarks/bench_watch.py). The temporal operators are then advanced one
 frame at a time: every subformula keeps a ring buffer of its last values with, per time, the
 start of the run of equal values ending there, so "φ throughout [x, y]" is one lookup. A node
 whose horizon is h emits the value at time n − h when frame n arrives. Memory and work per
