@@ -1,0 +1,157 @@
+"""Robustness: its sign agrees with the monitor's verdict, and |ρ| is a true bound on moves."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import gstl
+from gstl.cli import main
+from gstl.frames import FrameTable, from_rows, read_frame_table
+from gstl.logic.ast import (
+    And,
+    Atom,
+    Empty,
+    Neighbor,
+    Neighbourhood,
+    Not,
+    Or,
+    Quant,
+    child2,
+)
+from gstl.monitor import Monitor
+from gstl.resources import data_dir
+from gstl.robustness import Robustness, axis_margin, comparison_slack
+from gstl.space.allen import relation
+from gstl.space.directions import DIRECTIONS
+from gstl.space.graph import build_signal
+from tests.strategies import formulas, spatial_terms
+from tests.test_monitor import OBJECTS, ONTOLOGY, tables
+
+SETTINGS = settings(max_examples=100, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+def _agree(rho: np.ndarray, truth: np.ndarray) -> None:
+    assert not ((rho > 0) & ~truth).any(), "positive robustness where the term fails"
+    assert not ((rho < 0) & truth).any(), "negative robustness where the term holds"
+
+
+@SETTINGS
+@given(tables(max_frames=5), spatial_terms(max_leaves=5))
+def test_spatial_sign_agrees_with_the_verdict_at_every_node(data, term):
+    table, eps, tol = data
+    signal = build_signal(table, ONTOLOGY, eps, tol)
+    _agree(Robustness(signal).spatial(term), Monitor(signal).spatial(term))
+
+
+@SETTINGS
+@given(tables(max_frames=8), formulas(max_leaves=4, parametric=False, max_time=4,
+                                      term_leaves=3))
+def test_formula_sign_agrees_with_the_verdict(data, formula):
+    table, eps, tol = data
+    signal = build_signal(table, ONTOLOGY, eps, tol)
+    _agree(Robustness(signal).robustness(formula), Monitor(signal).holds(formula))
+
+
+def _moved(table: FrameTable, shifts: np.ndarray) -> FrameTable:
+    boxes = table.boxes.copy()
+    boxes[..., 0::2] += shifts
+    boxes[..., 1::2] += shifts
+    return FrameTable(table.first_frame, table.objects, table.types, boxes)
+
+
+@st.composite
+def scenes(draw):
+    """One to three frames of 2–5 boxes at real-valued positions (no ties, so margins are
+    rarely 0), eps and tol of the scale of the gaps."""
+    objs = draw(st.lists(st.sampled_from(sorted(OBJECTS)), min_size=2, max_size=5, unique=True))
+    n = draw(st.integers(1, 3))
+    rows = []
+    for t in range(n):
+        for obj in objs:
+            box = []
+            for _ in range(3):
+                lo = draw(st.floats(0, 1))
+                box += [lo, lo + draw(st.floats(0.05, 0.4))]
+            rows.append((t, obj, OBJECTS[obj], *box))
+    return from_rows(rows), draw(st.sampled_from([0.1, 0.3])), draw(st.sampled_from([0, 0.03]))
+
+
+def relation_terms():
+    """``C²∃`` of Boolean combinations of "x stands in dir to some/every/no y": terms whose
+    margin comes from boxes (random terms are mostly decided by types alone)."""
+    kinds = st.sampled_from(sorted(set(OBJECTS.values())))
+    neighbour = st.builds(
+        lambda scope, d, obj: Neighbor(scope, Neighbourhood(name=d), obj),
+        st.sampled_from(list(Quant)), st.sampled_from(sorted(DIRECTIONS)),
+        st.one_of(st.builds(Atom, kinds), st.just(Empty())))
+    leaf = st.builds(And, st.builds(Atom, kinds), neighbour)
+    term = st.recursive(leaf, lambda inner: st.one_of(
+        st.builds(Not, inner), st.builds(And, inner, inner), st.builds(Or, inner, inner)),
+        max_leaves=3)
+    return term.map(child2)
+
+
+@SETTINGS
+@given(scenes(), st.one_of(relation_terms(), spatial_terms(4).map(child2)),
+       st.integers(0, 2**32 - 1), st.floats(0.8, 0.99))
+def test_moves_shorter_than_the_margin_keep_the_verdict(data, term, seed, fraction):
+    """Every box translated by a vector shorter than |ρ| (at that frame) keeps the verdict. The
+    moves are the worst kind: all along one axis, each box by nearly |ρ| one way or the other,
+    so two boxes approach or part by nearly 2|ρ|; several random ones per frame."""
+    table, eps, tol = data
+    signal = build_signal(table, ONTOLOGY, eps, tol)
+    rho = Robustness(signal).spatial(term)[:, signal.root]
+    truth = Monitor(signal).spatial(term)[:, signal.root]
+    rng = np.random.default_rng(seed)
+    K = len(table.objects)
+    for t in range(table.n_frames):
+        r = abs(rho[t])
+        if r == 0 or math.isinf(r):
+            continue
+        one = table.slice(t, t + 1)
+        for _ in range(16):
+            vectors = np.zeros((1, K, 3))
+            vectors[0, :, rng.integers(0, 3)] = rng.choice([-1, 1], K)
+            moved = _moved(one, vectors * fraction * r)
+            after = Monitor(build_signal(moved, ONTOLOGY, eps, tol)).spatial(term)
+            assert after[0, signal.root] == truth[t], (t, rho[t])
+
+
+@given(st.floats(-3, 3), st.floats(-3, 3), st.floats(0, 1), st.floats(-3, 3),
+       st.floats(0, 1))
+def test_comparison_slack_is_the_distance_to_the_outcome_change(p, q, tol, move, frac):
+    """Moving p − q by less than the slack keeps ``relation``'s comparison outcome."""
+    slack = comparison_slack(p, q, tol)
+    step = math.copysign(frac * slack * 0.999, move)
+
+    def outcome(d: float) -> int:
+        return 0 if abs(d) <= tol else (1 if d > 0 else -1)
+
+    assert outcome(p - q + step) == outcome(p - q)
+
+
+def test_axis_margins_of_left_of():
+    """cup [0, 0.1] left of plate [0.12, 0.3] (tol 0.01): x in {b, m}; the binding comparison
+    is the cup's end against the plate's start, 0.02 − 0.01 apart, halved for two boxes."""
+    lower = DIRECTIONS["left"][0]
+    assert relation((0, 0.1), (0.12, 0.3), 0.01) in lower
+    assert math.isclose(axis_margin((0, 0.1), (0.12, 0.3), lower, 0.01), 0.005)
+    assert axis_margin((0.2, 0.3), (0.12, 0.3), lower, 0.01) < 0
+
+
+def test_margin_on_the_example_table_and_the_cli_flag(capsys):
+    table = read_frame_table(data_dir() / "examples" / "table.csv")
+    term = gstl.parse("C_E^2 (cup & N_E^back plate)")
+    signal = build_signal(table, ONTOLOGY)
+    rho = Robustness(signal).robustness(term)
+    _agree(rho, Monitor(signal).holds(term))
+    code = main(["check", str(term), "--frames",
+                          str(data_dir() / "examples" / "table.csv"), "--robustness"])
+    out = capsys.readouterr().out
+    assert "robustness" in out and code in (0, 1)
+    assert f"{rho[0]:+.4f}" in out
