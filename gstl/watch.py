@@ -1,0 +1,573 @@
+"""Watching a plan being carried out: follow each action, catch deviations, replan.
+
+A plan is a promise about the world; a recording (or a live stream) of frames says what the world
+did. Each frame's spatial terms come from the project's own graph and monitor on a one-frame
+table (as the metric check evaluates them, :class:`SceneTerms`), through a noise filter: a term
+changes only after the new value has held for ``min_run`` frames in a row (the miner's flicker
+rule), and the change is dated to the run's first frame. The plan is followed by what happens,
+not by the clock: an action *starts* when its hand term starts while its precondition holds, and
+is *done* when every term it adds in that state holds. The schedule bounds how late: a started
+action must be done within its scheduled length plus ``slack``, and the remaining plan, laid out
+as scheduled from now, must end by the deadline.
+
+Deviations (each names the terms involved):
+
+* ``effect_late``: an action's effect not reached within its window;
+* ``term_broken``: a term the remaining plan needs (a goal, or a precondition of a step still
+  waiting) stops holding while no running action may delete it;
+* ``unplanned_action``: the effects of a theory action, started by its hand term with its
+  precondition holding, that is not one of the next planned steps;
+* ``deadline_unreachable``: the remaining plan's makespan from now exceeds the time left.
+
+With ``replan``, a deviation makes the watcher plan again (:class:`gstl.Planner`) from the
+observed scene, with the same goal and the time left, as soon as the scene is at rest (no hand
+term holds: an object in the hand has no place yet), and go on watching the new plan.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+import clingo
+import numpy as np
+
+from gstl.errors import GstlError, NoPlan
+from gstl.frames import FrameTable
+from gstl.logic import parse
+from gstl.logic.ast import Formula
+from gstl.mining.always import DEFAULT_MIN_RUN
+from gstl.monitor import Monitor
+from gstl.ontology import Ontology
+from gstl.space.graph import build_signal
+from gstl.theory import DomainTheory, Number, Problem
+
+EVENTS = ("started", "done", "deviation", "replanned", "goal_reached", "deadline_missed")
+DEVIATIONS = ("effect_late", "term_broken", "unplanned_action", "deadline_unreachable")
+
+
+@dataclass(frozen=True)
+class Event:
+    """One thing the watcher decided, dated to the frame where it began."""
+
+    event: str
+    frame: int
+    time: float
+    action: str | None = None
+    kind: str | None = None  # the deviation's kind (DEVIATIONS)
+    terms: tuple[str, ...] = ()
+    reason: str = ""
+    plan: tuple[dict, ...] | None = None  # replanned: the new plan's steps, in watch time
+
+    def to_json(self) -> dict:
+        out: dict = {"event": self.event, "frame": self.frame, "time": round(self.time, 4),
+                     "action": self.action}
+        if self.event == "deviation":
+            out.update({"kind": self.kind, "terms": list(self.terms)})
+        if self.reason:
+            out["reason"] = self.reason
+        if self.plan is not None:
+            out["plan"] = list(self.plan)
+        return out
+
+    def text(self) -> str:
+        head = f"frame {self.frame} ({self.time:.2f} s): {self.event}"
+        if self.action:
+            head += f" {self.action}"
+        if self.kind:
+            head += f" [{self.kind}]"
+        if self.terms:
+            head += f" {', '.join(self.terms)}"
+        if self.reason:
+            head += f": {self.reason}"
+        return head
+
+
+# --------------------------------------------------------------------------- the scene's terms
+
+
+class SceneTerms:
+    """The theory's spatial terms on one frame, by the project's graph and monitor.
+
+    The ontology, ε and δ are the theory's own (``part_of``, ``neighbour_distance``,
+    ``allen_tolerance`` facts, as ``gstl mine`` writes them); a theory without them is refused,
+    since terms evaluated with other thresholds would not be the terms the plan speaks of.
+    """
+
+    def __init__(self, theory: DomainTheory) -> None:
+        from gstl.planning.metric import metric_facts
+
+        facts = metric_facts(theory.extra)
+        parent = {_text(c): _text(p) for c, p in facts["part_of"]}
+        roots = {p for p in parent.values() if p not in parent}
+        if len(roots) != 1 or len(facts["neighbour_distance"]) != 1 \
+                or len(facts["allen_tolerance"]) != 1:
+            raise GstlError("watching needs the theory's ontology and thresholds: part_of/2 "
+                            "facts forming one tree, one neighbour_distance/1 and one "
+                            "allen_tolerance/1 fact (as gstl mine writes them)",
+                            file=theory.source)
+        self.ontology = Ontology(parent, next(iter(roots)))
+        self.eps = float(_text(facts["neighbour_distance"][0][0]))
+        self.tol = float(_text(facts["allen_tolerance"][0][0]))
+        self.formulas: dict[str, Formula] = {}
+        for name, text in sorted(theory.terms.items()):
+            if text is None:
+                continue
+            try:
+                self.formulas[name] = parse(text)
+            except GstlError as error:
+                raise GstlError(f"term {name}: {error}", file=theory.source) from None
+
+    def holds(self, table: FrameTable) -> list[frozenset[str]]:
+        """The terms that hold at each frame of ``table``."""
+        try:
+            signal = build_signal(table, self.ontology, eps=self.eps, tol=self.tol)
+        except GstlError as error:
+            raise GstlError(error.message, file=table.source, frame=table.first_frame) from None
+        monitor = Monitor(signal)
+        values = {name: monitor.holds(f) for name, f in self.formulas.items()}
+        return [frozenset(n for n, v in values.items() if bool(v[t]))
+                for t in range(table.n_frames)]
+
+
+def _text(sym: clingo.Symbol) -> str:
+    return sym.string if sym.type == clingo.SymbolType.String else str(sym)
+
+
+class Debounce:
+    """A term changes only once its new value has held ``min_run`` frames in a row; the change
+    is dated to the first of them (the miner's rule against flicker, applied online)."""
+
+    def __init__(self, min_run: int = DEFAULT_MIN_RUN) -> None:
+        if min_run < 1:
+            raise GstlError(f"--min-run must be at least 1 frame, found {min_run}")
+        self.min_run = min_run
+        self.state: frozenset[str] | None = None
+        self.pending: dict[str, tuple[int, int]] = {}  # term → (onset frame, frames seen)
+
+    def update(self, frame: int, raw: frozenset[str]) -> list[tuple[int, str, bool]]:
+        """``(onset frame, term, now holds)`` for each change confirmed at this frame."""
+        if self.state is None:
+            self.state = raw
+            return []
+        changes = []
+        flipped = self.state ^ raw
+        for term in list(self.pending):
+            if term not in flipped:
+                del self.pending[term]
+        for term in sorted(flipped):
+            onset, seen = self.pending.get(term, (frame, 0))
+            seen += 1
+            if seen >= self.min_run:
+                del self.pending[term]
+                changes.append((onset, term, term in raw))
+            else:
+                self.pending[term] = (onset, seen)
+        if changes:
+            state = set(self.state)
+            for _, term, holds in changes:
+                (state.add if holds else state.discard)(term)
+            self.state = frozenset(state)
+        return changes
+
+
+# --------------------------------------------------------------------------- the plan
+
+
+@dataclass(frozen=True)
+class Step:
+    """One action of the plan, its scheduled window in watch time."""
+
+    action: str
+    start: float
+    end: float
+    step: int
+
+    def to_json(self) -> dict:
+        return {"action": self.action, "start": round(self.start, 4), "end": round(self.end, 4),
+                "step": self.step}
+
+
+@dataclass
+class _Progress:
+    step: Step
+    state: str = "waiting"  # waiting, started, done, failed
+    started: float | None = None
+    before: frozenset[str] = frozenset()  # the terms that held when it started
+    late: bool = False
+
+
+def plan_steps(plan: Mapping | Sequence[Mapping], theory: DomainTheory,
+               source: str | None = None) -> tuple[list[Step], float, float | None]:
+    """The steps of ``gstl plan --json`` output (or its ``plan`` list), each shifted so that the
+    schedule's origin is time 0; with the makespan and the deadline it states."""
+    if isinstance(plan, Mapping):
+        if plan.get("status") not in (None, "feasible"):
+            raise GstlError(f"the plan's status is {plan.get('status')!r}, not 'feasible': "
+                            "there is nothing to watch", file=source)
+        entries = plan.get("plan")
+        origin = plan.get("origin", 1)
+        makespan = plan.get("makespan")
+        deadline = plan.get("deadline")
+    else:
+        entries, origin, makespan, deadline = plan, 1, None, None
+    if not isinstance(entries, list) or not entries:
+        raise GstlError("expected a non-empty 'plan' list of steps (gstl plan --json output)",
+                        file=source)
+    steps = []
+    for i, entry in enumerate(entries):
+        where = f"plan step {i + 1}"
+        if not isinstance(entry, Mapping):
+            raise GstlError(f"{where}: expected an object with action, start, end, step",
+                            file=source)
+        name = entry.get("action")
+        if name not in theory.actions:
+            raise GstlError(f"{where}: unknown action {name!r}", file=source)
+        values = []
+        for key in ("start", "end", "step"):
+            value = entry.get(key)
+            if isinstance(value, bool) or not isinstance(value, int | float) \
+                    or not math.isfinite(value):
+                raise GstlError(f"{where}: {key} must be a number, found {value!r}",
+                                file=source)
+            values.append(value)
+        start, end, number = values
+        if end < start:
+            raise GstlError(f"{where}: end {end} before start {start}", file=source)
+        steps.append(Step(name, float(start - origin), float(end - origin), int(number)))
+    for key, value in (("origin", origin), ("makespan", makespan), ("deadline", deadline)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int | float)):
+            raise GstlError(f"{key} must be a number, found {value!r}", file=source)
+    last = max(s.end for s in steps)
+    span = float(makespan - origin) if makespan is not None else last
+    return sorted(steps, key=lambda s: (s.step, s.start, s.action)), max(span, last), (
+        None if deadline is None else float(deadline - origin))
+
+
+# --------------------------------------------------------------------------- the watcher
+
+
+@dataclass(frozen=True)
+class Settings:
+    fps: float
+    min_run: int = DEFAULT_MIN_RUN
+    slack: float = 0.0  # seconds a started action may overrun its scheduled window
+    replan: bool = False
+    durations: Mapping[str, tuple[Number, Number]] | None = None
+    all_candidates: bool = False
+    planner_options: Mapping[str, object] = field(default_factory=dict)
+
+
+class Watcher:
+    """Follow ``plan`` (``gstl plan --json`` output) frame by frame; ``update`` returns the
+    events each frame decides. Time 0 is the first frame, the schedule's origin."""
+
+    def __init__(self, theory: DomainTheory, problem: Problem, plan: Mapping | Sequence[Mapping],
+                 *, fps: float, min_run: int = DEFAULT_MIN_RUN, slack: float = 0.0,
+                 replan: bool = False, durations: Mapping[str, tuple[Number, Number]] | None = None,
+                 all_candidates: bool = False, source: str | None = None,
+                 deadline: float | None = None) -> None:
+        if not fps > 0 or not math.isfinite(fps):
+            raise GstlError(f"--fps must be a positive number, found {fps}")
+        if not slack >= 0:
+            raise GstlError(f"--slack must not be negative, found {slack}")
+        self.theory, self.problem = theory, problem
+        self.settings = Settings(fps, min_run, slack, replan, durations, all_candidates)
+        self.scene = SceneTerms(theory)
+        unknown = sorted((problem.goal | problem.init) - set(self.scene.formulas))
+        if unknown:
+            raise GstlError("watching needs the GSTL text of every term of the problem; none "
+                            f"for {', '.join(unknown)} (add gstl/2 facts)", file=problem.source)
+        steps, span, plan_deadline = plan_steps(plan, theory, source)
+        if deadline is None:
+            deadline = plan_deadline
+        if deadline is None and problem.deadline is not None:
+            deadline = float(problem.deadline) - 1.0  # the schedule's origin is time 1
+        self.deadline = deadline
+        self._adopt(steps, span, offset=0.0)
+        self.hand_terms = {a.hand_term for a in theory.actions.values() if a.hand_term}
+        self.debounce = Debounce(min_run)
+        self.observed: frozenset[str] = frozenset()
+        self.first_frame: int | None = None
+        self.last_frame: int | None = None
+        self.last_boxes: FrameTable | None = None
+        self.unplanned: dict[str, tuple[float, int, frozenset[str]]] = {}
+        self.goal_time: float | None = None
+        self.missed = False
+        self.replan_wanted = False
+        self.replan_seconds: list[float] = []
+
+    # ------------------------------------------------------------------ plan bookkeeping
+
+    def _adopt(self, steps: Sequence[Step], span: float, offset: float) -> None:
+        self.progress = [_Progress(replace(s, start=s.start + offset, end=s.end + offset))
+                         for s in steps]
+        self.tail = max(0.0, span - max(s.end for s in steps)) if steps else 0.0
+        self.unreachable_told = False
+
+    def _waiting(self) -> list[_Progress]:
+        return [p for p in self.progress if p.state == "waiting"]
+
+    def _next(self) -> list[_Progress]:
+        waiting = self._waiting()
+        if not waiting:
+            return []
+        first = min(p.step.step for p in waiting)
+        return [p for p in waiting if p.step.step == first]
+
+    def _needed(self) -> set[str]:
+        needed = set(self.problem.goal)
+        for p in self._waiting():
+            needed |= self.theory.actions[p.step.action].pre
+        return needed
+
+    def _running_deletes(self) -> set[str]:
+        out: set[str] = set()
+        for p in self.progress:
+            if p.state == "started":
+                out |= self.theory.actions[p.step.action].may_delete
+        for name in self.unplanned:
+            out |= self.theory.actions[name].may_delete
+        return out
+
+    def finish_estimate(self, now: float) -> float:
+        """When the remaining plan ends if it runs as scheduled from now on."""
+        started = [p for p in self.progress if p.state == "started"]
+        waiting = self._waiting()
+        base = now
+        for p in started:
+            base = max(base, p.started + (p.step.end - p.step.start))
+        if waiting:
+            span = max(p.step.end for p in waiting) - min(p.step.start for p in waiting)
+            return base + span + self.tail
+        return base + (self.tail if started else 0.0)
+
+    # ------------------------------------------------------------------ frames
+
+    def time_of(self, frame: int) -> float:
+        return (frame - (self.first_frame or 0)) / self.settings.fps
+
+    def update(self, frame: FrameTable) -> list[Event]:
+        """The events decided by the frames of ``frame`` (usually one)."""
+        events: list[Event] = []
+        for t, raw in enumerate(self.scene.holds(frame)):
+            number = frame.first_frame + t
+            if self.last_frame is not None and number != self.last_frame + 1:
+                raise GstlError(f"expected frame {self.last_frame + 1}, found {number}",
+                                file=frame.source, frame=number)
+            if self.first_frame is None:
+                self.first_frame = number
+            self.last_frame = number
+            self.last_boxes = frame.slice(t, t + 1)
+            events += self._frame(number, raw)
+        return events
+
+    def _frame(self, number: int, raw: frozenset[str]) -> list[Event]:
+        events: list[Event] = []
+        if self.goal_time is not None:
+            return events
+        before = self.debounce.state if self.debounce.state is not None else raw
+        changes = self.debounce.update(number, raw)
+        self.observed = self.debounce.state or frozenset()
+        for onset, term, holds in changes:
+            when = self.time_of(onset)
+            if holds and term in self.hand_terms:
+                events += self._hand_started(onset, when, term, before)
+            elif not holds and term not in self.hand_terms:
+                events += self._broken(onset, when, term)
+        # every term is decided up to min_run - 1 frames back: time is judged there
+        number = max(self.first_frame or 0, number - self.settings.min_run + 1)
+        now = self.time_of(number)
+        events += self._effects(number)
+        events += self._windows(number, now)
+        if self.problem.goal <= self.observed:
+            self.goal_time = now
+            events.append(Event("goal_reached", number, now,
+                                reason="every goal term holds: "
+                                       + ", ".join(sorted(self.problem.goal))))
+            return events
+        if self.deadline is not None and now > self.deadline and not self.missed:
+            self.missed = True
+            events.append(Event("deadline_missed", number, now,
+                                reason=f"the goal does not hold by the deadline "
+                                       f"{self.deadline:g} s"))
+        if any(e.event == "deviation" for e in events) and self.settings.replan:
+            self.replan_wanted = True
+        if self.replan_wanted and not (self.observed & self.hand_terms) and not self.missed:
+            events += self._replan(number, now)
+        return events
+
+    def _hand_started(self, onset: int, when: float, term: str,
+                      before: frozenset[str]) -> list[Event]:
+        for p in self._next():
+            action = self.theory.actions[p.step.action]
+            if action.hand_term == term and action.pre <= before:
+                p.state, p.started, p.before = "started", when, before
+                return [Event("started", onset, when, p.step.action)]
+        for name, action in sorted(self.theory.actions.items()):
+            if action.hand_term == term and action.pre <= before:
+                self.unplanned[name] = (when, onset, before)
+        return []
+
+    def _broken(self, onset: int, when: float, term: str) -> list[Event]:
+        if term not in self._needed() or term in self._running_deletes():
+            return []
+        users = sorted(p.step.action for p in self._waiting()
+                       if term in self.theory.actions[p.step.action].pre)
+        what = (f"needed by {', '.join(users)}" if users else "a goal") + \
+            ", and no running action deletes it"
+        if term in self.problem.goal and users:
+            what = f"a goal, and needed by {', '.join(users)}; no running action deletes it"
+        return [Event("deviation", onset, when, None, "term_broken", (term,),
+                      f"{term} stopped holding: {what}")]
+
+    def _effects(self, number: int) -> list[Event]:
+        events = []
+        for p in self.progress:
+            if p.state != "started":
+                continue
+            adds, _ = self.theory.actions[p.step.action].effects_in(p.before)
+            if adds <= self.observed:
+                p.state = "done"
+                events.append(Event("done", number, self.time_of(number), p.step.action,
+                                    terms=tuple(sorted(adds))))
+        for name in sorted(self.unplanned):
+            started, onset, before = self.unplanned[name]
+            action = self.theory.actions[name]
+            adds, dels = action.effects_in(before)
+            if not adds <= self.observed:
+                if action.hand_term not in self.observed:
+                    del self.unplanned[name]  # the hand let go without the effect
+                continue
+            del self.unplanned[name]
+            later = [p for p in self._waiting() if p.step.action == name]
+            if later:
+                later[0].state = "done"
+            done = sorted(p.step.action for p in self._waiting()
+                          if self.theory.actions[p.step.action].effects_in(self.observed)[0]
+                          <= self.observed)
+            reason = (f"{name} was not the next planned step "
+                      f"({', '.join(sorted(p.step.action for p in self._next())) or 'none'})")
+            if later:
+                reason += "; it was planned later, now done early"
+            if done:
+                reason += f"; the effects of planned {', '.join(done)} already hold"
+            events.append(Event("deviation", number, self.time_of(number), name,
+                                "unplanned_action", tuple(sorted(adds | dels)), reason))
+        return events
+
+    def _windows(self, number: int, now: float) -> list[Event]:
+        events = []
+        for p in self.progress:
+            if p.state == "started" and not p.late:
+                limit = p.started + (p.step.end - p.step.start) + self.settings.slack
+                if now > limit:
+                    p.late = True
+                    adds, _ = self.theory.actions[p.step.action].effects_in(p.before)
+                    missing = tuple(sorted(adds - self.observed))
+                    events.append(Event("deviation", number, now, p.step.action, "effect_late",
+                                        missing, f"not done {limit:g} s after its start "
+                                        f"(scheduled length + slack); missing "
+                                        f"{', '.join(missing)}"))
+        if self.deadline is not None and not self.unreachable_told and (
+                self._waiting() or any(p.state == "started" for p in self.progress)):
+            finish = self.finish_estimate(now)
+            if finish > self.deadline + 1e-9:
+                self.unreachable_told = True
+                left = [p.step.action for p in self.progress if p.state in ("waiting", "started")]
+                events.append(Event("deviation", number, now, None, "deadline_unreachable",
+                                    tuple(sorted(self.problem.goal - self.observed)),
+                                    f"the remaining plan ({', '.join(left)}) ends at "
+                                    f"{finish:.2f} s as scheduled from now, after the deadline "
+                                    f"{self.deadline:g} s"))
+        return events
+
+    # ------------------------------------------------------------------ replanning
+
+    def observed_problem(self, now: float) -> Problem:
+        """The task from here: the observed terms as init, the same goal, the time left."""
+        init = frozenset(self.observed - self.hand_terms)
+        deadline = None
+        if self.deadline is not None:
+            deadline = max(0, math.floor(self.deadline - now + 1e-9) + 1)
+        return replace(self.problem, init=init, deadline=deadline)
+
+    def observed_theory(self) -> DomainTheory:
+        """The theory with the scene's boxes replaced by the last frame's (the metric check
+        replays from where things are now)."""
+        if self.last_boxes is None or not any(f.startswith("box(") for f in self.theory.extra):
+            return self.theory
+        kept = []
+        types: set[str] = set()
+        for fact in self.theory.extra:
+            try:
+                sym = clingo.parse_term(fact.rstrip().rstrip("."))
+            except RuntimeError:
+                kept.append(fact)
+                continue
+            if sym.type == clingo.SymbolType.Function and sym.name == "box" \
+                    and len(sym.arguments) == 8:
+                types.add(_text(sym.arguments[1]))
+            else:
+                kept.append(fact)
+        table = self.last_boxes
+        for k, obj in enumerate(table.objects):
+            box = table.boxes[0, k]
+            if table.types[k] in types and not np.isnan(box[0]):
+                cells = ", ".join(f'"{v:.4f}"' for v in box)
+                kept.append(f"box({obj}, {table.types[k]}, {cells}).")
+        return replace(self.theory, extra=tuple(kept))
+
+    def _replan(self, number: int, now: float) -> list[Event]:
+        from gstl.planning.loop import Planner
+
+        self.replan_wanted = False
+        problem = self.observed_problem(now)
+        clock = _time.perf_counter()
+        try:
+            result = Planner(self.observed_theory(), problem, durations=self.settings.durations,
+                             all_candidates=self.settings.all_candidates).plan()
+        except NoPlan as failure:
+            result, reason = None, str(failure)
+        self.replan_seconds.append(_time.perf_counter() - clock)
+        if result is None or result.schedule is None:
+            reason = reason if result is None else result.summary()
+            self.progress = []
+            return [Event("replanned", number, now, reason=f"no new plan: {reason}", plan=())]
+        data = result.to_json()
+        steps, span, _ = plan_steps(data, self.theory)
+        self._adopt(steps, span, offset=now)
+        self.unplanned.clear()
+        return [Event("replanned", number, now,
+                      reason=f"from the observed scene with {problem.deadline} s left: "
+                             + result.summary(),
+                      plan=tuple(p.step.to_json() for p in self.progress))]
+
+    # ------------------------------------------------------------------ the outcome
+
+    @property
+    def succeeded(self) -> bool:
+        """The goal was reached, by the deadline when there is one."""
+        return self.goal_time is not None and (
+            self.deadline is None or self.goal_time <= self.deadline + 1e-9)
+
+    def states(self) -> list[tuple[str, str]]:
+        return [(p.step.action, p.state) for p in self.progress]
+
+
+def watch(watcher: Watcher, frames: Iterable[FrameTable],
+          emit: Callable[[Event], None] | None = None) -> list[Event]:
+    """Feed every frame to ``watcher``; each event goes to ``emit`` as soon as it is decided."""
+    events = []
+    for frame in frames:
+        for event in watcher.update(frame):
+            events.append(event)
+            if emit is not None:
+                emit(event)
+    return events
+
+
+__all__ = ["DEVIATIONS", "EVENTS", "Debounce", "Event", "SceneTerms", "Step", "Watcher",
+           "plan_steps", "watch"]
