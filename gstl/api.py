@@ -2,7 +2,8 @@
 
 ``parse`` (text → formula), ``preprocess`` (RGB-D video → frame table), ``mine`` (frame tables →
 domain theory), ``load`` (fact files → theory and problem), ``Planner`` (proposer ⇄ verifier),
-``Monitor`` over a ``spatial_signal`` (formulas on the frames of a demonstration). Each is a
+``Monitor`` over a ``spatial_signal`` (formulas on the frames of a demonstration), ``Watcher``
+(a plan's execution followed frame by frame). Each is a
 thin layer over its module.
 """
 
@@ -20,6 +21,7 @@ from gstl.planning.loop import Planner
 from gstl.resources import data_dir
 from gstl.space.graph import SpatialSignal, build_signal
 from gstl.theory import load
+from gstl.watch import Watcher
 
 PathLike = str | os.PathLike[str]
 
@@ -68,4 +70,4 @@ def spatial_signal(table: FrameTable | PathLike, *,
 
 
 __all__ = ["parse", "preprocess", "mine", "load", "Planner", "Monitor", "spatial_signal",
-           "ontology"]
+           "ontology", "Watcher"]

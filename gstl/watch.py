@@ -21,7 +21,8 @@ Deviations (each names the terms involved):
 
 With ``replan``, a deviation makes the watcher plan again (:class:`gstl.Planner`) from the
 observed scene, with the same goal and the time left, as soon as the scene is at rest (no hand
-term holds: an object in the hand has no place yet), and go on watching the new plan.
+term holds and no object's centre moves faster than the miner's motion threshold, averaged over
+its window: an object on its way has no place yet), and go on watching the new plan.
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ from gstl.frames import FrameTable
 from gstl.logic import parse
 from gstl.logic.ast import Formula
 from gstl.mining.always import DEFAULT_MIN_RUN
+from gstl.mining.hands import DEFAULT_SPEED, DEFAULT_WINDOW
 from gstl.monitor import Monitor
 from gstl.ontology import Ontology
 from gstl.space.graph import build_signal
@@ -298,6 +300,8 @@ class Watcher:
         self.missed = False
         self.replan_wanted = False
         self.replan_seconds: list[float] = []
+        self.agent_types = {a.agent_type for a in theory.actions.values() if a.agent_type}
+        self.centres: list[dict[str, np.ndarray]] = []  # the last window's object centres
 
     # ------------------------------------------------------------------ plan bookkeeping
 
@@ -361,6 +365,7 @@ class Watcher:
                 self.first_frame = number
             self.last_frame = number
             self.last_boxes = frame.slice(t, t + 1)
+            self._remember_centres(self.last_boxes)
             events += self._frame(number, raw)
         return events
 
@@ -395,7 +400,7 @@ class Watcher:
                                        f"{self.deadline:g} s"))
         if any(e.event == "deviation" for e in events) and self.settings.replan:
             self.replan_wanted = True
-        if self.replan_wanted and not (self.observed & self.hand_terms) and not self.missed:
+        if self.replan_wanted and self.at_rest() and not self.missed:
             events += self._replan(number, now)
         return events
 
@@ -485,6 +490,26 @@ class Watcher:
         return events
 
     # ------------------------------------------------------------------ replanning
+
+    def _remember_centres(self, table: FrameTable) -> None:
+        box = table.boxes[0]
+        centres = {obj: np.array([(box[k, 0] + box[k, 1]) / 2, (box[k, 2] + box[k, 3]) / 2,
+                                  (box[k, 4] + box[k, 5]) / 2])
+                   for k, obj in enumerate(table.objects)
+                   if table.types[k] not in self.agent_types and not np.isnan(box[k, 0])}
+        self.centres.append(centres)
+        keep = max(2, round(DEFAULT_WINDOW * self.settings.fps) + 1)
+        del self.centres[:-keep]
+
+    def at_rest(self) -> bool:
+        """No hand term holds, and no object moved faster than the miner's motion threshold
+        (``DEFAULT_SPEED``) over its averaging window (``DEFAULT_WINDOW``)."""
+        if self.observed & self.hand_terms or len(self.centres) < 2:
+            return False
+        first, last = self.centres[0], self.centres[-1]
+        span = (len(self.centres) - 1) / self.settings.fps
+        return all(float(np.linalg.norm(last[o] - first[o])) / span <= DEFAULT_SPEED
+                   for o in last.keys() & first.keys())
 
     def observed_problem(self, now: float) -> Problem:
         """The task from here: the observed terms as init, the same goal, the time left."""
