@@ -45,8 +45,12 @@ def frames_of(table: FrameTable, rows: np.ndarray) -> FrameTable:
 
 @pytest.fixture(scope="module")
 def scenarios(demo: Path) -> dict[str, Path]:
-    """Executions built from demo1: the frames of each move found from the hand terms' events
-    of a watch run over demo1 itself."""
+    return build_scenarios(demo)
+
+
+def build_scenarios(demo: Path) -> dict[str, Path]:
+    """Executions built from demo1 (written beside the demo's files): the frames of each move
+    found from the events of a watch run over demo1 itself."""
     table = read_frame_table(demo / "frames" / "demo1.csv")
     events = watch_events(demo, demo / "frames" / "demo1.csv")
     at = {(e["event"], e["action"]): e["frame"] - table.first_frame for e in events}
@@ -197,7 +201,8 @@ def test_stdin_stream_equals_the_file(demo: Path) -> None:
 @pytest.mark.parametrize("mutate, needle", [
     (lambda rows: rows[:3] + ["x,cup_1,cup,0,1,0,1,0,1"] + rows[3:], "line 4"),
     (lambda rows: ["frame,object,type"] + rows[1:], "missing column"),
-    (lambda rows: rows[:2] + rows[8:], "frame"),
+    (lambda rows: rows[:6] + rows[11:], "expected frame 2, found 3"),  # frame 2 left out
+    (lambda rows: rows[:2] + ["1,cup_1,cup,0,1,0,1,0,nan,1"] + rows[2:], "non-finite"),
 ])
 def test_bad_stdin_exits_2(demo: Path, mutate, needle: str) -> None:
     rows = (demo / "frames" / "demo1.csv").read_text().splitlines()
