@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 import time as _time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import clingo
 import numpy as np
@@ -132,6 +132,17 @@ class SceneTerms:
         values = {name: monitor.holds(f) for name, f in self.formulas.items()}
         return [frozenset(n for n, v in values.items() if bool(v[t]))
                 for t in range(table.n_frames)]
+
+
+def _stored_fps(frame: FrameTable) -> float:
+    from pathlib import Path
+
+    from gstl.mining.generalise import read_fps
+
+    fps = read_fps(frame.source) if frame.source and Path(frame.source).is_file() else None
+    if fps is None:
+        raise GstlError("no fps stored beside the frames; pass fps", file=frame.source)
+    return fps
 
 
 def _text(sym: clingo.Symbol) -> str:
@@ -253,26 +264,28 @@ def plan_steps(plan: Mapping | Sequence[Mapping], theory: DomainTheory,
 
 @dataclass(frozen=True)
 class Settings:
-    fps: float
+    fps: float | None  # None: read beside the first frame table's file (read_fps)
     min_run: int = DEFAULT_MIN_RUN
     slack: float = 0.0  # seconds a started action may overrun its scheduled window
     replan: bool = False
     durations: Mapping[str, tuple[Number, Number]] | None = None
     all_candidates: bool = False
-    planner_options: Mapping[str, object] = field(default_factory=dict)
 
 
 class Watcher:
-    """Follow ``plan`` (``gstl plan --json`` output) frame by frame; ``update`` returns the
-    events each frame decides. Time 0 is the first frame, the schedule's origin."""
+    """Follow ``plan`` (``gstl plan --json`` output, or a :class:`PlanResult`) frame by frame;
+    ``update`` returns the events each frame decides. Time 0 is the first frame, the schedule's
+    origin. Without ``fps`` it is read beside the first frame table's file (``read_fps``)."""
 
     def __init__(self, theory: DomainTheory, problem: Problem, plan: Mapping | Sequence[Mapping],
-                 *, fps: float, min_run: int = DEFAULT_MIN_RUN, slack: float = 0.0,
+                 *, fps: float | None = None, min_run: int = DEFAULT_MIN_RUN, slack: float = 0.0,
                  replan: bool = False, durations: Mapping[str, tuple[Number, Number]] | None = None,
                  all_candidates: bool = False, source: str | None = None,
                  deadline: float | None = None) -> None:
-        if not fps > 0 or not math.isfinite(fps):
+        if fps is not None and not (fps > 0 and math.isfinite(fps)):
             raise GstlError(f"--fps must be a positive number, found {fps}")
+        if hasattr(plan, "to_json"):
+            plan = plan.to_json()
         if not slack >= 0:
             raise GstlError(f"--slack must not be negative, found {slack}")
         self.theory, self.problem = theory, problem
@@ -363,6 +376,8 @@ class Watcher:
                                 file=frame.source, frame=number)
             if self.first_frame is None:
                 self.first_frame = number
+                if self.settings.fps is None:
+                    self.settings = replace(self.settings, fps=_stored_fps(frame))
             self.last_frame = number
             self.last_boxes = frame.slice(t, t + 1)
             self._remember_centres(self.last_boxes)

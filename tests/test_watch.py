@@ -17,9 +17,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from gstl.errors import GstlError
 from gstl.frames import FrameTable, read_frame_table, write_frame_table
 from gstl.theory import load, load_durations
+from gstl.watch import Debounce
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "table_setting"
@@ -203,6 +207,7 @@ def test_stdin_stream_equals_the_file(demo: Path) -> None:
     (lambda rows: ["frame,object,type"] + rows[1:], "missing column"),
     (lambda rows: rows[:6] + rows[11:], "expected frame 2, found 3"),  # frame 2 left out
     (lambda rows: rows[:2] + ["1,cup_1,cup,0,1,0,1,0,nan,1"] + rows[2:], "non-finite"),
+    (lambda rows: rows[:2] + ["1,bot_1,robot,0,1,0,1,0,1,1"] + rows[2:], "frame 1"),
 ])
 def test_bad_stdin_exits_2(demo: Path, mutate, needle: str) -> None:
     rows = (demo / "frames" / "demo1.csv").read_text().splitlines()
@@ -242,3 +247,44 @@ def test_python_api(demo: Path) -> None:
     assert all(s in ("done", "waiting") for _, s in watcher.states())
     # the observed scene at the end is the goal's
     assert problem.goal <= watcher.observed_problem(events[-1].time).init
+
+
+def test_python_api_takes_a_plan_result_and_needs_fps(demo: Path) -> None:
+    import gstl
+
+    theory, problem = load(demo / "domain.lp", demo / "problem.lp")
+    durations = load_durations(demo / "durations.lp")
+    # every candidate verified: the tie rule picks the order demo1 performed
+    result = gstl.Planner(theory, problem, durations=durations, all_candidates=True).plan()
+    table = read_frame_table(demo / "frames" / "demo1.csv")
+    watcher = gstl.Watcher(theory, problem, result, fps=15)
+    events = watcher.update(table)  # a whole table at once is the same as frame by frame
+    assert [e.event for e in events][-1] == "goal_reached" and watcher.succeeded
+    assert [e.action for e in events if e.event == "done"] == [a["action"] for a in result.plan]
+    with pytest.raises(GstlError, match="no fps"):
+        gstl.Watcher(theory, problem, result).update(table)
+
+
+def debounced(raw: list[bool], min_run: int) -> list[tuple[int, bool]]:
+    """Reference: scanning forward, a value different from the current one that lasts
+    ``min_run`` frames from t on becomes the current one at t."""
+    state, out, t = raw[0], [], 1
+    while t < len(raw):
+        run = raw[t:t + min_run]
+        if raw[t] != state and len(run) == min_run and all(v == raw[t] for v in run):
+            state = raw[t]
+            out.append((t, state))
+        t += 1
+    return out
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.booleans(), min_size=1, max_size=60), st.integers(1, 6))
+def test_debounce_equals_the_offline_reference(raw: list[bool], min_run: int) -> None:
+    online = Debounce(min_run)
+    changes = []
+    for t, value in enumerate(raw):
+        for onset, term, holds in online.update(t, frozenset({"s"} if value else ())):
+            assert term == "s" and t == onset + min_run - 1  # decided min_run - 1 frames late
+            changes.append((onset, holds))
+    assert changes == debounced(raw, min_run)
