@@ -391,6 +391,8 @@ class Watcher:
         before = self.debounce.state if self.debounce.state is not None else raw
         changes = self.debounce.update(number, raw)
         self.observed = self.debounce.state or frozenset()
+        # hand terms first: an action that starts in this update may delete what else changed
+        changes.sort(key=lambda c: (not (c[2] and c[1] in self.hand_terms), c[0], c[1]))
         for onset, term, holds in changes:
             when = self.time_of(onset)
             if holds and term in self.hand_terms:

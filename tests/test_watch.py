@@ -288,3 +288,24 @@ def test_debounce_equals_the_offline_reference(raw: list[bool], min_run: int) ->
             assert term == "s" and t == onset + min_run - 1  # decided min_run - 1 frames late
             changes.append((onset, holds))
     assert changes == debounced(raw, min_run)
+
+
+def test_hand_start_and_precondition_break_in_one_frame(demo: Path, tmp_path: Path) -> None:
+    """The cup, and the hand on it, jump to the cup's place in the very frame the hand reaches
+    it: the start and the precondition's end are decided in the same update, and the start must
+    come first (the running action deletes the precondition; nobody else broke it)."""
+    table = read_frame_table(demo / "frames" / "demo1.csv")
+    events = watch_events(demo, demo / "frames" / "demo1.csv")
+    c0 = next(e["frame"] for e in events if e["event"] == "started"
+              and e["action"] == "move_cup_1") - table.first_frame
+    cup, hand = table.objects.index("cup_1"), table.objects.index("hand_1")
+    boxes = table.boxes.copy()
+    boxes[c0:, cup] = table.boxes[-1, cup]
+    shift = table.boxes[-1, cup] - table.boxes[c0, cup]
+    boxes[c0:c0 + 30, hand] = table.boxes[c0, hand] + shift
+    path = tmp_path / "jump.csv"
+    write_frame_table(FrameTable(table.first_frame, table.objects, table.types, boxes), path)
+    got = watch_events(demo, path)
+    assert not [e for e in got if e["event"] == "deviation"], got
+    assert ("started", "move_cup_1") in [(e["event"], e["action"]) for e in got]
+    assert got[-1]["event"] == "goal_reached"
