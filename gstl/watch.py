@@ -350,16 +350,18 @@ class Watcher:
         return out
 
     def finish_estimate(self, now: float) -> float:
-        """When the remaining plan ends if it runs as scheduled from now on."""
+        """When the remaining plan ends if it runs as scheduled from now on: a started action
+        takes its scheduled length from its start; the waiting ones keep their places in the
+        schedule, shifted by the delay so far (now against the first waiting start, or a
+        started action's estimated end against its scheduled end, whichever is later)."""
         started = [p for p in self.progress if p.state == "started"]
         waiting = self._waiting()
-        base = now
-        for p in started:
-            base = max(base, p.started + (p.step.end - p.step.start))
+        ends = [max(now, p.started + (p.step.end - p.step.start)) for p in started]
         if waiting:
-            span = max(p.step.end for p in waiting) - min(p.step.start for p in waiting)
-            return base + span + self.tail
-        return base + (self.tail if started else 0.0)
+            shift = max([now - min(p.step.start for p in waiting)]
+                        + [end - p.step.end for p, end in zip(started, ends, strict=True)])
+            ends += [p.step.end + shift for p in waiting]
+        return max(ends) + self.tail if ends else now
 
     # ------------------------------------------------------------------ frames
 

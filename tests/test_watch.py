@@ -309,3 +309,18 @@ def test_hand_start_and_precondition_break_in_one_frame(demo: Path, tmp_path: Pa
     assert not [e for e in got if e["event"] == "deviation"], got
     assert ("started", "move_cup_1") in [(e["event"], e["action"]) for e in got]
     assert got[-1]["event"] == "goal_reached"
+
+
+def test_finish_estimate_follows_the_schedule(demo: Path) -> None:
+    """Nothing started: the plan's makespan (38 from origin 1: 37 s of watch time), shifted by
+    how late (or early) the first step is against the schedule."""
+    theory, problem = load(demo / "domain.lp", demo / "problem.lp")
+    plan = json.loads((demo / "plan.json").read_text())
+    import gstl
+
+    watcher = gstl.Watcher(theory, problem, plan, fps=15)
+    first = min(step["start"] for step in plan["plan"]) - plan["origin"]
+    span = plan["makespan"] - plan["origin"]
+    for now in (0.0, first, first + 4.5):
+        assert watcher.finish_estimate(now) == pytest.approx(span + now - first)
+    assert watcher.deadline == plan["deadline"] - plan["origin"]
