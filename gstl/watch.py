@@ -174,7 +174,7 @@ class Debounce:
             onset, seen = self.pending.get(term, (frame, 0))
             seen += 1
             if seen >= self.min_run:
-                del self.pending[term]
+                self.pending.pop(term, None)
                 changes.append((onset, term, term in raw))
             else:
                 self.pending[term] = (onset, seen)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from gstl.errors import GstlError
@@ -280,6 +280,7 @@ def debounced(raw: list[bool], min_run: int) -> list[tuple[int, bool]]:
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.booleans(), min_size=1, max_size=60), st.integers(1, 6))
+@example([False, True], 1)  # the filter off: every change counts at once
 def test_debounce_equals_the_offline_reference(raw: list[bool], min_run: int) -> None:
     online = Debounce(min_run)
     changes = []
