@@ -5,8 +5,9 @@ writes (runs the demo into a temporary folder without ``--demo``), watches the e
 deviate (demo4 against the demo's plan; the fork put back, with the demo's 5 s moves and with
 2 s moves), and prints each replan's wall time: the planner call on the observed scene, from
 the frame where the scene came to rest after the deviation. The baseline, measured in the same
-run, is planning the original task from its initial scene with the same planner settings; the
-ratio is replan / baseline. Goal: every replan under 1 s. Also prints the watcher's frames/s.
+run, is planning the original task from its initial scene with the same planner settings (after
+one warm-up call); the ratio is replan / baseline. Goal: every replan under 1 s. Also prints the
+watcher's frames/s.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ def main() -> None:
     theory, problem = load(demo / "domain.lp", demo / "problem.lp")
     slow = load_durations(demo / "durations.lp")
     fast = {name: (2, 2) for name in theory.actions}
+    Planner(theory, problem, durations=slow).plan()  # warm-up: imports, solver start-up
     clock = time.perf_counter()
     Planner(theory, problem, durations=slow).plan()
     baseline = time.perf_counter() - clock
