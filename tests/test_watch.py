@@ -231,6 +231,10 @@ def test_bad_plan_and_fps_exit_2(demo: Path, tmp_path: Path) -> None:
     run = gstl("watch", str(demo / "domain.lp"), str(demo / "problem.lp"),
                str(demo / "plan.json"), str(demo / "frames" / "demo1.csv"))
     assert run.returncode == 2 and "--fps" in run.stderr
+    run = watch(demo, DATA / "demo1.mp4")
+    assert run.returncode == 2 and "needs --profile" in run.stderr
+    run = watch(demo, "-", "--profile", str(DATA / "profile.json"), stdin="")
+    assert run.returncode == 2 and "needs a video" in run.stderr
 
 
 def test_python_api(demo: Path) -> None:
