@@ -69,6 +69,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--sequential", action="store_true", help="one action per step")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--gantt", metavar="FILE.png", help="draw the schedule")
+    parser.add_argument("--plan-file", metavar="FILE",
+                        help="also write the plan to FILE (only when there is one)")
+    parser.add_argument("--plan-format", choices=("ipc", "pddl21", "json"),
+                        help="FILE's format: ipc ((op args) lines), pddl21 ('start: (op) "
+                             "[length]' of each hand term) or json (what --json prints); "
+                             "default from the suffix: .ipc/.plan/.soln/.sol ipc, "
+                             ".pddl21/.tplan pddl21, else json")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
                              "(read by the same reader, same rules); nothing more: never "
@@ -99,6 +106,10 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError("--time-step must be positive, found 0")
     if args.gantt and Path(args.gantt).suffix.lower() not in (".png", ".svg", ".pdf"):
         raise GstlError("--gantt needs a .png, .svg or .pdf file name", file=args.gantt)
+    if args.plan_file:
+        from gstl.planning.planfile import target_format
+
+        plan_format = target_format(args.plan_file, args.plan_format, timed=True)
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     durations = load_durations(args.durations, trust=args.trust) if args.durations else None
     task = None
@@ -117,12 +128,20 @@ def run(args: argparse.Namespace) -> int:
 
         draw_gantt(result.schedule, args.gantt,
                    title=", ".join(a["action"] for a in result.plan))
+    if args.plan_file and result.schedule is not None:
+        from gstl.planning.planfile import save_plan
+        from gstl.planning.validation import steps_of
+
+        save_plan(args.plan_file, plan_format, planner.theory, steps_of(result.schedule),
+                  schedule=result.schedule, notes=[result.summary()],
+                  json_text=json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     else:
         print(result.text(verbose=args.verbose))
     if result.schedule is None:
-        if args.gantt:
-            print(f"gstl plan: no schedule, {args.gantt} not written", file=sys.stderr)
+        for name in (args.gantt, args.plan_file):
+            if name:
+                print(f"gstl plan: no schedule, {name} not written", file=sys.stderr)
         return 1
     return 0

@@ -41,6 +41,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--graph", metavar="FILE.png",
                         help="draw the planning graph with its mutex links")
     parser.add_argument("--json", action="store_true", help="print JSON")
+    parser.add_argument("--plan-file", metavar="FILE",
+                        help="also write the candidate(s) to FILE (only when there is one)")
+    parser.add_argument("--plan-format", choices=("ipc", "json"),
+                        help="FILE's format: ipc ((op args) lines; with --all the first "
+                             "candidate, the others named in a comment) or json (what --json "
+                             "prints); default from the suffix: .ipc/.plan/.soln/.sol ipc, "
+                             "else json. No pddl21: the proposer has no times")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
                              "(read by the same reader, same rules); nothing more: never "
@@ -56,6 +63,10 @@ def candidate_json(cand: Candidate) -> dict:
 def run(args: argparse.Namespace) -> int:
     if args.max_horizon < 0:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
+    if args.plan_file:
+        from gstl.planning.planfile import target_format
+
+        plan_format = target_format(args.plan_file, args.plan_format, timed=False)
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     proposer = Proposer(theory, problem, max_horizon=args.max_horizon,
                         extra_encodings=args.encoding, sequential=args.sequential,
@@ -73,9 +84,18 @@ def run(args: argparse.Namespace) -> int:
     if not found:
         raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))} "
                      f"within {args.max_horizon} step(s)", proposer.explain())
+    as_json = json.dumps({"horizon": found[0].horizon,
+                          "candidates": [candidate_json(c) for c in found]}, indent=2)
+    if args.plan_file:
+        from gstl.planning.planfile import save_plan
+
+        others = [f"candidate {k}: {c}" for k, c in enumerate(found[1:], start=2)]
+        save_plan(args.plan_file, plan_format, theory, found[0].steps, json_text=as_json,
+                  notes=[f"candidate 1 of {len(found)} at horizon {found[0].horizon} (the "
+                         "first found; --plan-format json keeps all)", *others]
+                  if others else [])
     if args.json:
-        print(json.dumps({"horizon": found[0].horizon,
-                          "candidates": [candidate_json(c) for c in found]}, indent=2))
+        print(as_json)
         return 0
     label = "candidates" if args.all else "first candidate"
     print(f"{label} at the minimal horizon {found[0].horizon} "
