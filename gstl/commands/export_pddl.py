@@ -6,6 +6,7 @@ import argparse
 import logging
 from pathlib import Path
 
+from gstl.errors import GstlError
 from gstl.pddl.exporter import export_pddl
 from gstl.theory import load
 
@@ -20,7 +21,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "Write the theory as one propositional STRIPS domain (each term a 0-ary predicate,\n"
             "each action a parameterless action) and the problem as its task. Facts PDDL has no\n"
             "word for (agents, hand terms, durations, GSTL texts, the deadline) go into\n"
-            "'; gstl:' comment lines, which gstl import-pddl reads back.\n\n"
+            "'; gstl:' comment lines, which gstl import-pddl reads back.\n"
+            "--durative writes PDDL 2.1 durative actions instead, for temporal planners:\n"
+            "?duration is duration/3's move duration, conditions and deletes 'at start',\n"
+            "adds 'at end', conditional effects as 'when'. Proposer rules (--encoding) are\n"
+            "not facts and PDDL cannot carry them: export refuses them rather than drop them.\n\n"
             "Example: gstl export-pddl asp/table_setting/domain.lp asp/table_setting/problem.lp"
             " -o out/"),
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -29,6 +34,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("problem", help="problem fact file (init, goal)")
     parser.add_argument("-o", "--output", required=True, metavar="DIR",
                         help="directory for domain.pddl and problem.pddl")
+    parser.add_argument("--durative", action="store_true",
+                        help="write PDDL 2.1 :durative-action (every action needs duration/3)")
+    parser.add_argument("--encoding", action="append", default=[], metavar="EXTRA.lp",
+                        help="refused with one line: proposer rules have no PDDL form, and "
+                             "export never drops them silently")
     parser.add_argument("--name", help="PDDL domain name (default: the domain file's folder)")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder; "
@@ -37,9 +47,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.encoding:
+        raise GstlError("PDDL cannot express proposer rules (--encoding): the exported task "
+                        "would plan without them; plan with gstl plan --encoding instead",
+                        file=args.encoding[0])
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     name = args.name or Path(args.domain).resolve().parent.name or "gstl"
-    domain_path, task_path = export_pddl(theory, problem, args.output, name=name)
+    domain_path, task_path = export_pddl(theory, problem, args.output, name=name,
+                                        durative=args.durative)
     log.info("wrote %s and %s (%d predicates, %d actions)", domain_path, task_path,
              len(theory.terms), len(theory.actions))
     return 0

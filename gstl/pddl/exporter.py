@@ -9,6 +9,17 @@ is written as comment lines ``; gstl: FACT.``: planners ignore them, and
 :func:`gstl.pddl.importer.import_pddl` reads them back, so an exported theory re-imports whole
 (agents matter: they make two actions of one hand mutex in parallel plans).
 
+With ``durative=True`` (``gstl export-pddl --durative``) every action is a PDDL 2.1
+``:durative-action`` whose ``?duration`` is the move duration of ``duration/3`` (the paper's
+duration d: ``(= ?duration d)``, or ``(and (>= ?duration lo) (<= ?duration hi))``). The timing
+model puts the precondition's end and the effect's start strictly inside the action (the
+precondition overlaps the hand term, the effect starts after the precondition ends), which PDDL
+2.1's two time points can only bound from outside: preconditions and effect conditions are
+``at start``, deletes ``at start`` (nothing else may use a term the action is consuming), adds
+``at end`` (the effect is sure only once the hand has let go). A plan of the durative domain is
+therefore a plan of the theory's steps, but its times are the planner's, not the verifier's:
+``gstl plan`` schedules them.
+
 Names that are already lower-case PDDL names (``s1star``, ``a1``) are kept, so plans read the
 same in both worlds; any other name is rewritten to a unique safe one and the rewrite is noted in
 a comment.
@@ -21,9 +32,12 @@ import re
 from collections.abc import Iterable
 from pathlib import Path
 
-from gstl.errors import atomic_output
+from gstl.errors import GstlError, atomic_output
 from gstl.theory import DomainTheory, Problem, _num_text, _quote, effect_key
 
+#: key prefix of the agents' free-predicates in the renaming (no term name has a colon)
+AGENT = "agent:"
+PENDING = "pending:"
 _PDDL_NAME = re.compile(r"^[a-z][a-z0-9_-]*$")
 _RESERVED = {"and", "not", "or", "either", "object", "number", "at", "over", "start", "end",
              "all", "when", "forall", "exists", "imply", "define", "domain", "problem"}
@@ -55,25 +69,70 @@ def _annotation(fact: str) -> str:
     return f"; gstl: {fact}"
 
 
-def domain_text(theory: DomainTheory, name: str = "gstl") -> tuple[str, dict[str, str],
-                                                                   dict[str, str]]:
+def _duration(action, name: str) -> str:
+    if action.duration is None:
+        raise GstlError(f"action {action.name} has no duration/3 fact: a durative PDDL action "
+                        "needs one (export without --durative, or add duration facts)",
+                        file=name)
+    if action.overlap_pre is not None and action.overlap_effect is not None:
+        raise GstlError(f"action {action.name}: overlap/4 facts bound both of its overlap "
+                        "windows, so its duration/3 is not what gstl reads, and PDDL has no word "
+                        "for overlaps (export without --durative)", file=name)
+    lo, hi = action.duration
+    if lo == hi:
+        return f"(= ?duration {_pddl_number(lo)})"
+    return f"(and (>= ?duration {_pddl_number(lo)}) (<= ?duration {_pddl_number(hi)}))"
+
+
+def _pddl_number(value) -> str:
+    from gstl.planning.planfile import decimal
+
+    text = decimal(value, "a duration")
+    return text.rstrip("0").rstrip(".") if "." in text else text
+
+
+def _timed(kind: str, items: list[str]) -> str:
+    return " ".join(f"({kind} {item})" for item in items)
+
+
+def domain_text(theory: DomainTheory, name: str = "gstl", durative: bool = False
+                ) -> tuple[str, dict[str, str], dict[str, str]]:
     """The PDDL domain; also the term and action renamings (identity for safe names)."""
     taken: set[str] = set()
     terms = _names(theory.terms, taken)
     actions = _names(theory.actions, taken)
+    if durative:  # one agent does one thing at a time: a free-<agent> predicate says so
+        agents = sorted({a.agent for a in theory.actions.values() if a.agent is not None})
+        free = _names([f"free_{agent}" for agent in agents], taken)
+        terms.update({f"{AGENT}{agent}": free[f"free_{agent}"] for agent in agents})
+        for action in theory.actions.values():  # a conditional add waits for the end
+            for effect in sorted(action.conditional, key=effect_key):
+                if effect.positive:
+                    key = _pending(action.name, effect.term)
+                    terms[key] = _names([f"{action.name}_{effect.term}_pending"], taken)[
+                        f"{action.name}_{effect.term}_pending"]
     lines = [f"; Exported by gstl export-pddl from {theory.source or 'a domain theory'}.",
              "; Terms are 0-ary predicates; '; gstl:' lines carry facts PDDL cannot express."]
     for original, safe in [*terms.items(), *actions.items()]:
-        if original != safe:
+        if original.startswith(AGENT):
+            lines.append(f"; ({safe}): agent {original[len(AGENT):]} is not busy with an action")
+        elif original.startswith(PENDING):
+            action, term = original[len(PENDING):].split(":")
+            lines.append(f"; ({safe}): {action} started when its add_if condition for {term} "
+                         "held")
+        elif original != safe:
             lines.append(f"; renamed: {original} -> {safe}")
     for term, text in theory.terms.items():
         if text is not None:
             lines.append(_annotation(f"gstl({terms[term]}, {_quote(text)})."))
     conditional = any(a.conditional for a in theory.actions.values())
     requirements = ":strips :conditional-effects" if conditional else ":strips"
+    if durative:
+        requirements += " :durative-actions"
     lines += [f"(define (domain {_pddl_name(name)})", f"  (:requirements {requirements})",
               "  (:predicates"]
-    lines += [f"    ({terms[t]})" for t in theory.terms]
+    lines += [f"    ({safe})" for t, safe in terms.items()
+              if t in theory.terms or t.startswith((AGENT, PENDING))]
     lines.append("  )")
     for action in theory.actions.values():
         a = actions[action.name]
@@ -89,6 +148,9 @@ def domain_text(theory: DomainTheory, name: str = "gstl") -> tuple[str, dict[str
             lines.append(_annotation(f"support({a}, {action.support})."))
         if action.formula is not None:
             lines.append(_annotation(f"formula({a}, {_quote(action.formula)})."))
+        if durative:
+            lines += _durative_action(action, a, terms, theory.source or "the domain")
+            continue
         pre = " ".join(f"({terms[t]})" for t in sorted(action.pre))
         # PDDL deletes before it adds; the schema's "adding wins" is the same rule.
         effects = [f"({terms[t]})" for t in sorted(action.add)]
@@ -105,6 +167,37 @@ def domain_text(theory: DomainTheory, name: str = "gstl") -> tuple[str, dict[str
     return "\n".join(lines) + "\n", terms, actions
 
 
+def _pending(action: str, term: str) -> str:
+    return f"{PENDING}{action}:{term}"
+
+
+def _durative_action(action, a: str, terms: dict[str, str], source: str) -> list[str]:
+    """One ``:durative-action``: conditions at start, deletes at start, adds at end."""
+    pre = _timed("at start", [f"({terms[t]})" for t in sorted(action.pre)])
+    effects = [f"(at start (not ({terms[t]})))" for t in sorted(action.delete - action.add)]
+    effects += [f"(at end ({terms[t]}))" for t in sorted(action.add)]
+    if action.agent is not None:  # the agent is busy from start to end
+        free = terms[f"{AGENT}{action.agent}"]
+        pre = f"{pre} (at start ({free}))".strip()
+        effects += [f"(at start (not ({free})))", f"(at end ({free}))"]
+    for effect in sorted(action.conditional, key=effect_key):
+        condition = " ".join(f"({terms[t]})" for t in sorted(effect.condition))
+        if effect.positive:  # condition at start, effect at end: through a pending flag
+            flag = terms[_pending(action.name, effect.term)]
+            effects.append(f"(when (at start (and {condition})) (at start ({flag})))"
+                           .replace("(and )", "(and)"))
+            effects.append(f"(when (at end ({flag})) (at end ({terms[effect.term]})))")
+            effects.append(f"(at end (not ({flag})))")
+        else:
+            effects.append(f"(when (at start (and {condition})) "
+                           f"(at start (not ({terms[effect.term]}))))".replace("(and )", "(and)"))
+    return [f"  (:durative-action {a}",
+            "    :parameters ()",
+            f"    :duration {_duration(action, source)}",
+            f"    :condition (and {pre})".replace("(and )", "(and)"),
+            f"    :effect (and {' '.join(effects)}))".replace("(and )", "(and)")]
+
+
 def problem_text(problem: Problem, terms: dict[str, str], domain: str = "gstl",
                  name: str = "task") -> str:
     lines = [f"; Exported by gstl export-pddl from {problem.source or 'a problem'}."]
@@ -113,6 +206,7 @@ def problem_text(problem: Problem, terms: dict[str, str], domain: str = "gstl",
     lines += [f"(define (problem {_pddl_name(name)})", f"  (:domain {_pddl_name(domain)})",
               "  (:init"]
     lines += [f"    ({terms[t]})" for t in sorted(problem.init)]
+    lines += [f"    ({safe})" for key, safe in sorted(terms.items()) if key.startswith(AGENT)]
     lines.append("  )")
     goals = " ".join(f"({terms[t]})" for t in sorted(problem.goal))
     lines += [f"  (:goal (and {goals}))", ")"]
@@ -120,10 +214,10 @@ def problem_text(problem: Problem, terms: dict[str, str], domain: str = "gstl",
 
 
 def export_pddl(theory: DomainTheory, problem: Problem, directory: str | os.PathLike[str],
-                name: str = "gstl") -> tuple[Path, Path]:
+                name: str = "gstl", durative: bool = False) -> tuple[Path, Path]:
     """Write ``domain.pddl`` and ``problem.pddl`` into ``directory`` (whole or not at all)."""
     out = Path(directory)
-    domain, terms, _ = domain_text(theory, name)
+    domain, terms, _ = domain_text(theory, name, durative)
     task = problem_text(problem, terms, name)
     with atomic_output(out / "domain.pddl") as handle:
         handle.write(domain)

@@ -88,6 +88,7 @@ def pddl21_text(theory: DomainTheory, schedule: Schedule) -> str:
     """The PDDL 2.1 timed plan: each action at its hand term's start, for its hand term's
     length, in the order of the schedule (start, step, name)."""
     texts = _pddl_texts(theory)
+    _check_step_order(schedule)
     lines = []
     for a in schedule.ordered():
         start = decimal(a.start, f"the start of {a.label}")
@@ -97,6 +98,17 @@ def pddl21_text(theory: DomainTheory, schedule: Schedule) -> str:
         raise GstlError("the plan has no actions: a PDDL 2.1 plan file needs at least one line")
     lines.append(f"; makespan = {decimal(schedule.makespan, 'the makespan')}")
     return "\n".join(lines) + "\n"
+
+
+def _check_step_order(schedule: Schedule) -> None:
+    """A timed plan's reader makes one step of the actions that start together, in start order
+    (PDDL 2.1 has no steps): refuse a schedule that reading would reorder or merge."""
+    acts = schedule.ordered()
+    for x, y in zip(acts, acts[1:], strict=False):
+        if x.step > y.step or (x.start == y.start and x.step != y.step):
+            raise GstlError(f"{y.label} starts at {decimal(y.start, 'a start')} with or before "
+                            f"{x.label}, of another step: a PDDL 2.1 plan would read them as one "
+                            "step or in the other order (write --plan-format json or ipc)")
 
 
 def write_plan_file(path: str | os.PathLike[str], text: str) -> Path:
