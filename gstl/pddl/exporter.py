@@ -79,15 +79,16 @@ def _duration(action, name: str) -> str:
                         "windows, so its duration/3 is not what gstl reads, and PDDL has no word "
                         "for overlaps (export without --durative)", file=name)
     lo, hi = action.duration
+    lo, hi = _pddl_number(lo, action.name), _pddl_number(hi, action.name)
     if lo == hi:
-        return f"(= ?duration {_pddl_number(lo)})"
-    return f"(and (>= ?duration {_pddl_number(lo)}) (<= ?duration {_pddl_number(hi)}))"
+        return f"(= ?duration {lo})"
+    return f"(and (>= ?duration {lo}) (<= ?duration {hi}))"
 
 
-def _pddl_number(value) -> str:
+def _pddl_number(value, action: str) -> str:
     from gstl.planning.planfile import decimal
 
-    text = decimal(value, "a duration")
+    text = decimal(value, f"a duration bound of {action}", "export without --durative")
     return text.rstrip("0").rstrip(".") if "." in text else text
 
 

@@ -71,7 +71,8 @@ def ipc_text(theory: DomainTheory, steps: Sequence[Iterable[str]],
     return "\n".join(lines) + "\n"
 
 
-def decimal(value: Number, what: str) -> str:
+def decimal(value: Number, what: str,
+            instead: str = "write --plan-format json instead") -> str:
     """``value`` with three decimals, or as many more as it needs; never rounded."""
     exact = Fraction(value)
     for digits in range(3, _MAX_DIGITS + 1):
@@ -80,8 +81,8 @@ def decimal(value: Number, what: str) -> str:
             sign = "-" if scaled < 0 else ""
             whole, part = divmod(abs(scaled.numerator), 10 ** digits)
             return f"{sign}{whole}.{part:0{digits}d}"
-    raise GstlError(f"{what} is {exact}, which has no exact decimal: a PDDL 2.1 plan would "
-                    "round it (write --plan-format json instead)")
+    raise GstlError(f"{what} is {exact}, which has no exact decimal of at most {_MAX_DIGITS} "
+                    f"digits: PDDL would round it ({instead})")
 
 
 def pddl21_text(theory: DomainTheory, schedule: Schedule) -> str:
