@@ -285,3 +285,17 @@ def test_export_refuses_encoding_rules(capsys, tmp_path):
     assert code == 2 and "PDDL cannot express proposer rules" in err
     assert len(err.strip().splitlines()) == 1
     assert not (tmp_path / "o").exists()
+
+
+def test_pddl21_times_are_exact_or_refused(capsys, tmp_path):
+    quarter, thirtieth = tmp_path / "quarter.tplan", tmp_path / "thirtieth.tplan"
+    code, out, _ = run(capsys, "plan", DOMAIN, PROBLEM, "--time-step", "1/4", "--json",
+                       "--plan-file", str(quarter))
+    assert code == 0
+    starts = [Fraction(str(a["start"])) for a in json.loads(out)["actions"]]
+    assert [Fraction(line.split(":")[0]) for line in plan_lines(quarter)] == starts
+    assert run(capsys, "validate", DOMAIN, PROBLEM, str(quarter))[0] == 0
+    code, out, err = run(capsys, "plan", DOMAIN, PROBLEM, "--time-step", "1/30",
+                         "--plan-file", str(thirtieth))
+    assert code == 2 and "no exact decimal" in err and len(err.strip().splitlines()) == 1
+    assert not thirtieth.exists()
