@@ -89,11 +89,11 @@ def run(args: argparse.Namespace) -> int:
     if args.plan_file:
         from gstl.planning.planfile import save_plan
 
-        others = [f"candidate {k}: {c}" for k, c in enumerate(found[1:], start=2)]
+        notes = [f"candidate 1 of {len(found)} at horizon {found[0].horizon} (the first "
+                 "found; --plan-format json keeps all)"] if len(found) > 1 else []
+        notes += [f"candidate {k}: {c}" for k, c in enumerate(found[1:], start=2)]
         save_plan(args.plan_file, plan_format, theory, found[0].steps, json_text=as_json,
-                  notes=[f"candidate 1 of {len(found)} at horizon {found[0].horizon} (the "
-                         "first found; --plan-format json keeps all)", *others]
-                  if others else [])
+                  notes=notes)
     if args.json:
         print(as_json)
         return 0
