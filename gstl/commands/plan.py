@@ -73,6 +73,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--gantt", dest="plot_gantt", help=argparse.SUPPRESS)
     parser.add_argument("--show-empty", action="store_true",
                         help="draw the *_empty term rows in the --plot-gantt chart too")
+    parser.add_argument("--plan-file", metavar="FILE",
+                        help="also write the plan to FILE (only when there is one)")
+    parser.add_argument("--plan-format", choices=("ipc", "pddl21", "json"),
+                        help="FILE's format: ipc ((op args) lines), pddl21 ('start: (op) "
+                             "[length]' of each hand term) or json (what --json prints); "
+                             "default from the suffix: .ipc/.plan/.soln/.sol ipc, "
+                             ".pddl21/.tplan pddl21, else json")
     parser.add_argument("--trust", action="store_true",
                         help="allow #include of files inside the including file's folder "
                              "(read by the same reader, same rules); nothing more: never "
@@ -107,6 +114,12 @@ def run(args: argparse.Namespace) -> int:
                             file=args.plot_gantt)
         check_output(args.plot_gantt, [p for p in (args.domain, args.problem, args.durations)
                                        if p])
+    if args.plan_file:
+        from gstl.planning.planfile import target_format
+
+        check_output(args.plan_file, [p for p in (args.domain, args.problem, args.durations)
+                                      if p])
+        plan_format = target_format(args.plan_file, args.plan_format, timed=True)
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     durations = load_durations(args.durations, trust=args.trust) if args.durations else None
     task = None
@@ -126,12 +139,20 @@ def run(args: argparse.Namespace) -> int:
         draw_gantt(result.schedule, args.plot_gantt,
                    title=", ".join(a["action"] for a in result.plan), goal=problem.goal,
                    show_empty=args.show_empty)
+    if args.plan_file and result.schedule is not None:
+        from gstl.planning.planfile import save_plan
+        from gstl.planning.validation import steps_of
+
+        save_plan(args.plan_file, plan_format, planner.theory, steps_of(result.schedule),
+                  schedule=result.schedule, notes=[result.summary()],
+                  json_text=json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
     else:
         print(result.text(verbose=args.verbose))
     if result.schedule is None:
-        if args.plot_gantt:
-            print(f"gstl plan: no schedule, {args.plot_gantt} not written", file=sys.stderr)
+        for name in (args.plot_gantt, args.plan_file):
+            if name:
+                print(f"gstl plan: no schedule, {name} not written", file=sys.stderr)
         return 1
     return 0
