@@ -15,9 +15,9 @@ from gstl.monitor_online import OnlineMonitor, Verdict, _OneFrame
 from gstl.resources import data_dir
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
-from tests.reference_monitor import ReferenceMonitor
-from tests.strategies import formulas, numeric_intervals, spatial_terms
-from tests.test_monitor import ONTOLOGY, tables
+from tests.helpers.reference_monitor import ReferenceMonitor
+from tests.helpers.strategies import formulas, numeric_intervals, spatial_terms
+from tests.helpers.tables import ONTOLOGY, tables
 
 SETTINGS = settings(max_examples=100, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])

@@ -16,7 +16,7 @@ from gstl.cli import main
 from gstl.errors import GstlError
 from gstl.planning.planfile import decimal, pddl21_text, plan_format
 from gstl.planning.schedule import ActionTiming, Schedule
-from tests.conftest import ROOT
+from tests.helpers.paths import ROOT
 
 TABLE = ROOT / "asp" / "table_setting"
 DOMAIN, PROBLEM = str(TABLE / "domain.lp"), str(TABLE / "problem.lp")

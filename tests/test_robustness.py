@@ -28,8 +28,8 @@ from gstl.robustness import Robustness, axis_margin, comparison_slack
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
 from gstl.space.graph import build_signal
-from tests.strategies import formulas, spatial_terms
-from tests.test_monitor import OBJECTS, ONTOLOGY, tables
+from tests.helpers.strategies import formulas, spatial_terms
+from tests.helpers.tables import OBJECTS, ONTOLOGY, tables
 
 SETTINGS = settings(max_examples=100, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])

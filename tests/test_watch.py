@@ -35,10 +35,10 @@ def gstl(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess:
 
 
 @pytest.fixture(scope="module")
-def demo(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("demo")
-    run = gstl("-q", "demo", "--out", str(out))
-    assert run.returncode == 0, run.stderr
+def demo(demo_run) -> Path:
+    """The files of the session's one ``gstl demo`` run (tests/conftest.py)."""
+    code, _, out = demo_run
+    assert code == 0
     return out
 
 

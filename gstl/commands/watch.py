@@ -34,8 +34,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "watch", help="follow a plan's execution, report deviations, replan",
         description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("domain", metavar="DOMAIN.lp")
-    parser.add_argument("problem", metavar="PROBLEM.lp")
+    parser.add_argument("domain", metavar="DOMAIN.lp", help="the domain theory the plan is for")
+    parser.add_argument("problem", metavar="PROBLEM.lp", help="the planning problem (init, goal)")
     parser.add_argument("plan", metavar="PLAN.json", help="gstl plan --json output")
     parser.add_argument("frames", metavar="FRAMES", help="frame table CSV, video, or -")
     parser.add_argument("--profile", help="colour profile: FRAMES is a video to preprocess")

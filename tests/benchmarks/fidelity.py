@@ -11,10 +11,13 @@ some action instance of its take overlaps it by the same rule (agent compared wh
 names instance agents), the action's object is the manipulated object (instance or type), and,
 reading each pre/add/del term through its GSTL text as a triple ``(subject, direction,
 reference)`` over types, restricted to triples about the moved objects (as the truth is):
-add = after − before, del = before − after, every precondition triple held before, and the
-action has a precondition. Terms about other objects (side effects on neighbours) are neither
-rewarded nor penalised; a term that is not a pair or empty term about the moved objects cannot
-be checked and is ignored in that comparison.
+the action's effects applied to the state before give the state after (add − before =
+after − before and del ∩ before = before − after, with no add missing from after and no
+delete in after: deleting a relation that did not hold, or adding one that did, changes
+nothing), every precondition triple held before, and the action has a precondition. Terms
+about other objects (side effects on neighbours) are neither rewarded nor penalised; a term
+that is not a pair or empty term about the moved objects cannot be checked and is ignored in
+that comparison.
 """
 
 from __future__ import annotations
@@ -155,9 +158,13 @@ def right_action(action: Mapping, manipulation: Mapping, texts: Mapping[str, str
         return False, "a term without GSTL text"
     if not action.get("pre"):
         return False, "no precondition"
-    if add != after - before:
+    # the action's effects applied to the state before must give the state after: a delete of
+    # a term that did not hold (the miner ends every relation of a moved object it has seen)
+    # changes nothing here, and neither does an add of one that held; no effect may contradict
+    # the state after
+    if add - before != after - before or add - after:
         return False, f"add {sorted(add)}, expected {sorted(after - before)}"
-    if delete != before - after:
+    if delete & before != before - after or delete & after:
         return False, f"del {sorted(delete)}, expected {sorted(before - after)}"
     if not pre <= before:
         return False, f"precondition {sorted(pre - before)} did not hold before"
