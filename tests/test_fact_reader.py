@@ -365,6 +365,8 @@ def test_plans_of_a_lifted_domain_are_those_of_its_old_ground_facts(
         tmp_path, capsys, domain, ground, problem, extra):
     flat = tmp_path / "flat.lp"
     flat.write_text((LIFTED / ground).read_text())
+    if (domain.parent / "ontology.txt").exists():  # the domain's ontology stays beside it
+        (tmp_path / "ontology.txt").write_text((domain.parent / "ontology.txt").read_text())
     results = []
     for path in (domain, flat):
         assert main(["plan", str(path), str(problem), "--json", *extra]) == 0

@@ -159,7 +159,7 @@ def test_no_plan_no_plan_file(capsys, tmp_path):
 
 def test_plan_file_naming_a_directory_is_exit_2(capsys, tmp_path):
     code, _, err = run(capsys, "plan", DOMAIN, PROBLEM, "--plan-file", str(tmp_path))
-    assert code == 2 and "names a directory" in err
+    assert code == 2 and "is a folder" in err and err.count("\n") == 1
 
 
 # ---------------------------------------------------------------- an imported IPC task

@@ -612,21 +612,23 @@ def with_demonstrated_orders(result: MiningResult) -> MiningResult:
 
 def with_metric_model(result: MiningResult, tables: Sequence[FrameTable],
                       ontology: Ontology) -> MiningResult:
-    """The theory with its metric model (:mod:`gstl.mining.placement`) when every action has
-    a learned placement; otherwise unchanged, with a warning naming the actions without one."""
+    """The theory with its ontology (``part_of/2``, which the spatial check reads) and, when
+    every action has a learned placement, its metric model (:mod:`gstl.mining.placement`);
+    otherwise a warning names the actions without one."""
     from dataclasses import replace
 
-    from gstl.mining.placement import learn_placements, metric_facts
+    from gstl.mining.placement import learn_placements, metric_facts, ontology_facts
 
     if not result.actions:
         return result
+    facts = ontology_facts(ontology, result.settings.eps, result.settings.tol)
     placements = learn_placements(result, tables)
     missing = sorted(a.name for a in result.actions if a.name not in placements)
     if missing:
         log.warning("no metric model: no placement learned for %s (each needs a demonstration "
                     "where its object and reference have one instance)", ", ".join(missing))
-        return result
-    facts = metric_facts(placements, ontology, result.settings.eps, result.settings.tol)
+    else:
+        facts += metric_facts(placements)
     result.theory = replace(result.theory, extra=tuple(result.theory.extra) + tuple(facts))
     return result
 

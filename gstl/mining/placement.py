@@ -34,7 +34,7 @@ class Placement(NamedTuple):
     offset: tuple[float, float, float]
     carries: frozenset[str]
 
-__all__ = ["Placement", "learn_placements", "metric_facts", "scene_box_facts"]
+__all__ = ["Placement", "learn_placements", "metric_facts", "ontology_facts", "scene_box_facts"]
 
 
 def _instance(table: FrameTable, typ: str) -> int | None:
@@ -103,11 +103,15 @@ def _metres(value: float) -> str:
     return f'"{value:.4f}"'
 
 
-def metric_facts(placements: dict[str, Placement], ontology: Ontology, eps: float,
-                 tol: float) -> list[str]:
-    """The theory's metric-model facts (``asp/README.md``)."""
+def ontology_facts(ontology: Ontology, eps: float, tol: float) -> list[str]:
+    """The ontology and the ε, δ a mined theory's terms were read with (``asp/README.md``)."""
     lines = [f"part_of({c}, {p})." for c, p in sorted(ontology.parent.items())]
-    lines += [f"neighbour_distance({_metres(eps)}).", f"allen_tolerance({_metres(tol)})."]
+    return lines + [f"neighbour_distance({_metres(eps)}).", f"allen_tolerance({_metres(tol)})."]
+
+
+def metric_facts(placements: dict[str, Placement]) -> list[str]:
+    """The learned placements of the metric model (``asp/README.md``)."""
+    lines: list[str] = []
     for name, p in sorted(placements.items()):
         lines.append(f"moves({name}, {p.obj}).")
         lines.append(f"placement({name}, {p.obj}, {p.reference}, "

@@ -107,6 +107,31 @@ def closure_for(ontology: Ontology, terms: Mapping[str, Formula],
     return Closure(ontology, nodes, types, parent, len(inner))
 
 
+def theory_ontology(theory) -> Ontology | None:
+    """The ontology a theory states itself (``part_of/2`` facts, as mined theories carry it),
+    or None when it states none."""
+    import clingo
+
+    parent: dict[str, str] = {}
+    for fact in theory.extra:
+        try:
+            sym = clingo.parse_term(fact.rstrip().rstrip("."))
+        except RuntimeError:
+            continue
+        if sym.type == clingo.SymbolType.Function and sym.name == "part_of" \
+                and len(sym.arguments) == 2:
+            child, up = (a.string if a.type == clingo.SymbolType.String else str(a)
+                         for a in sym.arguments)
+            parent[child] = up
+    if not parent:
+        return None
+    roots = {p for p in parent.values() if p not in parent}
+    if len(roots) != 1:
+        raise GstlError("part_of/2 facts must form one tree (roots found: "
+                        f"{', '.join(sorted(roots))})", file=theory.source)
+    return Ontology(parent, roots.pop())
+
+
 def default_ontology(source: str | None) -> Ontology:
     """The ontology of a domain: ``ontology.txt`` beside its domain file when there is one
     (``asp/clearing_table/``), else the bundled ``data/ontology.txt`` (as ``gstl mine``)."""

@@ -77,7 +77,7 @@ from gstl.logic.ast import (
     is_spatial,
 )
 from gstl.ontology import Ontology
-from gstl.planning.closure import closure_for, default_ontology
+from gstl.planning.closure import closure_for, default_ontology, theory_ontology
 from gstl.planning.layout import TIMEOUT_MS, Scene, Undecided, place
 from gstl.planning.schedule import Schedule
 from gstl.planning.witness import falsified
@@ -425,7 +425,11 @@ class SpatialChecker:
     def check(self, schedule: Schedule, goals: Iterable[str] = ()) -> SpatialOutcome:
         """Every stretch between consecutive events of the schedule: all term occurrences that
         hold there (hand terms included) must be satisfiable together."""
-        reqs = requirements(schedule, goals)
+        # the hand occurrence of an action whose theory names no hand term (the verifier's
+        # stand-in) says nothing about the layout, as a term without GSTL text
+        stand_ins = {f"occ:{o.id}" for o in schedule.occurrences
+                     if o.hand and o.term not in self.terms and o.term not in self.textless}
+        reqs = [r for r in requirements(schedule, goals) if r.ref not in stand_ins]
         events = sorted({r.lo for r in reqs}
                         | {r.hi + 1 for r in reqs if r.hi is not None})
         stretches: list[Stretch] = []
@@ -511,7 +515,8 @@ def checker_for(theory, solver: str = DEFAULT_SAT, *, ontology: Ontology | None 
                 self_check: bool | None = None) -> SpatialChecker:
     """A checker over the theory's terms, read from their GSTL text; a text that does not
     parse is an error here (the temporal check may not need it, the layout does). The
-    ontology defaults to the domain's (:func:`gstl.planning.closure.default_ontology`)."""
+    ontology defaults to the one the theory states (part_of/2), else the domain's
+    (:func:`gstl.planning.closure.default_ontology`)."""
     from gstl.logic import parse
 
     terms: dict[str, Formula | None] = {}
@@ -525,6 +530,6 @@ def checker_for(theory, solver: str = DEFAULT_SAT, *, ontology: Ontology | None 
             raise GstlError(f"term {name}: its GSTL text does not parse ({error.message})",
                             file=theory.source) from None
     if ontology is None:
-        ontology = default_ontology(theory.source)
+        ontology = theory_ontology(theory) or default_ontology(theory.source)
     return SpatialChecker(terms, solver, ontology=ontology, instances=instances,
                           self_check=self_check, source=theory.source)
