@@ -37,7 +37,7 @@ from pathlib import Path
 
 import clingo
 
-from gstl.errors import GstlError, NoPlan, atomic_output
+from gstl.errors import GstlError, NoPlan, atomic_output, output_set
 from gstl.planning.structure import pddl_texts
 from gstl.theory import (
     DomainTheory,
@@ -466,10 +466,11 @@ def write_facts(grounded: GroundTask, path: str | os.PathLike[str],
         with atomic_output(path) as handle:
             handle.write(theory_text + "\n% problem\n" + problem_text)
         return
-    with atomic_output(problem_path) as handle:
-        handle.write(problem_text)
-    with atomic_output(path) as handle:
-        handle.write(theory_text)
+    with output_set() as outputs:  # both files or neither
+        with outputs.open(problem_path) as handle:
+            handle.write(problem_text)
+        with outputs.open(path) as handle:
+            handle.write(theory_text)
 
 
 def pddl_actions(theory: DomainTheory) -> dict[str, str]:
