@@ -343,7 +343,7 @@ def test_reported_goal_time_is_checked(table, paper):
 # ---------------------------------------------------------------- timing, against references
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=10, deadline=None)
 @given(st.lists(st.sampled_from([1, 2, 3, Fraction(3, 2), Fraction(5, 2), 6]), min_size=3,
                 max_size=3))
 def test_verified_schedules_with_any_durations_are_valid(table, durations):

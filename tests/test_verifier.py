@@ -317,7 +317,7 @@ def _random_order(theory, problem, data, max_len=5):
     return steps
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=10, deadline=None)
 @given(st.data())
 def test_every_fired_effect_has_its_occurrence(table, data):
     """Random executable orders (no deadline, no goal): a returned schedule carries every

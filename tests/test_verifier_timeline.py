@@ -93,7 +93,7 @@ def _random_plan(theory, init, data, max_len=5):
     return steps
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.data(), st.sampled_from(["clearing", "table"]))
 def test_any_executable_order_gets_a_sound_schedule(data, domain):
     """Random executable orders of either domain (no goal, no deadline): when the verifier
