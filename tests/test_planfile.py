@@ -232,9 +232,9 @@ def test_durative_export_reads_in_unified_planning(capsys, tmp_path):
     assert {a.name for a in problem.actions} == set(theory.actions)
     for action in problem.actions:
         assert isinstance(action, DurativeAction)
-        lo, hi = theory.actions[action.name].duration
+        # duration(a, 5, 5): the hand is busy 5 + 1 + 5, as in the README's timing model
         assert (action.duration.lower.constant_value(),
-                action.duration.upper.constant_value()) == (lo, hi)
+                action.duration.upper.constant_value()) == (11, 11)
         conditions = {str(c) for cs in action.conditions.values() for c in cs}
         assert conditions == {*theory.actions[action.name].pre, "free_hand"}
     a1 = problem.action("a1")
@@ -244,18 +244,53 @@ def test_durative_export_reads_in_unified_planning(capsys, tmp_path):
     assert "if a1_s4_pending then s4 := true" in str(a1)
 
 
+def test_durative_duration_is_what_a_timed_plan_file_says(capsys, tmp_path):
+    """One meaning of ?duration and [duration]: the timed plan gstl writes for the task fits the
+    durative domain it exports, action by action."""
+    out = tmp_path / "out"
+    assert main(["export-pddl", DOMAIN, PROBLEM, "-o", str(out), "--durative", "-q"]) == 0
+    durative = read_pddl(out)
+    plan = tmp_path / "plan.pddl21"
+    assert main(["plan", DOMAIN, PROBLEM, "--plan-file", str(plan), "-q"]) == 0
+    capsys.readouterr()
+    lines = [x for x in plan.read_text().splitlines() if x and not x.startswith(";")]
+    assert lines
+    for line in lines:
+        name = line.split("(")[1].split(")")[0].strip()
+        length = Fraction(line.rsplit("[", 1)[1].rstrip("]"))
+        bounds = durative.action(name).duration
+        assert bounds.lower.constant_value() <= length <= bounds.upper.constant_value()
+
+
 def test_duration_bounds_survive(tmp_path):
-    text = (TABLE / "domain.lp").read_text().replace("duration(a3, 5, 5)",
-                                                      "duration(a3, 2, \"4.5\")")
-    assert "duration(a3, 2, \"4.5\")" in text
+    text = (TABLE / "domain.lp").read_text().replace(
+        "duration(a3, 5, 5)", "duration(a3, 2, \"4.5\"). hand_duration(a3, 6, \"9.5\")")
     domain = tmp_path / "domain.lp"
     domain.write_text(text)
     out = tmp_path / "out"
     assert main(["export-pddl", str(domain), PROBLEM, "-o", str(out), "--durative"]) == 0
-    assert "(and (>= ?duration 2) (<= ?duration 4.5))" in (out / "domain.pddl").read_text()
+    # the hand term is at least 2 + 1 + 2 long, and hand_duration narrows it to [6, 9.5]
+    assert "(and (>= ?duration 6) (<= ?duration 9.5))" in (out / "domain.pddl").read_text()
     a3 = read_pddl(out).action("a3")
     assert (a3.duration.lower.constant_value(), a3.duration.upper.constant_value()) \
-        == (2, Fraction(9, 2))
+        == (6, Fraction(19, 2))
+
+
+def test_hand_term_bounds_hold_for_every_verified_schedule():
+    """The computed bounds are the verifier's: every hand term of a verified plan lies in them,
+    and the least one is reached by the earliest schedule of a one-action plan."""
+    from gstl.planning.loop import Planner
+    from gstl.planning.temporal.hand_length import hand_term_bounds
+    from gstl.theory import load
+
+    theory, problem = load(DOMAIN, PROBLEM)
+    bounds = {a: hand_term_bounds(theory, theory.actions[a]) for a in theory.actions}
+    result = Planner(theory, problem).plan()
+    assert result.schedule is not None
+    for timing in result.schedule.ordered():
+        lo, hi = bounds[timing.action]
+        assert lo <= timing.end - timing.start and (hi is None or timing.end - timing.start <= hi)
+    assert min(t.end - t.start for t in result.schedule.ordered()) == 11
 
 
 def test_export_without_durative_is_todays(tmp_path):

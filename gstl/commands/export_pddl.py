@@ -7,6 +7,7 @@ import json
 import logging
 from pathlib import Path
 
+from gstl.commands.plan import parse_number
 from gstl.errors import GstlError
 from gstl.pddl.exporter import export_pddl
 from gstl.theory import load
@@ -24,7 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "word for (agents, hand terms, durations, GSTL texts, the deadline) go into\n"
             "'; gstl:' comment lines, which gstl import-pddl reads back.\n"
             "--durative writes PDDL 2.1 durative actions instead, for temporal planners:\n"
-            "?duration is duration/3's move duration, conditions and deletes 'at start',\n"
+            "?duration is the hand term's length (what a PDDL 2.1 plan's [duration] is for\n"
+            "gstl validate), bounded by the verifier's least and greatest for the action (a\n"
+            "move of duration d holds the hand d + step + d), conditions and deletes 'at start',\n"
             "adds 'at end', conditional effects as 'when'. Proposer rules (--encoding) are\n"
             "not facts and PDDL cannot carry them: export refuses them rather than drop them.\n\n"
             "Example: gstl export-pddl asp/table_setting/domain.lp asp/table_setting/problem.lp"
@@ -36,7 +39,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("-o", "--output", required=True, metavar="DIR",
                         help="directory for domain.pddl and problem.pddl")
     parser.add_argument("--durative", action="store_true",
-                        help="write PDDL 2.1 :durative-action (every action needs duration/3)")
+                        help="write PDDL 2.1 :durative-action (every action needs duration/3, "
+                             "hand_duration/3 or both overlap/4 bounds)")
+    parser.add_argument("--durations", metavar="FILE",
+                        help="with --durative: duration(A, Min, Max) facts overriding the "
+                             "domain's, read as gstl plan reads them")
+    parser.add_argument("--time-step", metavar="S", default="1",
+                        help="with --durative: the timing model's step, as for gstl plan "
+                             "(default 1; e.g. 1/30 for a theory mined in seconds)")
     parser.add_argument("--encoding", action="append", default=[], metavar="EXTRA.lp",
                         help="refused with one line: proposer rules have no PDDL form, and "
                              "export never drops them silently")
@@ -54,10 +64,20 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError("PDDL cannot express proposer rules (--encoding): the exported task "
                         "would plan without them; plan with gstl plan --encoding instead",
                         file=args.encoding[0])
+    time_step = parse_number(args.time_step, "--time-step")
+    if time_step <= 0:
+        raise GstlError(f"--time-step must be positive, found {args.time_step}")
     theory, problem = load(args.domain, args.problem, trust=args.trust)
+    if args.durations:
+        from gstl.planning.loop import timed_theory
+        from gstl.theory import load_durations
+
+        if not args.durative:
+            raise GstlError("--durations needs --durative (a STRIPS domain has no durations)")
+        theory = timed_theory(theory, problem, load_durations(args.durations, trust=args.trust))
     name = args.name or Path(args.domain).resolve().parent.name or "gstl"
     domain_path, task_path = export_pddl(theory, problem, args.output, name=name,
-                                        durative=args.durative)
+                                        durative=args.durative, time_step=time_step)
     log.info("wrote %s and %s (%d predicates, %d actions)", domain_path, task_path,
              len(theory.terms), len(theory.actions))
     if args.json:

@@ -421,11 +421,12 @@ def check(theory: DomainTheory, problem: Problem, plan: PlanFile, *,
 
 def run(args: argparse.Namespace) -> int:
     from gstl.commands.plan import parse_number
-    from gstl.theory import load, load_durations, with_durations
+    from gstl.planning.loop import timed_theory
+    from gstl.theory import load, load_durations
 
     theory, problem = load(args.domain, args.problem, trust=args.trust)
-    if args.durations:
-        theory = with_durations(theory, load_durations(args.durations, trust=args.trust))
+    theory = timed_theory(theory, problem, load_durations(args.durations, trust=args.trust)
+                          if args.durations else None)
     deadline = None if args.deadline is None else parse_number(args.deadline, "--deadline")
     task = None
     if args.task:

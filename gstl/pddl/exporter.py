@@ -10,8 +10,15 @@ is written as comment lines ``; gstl: FACT.``: planners ignore them, and
 (agents matter: they make two actions of one hand mutex in parallel plans).
 
 With ``durative=True`` (``gstl export-pddl --durative``) every action is a PDDL 2.1
-``:durative-action`` whose ``?duration`` is the move duration of ``duration/3`` (the paper's
-duration d: ``(= ?duration d)``, or ``(and (>= ?duration lo) (<= ?duration hi))``). The timing
+``:durative-action`` whose ``?duration`` is the length of its hand term, the same quantity a
+PDDL 2.1 plan line's ``[duration]`` is for ``--plan-format pddl21`` and ``gstl validate``. The
+bounds are the least and greatest hand-term lengths the verifier admits for the action
+(:func:`gstl.planning.temporal.hand_length.hand_term_bounds`, at the verifier's time step): a
+move of duration d (``duration/3``) occupies the hand for d + ε + d, so ``duration(a3, 5, 5)``
+is ``(= ?duration 11)``. Where the verifier has no greatest length (the hand may be held longer
+unless ``hand_duration/3`` bounds it) the least is written alone: unified-planning's reader and
+most temporal planners need a bounded duration, and the narrower action only removes plans, so
+every plan of the durative domain is still one the verifier admits. The timing
 model puts the precondition's end and the effect's start strictly inside the action (the
 precondition overlaps the hand term, the effect starts after the precondition ends), which PDDL
 2.1's two time points can only bound from outside: preconditions and effect conditions are
@@ -33,7 +40,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from gstl.errors import GstlError, atomic_output
-from gstl.theory import DomainTheory, Problem, _num_text, _quote, effect_key
+from gstl.theory import DomainTheory, Number, Problem, _num_text, _quote, effect_key
 
 #: key prefix of the agents' free-predicates in the renaming (no term name has a colon)
 AGENT = "agent:"
@@ -69,20 +76,19 @@ def _annotation(fact: str) -> str:
     return f"; gstl: {fact}"
 
 
-def _duration(action, name: str) -> str:
-    if action.duration is None:
-        raise GstlError(f"action {action.name} has no duration/3 fact: a durative PDDL action "
-                        "needs one (export without --durative, or add duration facts)",
-                        file=name)
-    if action.overlap_pre is not None and action.overlap_effect is not None:
-        raise GstlError(f"action {action.name}: overlap/4 facts bound both of its overlap "
-                        "windows, so its duration/3 is not what gstl reads, and PDDL has no word "
-                        "for overlaps (export without --durative)", file=name)
-    lo, hi = action.duration
-    lo, hi = _pddl_number(lo, action.name), _pddl_number(hi, action.name)
-    if lo == hi:
-        return f"(= ?duration {lo})"
-    return f"(and (>= ?duration {lo}) (<= ?duration {hi}))"
+def _duration(theory: DomainTheory, action, name: str, time_step: Number) -> str:
+    from gstl.planning.temporal.hand_length import hand_term_bounds
+
+    if action.duration is None and action.hand_duration is None and (
+            action.overlap_pre is None or action.overlap_effect is None):
+        raise GstlError(f"action {action.name} has no duration/3 fact (nor hand_duration/3 or "
+                        "both overlap/4 bounds): a durative PDDL action needs its timing "
+                        "(export without --durative, or add duration facts)", file=name)
+    lo, hi = hand_term_bounds(theory, action, time_step=time_step)
+    low = _pddl_number(lo, action.name)
+    if hi is None or lo == hi:
+        return f"(= ?duration {low})"
+    return f"(and (>= ?duration {low}) (<= ?duration {_pddl_number(hi, action.name)}))"
 
 
 def _pddl_number(value, action: str) -> str:
@@ -96,8 +102,8 @@ def _timed(kind: str, items: list[str]) -> str:
     return " ".join(f"({kind} {item})" for item in items)
 
 
-def domain_text(theory: DomainTheory, name: str = "gstl", durative: bool = False
-                ) -> tuple[str, dict[str, str], dict[str, str]]:
+def domain_text(theory: DomainTheory, name: str = "gstl", durative: bool = False,
+                time_step: Number = 1) -> tuple[str, dict[str, str], dict[str, str]]:
     """The PDDL domain; also the term and action renamings (identity for safe names)."""
     taken: set[str] = set()
     terms = _names(theory.terms, taken)
@@ -150,7 +156,8 @@ def domain_text(theory: DomainTheory, name: str = "gstl", durative: bool = False
         if action.formula is not None:
             lines.append(_annotation(f"formula({a}, {_quote(action.formula)})."))
         if durative:
-            lines += _durative_action(action, a, terms, theory.source or "the domain")
+            lines += _durative_action(theory, action, a, terms, theory.source or "the domain",
+                                      time_step)
             continue
         pre = " ".join(f"({terms[t]})" for t in sorted(action.pre))
         # PDDL deletes before it adds; the schema's "adding wins" is the same rule.
@@ -172,7 +179,8 @@ def _pending(action: str, term: str) -> str:
     return f"{PENDING}{action}:{term}"
 
 
-def _durative_action(action, a: str, terms: dict[str, str], source: str) -> list[str]:
+def _durative_action(theory: DomainTheory, action, a: str, terms: dict[str, str], source: str,
+                     time_step: Number) -> list[str]:
     """One ``:durative-action``: conditions at start, deletes at start, adds at end."""
     pre = _timed("at start", [f"({terms[t]})" for t in sorted(action.pre)])
     effects = [f"(at start (not ({terms[t]})))" for t in sorted(action.delete - action.add)]
@@ -194,7 +202,7 @@ def _durative_action(action, a: str, terms: dict[str, str], source: str) -> list
                            f"(at start (not ({terms[effect.term]}))))".replace("(and )", "(and)"))
     return [f"  (:durative-action {a}",
             "    :parameters ()",
-            f"    :duration {_duration(action, source)}",
+            f"    :duration {_duration(theory, action, source, time_step)}",
             f"    :condition (and {pre})".replace("(and )", "(and)"),
             f"    :effect (and {' '.join(effects)}))".replace("(and )", "(and)")]
 
@@ -215,10 +223,11 @@ def problem_text(problem: Problem, terms: dict[str, str], domain: str = "gstl",
 
 
 def export_pddl(theory: DomainTheory, problem: Problem, directory: str | os.PathLike[str],
-                name: str = "gstl", durative: bool = False) -> tuple[Path, Path]:
+                name: str = "gstl", durative: bool = False, time_step: Number = 1,
+                ) -> tuple[Path, Path]:
     """Write ``domain.pddl`` and ``problem.pddl`` into ``directory`` (whole or not at all)."""
     out = Path(directory)
-    domain, terms, _ = domain_text(theory, name, durative)
+    domain, terms, _ = domain_text(theory, name, durative, time_step)
     task = problem_text(problem, terms, name)
     with atomic_output(out / "domain.pddl") as handle:
         handle.write(domain)

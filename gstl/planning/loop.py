@@ -227,6 +227,15 @@ def _timed(theory: DomainTheory, durations: Mapping[str, object]) -> DomainTheor
     return replace(theory, actions=actions)
 
 
+def timed_theory(theory: DomainTheory, problem: Problem,
+                 durations: Mapping[str, object] | None = None) -> DomainTheory:
+    """The theory as the planner reads it: the problem's and the given durations (``--durations``)
+    override the domain's; one place, so plan, validate and export-pddl read the same times."""
+    merged = dict(problem.durations)
+    merged.update(_durations(durations))
+    return _timed(with_durations(theory, merged), merged) if merged else theory
+
+
 def resolve_task(theory: DomainTheory, problem: Problem, task: Task | Formula | None,
                  deadline: Number | None) -> Task:
     """ψ from the argument, else from the problem's ``task("ψ")`` fact, else the problem's
@@ -263,10 +272,7 @@ class Planner:
                  trust: bool = False,
                  deadline_reading: DeadlineReading | str = DeadlineReading.MAKESPAN,
                  time_step: Number = 1) -> None:
-        merged = dict(problem.durations)
-        merged.update(_durations(durations))
-        if merged:
-            theory = _timed(with_durations(theory, merged), merged)
+        theory = timed_theory(theory, problem, durations)
         if deadline is not None and deadline < 0:
             raise GstlError(f"the deadline must not be negative, found {deadline}")
         self.task = resolve_task(theory, problem, task, deadline)
