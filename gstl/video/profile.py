@@ -11,7 +11,8 @@ HSV uses OpenCV's ranges (H 0–179, S and V 0–255); red wraps around, so it t
 ``kernel`` is the opening/closing square kernel, ``median`` the median filter (odd, 1 = off), both
 in pixels at the detection resolution ``detect_width``; ``min_area`` too. ``camera`` is a camera
 object or a file name relative to the profile (see :mod:`gstl.video.camera`). ``epsilon`` (neighbour
-distance) and ``delta`` (endpoint tolerance) are metres, for the miner.
+distance) and ``delta`` (endpoint tolerance) are metres, for the miner; they default to the one
+place every command reads (:data:`gstl.space.graph.DEFAULT_EPS`, ``DEFAULT_TOL``).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from gstl.errors import GstlError
+from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL
 from gstl.video.camera import Camera, read_camera
 
 HSVRange = tuple[tuple[int, int, int], tuple[int, int, int]]
@@ -54,8 +56,8 @@ class Profile:
     depth_jump: float = 0.012
     max_gap: int = 15
     camera: Camera | None = None
-    epsilon: float = 0.05
-    delta: float = 0.01
+    epsilon: float = DEFAULT_EPS
+    delta: float = DEFAULT_TOL
     max_object_depth: float = 0.3
     source: str | None = None
 
@@ -163,8 +165,8 @@ def profile_from_dict(data: Any, file: str | None = None, base: Path | None = No
         depth_jump=number("depth_jump", data.get("depth_jump", 0.012)),
         max_gap=integer("max_gap", data.get("max_gap", 15), 0),
         camera=camera,
-        epsilon=number("epsilon", data.get("epsilon", 0.05)),
-        delta=number("delta", data.get("delta", 0.01)),
+        epsilon=number("epsilon", data.get("epsilon", DEFAULT_EPS)),
+        delta=number("delta", data.get("delta", DEFAULT_TOL)),
         max_object_depth=number("max_object_depth", data.get("max_object_depth", 0.3)),
         source=file,
     )
