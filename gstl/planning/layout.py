@@ -14,7 +14,7 @@ import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
-from functools import cache
+from functools import cache, lru_cache
 
 from gstl.smt import z3_section
 from gstl.space.allen import Allen, relation
@@ -73,8 +73,19 @@ def place(n: int, rel: Mapping[tuple[int, int, int], Allen], adj: Iterable[tuple
     so its distance is below 1; some gap of any other pair at least 1), whose boxes are boxes;
     weaker ones (every gap of a neighbour pair below 1; the gaps of any other pair summing to
     at least 1), whose core is a core. Only when neither answers does the exact nonlinear
-    query decide."""
-    return z3_section(_place, n, dict(rel), frozenset(adj), sorted(pairs))
+    query decide.
+
+    The answer depends on nothing but the arguments, so it is remembered for the process: every
+    verifier of a theory asks about the same few layouts, candidate after candidate."""
+    answer = _remembered(n, frozenset(rel.items()), frozenset(adj), tuple(sorted(pairs)))
+    return answer if isinstance(answer, Scene) else list(answer)
+
+
+@lru_cache(maxsize=8192)
+def _remembered(n: int, rel: frozenset, adj: frozenset, pairs: tuple
+                ) -> Scene | tuple[Fact, ...]:
+    answer = z3_section(_place, n, dict(rel), adj, list(pairs))
+    return answer if isinstance(answer, Scene) else tuple(answer)
 
 
 def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]:

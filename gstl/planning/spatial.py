@@ -164,7 +164,10 @@ class SpatialChecker:
         self._memo: dict[tuple[Formula, int], int | bool] = {}
         self._near_memo: dict[tuple[int, int, object], int | bool] = {}
         self._expanding: set[str] = set()
-        self._known: dict[frozenset[str], tuple[bool, tuple[str, ...]]] = {}
+        # The answers depend only on the terms, the ontology and the instances: one table per
+        # such domain for the process, so every verifier of a theory shares what was decided.
+        self._known = _answers(solver, self.terms, self.textless, self.ontology, instances,
+                               self.self_check)
         #: Clauses learnt from models no boxes realise (the ε rule), for reports and tests.
         self.metric_clauses = 0
         #: Always empty: a term the checker cannot encode is a GstlError, never skipped.
@@ -489,6 +492,28 @@ class Requirement:
             return f"{self.term} a goal at ψ's witness time"
         until = f", ended by {self.ended_by}" if self.ended_by else ", never deleted"
         return f"{self.ref[4:]} from {self.source}{until}"
+
+
+#: check_terms answers per domain signature (bounded: the oldest domain's table goes first)
+_ANSWERS: dict[tuple, dict[frozenset[str], tuple[bool, tuple[str, ...]]]] = {}
+_MAX_DOMAINS = 64
+
+
+def _answers(solver: str, terms: Mapping[str, Formula], textless: frozenset[str],
+             ontology: Ontology, instances: int | Mapping[str, int], self_check: bool,
+             ) -> dict[frozenset[str], tuple[bool, tuple[str, ...]]]:
+    if self_check:  # a self-checking checker decides every question itself
+        return {}
+    key = (solver, tuple(sorted(terms.items(), key=lambda kv: kv[0])), textless,
+           tuple(sorted(ontology.parent.items())), ontology.root,
+           instances if isinstance(instances, int) else tuple(sorted(instances.items())))
+    table = _ANSWERS.pop(key, None)
+    if table is None:
+        table = {}
+        while len(_ANSWERS) >= _MAX_DOMAINS:
+            _ANSWERS.pop(next(iter(_ANSWERS)))
+    _ANSWERS[key] = table
+    return table
 
 
 def requirements(schedule: Schedule, goals: Iterable[str] = ()) -> list[Requirement]:
