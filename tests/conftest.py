@@ -59,6 +59,19 @@ def _every_returned_plan_is_rechecked():
     Planner.plan = plan
 
 
+def pytest_sessionfinish(session) -> None:
+    """Under pytest-xdist a worker hands its counts to the controller (pytest_testnodedown)."""
+    output = getattr(session.config, "workeroutput", None)
+    if output is not None:
+        output["rechecked"] = dict(RECHECKED)
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_testnodedown(node, error) -> None:
+    for key, value in getattr(node, "workeroutput", {}).get("rechecked", {}).items():
+        RECHECKED[key] += value
+
+
 def pytest_terminal_summary(terminalreporter) -> None:
     if RECHECKED["returned"]:
         terminalreporter.write_line(f"plans returned by Planner.plan: {RECHECKED['returned']}, "
