@@ -63,8 +63,15 @@ from gstl.logic.ast import (
 from gstl.monitor import UNTIL_PATTERNS, Monitor, bounds
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen
-from gstl.space.directions import admits, box_distance, relation3
-from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL, build_signal
+from gstl.space.graph import (
+    ALLEN_CODES,
+    DEFAULT_EPS,
+    DEFAULT_TOL,
+    _lookup,
+    _sign_table,
+    _swapped_keys,
+    build_signal,
+)
 
 #: One frame as a mapping: object id → (type, box ``(x0, x1, y0, y1, z0, z1)``).
 Frame = Mapping[str, tuple[str, Sequence[float]]]
@@ -103,12 +110,13 @@ class _Stream:
 
     def push(self, value: bool) -> None:
         s = self.newest + 1
-        cap = self.cap
-        if s > 0 and self.values[(s - 1) % cap] == value:
-            self.runs[s % cap] = self.runs[(s - 1) % cap]
+        i = s % self.cap
+        values = self.values
+        if s > 0 and values[i - 1] == value:  # index -1 is the ring's last slot
+            self.runs[i] = self.runs[i - 1]
         else:
-            self.runs[s % cap] = s
-        self.values[s % cap] = value
+            self.runs[i] = s
+        values[i] = value
         self.newest = s
 
     def at(self, s: int) -> bool:
@@ -323,60 +331,198 @@ class _Until(_Node):
 # --------------------------------------------------------------------------- one frame
 
 
-class _OneFrame:
-    """Spatial terms at the root of one frame's graph (Definition 1 and 3 as in gstl.monitor),
-    in plain Python: for a single frame the numpy arrays of a SpatialSignal cost more than the
-    few nodes do. Tested against the offline monitor (the block path) frame by frame."""
+class _Layout:
+    """The graph of the objects seen in a frame, its nodes as ints: categories first (every
+    inner name of the ontology, as build_signal makes them), then the seen objects in order.
+    Rebuilt only when the set of seen objects changes."""
 
-    def __init__(self, ontology: Ontology, boxes: Mapping[str, tuple[str, Sequence[float]]],
-                 eps: float, tol: float, terms: Mapping[str, Formula]) -> None:
-        self.ontology, self.terms = ontology, terms
-        inner = set(ontology.parent.values())
-        self.type = {c: c for c in inner}
-        for obj, (typ, _) in boxes.items():
-            self.type[obj] = typ
-        self.children: dict[str, list[str]] = {v: [] for v in self.type}
-        for v, typ in self.type.items():
+    def __init__(self, ontology: Ontology, objects: Sequence[tuple[str, str]]) -> None:
+        inner = sorted(set(ontology.parent.values()))
+        self.names = [*inner, *(obj for obj, _ in objects)]
+        self.types = [*inner, *(typ for _, typ in objects)]
+        self.n_categories = len(inner)
+        index = {name: v for v, name in enumerate(self.names)}
+        self.root = index[ontology.root]
+        self.children: list[list[int]] = [[] for _ in self.names]
+        self.parents: list[list[int]] = [[] for _ in self.names]
+        for v, typ in enumerate(self.types):
             if typ in ontology.parent:
-                self.children[ontology.parent[typ]].append(v)
-        self.neighbours: dict[str, list[tuple[str, tuple]]] = {v: [] for v in self.type}
-        objs = sorted(boxes)
-        depth = {obj: ontology.depth(boxes[obj][0]) for obj in objs}
-        for i, v in enumerate(objs):
-            for u in objs[i + 1:]:
-                if depth[v] != depth[u]:
-                    continue
-                a, b = boxes[v][1], boxes[u][1]
-                if box_distance(a, b) < eps:
-                    self.neighbours[v].append((u, relation3(a, b, tol)))
-                    self.neighbours[u].append((v, relation3(b, a, tol)))
-        #: keyed by the term object's id: hashing a frozen formula walks all of it, and the
-        #: terms outlive this one-frame evaluator
-        self.memo: dict[tuple[int, str], bool] = {}
-        self.expanding: set[str] = set()
+                p = index[ontology.parent[typ]]
+                self.children[p].append(v)
+                self.parents[v].append(p)
+        c = self.n_categories
+        depth = [ontology.depth(typ) for _, typ in objects]
+        #: per object node, the other objects of its layer (the candidates of N)
+        self.candidates: list[list[int]] = [[] for _ in self.names]
+        for k in range(len(objects)):
+            self.candidates[c + k] = [c + l for l in range(len(objects))
+                                      if l != k and depth[l] == depth[k]]
 
-    def holds(self, f: Formula, v: str) -> bool:
+
+class _FrameTerms:
+    """Spatial terms at the root of one frame after another, incrementally.
+
+    The semantics is the offline monitor's, on a one-frame graph: neighbour pairs and their
+    relations come from :mod:`gstl.space.graph`'s own vectorised comparisons (the same box
+    distance, sign table and relation codes as ``build_signal``), per frame, for the pairs the
+    terms have asked about. What a term reads from a frame is its layout (which objects are seen)
+    and, per (pair, direction), one bit: "v is a neighbour of u and stands in that direction to
+    it". A term keeps the bits its last evaluation read; at the next frame it is evaluated again
+    only if the layout or one of those bits changed (evaluation is a function of what it read,
+    so an unchanged input gives the same path and the same value). Objects at rest cost a few
+    array operations per frame; only what moves is looked at again.
+    """
+
+    def __init__(self, ontology: Ontology, eps: float, tol: float,
+                 terms: Mapping[str, Formula], leaves: Sequence[Formula]) -> None:
+        self.ontology, self.eps, self.tol, self.terms = ontology, eps, tol, terms
+        self.leaves = list(leaves)
+        directions: dict[object, int] = {}
+        todo = list(leaves)
+        seen_terms: set[str] = set()
+        while todo:
+            for node in todo.pop().walk():
+                if isinstance(node, Neighbor):
+                    directions.setdefault(node.direction.relations, len(directions))
+                elif isinstance(node, Atom) and node.name in terms \
+                        and node.name not in seen_terms:
+                    seen_terms.add(node.name)
+                    todo.append(terms[node.name])
+        self.directions = directions
+        #: allowed[d, code3]: direction d admits the relation triple with code3 = x·169+y·13+z
+        table = np.zeros((max(1, len(directions)), 13 ** 3), dtype=bool)
+        codes = np.arange(13 ** 3)
+        for direction, d in directions.items():
+            ok = np.ones(13 ** 3, dtype=bool)
+            for axis, allowed in enumerate(direction):
+                mask = np.array([r in allowed for r in ALLEN_CODES], dtype=bool)
+                ok &= mask[codes // 13 ** (2 - axis) % 13]
+            table[d] = ok
+        self.allowed = table
+        self._allowed_t = np.ascontiguousarray(table.T)  # (13³, D)
+        self._lut, self._swapped = _sign_table(), _swapped_keys()
+        self.is_a: dict[tuple[str, str], bool] = {}
+        self.signature: object = None
+        self.layout: _Layout | None = None
+        self.values: list[bool] = []
+        self.deps: list[set[int]] = []
+        self._expanding: set[str] = set()
+
+    # ------------------------------------------------------------------ one frame
+
+    def update(self, signature: object, objects: Sequence[tuple[str, str]] | None,
+               boxes: np.ndarray) -> list[bool]:
+        """The leaves' values on the next frame: ``boxes`` (K, 6) of the seen objects, in the
+        order of ``objects`` (only read when ``signature`` differs from the last frame's)."""
+        fresh = signature != self.signature
+        if fresh:
+            self.signature = signature
+            self.layout = _Layout(self.ontology, objects or ())
+            self.pairs: dict[tuple[int, int], int] = {}
+            self.first: list[int] = []
+            self.second: list[int] = []
+            self.bits = np.zeros((0, 2, self.allowed.shape[0]), dtype=bool)
+        self.boxes = boxes
+        changed: set[int] = set()
+        if self.first and not fresh:
+            bits = self._bits(np.array(self.first), np.array(self.second))
+            moved = np.flatnonzero(bits.reshape(-1) != self.bits.reshape(-1))
+            self.bits = bits
+            changed = set(moved.tolist())
+        self._flat: list[bool] | None = None
+        if fresh or not self.values:
+            self.values = [False] * len(self.leaves)
+            self.deps = [set() for _ in self.leaves]
+            todo = range(len(self.leaves))
+        else:
+            todo = [i for i, deps in enumerate(self.deps)
+                    if changed and not deps.isdisjoint(changed)]
+        root = self.layout.root
+        for i in todo:
+            self._reading: set[int] = set()
+            self._memo: dict[tuple[int, int], bool] = {}
+            self.values[i] = self.holds(self.leaves[i], root)
+            self.deps[i] = self._reading
+        return self.values
+
+    def _bits(self, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+        """(P, 2, D) bool: pair p's first object is a neighbour of its second and stands in
+        direction d to it ([p, 0, d]), and the other way round ([p, 1, d]). The arithmetic of
+        gstl.space.graph (``_edges``, ``_relation_codes``) in fewer array operations: all
+        endpoint differences at once, d[p, axis, i, j] = end i of the first − end j of the
+        second."""
+        c = self.layout.n_categories
+        P = len(first)
+        a = self.boxes[first - c].reshape(P, 3, 2)
+        b = self.boxes[second - c].reshape(P, 3, 2)
+        d = a[:, :, :, None] - b[:, :, None, :]
+        # distance: per-axis gaps lo(a) − hi(b) and lo(b) − hi(a) (= −(hi(a) − lo(b)), exact)
+        gap = np.maximum(np.maximum(d[:, :, 0, 1], -d[:, :, 1, 0]), 0.0)
+        gap *= gap
+        near = np.sqrt(gap[:, 0] + gap[:, 1] + gap[:, 2]) < self.eps
+        # the four endpoint comparisons per axis (0 equal, 1 less, 2 greater), as _sign does
+        sign = (d < -self.tol).view(np.uint8) + (d > self.tol).view(np.uint8) * np.uint8(2)
+        key = sign.reshape(P, 3, 4).astype(np.int64) @ _KEY_WEIGHTS
+        keys = np.stack((key, self._swapped[key]))
+        codes = self._lut[keys]
+        if codes.min() < 0:  # a pattern the sign table never met: allen.relation decides
+            ends = (a[:, :, 0], a[:, :, 1], b[:, :, 0], b[:, :, 1])
+            codes[0] = _lookup(codes[0], *ends, self.tol)
+            codes[1] = _lookup(codes[1], *ends[2:], *ends[:2], self.tol)
+        code3 = codes.astype(np.int64) @ _CODE_WEIGHTS  # (2, P)
+        out = self._allowed_t[code3]  # (2, P, D)
+        out &= near[None, :, None]
+        return out.transpose(1, 0, 2)
+
+    def _bit(self, v: int, u: int, direction: object) -> bool:
+        """v neighbours u and stands in ``direction`` to it (recorded as read)."""
+        key = (v, u) if v < u else (u, v)
+        p = self.pairs.get(key)
+        if p is None:
+            p = self.pairs[key] = len(self.first)
+            self.first.append(key[0])
+            self.second.append(key[1])
+            new = self._bits(np.array([key[0]]), np.array([key[1]]))
+            self.bits = np.concatenate((self.bits, new))
+            self._flat = None
+        if self._flat is None:
+            self._flat = self.bits.reshape(-1).tolist()
+        d = self.directions[direction]
+        flat = (p * 2 + (v > u)) * self.allowed.shape[0] + d
+        self._reading.add(flat)
+        return self._flat[flat]
+
+    # ------------------------------------------------------------------ terms (Definition 3)
+
+    def holds(self, f: Formula, v: int) -> bool:
         key = (id(f), v)
-        got = self.memo.get(key)
+        got = self._memo.get(key)
         if got is None:
-            got = self.memo[key] = self._eval(f, v)
+            got = self._memo[key] = self._eval(f, v)
         return got
 
-    def _eval(self, f: Formula, v: str) -> bool:
+    def _type_is(self, typ: str, name: str) -> bool:
+        got = self.is_a.get((typ, name))
+        if got is None:
+            got = self.is_a[typ, name] = self.ontology.is_a(typ, name)
+        return got
+
+    def _eval(self, f: Formula, v: int) -> bool:
+        layout = self.layout
         if isinstance(f, Atom):
             if f.name in self.terms:
-                if f.name in self.expanding:
+                if f.name in self._expanding:
                     raise GstlError(f"term {f.name} is defined through itself")
-                self.expanding.add(f.name)
+                self._expanding.add(f.name)
                 try:
                     return self.holds(self.terms[f.name], v)
                 finally:
-                    self.expanding.discard(f.name)
+                    self._expanding.discard(f.name)
             if f.name not in self.ontology.names:
                 known = sorted(self.ontology.names | set(self.terms))
                 raise GstlError(f"unknown atomic predicate {f.name!r} (expected one of "
                                 f"{', '.join(known)})")
-            return self.ontology.is_a(self.type[v], f.name)
+            return self._type_is(layout.types[v], f.name)
         if isinstance(f, Empty):
             return False
         if isinstance(f, Not):
@@ -386,29 +532,32 @@ class _OneFrame:
         if isinstance(f, Or):
             return self.holds(f.left, v) or self.holds(f.right, v)
         if isinstance(f, Parent | Child):
-            if isinstance(f, Child):
-                related = self.children[v]
-            else:
-                typ = self.type[v]
-                related = [self.ontology.parent[typ]] if typ in self.ontology.parent else []
-            return self._quantify(f.scope, related, f.arg)
+            related = layout.children[v] if isinstance(f, Child) else layout.parents[v]
+            if isinstance(f.scope, NodeSet):
+                related = [u for u in related if layout.names[u] in f.scope.nodes]
+            if f.scope is Quant.EXISTS:
+                return any(self.holds(f.arg, u) for u in related)
+            return all(self.holds(f.arg, u) for u in related)
         if isinstance(f, Neighbor):
             direction = f.direction.relations
-            related = [u for u, rel in self.neighbours[v] if admits(direction, rel)]
+            related = layout.candidates[v]
+            if isinstance(f.scope, NodeSet):
+                related = [u for u in related if layout.names[u] in f.scope.nodes]
             if isinstance(f.arg, Empty):
-                if isinstance(f.scope, NodeSet):
-                    related = [u for u in related if u in f.scope.nodes]
-                return not related
-            return self._quantify(f.scope, related, f.arg)
+                return not any(self._bit(v, u, direction) for u in related)
+            if f.scope is Quant.EXISTS:  # the cheap side first: τ at u, then the pair
+                return any(self.holds(f.arg, u) and self._bit(v, u, direction)
+                           for u in related)
+            return all(self.holds(f.arg, u) or not self._bit(v, u, direction)
+                       for u in related)
         raise GstlError(f"{f} is not a spatial term: temporal operators cannot appear inside "
                         "P, C or N")
 
-    def _quantify(self, scope: object, related: list[str], arg: Formula) -> bool:
-        if scope is Quant.EXISTS:
-            return any(self.holds(arg, u) for u in related)
-        if isinstance(scope, NodeSet):
-            related = [u for u in related if u in scope.nodes]
-        return all(self.holds(arg, u) for u in related)
+
+#: key of the four comparisons (ss, se, es, ee), as gstl.space.graph._relation_codes forms it
+_KEY_WEIGHTS = np.array([27, 9, 3, 1], dtype=np.int64)
+#: code of a relation triple (x, y, z) into the 13³ table of admitted directions
+_CODE_WEIGHTS = np.array([169, 13, 1], dtype=np.int64)
 
 
 # --------------------------------------------------------------------------- the monitor
@@ -421,10 +570,16 @@ class OnlineMonitor:
     before compiling, so temporal terms become part of the formula.
     """
 
-    def __init__(self, ontology: Ontology, formulas: Mapping[str, Formula],
+    def __init__(self, ontology: Ontology | None, formulas: Mapping[str, Formula],
                  eps: float = DEFAULT_EPS, tol: float = DEFAULT_TOL,
-                 terms: Mapping[str, Formula] | None = None) -> None:
+                 terms: Mapping[str, Formula] | None = None,
+                 propositions: Sequence[str] | None = None) -> None:
         self.ontology, self.eps, self.tol = ontology, eps, tol
+        #: over propositions (``update`` takes name → bool) instead of frames of boxes
+        self.propositions = None if propositions is None else frozenset(propositions)
+        if ontology is None and self.propositions is None:
+            raise GstlError("an online monitor needs an ontology (frames of boxes) or "
+                            "propositions")
         self.terms = dict(terms or {})
         self._spatial_terms = {k: v for k, v in self.terms.items() if is_spatial(v)}
         self._nodes: list[_Node] = []
@@ -443,7 +598,13 @@ class OnlineMonitor:
                 child.stream.cap = max(child.stream.cap, need)
         for node in self._nodes:
             node.stream.allocate()
+        #: per node, in order: its horizon, its step and its stream's push (bound once)
+        self._plan = [(node.stream.horizon, node.step, node.stream.push) for node in self._nodes]
         self._terms = list(self._leaves)
+        self._leaf_list = list(self._leaves.values())
+        self._frame_terms = None if ontology is None else _FrameTerms(
+            ontology, eps, tol, self._spatial_terms, self._terms)
+        self._checked: object = None
         self.n_frames = 0
 
     @property
@@ -453,64 +614,108 @@ class OnlineMonitor:
 
     # ------------------------------------------------------------------ feeding frames
 
-    def update(self, frames: FrameTable | Frame) -> list[Verdict]:
-        """Consume the next frame(s) and return the verdicts they decide, by time then name."""
-        if isinstance(frames, FrameTable) and frames.n_frames != 1:
+    def update(self, frames: FrameTable | Frame | Mapping[str, bool]) -> list[Verdict]:
+        """Consume the next frame(s) and return the verdicts they decide, by time then name.
+        Over propositions, one frame is a mapping proposition → bool."""
+        out: list[Verdict] = []
+        self.advance(frames, out)
+        return out
+
+    def advance(self, frames: FrameTable | Frame | Mapping[str, bool],
+                verdicts: list[Verdict] | None = None) -> int:
+        """Consume the next frame(s); returns how many. Without ``verdicts`` no verdict object
+        is built (read them with :meth:`value`: the cheap path of a watcher); with it, each
+        frame's verdicts are appended as they are decided."""
+        if self.propositions is not None:
+            n = 1
+            self._set_propositions(frames)  # type: ignore[arg-type]
+        elif isinstance(frames, FrameTable) and frames.n_frames != 1:
             n = frames.n_frames
             if n == 0:
-                return []
+                return 0
             signal = build_signal(frames, self.ontology, eps=self.eps, tol=self.tol)
             offline = Monitor(signal, self._spatial_terms)
             for term, leaf in self._leaves.items():
                 leaf.current = offline.holds(term).tolist()
                 leaf.offset = self.n_frames
+            self._frame_terms = _FrameTerms(self.ontology, self.eps, self.tol,
+                                            self._spatial_terms, self._terms)
+            self._checked = None
         else:
             n = 1
-            one = _OneFrame(self.ontology, self._frame(frames), self.eps, self.tol,
-                            self._spatial_terms)
-            root = self.ontology.root
-            for term, leaf in self._leaves.items():
-                leaf.current = [one.holds(term, root)]
+            values = self._frame_terms.update(*self._frame(frames))
+            for leaf, value in zip(self._leaf_list, values, strict=True):
+                leaf.current = (value,)
                 leaf.offset = self.n_frames
-        out: list[Verdict] = []
-        roots = list(self.roots.items())
-        nodes = self._nodes
+        plan = self._plan
+        roots = list(self.roots.items()) if verdicts is not None else []
         for frame in range(self.n_frames, self.n_frames + n):
-            for node in nodes:
-                t = frame - node.stream.horizon
+            for horizon, step, push in plan:
+                t = frame - horizon
                 if t >= 0:
-                    node.stream.push(node.step(t))
-            for name, root in roots:
+                    push(step(t))
+            for name, root in roots:  # before the ring buffers move on
                 t = frame - root.stream.horizon
                 if t >= 0:
-                    out.append(Verdict(name, t, root.stream.at(t)))
+                    verdicts.append(Verdict(name, t, root.stream.at(t)))
         self.n_frames += n
-        return out
+        return n
 
-    def _frame(self, frames: FrameTable | Frame) -> dict[str, tuple[str, tuple[float, ...]]]:
-        """One frame as object → (type, box), checked as build_signal checks a table."""
+    def value(self, name: str, t: int) -> bool | None:
+        """Formula ``name``'s verdict at time t: None while undecided or no longer kept (a
+        verdict is kept for at least one frame after it is decided)."""
+        stream = self.roots[name].stream
+        if t < 0 or t > stream.newest or t <= stream.newest - stream.cap:
+            return None
+        return stream.at(t)
+
+    def _set_propositions(self, values: Mapping[str, bool]) -> None:
+        for term, leaf in self._leaves.items():
+            name = term.name  # type: ignore[attr-defined]
+            if name not in values:
+                raise GstlError(f"proposition {name} has no value at time {self.n_frames}")
+            leaf.current = (bool(values[name]),)
+            leaf.offset = self.n_frames
+
+    def _frame(self, frames: FrameTable | Frame) -> tuple[object, tuple, np.ndarray]:
+        """One frame as (signature of the seen objects, the objects and types, (K, 6) boxes),
+        checked as build_signal checks a table (the types once per set of seen objects)."""
         if isinstance(frames, FrameTable):
-            present = ~np.isnan(frames.boxes[0, :, 0])
-            frame = {obj: (typ, tuple(map(float, frames.boxes[0, k])))
-                     for k, (obj, typ) in enumerate(zip(frames.objects, frames.types,
-                                                        strict=True)) if present[k]}
+            row = frames.boxes[0]
+            present = ~np.isnan(row[:, 0])
+            signature = (frames.objects, frames.types, present.tobytes())
+            boxes = row[present] if not present.all() else row
             source = frames.source
+            if signature == self._checked:
+                return signature, (), boxes
+            objects = tuple((obj, typ) for obj, typ, seen in zip(
+                frames.objects, frames.types, present, strict=True) if seen)
         else:
-            frame, source = {}, "frame"
-            for obj, (typ, box) in frames.items():
-                values = tuple(map(float, box))
-                if len(values) != 6 or any(np.isnan(values)):
-                    raise GstlError(f"object {obj}: expected a box x0,x1,y0,y1,z0,z1, got "
-                                    f"{box!r}", file=source)
-                frame[obj] = (typ, values)
+            source = "frame"
+            objects = tuple((obj, typ) for obj, (typ, _) in frames.items())
+            signature = objects
+            try:
+                boxes = np.array([box for _, box in frames.values()], dtype=float)
+            except (TypeError, ValueError):
+                boxes = np.zeros((0, 0))
+            if boxes.shape != (len(objects), 6) or np.isnan(boxes).any():
+                for obj, (_, box) in frames.items():
+                    values = tuple(map(float, box))
+                    if len(values) != 6 or any(np.isnan(values)):
+                        raise GstlError(f"object {obj}: expected a box x0,x1,y0,y1,z0,z1, "
+                                        f"got {box!r}", file=source)
+                boxes = boxes.reshape(len(objects), 6)
+            if signature == self._checked:
+                return signature, objects, boxes
         names, inner = self.ontology.names, set(self.ontology.parent.values())
-        for obj, (typ, _) in frame.items():
+        for obj, typ in objects:
             if typ not in names or typ in inner:
                 raise GstlError(f"object {obj} has type {typ!r}, which is not a leaf type of "
                                 f"the ontology", file=source)
             if obj in names:
                 raise GstlError(f"object id {obj} clashes with an ontology name", file=source)
-        return frame
+        self._checked = signature
+        return signature, objects, boxes
 
     def feed(self, table: FrameTable, block: int = 1) -> Iterable[Verdict]:
         """Every verdict of a whole table, fed ``block`` frames at a time."""
@@ -557,7 +762,15 @@ class OnlineMonitor:
         key = ("formula", f)
         if key in self._shared:
             return self._shared[key]
-        if is_spatial(f):
+        if self.propositions is not None and isinstance(f, Atom):
+            if f.name not in self.propositions:
+                raise GstlError(f"{f.name} is not one of the monitor's propositions")
+            leaf = _Leaf(len(self._leaves))
+            self._leaves[f] = leaf
+            return self._share(leaf, key)
+        if self.propositions is not None and isinstance(f, Parent | Child | Neighbor | Empty):
+            raise GstlError(f"{f}: a monitor over propositions has no boxes for P, C or N")
+        if self.propositions is None and is_spatial(f):
             leaf = _Leaf(len(self._leaves))
             self._leaves[f] = leaf
             return self._share(leaf, key)

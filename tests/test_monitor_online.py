@@ -2,16 +2,17 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gstl
 from gstl.errors import GstlError
-from gstl.frames import from_rows, read_frame_table
+from gstl.frames import FrameTable, from_rows, read_frame_table
 from gstl.logic.ast import Always, And, Atom, Bound, Eventually, Interval, Not, Or, Until, UntilLink
 from gstl.monitor import Monitor
-from gstl.monitor_online import OnlineMonitor, Verdict, _OneFrame
+from gstl.monitor_online import OnlineMonitor, Verdict, _FrameTerms
 from gstl.resources import data_dir
 from gstl.space.allen import Allen, relation
 from gstl.space.graph import build_signal
@@ -232,19 +233,68 @@ def test_named_terms_expand():
     assert got == [Verdict("f", t, bool(want[t])) for t in range(table.n_frames - 3)]
 
 
+def _at_every_node(evaluator: _FrameTerms, term) -> dict[str, bool]:
+    """The term at every node of the evaluator's current frame (its one-frame graph)."""
+    out = {}
+    for v, name in enumerate(evaluator.layout.names):
+        evaluator._reading, evaluator._memo = set(), {}
+        out[name] = evaluator.holds(term, v)
+    return out
+
+
 @SETTINGS
 @given(tables(), spatial_terms(max_leaves=6))
 def test_one_frame_terms_equal_the_offline_monitor_at_every_node(data, term):
-    """The plain-Python path of one-frame updates, node by node, against gstl.monitor."""
+    """The per-frame path (incremental, one evaluator over all frames), node by node, against
+    gstl.monitor."""
     table, eps, tol = data
     signal = build_signal(table, ONTOLOGY, eps, tol)
     want = Monitor(signal).spatial(term)
     online = OnlineMonitor(ONTOLOGY, {}, eps=eps, tol=tol)
+    evaluator = _FrameTerms(ONTOLOGY, eps, tol, {}, [term])
     for t in range(table.n_frames):
-        one = _OneFrame(ONTOLOGY, online._frame(table.slice(t, t + 1)), eps, tol, {})
+        evaluator.update(*online._frame(table.slice(t, t + 1)))
+        got = _at_every_node(evaluator, term)
         for n, node in enumerate(signal.nodes):
             if signal.present[t, n]:
-                assert one.holds(term, node) == want[t, n], (t, node)
+                assert got[node] == want[t, n], (t, node)
+
+
+@st.composite
+def resting_tables(draw):
+    """Objects that mostly rest: each frame repeats the last one, or moves one object a little
+    (by less than, about, or more than ε and δ), or hides or shows one: the incremental path's
+    reuse of unchanged bits must not hide a change."""
+    table, eps, tol = draw(tables(max_frames=3))
+    boxes = [table.boxes[0].copy()]
+    for _ in range(draw(st.integers(2, 14))):
+        frame = boxes[-1].copy()
+        k = draw(st.integers(0, frame.shape[0] - 1))
+        what = draw(st.sampled_from(["rest", "rest", "move", "move", "toggle"]))
+        if what == "move":
+            step = draw(st.sampled_from([0.01, 0.1, 0.25, 0.3, 0.5, 0.75, 1.5]))
+            axis = draw(st.integers(0, 2))
+            sign = draw(st.sampled_from([-1.0, 1.0]))
+            if not np.isnan(frame[k, 0]):
+                frame[k, 2 * axis:2 * axis + 2] += sign * step
+        elif what == "toggle":
+            frame[k] = np.nan if not np.isnan(frame[k, 0]) else table.boxes[-1, k]
+            if np.isnan(frame[:, 0]).all():
+                frame[k] = table.boxes[0, k] if not np.isnan(table.boxes[0, k, 0]) else 0.5
+        boxes.append(frame)
+    return FrameTable(0, table.objects, table.types, np.array(boxes)), eps, tol
+
+
+@SETTINGS
+@given(resting_tables(), st.lists(spatial_terms(max_leaves=5), min_size=1, max_size=3))
+def test_incremental_terms_equal_the_offline_monitor(data, terms):
+    table, eps, tol = data
+    named = {f"t{i}": term for i, term in enumerate(terms)}
+    online = OnlineMonitor(ONTOLOGY, named, eps=eps, tol=tol)
+    want = Monitor(build_signal(table, ONTOLOGY, eps, tol))
+    got = list(online.feed(table, block=1))
+    assert got == [Verdict(name, t, bool(want.holds(term)[t]))
+                   for t in range(table.n_frames) for name, term in named.items()]
 
 
 def test_one_frame_node_set_empties_and_layers():
@@ -252,10 +302,12 @@ def test_one_frame_node_set_empties_and_layers():
     frame = {"cup_1": ("cup", (0, 1, 0, 1, 0, 1)), "plate_2": ("plate", (1.02, 2, 0, 1, 0, 1))}
     table = from_rows([(0, obj, typ, *box) for obj, (typ, box) in frame.items()])
     signal = build_signal(table, ONTOLOGY, 0.05, 0.01)
-    one = _OneFrame(ONTOLOGY, frame, 0.05, 0.01, {})
     for text, want in (("N_{plate_2}^left empty", False), ("N_{fork_1}^left empty", True),
                        ("N_E^left plate", True), ("N_A^right plate", True),
                        ("N_E^right plate", False)):
         term = gstl.parse(text)
-        assert one.holds(term, "cup_1") is want, text
+        online = OnlineMonitor(ONTOLOGY, {}, eps=0.05, tol=0.01)
+        evaluator = _FrameTerms(ONTOLOGY, 0.05, 0.01, {}, [term])
+        evaluator.update(*online._frame(frame))
+        assert _at_every_node(evaluator, term)["cup_1"] is want, text
         assert Monitor(signal).spatial(term)[0, signal.index("cup_1")] == want, text
