@@ -38,12 +38,11 @@ import numpy as np
 from gstl.errors import GstlError, NoPlan
 from gstl.frames import FrameTable
 from gstl.logic import parse
-from gstl.logic.ast import Formula
+from gstl.logic.ast import Always, And, Atom, Formula, Not, interval
 from gstl.mining.always import DEFAULT_MIN_RUN
 from gstl.mining.hands import DEFAULT_SPEED, DEFAULT_WINDOW
-from gstl.monitor import Monitor
+from gstl.monitor_online import OnlineMonitor
 from gstl.ontology import Ontology
-from gstl.space.graph import build_signal
 from gstl.theory import DomainTheory, Number, Problem
 
 EVENTS = ("started", "done", "deviation", "replanned", "goal_reached", "deadline_missed")
@@ -91,7 +90,8 @@ class Event:
 
 
 class SceneTerms:
-    """The theory's spatial terms on one frame, by the project's graph and monitor.
+    """The theory's spatial terms frame by frame, by the online monitor (one frame at a time,
+    incrementally: a term is evaluated again only when a neighbour bit it read changed).
 
     The ontology, ε and δ are the theory's own (``part_of``, ``neighbour_distance``,
     ``allen_tolerance`` facts, as ``gstl mine`` writes them); a theory without them is refused,
@@ -121,17 +121,105 @@ class SceneTerms:
                 self.formulas[name] = parse(text)
             except GstlError as error:
                 raise GstlError(f"term {name}: {error}", file=theory.source) from None
+        try:
+            self.monitor = OnlineMonitor(self.ontology, self.formulas, self.eps, self.tol)
+        except GstlError as error:
+            raise GstlError(error.message, file=theory.source) from None
+        self.names = tuple(self.formulas)
+
+    def update(self, frame: FrameTable) -> frozenset[str]:
+        """The terms that hold at the next frame (a one-frame table)."""
+        try:
+            self.monitor.advance(frame)
+        except GstlError as error:
+            raise GstlError(error.message, file=frame.source, frame=frame.first_frame) from None
+        t = self.monitor.n_frames - 1
+        value = self.monitor.value
+        return frozenset(name for name in self.names if value(name, t))
 
     def holds(self, table: FrameTable) -> list[frozenset[str]]:
-        """The terms that hold at each frame of ``table``."""
-        try:
-            signal = build_signal(table, self.ontology, eps=self.eps, tol=self.tol)
-        except GstlError as error:
-            raise GstlError(error.message, file=table.source, frame=table.first_frame) from None
-        monitor = Monitor(signal)
-        values = {name: monitor.holds(f) for name, f in self.formulas.items()}
-        return [frozenset(n for n, v in values.items() if bool(v[t]))
-                for t in range(table.n_frames)]
+        """The terms that hold at each frame of ``table`` (fed one frame at a time)."""
+        return [self.update(table.slice(t, t + 1)) for t in range(table.n_frames)]
+
+
+class ActionFormulas:
+    """The GSTL formulas the watcher follows each theory action by, over the debounced terms,
+    monitored online (:class:`OnlineMonitor` over propositions).
+
+    A mined action is ``□ pre ⊔^o □ hand ⊔^o □ effect``: the precondition overlaps the hand
+    term, the hand term overlaps the effect. The watcher follows the two openings, with
+    windows that the schedule bounds instead of fixed ones:
+
+    * ``start A`` = ``p₁ ∧ … ∧ pₖ ∧ ¬h ∧ □_[1,1] h`` at t: the precondition holds and the
+      hand term h is about to begin (it begins at t + 1, the action's start);
+    * ``done A i`` = ``a₁ ∧ … ∧ aₘ`` at t: every term the action adds holds, one formula per
+      add set the action can have (its conditional effects decide which, by the scene at its
+      start; :meth:`done`).
+
+    The watcher reads the verdicts; that a started action must be done within its scheduled
+    length (plus slack) is the schedule's bound, checked on times.
+    """
+
+    MAX_VARIANTS = 256
+
+    def __init__(self, theory: DomainTheory, terms: Sequence[str]) -> None:
+        formulas: dict[str, Formula] = {}
+        self.variants: dict[tuple[str, frozenset[str]], str | None] = {}
+        for name, action in sorted(theory.actions.items()):
+            if action.hand_term:
+                hand = Atom(action.hand_term)
+                body: Formula = Not(hand)
+                for term in sorted(action.pre, reverse=True):
+                    body = And(Atom(term), body)
+                formulas[f"start {name}"] = And(body, Always(interval(1, 1), hand))
+            for i, adds in enumerate(self._add_sets(action)):
+                key = f"done {name} {i}"
+                self.variants[name, adds] = key if adds else None
+                if adds:
+                    body = Atom(min(adds))
+                    for term in sorted(adds - {min(adds)}):
+                        body = And(body, Atom(term))
+                    formulas[key] = body
+        missing = sorted({a.name for f in formulas.values() for a in f.walk()
+                          if isinstance(a, Atom)} - set(terms))
+        if missing:
+            raise GstlError("watching needs the GSTL text of every term an action uses; none "
+                            f"for {', '.join(missing)} (add gstl/2 facts)", file=theory.source)
+        self.formulas = formulas
+        self.terms = tuple(terms)
+        self.monitor = OnlineMonitor(None, formulas, propositions=terms)
+
+    def _add_sets(self, action) -> list[frozenset[str]]:  # noqa: ANN001
+        conditions = sorted({e.condition for e in action.conditional if e.positive},
+                            key=sorted)
+        if 2 ** len(conditions) > self.MAX_VARIANTS:
+            raise GstlError(f"action {action.name}: {len(conditions)} conditions of its "
+                            "effects, too many add sets to follow online")
+        out: list[frozenset[str]] = []
+        for mask in range(2 ** len(conditions)):
+            state = frozenset().union(*(c for k, c in enumerate(conditions) if mask >> k & 1))
+            adds, _ = action.effects_in(state)
+            if adds not in out:
+                out.append(adds)
+        return out
+
+    def update(self, state: frozenset[str]) -> int:
+        """Feed the debounced state at the next time; returns that time (from 0)."""
+        self.monitor.advance({term: term in state for term in self.terms})
+        return self.monitor.n_frames - 1
+
+    def started(self, action: str, t: int) -> bool:
+        """``start action`` holds at t − 1: the hand term begins at t with the precondition."""
+        return bool(self.monitor.value(f"start {action}", t - 1)) if t >= 1 else False
+
+    def done(self, action: str, adds: frozenset[str], t: int) -> bool:
+        """Every term of ``adds`` (the action's add set in its start scene) holds at t."""
+        key = self.variants.get((action, adds))
+        if key is None:
+            if not adds:
+                return True
+            raise GstlError(f"action {action}: add set {sorted(adds)} is not one it can have")
+        return bool(self.monitor.value(key, t))
 
 
 def _stored_fps(frame: FrameTable) -> float:
@@ -291,6 +379,7 @@ class Watcher:
         self.theory, self.problem = theory, problem
         self.settings = Settings(fps, min_run, slack, replan, durations, all_candidates)
         self.scene = SceneTerms(theory)
+        self.follow = ActionFormulas(theory, self.scene.names)
         unknown = sorted((problem.goal | problem.init) - set(self.scene.formulas))
         if unknown:
             raise GstlError("watching needs the GSTL text of every term of the problem; none "
@@ -305,6 +394,7 @@ class Watcher:
         self.hand_terms = {a.hand_term for a in theory.actions.values() if a.hand_term}
         self.debounce = Debounce(min_run)
         self.observed: frozenset[str] = frozenset()
+        self.before: frozenset[str] = frozenset()  # the scene one judged time earlier
         self.first_frame: int | None = None
         self.last_frame: int | None = None
         self.last_boxes: FrameTable | None = None
@@ -371,8 +461,9 @@ class Watcher:
     def update(self, frame: FrameTable) -> list[Event]:
         """The events decided by the frames of ``frame`` (usually one)."""
         events: list[Event] = []
-        for t, raw in enumerate(self.scene.holds(frame)):
-            number = frame.first_frame + t
+        for t in range(frame.n_frames):
+            one = frame if frame.n_frames == 1 else frame.slice(t, t + 1)
+            number = one.first_frame
             if self.last_frame is not None and number != self.last_frame + 1:
                 raise GstlError(f"expected frame {self.last_frame + 1}, found {number}",
                                 file=frame.source, frame=number)
@@ -380,9 +471,10 @@ class Watcher:
                 self.first_frame = number
                 if self.settings.fps is None:
                     self.settings = replace(self.settings, fps=_stored_fps(frame))
+            raw = self.scene.update(one)
             self.last_frame = number
-            self.last_boxes = frame.slice(t, t + 1)
-            self._remember_centres(self.last_boxes)
+            self.last_boxes = one
+            self._remember_centres(one)
             events += self._frame(number, raw)
         return events
 
@@ -390,21 +482,21 @@ class Watcher:
         events: list[Event] = []
         if self.goal_time is not None:
             return events
-        before = self.debounce.state if self.debounce.state is not None else raw
         changes = self.debounce.update(number, raw)
         self.observed = self.debounce.state or frozenset()
-        # hand terms first: an action that starts in this update may delete what else changed
-        changes.sort(key=lambda c: (not (c[2] and c[1] in self.hand_terms), c[0], c[1]))
-        for onset, term, holds in changes:
-            when = self.time_of(onset)
-            if holds and term in self.hand_terms:
-                events += self._hand_started(onset, when, term, before)
-            elif not holds and term not in self.hand_terms:
-                events += self._broken(onset, when, term)
-        # every term is decided up to min_run - 1 frames back: time is judged there
-        number = max(self.first_frame or 0, number - self.settings.min_run + 1)
+        # every term is decided up to min_run - 1 frames back: time is judged there, and the
+        # action formulas are fed the scene of that time
+        judged = number - self.settings.min_run + 1
+        if judged >= self.first_frame:
+            t = self.follow.update(self.observed)
+            events += self._started(judged, t)  # first: a started action may delete terms
+            for onset, term, holds in sorted(changes, key=lambda c: (c[0], c[1])):
+                if not holds and term not in self.hand_terms:
+                    events += self._broken(onset, self.time_of(onset), term)
+            events += self._effects(judged, t)
+            self.before = self.observed
+        number = max(self.first_frame, judged)
         now = self.time_of(number)
-        events += self._effects(number)
         events += self._windows(number, now)
         if self.problem.goal <= self.observed:
             self.goal_time = now
@@ -423,17 +515,24 @@ class Watcher:
             events += self._replan(number, now)
         return events
 
-    def _hand_started(self, onset: int, when: float, term: str,
-                      before: frozenset[str]) -> list[Event]:
-        for p in self._next():
-            action = self.theory.actions[p.step.action]
-            if action.hand_term == term and action.pre <= before:
-                p.state, p.started, p.before = "started", when, before
-                return [Event("started", onset, when, p.step.action)]
+    def _started(self, onset: int, t: int) -> list[Event]:
+        """Actions whose ``start`` formula held at t − 1 (their hand term begins at t): per hand
+        term, the first next planned step among them starts; if none, each is unplanned."""
+        when = self.time_of(onset)
+        by_hand: dict[str, list[str]] = {}
         for name, action in sorted(self.theory.actions.items()):
-            if action.hand_term == term and action.pre <= before:
-                self.unplanned[name] = (when, onset, before)
-        return []
+            if action.hand_term and self.follow.started(name, t):
+                by_hand.setdefault(action.hand_term, []).append(name)
+        events = []
+        for names in by_hand.values():
+            step = next((p for p in self._next() if p.step.action in names), None)
+            if step is not None:
+                step.state, step.started, step.before = "started", when, self.before
+                events.append(Event("started", onset, when, step.step.action))
+                continue
+            for name in names:
+                self.unplanned[name] = (when, onset, self.before)
+        return events
 
     def _broken(self, onset: int, when: float, term: str) -> list[Event]:
         if term not in self._needed() or term in self._running_deletes():
@@ -447,13 +546,15 @@ class Watcher:
         return [Event("deviation", onset, when, None, "term_broken", (term,),
                       f"{term} stopped holding: {what}")]
 
-    def _effects(self, number: int) -> list[Event]:
+    def _effects(self, number: int, t: int) -> list[Event]:
+        """Started actions whose ``done`` formula holds now; unplanned actions that finished."""
         events = []
+        done = self.follow.done
         for p in self.progress:
             if p.state != "started":
                 continue
             adds, _ = self.theory.actions[p.step.action].effects_in(p.before)
-            if adds <= self.observed:
+            if done(p.step.action, adds, t):
                 p.state = "done"
                 events.append(Event("done", number, self.time_of(number), p.step.action,
                                     terms=tuple(sorted(adds))))
@@ -461,7 +562,7 @@ class Watcher:
             started, onset, before = self.unplanned[name]
             action = self.theory.actions[name]
             adds, dels = action.effects_in(before)
-            if not adds <= self.observed:
+            if not done(name, adds, t):
                 if action.hand_term not in self.observed:
                     del self.unplanned[name]  # the hand let go without the effect
                 continue
@@ -469,15 +570,16 @@ class Watcher:
             later = [p for p in self._waiting() if p.step.action == name]
             if later:
                 later[0].state = "done"
-            done = sorted(p.step.action for p in self._waiting()
-                          if self.theory.actions[p.step.action].effects_in(self.observed)[0]
-                          <= self.observed)
+            unnecessary = sorted(
+                p.step.action for p in self._waiting()
+                if done(p.step.action, self.theory.actions[p.step.action].effects_in(
+                    self.observed)[0], t))
             reason = (f"{name} was not the next planned step "
                       f"({', '.join(sorted(p.step.action for p in self._next())) or 'none'})")
             if later:
                 reason += "; it was planned later, now done early"
-            if done:
-                reason += f"; the effects of planned {', '.join(done)} already hold"
+            if unnecessary:
+                reason += f"; the effects of planned {', '.join(unnecessary)} already hold"
             events.append(Event("deviation", number, self.time_of(number), name,
                                 "unplanned_action", tuple(sorted(adds | dels)), reason))
         return events

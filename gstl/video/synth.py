@@ -262,6 +262,9 @@ class Move:
     rise: float = 0.4
     back: float = 1.0
     relation: str = ""
+    #: push the object along its support instead of lifting it: the hand carries at the
+    #: grasp height (someone sliding the fork a little, the cup drifting on the plate)
+    slide: bool = False
 
     @property
     def end(self) -> float:
@@ -269,7 +272,9 @@ class Move:
                                  self.lower, self.release, self.rise, self.back))
 
     def to_dict(self) -> dict:
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.__dict__.items()}
+        """Every field; ``slide`` only when set, so scripts without it read as before."""
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.__dict__.items()
+                if not (k == "slide" and not v)}
 
     @classmethod
     def from_dict(cls, d: dict) -> Move:
@@ -343,13 +348,14 @@ class _Timeline:
             target_obj = np.array([move.to[0], move.to[1], z_support])
             offset = target_obj - pos[move.obj]
             release = grasp + offset
+            carry_z = grasp[2] if move.slide else TRAVEL_Z
             keys = [
                 (move.reach, rest, np.r_[grasp[:2], TRAVEL_Z], ()),
                 (move.descend, np.r_[grasp[:2], TRAVEL_Z], grasp, ()),
                 (move.grip, grasp, grasp, ()),
-                (move.lift, grasp, np.r_[grasp[:2], TRAVEL_Z], carried),
-                (move.carry, np.r_[grasp[:2], TRAVEL_Z], np.r_[release[:2], TRAVEL_Z], carried),
-                (move.lower, np.r_[release[:2], TRAVEL_Z], release, carried),
+                (move.lift, grasp, np.r_[grasp[:2], carry_z], carried),
+                (move.carry, np.r_[grasp[:2], carry_z], np.r_[release[:2], carry_z], carried),
+                (move.lower, np.r_[release[:2], carry_z], release, carried),
                 (move.release, release, release, ()),
                 (move.rise, release, np.r_[release[:2], TRAVEL_Z], ()),
                 (move.back, np.r_[release[:2], TRAVEL_Z], rest, ()),
