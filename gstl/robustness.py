@@ -36,10 +36,12 @@ Links without an interval cost O(T²) (O(T³) with anchored operands); the rest 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping
 
 import numpy as np
 
 from gstl.errors import GstlError
+from gstl.frames import FrameTable
 from gstl.logic.ast import (
     Always,
     And,
@@ -62,7 +64,7 @@ from gstl.logic.ast import (
 from gstl.monitor import UNTIL_PATTERNS, bounds
 from gstl.space.allen import ALL, Allen, relation
 from gstl.space.directions import box_distance
-from gstl.space.graph import SpatialSignal
+from gstl.space.graph import ALLEN_CODES, SpatialSignal, _sign_table, build_signal
 
 INF = math.inf
 
@@ -77,11 +79,58 @@ def comparison_slack(p: float, q: float, tol: float) -> float:
 
 def axis_margin(a: tuple[float, float], b: tuple[float, float], allowed: frozenset[Allen],
                 tol: float) -> float:
-    """Signed margin (metres of move per box) of ``relation(a, b, tol) ∈ allowed``."""
+    """Signed margin (metres of move per box) of ``relation(a, b, tol) ∈ allowed``.
+
+    Translating the two boxes shifts a's extent against b's by one δ on this axis (|δ| below
+    twice the move), so the relation is a function of δ: constant between the shifts where an
+    endpoint difference reaches ±tol, and read off the four comparisons there. The margin is
+    half the least |δ| at which membership in ``allowed`` changes (a change of relation inside
+    ``allowed``, e.g. b to m for "left", does not count)."""
     if allowed == ALL:
         return INF
-    slack = min(comparison_slack(x, y, tol) for x in a for y in b) / 2
-    return slack if relation(a, b, tol) in allowed else -slack
+    diffs = [x - y for x in a for y in b]  # ss, se, es, ee: as allen.relation compares
+    holds = relation(a, b, tol) in allowed
+    cuts = sorted({side * tol - d for d in diffs for side in (-1.0, 1.0)})
+
+    def changes(probe: float) -> bool:
+        return (_shifted_relation(diffs, probe, tol, a, b) in allowed) != holds
+
+    best = INF
+    # outwards from δ = 0 on each side: each cut (a comparison exactly at ±tol), then the
+    # stretch beyond it; the first change of membership is the nearest (at δ = 0 itself the
+    # membership is the current one, but the stretch next to it may differ)
+    up = [c for c in cuts if c >= 0]
+    for k, c in enumerate(up):
+        after = (c + up[k + 1]) / 2 if k + 1 < len(up) else c + 1.0
+        if (c > 0 and changes(c)) or changes(after):
+            best = c
+            break
+    down = [c for c in reversed(cuts) if c <= 0]
+    for k, c in enumerate(down):
+        if -c >= best:
+            break
+        beyond = (c + down[k + 1]) / 2 if k + 1 < len(down) else c - 1.0
+        if (c < 0 and changes(c)) or changes(beyond):
+            best = -c
+            break
+    return best / 2 if holds else -best / 2
+
+
+def _shifted_relation(diffs: list[float], delta: float, tol: float, a, b) -> Allen:  # noqa: ANN001
+    """``relation`` of a shifted by δ against b, from the four comparison outcomes (a
+    difference within rounding of ±tol counts as at the boundary, i.e. equal)."""
+    key = 0
+    for d, weight in zip(diffs, (27, 9, 3, 1), strict=True):
+        v = d + delta
+        if abs(v) <= tol or abs(abs(v) - tol) <= 1e-12 * max(1.0, abs(v)):
+            sign = 0
+        else:
+            sign = 1 if v < 0 else 2
+        key += sign * weight
+    code = int(_sign_table()[key])
+    if code >= 0:
+        return ALLEN_CODES[code]
+    return relation((a[0] + delta, a[1] + delta), b, tol)
 
 
 class Robustness:
@@ -181,6 +230,8 @@ class Robustness:
                     if (l == k or not sig.present[t, u] or not sig.present[t, c + k]
                             or layer[u] != layer[c + k] or not self._scope_ok(f.scope, u)):
                         continue
+                    if not empty and x[t, u] == (-INF if exists else INF):
+                        continue  # τ decides this candidate whatever the boxes (the default)
                     pair = self.pair_margin(t, k, l, direction)
                     if empty:
                         vals.append(-pair)
@@ -305,9 +356,89 @@ class Robustness:
         return out
 
 
+#: Moving every box coordinate by at most Δ changes a spatial term's margin by at most
+#: ``LIPSCHITZ``·Δ: a pair's distance margin (ε − d)/2 by √3·Δ (each axis gap by 2Δ, their norm
+#: by 2√3·Δ), an endpoint comparison's slack/2 by Δ (its sign flips only where the slack is 0),
+#: and ¬, min, max (∧, ∨, the quantifiers over a fixed set of seen nodes) keep the constant.
+LIPSCHITZ = math.sqrt(3)
+
+
+class FrameMargins:
+    """Margins of spatial terms at the root, one frame after another, for early warnings.
+
+    A term's margin is computed (:class:`Robustness` on the one-frame signal) only when it may
+    have crossed ``floor`` since it was last computed: while the same objects are seen and no
+    box coordinate moved by more than Δ from that frame's, the margin is within
+    :data:`LIPSCHITZ`·Δ of the one computed, so if that one was farther from ``floor``, the
+    side of ``floor`` is known. Objects at rest cost one array comparison per term and frame.
+
+    Δ is taken over the objects the margin can depend on: for a mined relation term
+    ``C²∃(A ∧ N∃^dir B)`` (A, B ontology names) only the objects that are A or B (at any
+    other node the conjunction, or the neighbour's τ, is −∞, so its boxes never reach the max);
+    for every other term, all objects.
+    """
+
+    def __init__(self, ontology, eps: float, tol: float,  # noqa: ANN001
+                 terms: Mapping[str, Formula]) -> None:
+        self.ontology, self.eps, self.tol, self.terms = ontology, eps, tol, terms
+        self._cache: dict[str, tuple[object, np.ndarray, float]] = {}
+        self._rows: dict[tuple[str, tuple[str, ...]], np.ndarray] = {}
+        self.computed = 0  # margins computed (the rest were known to stay on their side)
+
+    def _relevant(self, name: str, types: tuple[str, ...]) -> np.ndarray:
+        """Bool per object of the table: its box can change the term's margin."""
+        got = self._rows.get((name, types))
+        if got is None:
+            names = _relation_names(self.terms[name])
+            got = np.array([names is None or any(self.ontology.is_a(t, n) for n in names)
+                            for t in types], dtype=bool)
+            self._rows[name, types] = got
+        return got
+
+    def margins(self, frame: FrameTable, names: Iterable[str], floor: float) -> dict[str, float]:
+        """Per term of ``names``, its margin at this one-frame table, or the last computed one
+        when that is known to lie on the same side of ``floor`` as the current margin."""
+        boxes = frame.boxes[0]
+        present = ~np.isnan(boxes[:, 0])
+        key = (frame.objects, frame.types, present.tobytes())
+        out: dict[str, float] = {}
+        robust = None
+        for name in names:
+            seen = boxes[present & self._relevant(name, frame.types)]
+            cached = self._cache.get(name)
+            if cached is not None and cached[0] == key:
+                _, ref, rho = cached
+                moved = float(np.abs(seen - ref).max()) if len(seen) else 0.0
+                if abs(rho - floor) > LIPSCHITZ * moved + 1e-12:
+                    out[name] = rho
+                    continue
+            if robust is None:
+                robust = Robustness(build_signal(frame, self.ontology, self.eps, self.tol))
+            rho = float(robust.robustness(self.terms[name])[0])
+            self.computed += 1
+            self._cache[name] = (key, seen.copy(), rho)
+            out[name] = rho
+        return out
+
+
+def _relation_names(term: Formula) -> frozenset[str] | None:
+    """A and B of ``C²∃(A ∧ N∃^dir B)`` (both atoms); None for any other term."""
+    inner = term
+    for _ in range(2):
+        if not (isinstance(inner, Child) and inner.scope is Quant.EXISTS):
+            return None
+        inner = inner.arg
+    if isinstance(inner, And) and isinstance(inner.left, Atom) \
+            and isinstance(inner.right, Neighbor) and inner.right.scope is Quant.EXISTS \
+            and isinstance(inner.right.arg, Atom):
+        return frozenset({inner.left.name, inner.right.arg.name})
+    return None
+
+
 def robustness(signal: SpatialSignal, formula: Formula) -> np.ndarray:
     """Shorthand: the formula's margin at the root over time, in the table's units."""
     return Robustness(signal).robustness(formula)
 
 
-__all__ = ["Robustness", "axis_margin", "comparison_slack", "robustness"]
+__all__ = ["LIPSCHITZ", "FrameMargins", "Robustness", "axis_margin", "comparison_slack",
+           "robustness"]

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import time as _time
+from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
@@ -38,14 +39,16 @@ import numpy as np
 from gstl.errors import GstlError, NoPlan
 from gstl.frames import FrameTable
 from gstl.logic import parse
-from gstl.logic.ast import Always, And, Atom, Formula, Not, interval
-from gstl.mining.always import DEFAULT_MIN_RUN
+from gstl.logic.ast import Always, And, Atom, Eventually, Formula, Not, interval
+from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.hands import DEFAULT_SPEED, DEFAULT_WINDOW
 from gstl.monitor_online import OnlineMonitor
 from gstl.ontology import Ontology
+from gstl.robustness import FrameMargins
 from gstl.theory import DomainTheory, Number, Problem
 
-EVENTS = ("started", "done", "deviation", "replanned", "goal_reached", "deadline_missed")
+EVENTS = ("started", "done", "deviation", "warning", "replanned", "goal_reached",
+          "deadline_missed")
 DEVIATIONS = ("effect_late", "term_broken", "unplanned_action", "deadline_unreachable")
 
 
@@ -61,12 +64,15 @@ class Event:
     terms: tuple[str, ...] = ()
     reason: str = ""
     plan: tuple[dict, ...] | None = None  # replanned: the new plan's steps, in watch time
+    margin: float | None = None  # warning: the term's margin (metres) when it is decided
 
     def to_json(self) -> dict:
         out: dict = {"event": self.event, "frame": self.frame, "time": round(self.time, 4),
                      "action": self.action}
         if self.event == "deviation":
             out.update({"kind": self.kind, "terms": list(self.terms)})
+        if self.event == "warning":
+            out.update({"terms": list(self.terms), "margin": round(self.margin, 5)})
         if self.reason:
             out["reason"] = self.reason
         if self.plan is not None:
@@ -150,8 +156,11 @@ class ActionFormulas:
     term, the hand term overlaps the effect. The watcher follows the two openings, with
     windows that the schedule bounds instead of fixed ones:
 
-    * ``start A`` = ``p₁ ∧ … ∧ pₖ ∧ ¬h ∧ □_[1,1] h`` at t: the precondition holds and the
-      hand term h is about to begin (it begins at t + 1, the action's start);
+    * ``start A`` = ``□_[g,g] ¬h ∧ □_[g+1,g+1] h ∧ ◇_[0,g] p₁ ∧ … ∧ ◇_[0,g] pₖ`` at t: the
+      hand term h begins at t + g + 1 (the action's start) and each precondition term held
+      in the g + 1 frames before, g being the miner's ``max_gap`` (a gap of that many frames
+      is noise to the miner; sensing can end a precondition, e.g. the cup's relation to the
+      plate when the hand hides it, a frame before the hand term begins);
     * ``done A i`` = ``a₁ ∧ … ∧ aₘ`` at t: every term the action adds holds, one formula per
       add set the action can have (its conditional effects decide which, by the scene at its
       start; :meth:`done`).
@@ -162,16 +171,21 @@ class ActionFormulas:
 
     MAX_VARIANTS = 256
 
-    def __init__(self, theory: DomainTheory, terms: Sequence[str]) -> None:
+    def __init__(self, theory: DomainTheory, terms: Sequence[str],
+                 max_gap: int = DEFAULT_MAX_GAP) -> None:
+        if max_gap < 0:
+            raise GstlError(f"--max-gap must not be negative, found {max_gap}")
+        self.gap = max_gap
         formulas: dict[str, Formula] = {}
         self.variants: dict[tuple[str, frozenset[str]], str | None] = {}
         for name, action in sorted(theory.actions.items()):
             if action.hand_term:
                 hand = Atom(action.hand_term)
-                body: Formula = Not(hand)
+                body: Formula = And(Always(interval(max_gap, max_gap), Not(hand)),
+                                    Always(interval(max_gap + 1, max_gap + 1), hand))
                 for term in sorted(action.pre, reverse=True):
-                    body = And(Atom(term), body)
-                formulas[f"start {name}"] = And(body, Always(interval(1, 1), hand))
+                    body = And(Eventually(interval(0, max_gap), Atom(term)), body)
+                formulas[f"start {name}"] = body
             for i, adds in enumerate(self._add_sets(action)):
                 key = f"done {name} {i}"
                 self.variants[name, adds] = key if adds else None
@@ -209,8 +223,10 @@ class ActionFormulas:
         return self.monitor.n_frames - 1
 
     def started(self, action: str, t: int) -> bool:
-        """``start action`` holds at t − 1: the hand term begins at t with the precondition."""
-        return bool(self.monitor.value(f"start {action}", t - 1)) if t >= 1 else False
+        """``start action`` holds at t − g − 1: the hand term begins at t, the precondition
+        held within the g + 1 frames before."""
+        s = t - self.gap - 1
+        return bool(self.monitor.value(f"start {action}", s)) if s >= 0 else False
 
     def done(self, action: str, adds: frozenset[str], t: int) -> bool:
         """Every term of ``adds`` (the action's add set in its start scene) holds at t."""
@@ -241,11 +257,13 @@ class Debounce:
     """A term changes only once its new value has held ``min_run`` frames in a row; the change
     is dated to the first of them (the miner's rule against flicker, applied online)."""
 
-    def __init__(self, min_run: int = DEFAULT_MIN_RUN) -> None:
+    def __init__(self, min_run: int = DEFAULT_MIN_RUN,
+                 initial: frozenset[str] | None = None) -> None:
         if min_run < 1:
             raise GstlError(f"--min-run must be at least 1 frame, found {min_run}")
         self.min_run = min_run
-        self.state: frozenset[str] | None = None
+        #: None: the first frame's values are taken as they are (no change at frame 0)
+        self.state: frozenset[str] | None = initial
         self.pending: dict[str, tuple[int, int]] = {}  # term → (onset frame, frames seen)
 
     def update(self, frame: int, raw: frozenset[str]) -> list[tuple[int, str, bool]]:
@@ -358,6 +376,14 @@ class Settings:
     replan: bool = False
     durations: Mapping[str, tuple[Number, Number]] | None = None
     all_candidates: bool = False
+    warn_margin: float = 0.0  # metres; 0: no warnings
+
+
+#: The default warning margin, as a fraction of the theory's δ (``allen_tolerance``). Objects
+#: that stand on one surface relate through endpoint equalities (their bottoms within δ), whose
+#: margin is at most δ/2; a quarter of δ warns once half of that band is used up (δ = 1 cm:
+#: 2.5 mm), and a distance margin (ε − d)/2 below it means the gap is within δ/2 of ε.
+WARN_FRACTION = 0.25
 
 
 class Watcher:
@@ -369,7 +395,8 @@ class Watcher:
                  *, fps: float | None = None, min_run: int = DEFAULT_MIN_RUN, slack: float = 0.0,
                  replan: bool = False, durations: Mapping[str, tuple[Number, Number]] | None = None,
                  all_candidates: bool = False, source: str | None = None,
-                 deadline: float | None = None) -> None:
+                 deadline: float | None = None, warn_margin: float | None = None,
+                 max_gap: int = DEFAULT_MAX_GAP) -> None:
         if fps is not None and not (fps > 0 and math.isfinite(fps)):
             raise GstlError(f"--fps must be a positive number, found {fps}")
         if hasattr(plan, "to_json"):
@@ -377,9 +404,22 @@ class Watcher:
         if not slack >= 0:
             raise GstlError(f"--slack must not be negative, found {slack}")
         self.theory, self.problem = theory, problem
-        self.settings = Settings(fps, min_run, slack, replan, durations, all_candidates)
         self.scene = SceneTerms(theory)
-        self.follow = ActionFormulas(theory, self.scene.names)
+        if warn_margin is None:
+            warn_margin = WARN_FRACTION * self.scene.tol
+        if not (warn_margin >= 0 and math.isfinite(warn_margin)):
+            raise GstlError(f"--warn-margin must be a number >= 0, found {warn_margin}")
+        self.settings = Settings(fps, min_run, slack, replan, durations, all_candidates,
+                                 float(warn_margin))
+        self.margins = FrameMargins(self.scene.ontology, self.scene.eps, self.scene.tol,
+                                    self.scene.formulas)
+        #: needed terms whose margin is below warn_margin (none before the first frame)
+        self.low = Debounce(min_run, initial=frozenset())
+        self.follow = ActionFormulas(theory, self.scene.names, max_gap)
+        #: the scenes of the last max_gap + 1 judged times (an action starts in the last one
+        #: where its precondition held)
+        self.history: deque[frozenset[str]] = deque(maxlen=max_gap + 1)
+        self.falls: list[tuple[int, str]] = []  # (onset frame, term) not judged yet
         unknown = sorted((problem.goal | problem.init) - set(self.scene.formulas))
         if unknown:
             raise GstlError("watching needs the GSTL text of every term of the problem; none "
@@ -394,7 +434,6 @@ class Watcher:
         self.hand_terms = {a.hand_term for a in theory.actions.values() if a.hand_term}
         self.debounce = Debounce(min_run)
         self.observed: frozenset[str] = frozenset()
-        self.before: frozenset[str] = frozenset()  # the scene one judged time earlier
         self.first_frame: int | None = None
         self.last_frame: int | None = None
         self.last_boxes: FrameTable | None = None
@@ -476,6 +515,33 @@ class Watcher:
             self.last_boxes = one
             self._remember_centres(one)
             events += self._frame(number, raw)
+            events += self._warnings(number, one, raw)
+        return events
+
+    def _warnings(self, number: int, frame: FrameTable, raw: frozenset[str]) -> list[Event]:
+        """A term the remaining plan needs still holds but its margin fell below
+        ``warn_margin`` (for ``min_run`` frames, the terms' own noise rule): warned once, at
+        the first of those frames, until it is back above. Terms a running action may delete
+        are expected to go and are not watched."""
+        floor = self.settings.warn_margin
+        if floor <= 0 or self.goal_time is not None:
+            return []
+        watched = sorted((self._needed() & self.observed & raw) - self._running_deletes())
+        margins = self.margins.margins(frame, watched, floor)
+        low = frozenset(name for name, rho in margins.items() if rho < floor)
+        events = []
+        for onset, term, now_low in self.low.update(number, low):
+            if now_low and term in self._needed() and term in self.observed:
+                rho = margins.get(term, float("nan"))
+                users = sorted(p.step.action for p in self._waiting()
+                               if term in self.theory.actions[p.step.action].pre)
+                what = "a goal" if term in self.problem.goal else ""
+                if users:
+                    what += (" and " if what else "") + f"needed by {', '.join(users)}"
+                events.append(Event("warning", onset, self.time_of(onset), None, "low_margin",
+                                    (term,), f"{term} still holds ({what}) but a move of "
+                                    f"{1000 * rho:.1f} mm could break it (margin below "
+                                    f"{1000 * floor:.1f} mm)", margin=rho))
         return events
 
     def _frame(self, number: int, raw: frozenset[str]) -> list[Event]:
@@ -490,11 +556,16 @@ class Watcher:
         if judged >= self.first_frame:
             t = self.follow.update(self.observed)
             events += self._started(judged, t)  # first: a started action may delete terms
-            for onset, term, holds in sorted(changes, key=lambda c: (c[0], c[1])):
-                if not holds and term not in self.hand_terms:
-                    events += self._broken(onset, self.time_of(onset), term)
+            self.falls += sorted((onset, term) for onset, term, holds in changes
+                                 if not holds and term not in self.hand_terms)
+            # a fall is judged once a hand term beginning up to max_gap frames after it (an
+            # action that deletes it) would be known
+            due = judged - self.follow.gap
+            while self.falls and self.falls[0][0] <= due:
+                onset, term = self.falls.pop(0)
+                events += self._broken(onset, self.time_of(onset), term)
             events += self._effects(judged, t)
-            self.before = self.observed
+            self.history.append(self.observed)
         number = max(self.first_frame, judged)
         now = self.time_of(number)
         events += self._windows(number, now)
@@ -527,12 +598,20 @@ class Watcher:
         for names in by_hand.values():
             step = next((p for p in self._next() if p.step.action in names), None)
             if step is not None:
-                step.state, step.started, step.before = "started", when, self.before
+                step.state, step.started = "started", when
+                step.before = self._start_scene(step.step.action)
                 events.append(Event("started", onset, when, step.step.action))
                 continue
             for name in names:
-                self.unplanned[name] = (when, onset, self.before)
+                self.unplanned[name] = (when, onset, self._start_scene(name))
         return events
+
+    def _start_scene(self, action: str) -> frozenset[str]:
+        """The scene an action started in: the last of the recent ones with its precondition
+        (its conditional effects are decided there)."""
+        pre = self.theory.actions[action].pre
+        return next((s for s in reversed(self.history) if pre <= s),
+                    self.history[-1] if self.history else frozenset())
 
     def _broken(self, onset: int, when: float, term: str) -> list[Event]:
         if term not in self._needed() or term in self._running_deletes():

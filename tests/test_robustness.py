@@ -136,12 +136,37 @@ def test_comparison_slack_is_the_distance_to_the_outcome_change(p, q, tol, move,
 
 
 def test_axis_margins_of_left_of():
-    """cup [0, 0.1] left of plate [0.12, 0.3] (tol 0.01): x in {b, m}; the binding comparison
-    is the cup's end against the plate's start, 0.02 − 0.01 apart, halved for two boxes."""
+    """cup [0, 0.1] left of plate [0.12, 0.3] (tol 0.01): x in {b, m}. Shifting the cup right
+    by 1 cm makes it meet the plate (still left of it); only past 3 cm, its end 1 cm into the
+    plate, does it overlap: half of 0.03 per box. Moving apart never breaks it."""
     lower = DIRECTIONS["left"][0]
     assert relation((0, 0.1), (0.12, 0.3), 0.01) in lower
-    assert math.isclose(axis_margin((0, 0.1), (0.12, 0.3), lower, 0.01), 0.005)
+    assert math.isclose(axis_margin((0, 0.1), (0.12, 0.3), lower, 0.01), 0.015)
+    assert relation((0.03 + 1e-9, 0.13 + 1e-9), (0.12, 0.3), 0.01) not in lower
     assert axis_margin((0.2, 0.3), (0.12, 0.3), lower, 0.01) < 0
+    # "shared" (the y and z of left): ends 6 mm apart (within tol) may drift past tol into
+    # "overlapped by" without leaving it; it is left when the start comes within tol of the
+    # other's end (met by): 9.4 cm − 1 cm of shift, halved
+    shared = DIRECTIONS["left"][1]
+    assert math.isclose(axis_margin((0.1, 0.2), (0.0, 0.194), shared, 0.01), (0.094 - 0.01) / 2)
+
+
+@given(st.floats(-1, 1), st.floats(0.01, 1), st.floats(-1, 1), st.floats(0.01, 1),
+       st.sampled_from([0.0, 0.01, 0.1]), st.sampled_from(sorted(DIRECTIONS)),
+       st.integers(0, 2), st.floats(-0.999, 0.999))
+def test_axis_margin_is_the_shift_that_changes_membership(lo_a, len_a, lo_b, len_b, tol,
+                                                          name, axis, fraction):
+    """Shifting a against b by less than twice |margin| keeps membership; the reference is the
+    relation itself on the shifted interval (no comparison outcomes)."""
+    a, b = (lo_a, lo_a + len_a), (lo_b, lo_b + len_b)
+    allowed = DIRECTIONS[name][axis]
+    margin = axis_margin(a, b, allowed, tol)
+    holds = relation(a, b, tol) in allowed
+    assert (margin > 0) <= holds and (margin < 0) <= (not holds)
+    if math.isinf(margin) or margin == 0:
+        return
+    delta = fraction * 2 * abs(margin)
+    assert (relation((a[0] + delta, a[1] + delta), b, tol) in allowed) == holds
 
 
 def test_margin_on_the_example_table_and_the_cli_flag(capsys):
