@@ -1,32 +1,39 @@
 """gstl watch: recorded executions of the demo's plan, each with its ground truth.
 
-The demo (run once, module-scoped) writes the mined theory, the problem, the plan (a3, a2, a1:
+The demo (run once per session) writes the mined theory, the problem, the plan (a3, a2, a1:
 spoon, fork, cup) and the preprocessed recordings. demo1 carries the plan out; demo4 does the
 other approach (cup, plate, spoon), so against the plan its cup move is unplanned and its plate
-move is unplanned and makes the planned fork move unnecessary. Two more executions are built
-from demo1's table: the fork put back beside the cup after it reached the plate (frames of
-its move played backwards, by someone else), and the cup move played eight times slower.
+move is unplanned and makes the planned fork move unnecessary.
+
+The other executions are rendered by ``gstl synth`` from scripts of their own (other layouts,
+speeds, 320x240 at 10 fps) and preprocessed by ``gstl preprocess``; the frame tables and the
+synth sidecars (fps, script, key frames) are in tests/data/watch, with the script that makes
+them (``python tests/data/watch/make_scenarios.py``). Each is watched with and without
+``--replan``; the events and the exit code are the ground truth the scripts were written for.
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
+from gstl.cli import main
 from gstl.errors import GstlError
 from gstl.frames import FrameTable, read_frame_table, write_frame_table
 from gstl.theory import load, load_durations
-from gstl.watch import Debounce
+from gstl.watch import ActionFormulas, Debounce
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "table_setting"
+SCENARIOS = ROOT / "tests" / "data" / "watch"
 
 
 def gstl(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess:
@@ -42,44 +49,13 @@ def demo(demo_run) -> Path:
     return out
 
 
-def frames_of(table: FrameTable, rows: np.ndarray) -> FrameTable:
-    return FrameTable(table.first_frame, table.objects, table.types, table.boxes[rows],
-                      table.source)
-
-
 @pytest.fixture(scope="module")
-def scenarios(demo: Path) -> dict[str, Path]:
-    return build_scenarios(demo)
-
-
-def build_scenarios(demo: Path) -> dict[str, Path]:
-    """Executions built from demo1 (written beside the demo's files): the frames of each move
-    found from the events of a watch run over demo1 itself."""
-    table = read_frame_table(demo / "frames" / "demo1.csv")
-    events = watch_events(demo, demo / "frames" / "demo1.csv")
-    at = {(e["event"], e["action"]): e["frame"] - table.first_frame for e in events}
-    n = table.n_frames
-    fork = table.objects.index("fork_1")
-    # someone puts the fork back: its own move's boxes backwards at double speed, just after the
-    # fork move and before the cup move, without the hand (the hand stays where it is)
-    f0, f1 = at[("started", "move_fork_1")], at[("done", "move_fork_1")]
-    c0 = at[("started", "move_cup_1")]
-    back = table.boxes.copy()
-    path = table.boxes[f1 + 5:f0 - 6:-2, fork]
-    begin = f1 + 10
-    assert begin + len(path) < c0 - 10
-    back[begin:begin + len(path), fork] = path
-    back[begin + len(path):, fork] = table.boxes[f0 - 5, fork]
-    # the cup move eight times slower: each of its frames eight times
-    c1 = at[("done", "move_cup_1")] + 5
-    slow = np.concatenate([np.arange(c0), np.repeat(np.arange(c0, c1), 8), np.arange(c1, n)])
-    out = {}
-    for name, boxes in (("fork_back", back), ("slow_cup", table.boxes[slow])):
-        path = demo / f"{name}.csv"
-        write_frame_table(FrameTable(table.first_frame, table.objects, table.types, boxes),
-                          path)
-        out[name] = path
-    return out
+def fast(tmp_path_factory) -> Path:
+    """2 s moves: replanning after a late deviation fits the time left."""
+    path = tmp_path_factory.mktemp("durations") / "fast.lp"
+    path.write_text("".join(f"duration({a}, 2, 2).\n" for a in (
+        "move_cup_1", "move_fork_1", "move_plate_1", "move_spoon_1")))
+    return path
 
 
 def watch_events(demo: Path, frames: Path, *extra: str) -> list[dict]:
@@ -93,8 +69,32 @@ def watch(demo: Path, frames: Path | str, *extra: str, stdin: str | None = None)
                 str(demo / "durations.lp"), *extra, stdin=stdin)
 
 
+def scenario(demo: Path, name: str, *extra: str, durations: Path | None = None
+             ) -> tuple[int, list[dict]]:
+    """``gstl watch --json`` on a rendered execution (fps from its sidecar), in process:
+    the exit code and the events."""
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        code = main(["watch", str(demo / "domain.lp"), str(demo / "problem.lp"),
+                     str(demo / "plan.json"), str(SCENARIOS / f"{name}.csv"), "--json",
+                     "--durations", str(durations or demo / "durations.lp"), *extra])
+    return code, [json.loads(line) for line in buffer.getvalue().splitlines()]
+
+
 def kinds(events: list[dict]) -> list[tuple]:
     return [(e["event"], e.get("kind"), e["action"]) for e in events]
+
+
+def steps(events: list[dict]) -> list[tuple]:
+    """What happened to actions and the goal (warnings and replans aside)."""
+    return [k for k in kinds(events) if k[0] in ("started", "done", "deviation", "goal_reached",
+                                                  "deadline_missed")]
+
+
+S, D, G = "started", "done", "goal_reached"
+SPOON, FORK, CUP, PLATE = "move_spoon_1", "move_fork_1", "move_cup_1", "move_plate_1"
+AS_PLANNED = [(S, None, SPOON), (D, None, SPOON), (S, None, FORK), (D, None, FORK),
+              (S, None, CUP), (D, None, CUP)]
 
 
 def test_demo1_follows_the_plan(demo: Path) -> None:
@@ -148,51 +148,131 @@ def test_demo4_deviates_and_replans_to_the_goal(demo: Path) -> None:
     assert not [e for e in after if e["event"] == "deviation"]
 
 
-def test_fork_put_back_breaks_a_goal(demo: Path, scenarios: dict[str, Path],
-                                     tmp_path: Path) -> None:
-    def run(*extra: str) -> list[dict]:
-        done = watch(demo, scenarios["fork_back"], "--json", *extra)
-        assert done.returncode == 1, done.stderr  # nothing puts the fork on the plate again
-        events = [json.loads(line) for line in done.stdout.splitlines()]
-        broken = [e for e in events if e.get("kind") == "term_broken"]
-        assert {"fork_left_plate", "plate_right_fork"} <= {t for e in broken for t in e["terms"]}
-        assert all(e["frame"] < events[-1]["frame"] or e["event"] != "goal_reached"
-                   for e in events)
-        assert "goal_reached" not in [e["event"] for e in events]
-        return events
+# --------------------------------------------------------------------------- rendered executions
 
-    plain = run()
-    assert not [e for e in plain if e["event"] == "replanned"]
-    # the demo's 5 s moves: fork and cup again take 25 s, more than the time left
-    events = run("--replan")
+
+def moves(name: str) -> list[dict]:
+    """The rendered execution's moves with their key frames (the synth sidecar)."""
+    return json.loads((SCENARIOS / f"{name}.json").read_text())["moves"]
+
+
+def test_rendered_follows_the_plan(demo: Path) -> None:
+    code, events = scenario(demo, "follows")
+    assert code == 0
+    assert kinds(events) == AS_PLANNED + [(G, None, None)]
+    # each action starts within its move (the hand reaches the object) and is done by its end
+    for move, action in zip(moves("follows"), (SPOON, FORK, CUP), strict=True):
+        started = next(e for e in events if e["event"] == S and e["action"] == action)
+        done = next(e for e in events if e["event"] == D and e["action"] == action)
+        assert move["start"] <= started["frame"] <= move["grip_end"]
+        assert move["lift_end"] <= done["frame"] <= move["back_end"]
+    assert scenario(demo, "follows", "--replan") == (code, events)
+
+
+def test_rendered_fork_put_back_breaks_a_goal(demo: Path, fast: Path) -> None:
+    code, events = scenario(demo, "fork_back")
+    assert code == 1  # nothing puts the fork on the plate again
+    assert steps(events) == AS_PLANNED[:4] + [("deviation", "term_broken", None)] * 2 \
+        + AS_PLANNED[4:]
+    broken = [e for e in events if e.get("kind") == "term_broken"]
+    assert sorted(t for e in broken for t in e["terms"]) == ["fork_left_plate", "plate_right_fork"]
+    back = moves("fork_back")[2]  # the third move puts the fork back
+    assert back["start"] <= broken[0]["frame"] <= back["back_end"]
+    # --replan with the demo's 5 s moves: fork and cup again do not fit the time left
+    code, events = scenario(demo, "fork_back", "--replan")
     new = [e for e in events if e["event"] == "replanned"]
-    assert new and new[0]["plan"] == [] and "infeasible" in new[0]["reason"]
-    broken = min(e["frame"] for e in events if e.get("kind") == "term_broken")
-    assert new[0]["frame"] > broken  # once the fork is at rest again
-    # 2 s moves fit: the new plan moves the fork again (and the cup)
-    fast = tmp_path / "fast.lp"
-    fast.write_text("".join(f"duration({a}, 2, 2).\n" for a in (
-        "move_cup_1", "move_fork_1", "move_plate_1", "move_spoon_1")))
-    events = run("--replan", "--durations", str(fast))
+    assert code == 1 and new and new[0]["plan"] == [] and "infeasible" in new[0]["reason"]
+    assert new[0]["frame"] > broken[0]["frame"]  # once the fork is at rest again
+    # 2 s moves fit: the new plan moves the fork again, then the cup; the person moves only the
+    # cup, which is then not the next step
+    code, events = scenario(demo, "fork_back", "--replan", durations=fast)
     new = [e for e in events if e["event"] == "replanned"]
-    assert new and "move_fork_1" in [s["action"] for s in new[0]["plan"]]
+    assert code == 1 and [s["action"] for s in new[0]["plan"]] == [FORK, CUP]
     assert all(s["start"] >= new[0]["time"] for s in new[0]["plan"])
+    after = [k for k in steps(events) if k[0] != "deviation" or k[1] == "unplanned_action"]
+    assert ("deviation", "unplanned_action", CUP) in after
 
 
-def test_slow_action_misses_the_deadline(demo: Path, scenarios: dict[str, Path]) -> None:
-    run = watch(demo, scenarios["slow_cup"], "--json")
-    assert run.returncode == 1, run.stderr
-    events = [json.loads(line) for line in run.stdout.splitlines()]
-    order = [(e["event"], e.get("kind")) for e in events]
-    assert ("deviation", "effect_late") in order
-    assert ("deviation", "deadline_unreachable") in order
-    assert ("deadline_missed", None) in order
-    late = next(e for e in events if e.get("kind") == "effect_late")
-    assert late["action"] == "move_cup_1" and "cup_top_plate" in late["terms"]
-    assert order.index(("deviation", "effect_late")) < order.index(("deadline_missed", None))
-    # goal reached after the deadline is still a failure
-    text = watch(demo, scenarios["slow_cup"])
-    assert text.returncode == 1 and "too late" in text.stdout.splitlines()[-1]
+def test_rendered_fork_put_back_and_moved_again(demo: Path, fast: Path) -> None:
+    code, events = scenario(demo, "fork_back_redo")
+    assert code == 0  # the person repairs it: an unplanned move, and the goal holds in time
+    assert steps(events) == AS_PLANNED[:4] + [("deviation", "term_broken", None)] * 2 + [
+        ("deviation", "unplanned_action", FORK)] + AS_PLANNED[4:] + [(G, None, None)]
+    # with --replan (2 s moves) the new plan is the fork, then the cup, carried out as planned
+    code, events = scenario(demo, "fork_back_redo", "--replan", durations=fast)
+    assert code == 0
+    new = next(e for e in events if e["event"] == "replanned")
+    assert [s["action"] for s in new["plan"]] == [FORK, CUP]
+    assert [(e["event"], e["action"]) for e in events if e["frame"] > new["frame"]] == [
+        (S, FORK), (D, FORK), (S, CUP), (D, CUP), (G, None)]
+
+
+def test_rendered_slow_action_misses_the_deadline(demo: Path) -> None:
+    for extra in ((), ("--replan",)):
+        code, events = scenario(demo, "slow_cup", *extra)
+        assert code == 1
+        order = steps(events)
+        assert order == AS_PLANNED[:5] + [("deviation", "effect_late", CUP),
+                                          ("deviation", "deadline_unreachable", None),
+                                          ("deadline_missed", None, None), (D, None, CUP),
+                                          (G, None, None)]
+        late = next(e for e in events if e.get("kind") == "effect_late")
+        assert set(late["terms"]) == {"cup_top_plate", "plate_below_cup"}
+        carry = moves("slow_cup")[2]  # the slow move: still carrying when it is late
+        assert carry["lift_end"] <= late["frame"] <= carry["carry_end"]
+        # the hand holds the cup until after the deadline: never at rest to replan
+        assert not [e for e in events if e["event"] == "replanned"]
+
+
+def test_rendered_unplanned_action_makes_a_step_unnecessary(demo: Path) -> None:
+    code, events = scenario(demo, "unplanned")
+    assert code == 0
+    unplanned = [e for e in events if e.get("kind") == "unplanned_action"]
+    assert [e["action"] for e in unplanned] == [CUP, PLATE]
+    assert "planned later, now done early" in unplanned[0]["reason"]
+    assert "the effects of planned move_fork_1 already hold" in unplanned[1]["reason"]
+    assert [k for k in steps(events) if k[0] != "deviation"] == [
+        (S, None, SPOON), (D, None, SPOON), (G, None, None)]
+    # with --replan: a new plan from the scene after the cup move (plate, spoon), followed
+    code, events = scenario(demo, "unplanned", "--replan")
+    assert code == 0
+    new = next(e for e in events if e["event"] == "replanned")
+    assert [s["action"] for s in new["plan"]] == [PLATE, SPOON]
+    assert [(e["event"], e["action"]) for e in events if e["frame"] > new["frame"]] == [
+        (S, PLATE), (D, PLATE), (S, SPOON), (D, SPOON), (G, None)]
+
+
+def test_rendered_drift_warns_before_anything_breaks(demo: Path) -> None:
+    """The fork slid towards ε from the plate: its relation still holds (no deviation, the
+    goal is reached) but the margin falls below the default warning margin (δ/4)."""
+    code, events = scenario(demo, "fork_drift")
+    assert code == 0
+    warnings = [e for e in events if e["event"] == "warning"]
+    assert sorted(t for e in warnings for t in e["terms"]) == [
+        "fork_left_plate", "plate_right_fork"]
+    assert all(0 < e["margin"] < 0.0025 for e in warnings)
+    slide = moves("fork_drift")[2]
+    assert all(slide["start"] <= e["frame"] <= slide["back_end"] for e in warnings)
+    assert steps(events) == AS_PLANNED + [(G, None, None)]
+    # without warnings the same events; a plan followed without drift gives none
+    code, quiet = scenario(demo, "fork_drift", "--warn-margin", "0")
+    assert code == 0 and quiet == [e for e in events if e["event"] != "warning"]
+    assert not [e for e in scenario(demo, "follows")[1] if e["event"] == "warning"]
+
+
+def test_start_tolerates_the_miners_gap(demo: Path) -> None:
+    """``start`` holds when the hand term begins at most max_gap frames after the precondition
+    ended (sensing noise), not later; evaluated by the online monitor over states."""
+    theory, _ = load(demo / "domain.lp", demo / "problem.lp")
+    action = theory.actions[CUP]
+    pre, hand = next(iter(action.pre)), action.hand_term
+    terms = sorted(theory.terms)
+    for gap in (0, 1, 3, 4):
+        follow = ActionFormulas(theory, terms, max_gap=3)
+        states = [{pre}] * 5 + [set()] * gap + [{hand}] * 6
+        started = [t for t, state in enumerate(states)
+                   if follow.started(CUP, follow.update(frozenset(state)))]
+        assert started == ([5 + gap] if gap <= 3 else []), gap
 
 
 def test_stdin_stream_equals_the_file(demo: Path) -> None:

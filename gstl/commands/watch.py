@@ -14,14 +14,18 @@ from gstl.errors import GstlError
 DESCRIPTION = """\
 Follow the execution of PLAN.json (gstl plan --json output) in FRAMES: a frame-table CSV, a
 video with --profile (preprocessed as gstl preprocess does), or - for frame-table CSV lines on
-stdin (header first). Each action is waiting, started (its hand term starts while its
-precondition holds) or done (every term it adds holds); a term changes once it has held
---min-run frames. Deviations: effect_late (not done within the scheduled length + --slack),
-term_broken (a term the remaining plan needs stops holding and no running action deletes it),
-unplanned_action (a theory action that is not the next planned step), deadline_unreachable
-(the remaining schedule from now ends after the deadline). --replan plans again from the
-observed scene with the time left once the scene is at rest (no hand term holds).
-Exit 0 when the goal holds by the deadline, 1 when not, 2 on bad input.
+stdin (header first). The theory's terms are monitored online frame by frame; a term changes
+once it has held --min-run frames. Each action is followed by its formulas, monitored online:
+started (its hand term begins, its precondition held within --max-gap frames before) and done
+(every term it adds holds). Deviations: effect_late (not done within the scheduled length +
+--slack), term_broken (a term the remaining plan needs stops holding and no running action
+deletes it), unplanned_action (a theory action that is not the next planned step),
+deadline_unreachable (the remaining schedule from now ends after the deadline). A warning
+(low_margin) says a term the remaining plan needs still holds but a move of less than
+--warn-margin metres could break it (its robustness margin, as gstl check --robustness).
+--replan plans again from the observed scene with the time left once the scene is at rest
+(no hand term holds, nothing moves). Exit 0 when the goal holds by the deadline, 1 when not,
+2 on bad input.
 
 Example:
   gstl demo --out D
@@ -45,6 +49,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--min-run", type=int, default=None, metavar="N",
                         help="frames a term's new value must hold before it counts (default: "
                              "the miner's 5)")
+    parser.add_argument("--max-gap", type=int, default=None, metavar="N",
+                        help="frames a precondition may end before the hand term begins and "
+                             "still start the action (default: the miner's 3)")
+    parser.add_argument("--warn-margin", type=float, default=None, metavar="M",
+                        help="warn when a needed term's margin falls below M metres (default: "
+                             "a quarter of the theory's allen_tolerance δ, 2.5 mm for 1 cm: "
+                             "half of the at most δ/2 margin of objects side by side on one "
+                             "surface; 0: no warnings)")
     parser.add_argument("--slack", type=float, default=0.0, metavar="S",
                         help="seconds a started action may overrun its scheduled length "
                              "(default 0)")
@@ -126,7 +138,7 @@ def _frames(args: argparse.Namespace) -> tuple[Iterator, float | None]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gstl.mining.always import DEFAULT_MIN_RUN
+    from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
     from gstl.theory import load, load_durations
     from gstl.watch import Watcher
 
@@ -145,7 +157,9 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError("no fps stored beside the frames; give --fps", file=args.frames)
     watcher = Watcher(theory, problem, plan, fps=fps, slack=args.slack, replan=args.replan,
                       min_run=DEFAULT_MIN_RUN if args.min_run is None else args.min_run,
-                      durations=durations, all_candidates=args.all, source=args.plan)
+                      durations=durations, all_candidates=args.all, source=args.plan,
+                      warn_margin=args.warn_margin,
+                      max_gap=DEFAULT_MAX_GAP if args.max_gap is None else args.max_gap)
     for frame in frames:
         for event in watcher.update(frame):
             print(json.dumps(event.to_json(), ensure_ascii=False) if args.json
