@@ -288,6 +288,11 @@ class _Link(_Node):
                 reads.append((cond, j0))
         self.reads = reads
         self.stream = _Stream(beta + 2 + h)
+        #: the two end points of a window link, bound once: (offset, φ's stream or None where
+        #: φ reads False there, ψ's likewise, the wanted pair)
+        self.ends = [(j, phi.node.stream if phi.live(j) else None,
+                      psi.node.stream if psi.live(j) else None, want)
+                     for j, want in ((alpha - 1, self.before_w), (beta + 1, self.after_w))]
 
     def inputs(self) -> list[tuple[_Node, int]]:
         return self.reads
@@ -309,10 +314,15 @@ class _Link(_Node):
                 return not self.meet.stream.throughout(False, t + alpha, t + beta)
             return any(self._at(self.before_w, t, w - 1) and self._at(self.block_w, t, w)
                        and self._at(self.after_w, t, w + 1) for w in range(alpha, beta + 1))
-        if not (self._at(self.before_w, t, alpha - 1) and self._at(self.after_w, t, beta + 1)):
-            return False
-        return all(cond.stream.throughout(True, t + j0, t + j1)
-                   for cond, j0, j1 in self.segments)
+        for j, p, q, want in self.ends:  # _at at α − 1 and β + 1, with the streams bound
+            s = t + j
+            if s < 0 or (p.at(s) if p is not None else False) != want[0] \
+                    or (q.at(s) if q is not None else False) != want[1]:
+                return False
+        for cond, j0, j1 in self.segments:
+            if not cond.stream.throughout(True, t + j0, t + j1):
+                return False
+        return True
 
 
 class _Until(_Node):

@@ -1,14 +1,17 @@
 """Watching a plan being carried out: follow each action, catch deviations, replan.
 
 A plan is a promise about the world; a recording (or a live stream) of frames says what the world
-did. Each frame's spatial terms come from the project's own graph and monitor on a one-frame
-table (as the metric check evaluates them, :class:`SceneTerms`), through a noise filter: a term
-changes only after the new value has held for ``min_run`` frames in a row (the miner's flicker
-rule), and the change is dated to the run's first frame. The plan is followed by what happens,
-not by the clock: an action *starts* when its hand term starts while its precondition holds, and
-is *done* when every term it adds in that state holds. The schedule bounds how late: a started
-action must be done within its scheduled length plus ``slack``, and the remaining plan, laid out
-as scheduled from now, must end by the deadline.
+did. Everything temporal is the online monitor's (:mod:`gstl.monitor_online`, one semantics with
+the offline monitor): the theory's spatial terms are monitored frame by frame
+(:class:`SceneTerms`, incremental: a term is evaluated again only when a neighbour bit it read
+changed), through a noise filter (a term changes only after the new value has held ``min_run``
+frames in a row, the miner's flicker rule, dated to the run's first frame), and each theory
+action is followed by its formulas over the filtered terms (:class:`ActionFormulas`): it
+*starts* when its hand term begins with its precondition holding (up to the miner's ``max_gap``
+frames before), and is *done* when every term it adds holds. The plan is followed by what
+happens, not by the clock; the schedule bounds how late: a started action must be done within
+its scheduled length plus ``slack``, and the remaining plan, laid out as scheduled from now,
+must end by the deadline.
 
 Deviations (each names the terms involved):
 
@@ -18,6 +21,11 @@ Deviations (each names the terms involved):
 * ``unplanned_action``: the effects of a theory action, started by its hand term with its
   precondition holding, that is not one of the next planned steps;
 * ``deadline_unreachable``: the remaining plan's makespan from now exceeds the time left.
+
+Warnings (``warning``, kind ``low_margin``): a term the remaining plan needs still holds, but its
+robustness margin (:mod:`gstl.robustness`: how far a box would have to move to break it) stays
+below ``warn_margin`` for ``min_run`` frames, e.g. the fork drifting away from the plate. The
+default is :data:`WARN_FRACTION` of the theory's δ.
 
 With ``replan``, a deviation makes the watcher plan again (:class:`gstl.Planner`) from the
 observed scene, with the same goal and the time left, as soon as the scene is at rest (no hand

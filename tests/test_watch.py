@@ -50,12 +50,9 @@ def demo(demo_run) -> Path:
 
 
 @pytest.fixture(scope="module")
-def fast(tmp_path_factory) -> Path:
+def fast() -> Path:
     """2 s moves: replanning after a late deviation fits the time left."""
-    path = tmp_path_factory.mktemp("durations") / "fast.lp"
-    path.write_text("".join(f"duration({a}, 2, 2).\n" for a in (
-        "move_cup_1", "move_fork_1", "move_plate_1", "move_spoon_1")))
-    return path
+    return SCENARIOS / "fast_moves.lp"
 
 
 def watch_events(demo: Path, frames: Path, *extra: str) -> list[dict]:
