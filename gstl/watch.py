@@ -449,7 +449,8 @@ class Watcher:
         self.goal_time: float | None = None
         self.missed = False
         self.replan_wanted = False
-        self.replan_seconds: list[float] = []
+        self.replan_seconds: list[float] = []  # wall time of each replan
+        self.replan_cpu: list[float] = []  # and its process time (robust to a busy machine)
         self.agent_types = {a.agent_type for a in theory.actions.values() if a.agent_type}
         self.centres: list[dict[str, np.ndarray]] = []  # the last window's object centres
 
@@ -758,13 +759,14 @@ class Watcher:
 
         self.replan_wanted = False
         problem = self.observed_problem(now)
-        clock = _time.perf_counter()
+        clock, cpu = _time.perf_counter(), _time.process_time()
         try:
             result = Planner(self.observed_theory(), problem, durations=self.settings.durations,
                              all_candidates=self.settings.all_candidates).plan()
         except NoPlan as failure:
             result, reason = None, str(failure)
         self.replan_seconds.append(_time.perf_counter() - clock)
+        self.replan_cpu.append(_time.process_time() - cpu)
         if result is None or result.schedule is None:
             reason = reason if result is None else result.summary()
             self.progress = []

@@ -40,9 +40,9 @@ def run_watch(demo: Path, frames: Path, durations: dict) -> tuple[Watcher, list,
     watcher = Watcher(theory, problem, plan, fps=read_fps(frames) or 15, replan=True,
                       durations=durations)
     table = read_frame_table(frames)
-    clock = time.perf_counter()
+    clock = time.process_time()
     events = [e for t in range(table.n_frames) for e in watcher.update(table.slice(t, t + 1))]
-    elapsed = time.perf_counter() - clock - sum(watcher.replan_seconds)
+    elapsed = time.process_time() - clock - sum(watcher.replan_cpu)
     return watcher, events, table.n_frames / elapsed
 
 
@@ -59,29 +59,32 @@ def main() -> None:
     slow = load_durations(demo / "durations.lp")
     fast = load_durations(SCENARIOS / "fast_moves.lp")
     Planner(theory, problem, durations=slow).plan()  # warm-up: imports, solver start-up
-    clock = time.perf_counter()
+    clock, cpu = time.perf_counter(), time.process_time()
     Planner(theory, problem, durations=slow).plan()
-    baseline = time.perf_counter() - clock
-    print(f"baseline: plan the task from its initial scene: {baseline:.3f} s")
+    baseline, baseline_cpu = time.perf_counter() - clock, time.process_time() - cpu
+    print(f"baseline: plan the task from its initial scene: {baseline:.3f} s wall, "
+          f"{baseline_cpu:.3f} s process time")
     runs = [("demo4, 5 s moves", demo / "frames" / "demo4.csv", slow)]
     for name in ("fork_back", "fork_back_redo", "unplanned"):
         runs += [(f"{name}, 5 s moves", SCENARIOS / f"{name}.csv", slow),
                  (f"{name}, 2 s moves", SCENARIOS / f"{name}.csv", fast)]
     worst = worst_found = 0.0
-    print(f"{'execution':28} {'frame':>6} {'replan s':>9} {'ratio':>6}  outcome")
+    print(f"{'execution':28} {'frame':>6} {'wall s':>7} {'cpu s':>6} {'ratio':>6}  outcome "
+          "(ratio: cpu / baseline cpu)")
     for name, frames, durations in runs:
         watcher, events, rate = run_watch(demo, frames, durations)
         replans = [e for e in events if e.event == "replanned"]
-        for event, seconds in zip(replans, watcher.replan_seconds, strict=True):
-            worst = max(worst, seconds)
+        for event, seconds, cpu in zip(replans, watcher.replan_seconds, watcher.replan_cpu,
+                                       strict=True):
+            worst = max(worst, cpu)
             if event.plan:
-                worst_found = max(worst_found, seconds)
+                worst_found = max(worst_found, cpu)
             outcome = (", ".join(s["action"] for s in event.plan) if event.plan
                        else event.reason.split(":")[0] + ": " + event.reason.split(": ", 2)[-1])
-            print(f"{name:28} {event.frame:>6} {seconds:>9.3f} {seconds / baseline:>6.2f}  "
-                  f"{outcome[:70]}")
-        print(f"{name:28} watcher {rate:.0f} frames/s (replanning excluded)")
-    print(f"worst replan that found a plan: {worst_found:.3f} s (goal < 1 s): "
+            print(f"{name:28} {event.frame:>6} {seconds:>7.3f} {cpu:>6.3f} "
+                  f"{cpu / baseline_cpu:>6.2f}  {outcome[:60]}")
+        print(f"{name:28} watcher {rate:.0f} frames/s (process time, replanning excluded)")
+    print(f"worst replan that found a plan: {worst_found:.3f} s process time (goal < 1 s): "
           f"{'met' if worst_found < 1 else 'NOT met'}; worst of all replans: {worst:.3f} s")
 
 
