@@ -13,16 +13,26 @@ is decided at time t when frames ``0 … t + horizon(φ)`` have arrived, and the
 ``Monitor`` gives at t on every prefix that long. Times count frames from the first update
 (index 0), as the offline monitor's arrays do.
 
-Why it is cheap. Spatial terms look at one frame only, so each block of frames is turned into a
-:class:`~gstl.space.graph.SpatialSignal` and the maximal spatial subformulas are evaluated there
-by the offline monitor (vectorised over the block); a single frame (a :data:`Frame` mapping or a
-one-frame table) is evaluated in plain Python instead, which is cheaper than numpy for a few
-nodes. Feed blocks when frames arrive in bunches: verdicts are the same, the cost per frame is
-lower (see tests/benchmarks/bench_watch.py). The temporal operators are then advanced one
-frame at a time: every subformula keeps a ring buffer of its last values with, per time, the
-start of the run of equal values ending there, so "φ throughout [x, y]" is one lookup. A node
-whose horizon is h emits the value at time n − h when frame n arrives. Memory and work per
-frame depend on the windows of the formulas, never on the length of the recording.
+Why it is cheap. Spatial terms look at one frame only. A single frame (a :data:`Frame` mapping
+or a one-frame table) goes through :class:`_FrameTerms`: the neighbour bits the terms read
+("v is within ε of u and stands in that direction to it") come from the graph's own arithmetic
+(:mod:`gstl.space.graph`: box distance, the endpoint comparisons' sign table, the relation
+codes), vectorised over the pairs the terms have asked about; a term is evaluated again only
+when the set of seen objects or one of the bits it read last time changed (its value is a
+function of what it read), so objects at rest cost a few array operations per frame. A block of
+frames (a table of several) is turned into a :class:`~gstl.space.graph.SpatialSignal` and the
+maximal spatial subformulas are evaluated there by the offline monitor (vectorised over the
+block); verdicts are the same, the cost per frame lower (see tests/benchmarks/bench_watch.py).
+The temporal operators are then advanced one frame at a time: every subformula keeps a ring
+buffer of its last values with, per time, the start of the run of equal values ending there,
+so "φ throughout [x, y]" is one lookup. A node whose horizon is h emits the value at time
+n − h when frame n arrives. Memory and work per frame depend on the windows of the formulas
+and the number of objects, never on the length of the recording. :meth:`OnlineMonitor.advance`
+feeds a frame without building verdict objects (read them with :meth:`OnlineMonitor.value`).
+
+Over propositions (``propositions=``), a frame is a mapping name → bool: the atoms are the
+propositions and ¬, ∧, ∨ are temporal nodes like the rest (``gstl watch`` follows actions so,
+over its filtered terms).
 
 Scope: every operator of the offline monitor with numeric windows (□, ◇, ¬, ∧, ∨, Allen-until
 chains with anchored ``□`` operands, all 13 relations). An until link *without* an interval

@@ -12,12 +12,14 @@ Derivation for the spatial terms. Two box relations depend on positions (gstl.sp
   the verdict stays for r ≤ |ε − d| / 2.
 * *direction*: ``relation3(v, u, δ)`` admitted by the direction table (gstl.space.directions).
   Per axis the Allen relation is a function of the four endpoint comparisons of
-  :func:`gstl.space.allen.relation` (p vs q: equal when |p − q| ≤ δ, else < or >). A comparison
-  keeps its outcome while p − q stays on its side of −δ and δ; a move below r changes p − q by
-  less than 2r, so the slack is (distance of p − q to the nearest of ±δ) / 2. If no comparison
-  changes, the relation does not, so an axis's margin is the least slack of its four
-  comparisons, signed by whether the relation is in the axis's set; an axis admitting all 13
-  relations (``<*,*,*>``) cannot flip (+∞).
+  :func:`gstl.space.allen.relation` (p vs q: equal when |p − q| ≤ δ, else < or >). Translating
+  the two boxes shifts all four differences p − q by one amount s on that axis, |s| below twice
+  the move, so the relation is a function of s, constant between the shifts where a difference
+  reaches ±δ. The axis's margin is half the least |s| at which the relation leaves (or enters)
+  the axis's set — a change inside the set (b to m for "left") keeps the term; an axis
+  admitting all 13 relations (``<*,*,*>``) cannot flip (+∞). (:func:`comparison_slack`, the
+  distance of one comparison to its change, is the finer unit; the least of the four slacks
+  is a lower bound on the axis margin.)
 * v stands in the direction to a neighbour u: min of the neighbour margin and the three axes'.
 
 Then, as in STL: ¬ negates, ∧ is min, ∨ is max; ∃ over candidates u is the max of
@@ -366,15 +368,20 @@ LIPSCHITZ = math.sqrt(3)
 class FrameMargins:
     """Margins of spatial terms at the root, one frame after another, for early warnings.
 
-    A term's margin is computed (:class:`Robustness` on the one-frame signal) only when it may
-    have crossed ``floor`` since it was last computed: while the same objects are seen and no
-    box coordinate moved by more than Δ from that frame's, the margin is within
-    :data:`LIPSCHITZ`·Δ of the one computed, so if that one was farther from ``floor``, the
-    side of ``floor`` is known. Objects at rest cost one array comparison per term and frame.
+    A term's margin is computed (:class:`Robustness` on the one-frame signal) unless it is known
+    to lie on the same side of ``floor`` as when it was last computed, with the same objects
+    seen: when no box it depends on changed at all, or when (i) its directions are the named
+    ones (left … top, any: per axis "shares more than a point", "before or meets", or its
+    mirror, or anything), (ii) those boxes are wider than 2δ on every axis, then and now, and
+    (iii) no coordinate moved by more than Δ with |ρ − floor| > :data:`LIPSCHITZ`·Δ. Under (i)
+    and (ii) an axis's membership is decided by the two comparisons of one box's end against
+    the other's start (meets needs the other two to be "less", which width > 2δ gives), so the
+    margin moves by at most Δ per axis even when boxes change size, and the distance margin by
+    √3·Δ. Thin boxes (a plate 2 cm high with δ = 1 cm) are recomputed whenever they move.
 
-    Δ is taken over the objects the margin can depend on: for a mined relation term
-    ``C²∃(A ∧ N∃^dir B)`` (A, B ontology names) only the objects that are A or B (at any
-    other node the conjunction, or the neighbour's τ, is −∞, so its boxes never reach the max);
+    The boxes a term depends on: for a mined relation term ``C²∃(A ∧ N∃^dir B)`` (A, B
+    ontology names) only the objects that are A or B (at any other node the conjunction, or the
+    neighbour's τ, is −∞, so its boxes never reach the max), and it is computed on them alone;
     for every other term, all objects.
     """
 
@@ -383,6 +390,8 @@ class FrameMargins:
         self.ontology, self.eps, self.tol, self.terms = ontology, eps, tol, terms
         self._cache: dict[str, tuple[object, np.ndarray, float]] = {}
         self._rows: dict[tuple[str, tuple[str, ...]], np.ndarray] = {}
+        self._named = {name: all(n.direction.name is not None for n in f.walk()
+                                 if isinstance(n, Neighbor)) for name, f in terms.items()}
         self.computed = 0  # margins computed (the rest were known to stay on their side)
 
     def _relevant(self, name: str, types: tuple[str, ...]) -> np.ndarray:
@@ -395,6 +404,9 @@ class FrameMargins:
             self._rows[name, types] = got
         return got
 
+    def _wide(self, boxes: np.ndarray) -> bool:
+        return bool((boxes[:, 1::2] - boxes[:, 0::2] > 2 * self.tol).all())
+
     def margins(self, frame: FrameTable, names: Iterable[str], floor: float) -> dict[str, float]:
         """Per term of ``names``, its margin at this one-frame table, or the last computed one
         when that is known to lie on the same side of ``floor`` as the current margin."""
@@ -404,18 +416,30 @@ class FrameMargins:
         out: dict[str, float] = {}
         robust = None
         for name in names:
-            seen = boxes[present & self._relevant(name, frame.types)]
+            rows = present & self._relevant(name, frame.types)
+            seen = boxes[rows]
             cached = self._cache.get(name)
             if cached is not None and cached[0] == key:
                 _, ref, rho = cached
                 moved = float(np.abs(seen - ref).max()) if len(seen) else 0.0
-                if abs(rho - floor) > LIPSCHITZ * moved + 1e-12:
+                if moved == 0 or (self._named[name] and self._wide(seen) and self._wide(ref)
+                                  and abs(rho - floor) > LIPSCHITZ * moved + 1e-12):
                     out[name] = rho
                     continue
-            if robust is None:
-                robust = Robustness(build_signal(frame, self.ontology, self.eps, self.tol))
-            rho = float(robust.robustness(self.terms[name])[0])
             self.computed += 1
+            if rows.all():
+                if robust is None:
+                    robust = Robustness(build_signal(frame, self.ontology, self.eps,
+                                                     self.tol))
+                rho = float(robust.robustness(self.terms[name])[0])
+            elif not rows.any():
+                rho = -INF  # none of the objects it relates is seen
+            else:
+                keep = np.flatnonzero(rows)
+                part = FrameTable(frame.first_frame, tuple(frame.objects[k] for k in keep),
+                                  tuple(frame.types[k] for k in keep), boxes[keep][None])
+                signal = build_signal(part, self.ontology, self.eps, self.tol)
+                rho = float(Robustness(signal).robustness(self.terms[name])[0])
             self._cache[name] = (key, seen.copy(), rho)
             out[name] = rho
         return out
