@@ -24,7 +24,7 @@ from gstl.logic.ast import (
 )
 from gstl.monitor import Monitor
 from gstl.resources import data_dir
-from gstl.robustness import Robustness, axis_margin, comparison_slack
+from gstl.robustness import FrameMargins, Robustness, axis_margin, comparison_slack
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
 from gstl.space.graph import build_signal
@@ -180,3 +180,42 @@ def test_margin_on_the_example_table_and_the_cli_flag(capsys):
     out = capsys.readouterr().out
     assert "robustness" in out and code in (0, 1)
     assert f"{rho[0]:+.4f}" in out
+
+
+@st.composite
+def drifting_scenes(draw):
+    """A few boxes over frames where each frame moves one box a little (a translation or one
+    end, by about a tenth of the scale, or nothing), as objects at rest and drifting do."""
+    table, eps, tol = draw(scenes())
+    boxes = [table.boxes[0].copy()]
+    for _ in range(draw(st.integers(2, 10))):
+        frame = boxes[-1].copy()
+        k = draw(st.integers(0, frame.shape[0] - 1))
+        step = draw(st.sampled_from([0.0, 0.001, 0.01, 0.03, 0.1]))
+        axis = draw(st.integers(0, 2))
+        ends = draw(st.sampled_from([(0, 1), (0,), (1,)]))
+        for end in ends:
+            frame[k, 2 * axis + end] += draw(st.sampled_from([-1, 1])) * step
+        if frame[k, 2 * axis] > frame[k, 2 * axis + 1]:
+            frame[k, 2 * axis:2 * axis + 2] = frame[k, 2 * axis:2 * axis + 2][::-1]
+        boxes.append(frame)
+    return FrameTable(0, table.objects, table.types, np.array(boxes)), eps, tol
+
+
+@SETTINGS
+@given(drifting_scenes(), st.lists(st.one_of(relation_terms(), spatial_terms(3).map(child2)),
+                                   min_size=1, max_size=3),
+       st.sampled_from([0.0, 0.005, 0.02, 0.1]))
+def test_frame_margins_are_on_the_true_side_of_the_floor(data, terms, floor):
+    """FrameMargins reuses a margin only when the current one is on the same side of the
+    floor: against Robustness on every frame, from scratch."""
+    table, eps, tol = data
+    named = {f"t{i}": term for i, term in enumerate(terms)}
+    margins = FrameMargins(ONTOLOGY, eps, tol, named)
+    for t in range(table.n_frames):
+        one = table.slice(t, t + 1)
+        got = margins.margins(one, sorted(named), floor)
+        exact = Robustness(build_signal(one, ONTOLOGY, eps, tol))
+        for name, term in named.items():
+            rho = float(exact.robustness(term)[0])
+            assert (got[name] < floor) == (rho < floor), (t, name, got[name], rho)
