@@ -34,11 +34,12 @@ from gstl.watch import Watcher  # noqa: E402
 SCENARIOS = ROOT / "tests" / "data" / "watch"
 
 
-def run_watch(demo: Path, frames: Path, durations: dict) -> tuple[Watcher, list, float]:
+def run_watch(demo: Path, frames: Path, durations: dict, replan: bool = True,
+              warn_margin: float | None = None) -> tuple[Watcher, list, float]:
     theory, problem = load(demo / "domain.lp", demo / "problem.lp")
     plan = json.loads((demo / "plan.json").read_text())
-    watcher = Watcher(theory, problem, plan, fps=read_fps(frames) or 15, replan=True,
-                      durations=durations)
+    watcher = Watcher(theory, problem, plan, fps=read_fps(frames) or 15, replan=replan,
+                      durations=durations, warn_margin=warn_margin)
     table = read_frame_table(frames)
     clock = time.process_time()
     events = [e for t in range(table.n_frames) for e in watcher.update(table.slice(t, t + 1))]
@@ -84,6 +85,12 @@ def main() -> None:
             print(f"{name:28} {event.frame:>6} {seconds:>7.3f} {cpu:>6.3f} "
                   f"{cpu / baseline_cpu:>6.2f}  {outcome[:60]}")
         print(f"{name:28} watcher {rate:.0f} frames/s (process time, replanning excluded)")
+    print("\nwatcher alone (no replanning), process time:")
+    for name in ("follows", "fork_drift"):
+        frames = SCENARIOS / f"{name}.csv"
+        on = run_watch(demo, frames, slow, replan=False)[2]
+        off = run_watch(demo, frames, slow, replan=False, warn_margin=0.0)[2]
+        print(f"{name:28} {on:.0f} frames/s with warnings, {off:.0f} without (--warn-margin 0)")
     print(f"worst replan that found a plan: {worst_found:.3f} s process time (goal < 1 s): "
           f"{'met' if worst_found < 1 else 'NOT met'}; worst of all replans: {worst:.3f} s")
 
