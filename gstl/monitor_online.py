@@ -166,7 +166,7 @@ class _Leaf(_Node):
         self.offset = 0
 
     def step(self, t: int) -> bool:
-        return bool(self.current[t - self.offset])
+        return self.current[t - self.offset]  # Python bools (tolist, or a one-frame tuple)
 
 
 class _Not(_Node):
@@ -205,10 +205,17 @@ class _Window(_Node):
         return [(self.arg, self.a)]
 
     def step(self, t: int) -> bool:
+        # _Stream.throughout inlined (this is the hot loop): the value at the window's end,
+        # and whether its run reaches back to the window's start
         s = self.arg.stream
+        x = t + self.a
+        if x < 0:
+            return not self.always
+        i = (t + self.b) % s.cap
+        whole = s.runs[i] <= x
         if self.always:
-            return s.throughout(True, t + self.a, t + self.b)
-        return not s.throughout(False, t + self.a, t + self.b)
+            return s.values[i] and whole
+        return s.values[i] or not whole
 
 
 @dataclass(frozen=True)
@@ -344,8 +351,13 @@ class _Until(_Node):
         return [(n, 0) for n in [*self.anchors, *self.links]]
 
     def step(self, t: int) -> bool:
-        return (all(n.stream.at(t) for n in self.anchors)
-                and all(n.stream.at(t) for n in self.links))
+        for n in self.anchors:
+            if not n.stream.at(t):
+                return False
+        for n in self.links:
+            if not n.stream.at(t):
+                return False
+        return True
 
 
 # --------------------------------------------------------------------------- one frame
@@ -442,10 +454,14 @@ class _FrameTerms:
             self.first: list[int] = []
             self.second: list[int] = []
             self.bits = np.zeros((0, 2, self.allowed.shape[0]), dtype=bool)
+            self._rows: np.ndarray | None = None
         self.boxes = boxes
         changed: set[int] = set()
         if self.first and not fresh:
-            bits = self._bits(np.array(self.first), np.array(self.second))
+            if self._rows is None:  # the pairs' box rows, both sides in one index array
+                c = self.layout.n_categories
+                self._rows = np.array(self.first + self.second) - c
+            bits = self._bits(self._rows)
             moved = np.flatnonzero(bits.reshape(-1) != self.bits.reshape(-1))
             self.bits = bits
             changed = set(moved.tolist())
@@ -465,16 +481,15 @@ class _FrameTerms:
             self.deps[i] = self._reading
         return self.values
 
-    def _bits(self, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+    def _bits(self, rows: np.ndarray) -> np.ndarray:
         """(P, 2, D) bool: pair p's first object is a neighbour of its second and stands in
-        direction d to it ([p, 0, d]), and the other way round ([p, 1, d]). The arithmetic of
-        gstl.space.graph (``_edges``, ``_relation_codes``) in fewer array operations: all
-        endpoint differences at once, d[p, axis, i, j] = end i of the first − end j of the
-        second."""
-        c = self.layout.n_categories
-        P = len(first)
-        a = self.boxes[first - c].reshape(P, 3, 2)
-        b = self.boxes[second - c].reshape(P, 3, 2)
+        direction d to it ([p, 0, d]), and the other way round ([p, 1, d]); ``rows``: the
+        first objects' box rows, then the second ones'. The arithmetic of gstl.space.graph
+        (``_edges``, ``_relation_codes``) in fewer array operations: all endpoint differences
+        at once, d[p, axis, i, j] = end i of the first − end j of the second."""
+        P = len(rows) // 2
+        both = self.boxes[rows].reshape(2, P, 3, 2)
+        a, b = both[0], both[1]
         d = a[:, :, :, None] - b[:, :, None, :]
         # distance: per-axis gaps lo(a) − hi(b) and lo(b) − hi(a) (= −(hi(a) − lo(b)), exact)
         gap = np.maximum(np.maximum(d[:, :, 0, 1], -d[:, :, 1, 0]), 0.0)
@@ -483,7 +498,7 @@ class _FrameTerms:
         # the four endpoint comparisons per axis (0 equal, 1 less, 2 greater), as _sign does
         sign = (d < -self.tol).view(np.uint8) + (d > self.tol).view(np.uint8) * np.uint8(2)
         key = sign.reshape(P, 3, 4).astype(np.int64) @ _KEY_WEIGHTS
-        keys = np.stack((key, self._swapped[key]))
+        keys = np.concatenate((key, self._swapped[key])).reshape(2, P, 3)
         codes = self._lut[keys]
         if codes.min() < 0:  # a pattern the sign table never met: allen.relation decides
             ends = (a[:, :, 0], a[:, :, 1], b[:, :, 0], b[:, :, 1])
@@ -502,7 +517,9 @@ class _FrameTerms:
             p = self.pairs[key] = len(self.first)
             self.first.append(key[0])
             self.second.append(key[1])
-            new = self._bits(np.array([key[0]]), np.array([key[1]]))
+            self._rows = None
+            c = self.layout.n_categories
+            new = self._bits(np.array([key[0] - c, key[1] - c]))
             self.bits = np.concatenate((self.bits, new))
             self._flat = None
         if self._flat is None:
