@@ -80,7 +80,8 @@ class Event:
         if self.event == "deviation":
             out.update({"kind": self.kind, "terms": list(self.terms)})
         if self.event == "warning":
-            out.update({"terms": list(self.terms), "margin": round(self.margin, 5)})
+            out.update({"kind": self.kind, "terms": list(self.terms),
+                        "margin": round(self.margin, 5)})
         if self.reason:
             out["reason"] = self.reason
         if self.plan is not None:

@@ -247,7 +247,7 @@ def test_rendered_drift_warns_before_anything_breaks(demo: Path) -> None:
     warnings = [e for e in events if e["event"] == "warning"]
     assert sorted(t for e in warnings for t in e["terms"]) == [
         "fork_left_plate", "plate_right_fork"]
-    assert all(0 < e["margin"] < 0.0025 for e in warnings)
+    assert all(e["kind"] == "low_margin" and 0 < e["margin"] < 0.0025 for e in warnings)
     slide = moves("fork_drift")[2]
     assert all(slide["start"] <= e["frame"] <= slide["back_end"] for e in warnings)
     assert steps(events) == AS_PLANNED + [(G, None, None)]
