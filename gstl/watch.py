@@ -1,14 +1,17 @@
 """Watching a plan being carried out: follow each action, catch deviations, replan.
 
 A plan is a promise about the world; a recording (or a live stream) of frames says what the world
-did. Each frame's spatial terms come from the project's own graph and monitor on a one-frame
-table (as the metric check evaluates them, :class:`SceneTerms`), through a noise filter: a term
-changes only after the new value has held for ``min_run`` frames in a row (the miner's flicker
-rule), and the change is dated to the run's first frame. The plan is followed by what happens,
-not by the clock: an action *starts* when its hand term starts while its precondition holds, and
-is *done* when every term it adds in that state holds. The schedule bounds how late: a started
-action must be done within its scheduled length plus ``slack``, and the remaining plan, laid out
-as scheduled from now, must end by the deadline.
+did. Everything temporal is the online monitor's (:mod:`gstl.monitor_online`, one semantics with
+the offline monitor): the theory's spatial terms are monitored frame by frame
+(:class:`SceneTerms`, incremental: a term is evaluated again only when a neighbour bit it read
+changed), through a noise filter (a term changes only after the new value has held ``min_run``
+frames in a row, the miner's flicker rule, dated to the run's first frame), and each theory
+action is followed by its formulas over the filtered terms (:class:`ActionFormulas`): it
+*starts* when its hand term begins with its precondition holding (up to the miner's ``max_gap``
+frames before), and is *done* when every term it adds holds. The plan is followed by what
+happens, not by the clock; the schedule bounds how late: a started action must be done within
+its scheduled length plus ``slack``, and the remaining plan, laid out as scheduled from now,
+must end by the deadline.
 
 Deviations (each names the terms involved):
 
@@ -18,6 +21,11 @@ Deviations (each names the terms involved):
 * ``unplanned_action``: the effects of a theory action, started by its hand term with its
   precondition holding, that is not one of the next planned steps;
 * ``deadline_unreachable``: the remaining plan's makespan from now exceeds the time left.
+
+Warnings (``warning``, kind ``low_margin``): a term the remaining plan needs still holds, but its
+robustness margin (:mod:`gstl.robustness`: how far a box would have to move to break it) stays
+below ``warn_margin`` for ``min_run`` frames, e.g. the fork drifting away from the plate. The
+default is :data:`WARN_FRACTION` of the theory's δ.
 
 With ``replan``, a deviation makes the watcher plan again (:class:`gstl.Planner`) from the
 observed scene, with the same goal and the time left, as soon as the scene is at rest (no hand
@@ -29,6 +37,7 @@ from __future__ import annotations
 
 import math
 import time as _time
+from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
@@ -38,15 +47,16 @@ import numpy as np
 from gstl.errors import GstlError, NoPlan
 from gstl.frames import FrameTable
 from gstl.logic import parse
-from gstl.logic.ast import Formula
-from gstl.mining.always import DEFAULT_MIN_RUN
+from gstl.logic.ast import Always, And, Atom, Eventually, Formula, Not, interval
+from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.hands import DEFAULT_SPEED, DEFAULT_WINDOW
-from gstl.monitor import Monitor
+from gstl.monitor_online import OnlineMonitor
 from gstl.ontology import Ontology
-from gstl.space.graph import build_signal
+from gstl.robustness import FrameMargins
 from gstl.theory import DomainTheory, Number, Problem
 
-EVENTS = ("started", "done", "deviation", "replanned", "goal_reached", "deadline_missed")
+EVENTS = ("started", "done", "deviation", "warning", "replanned", "goal_reached",
+          "deadline_missed")
 DEVIATIONS = ("effect_late", "term_broken", "unplanned_action", "deadline_unreachable")
 
 
@@ -62,12 +72,16 @@ class Event:
     terms: tuple[str, ...] = ()
     reason: str = ""
     plan: tuple[dict, ...] | None = None  # replanned: the new plan's steps, in watch time
+    margin: float | None = None  # warning: the term's margin (metres) when it is decided
 
     def to_json(self) -> dict:
         out: dict = {"event": self.event, "frame": self.frame, "time": round(self.time, 4),
                      "action": self.action}
         if self.event == "deviation":
             out.update({"kind": self.kind, "terms": list(self.terms)})
+        if self.event == "warning":
+            out.update({"kind": self.kind, "terms": list(self.terms),
+                        "margin": round(self.margin, 5)})
         if self.reason:
             out["reason"] = self.reason
         if self.plan is not None:
@@ -91,7 +105,8 @@ class Event:
 
 
 class SceneTerms:
-    """The theory's spatial terms on one frame, by the project's graph and monitor.
+    """The theory's spatial terms frame by frame, by the online monitor (one frame at a time,
+    incrementally: a term is evaluated again only when a neighbour bit it read changed).
 
     The ontology, ε and δ are the theory's own (``part_of``, ``neighbour_distance``,
     ``allen_tolerance`` facts, as ``gstl mine`` writes them); a theory without them is refused,
@@ -121,17 +136,115 @@ class SceneTerms:
                 self.formulas[name] = parse(text)
             except GstlError as error:
                 raise GstlError(f"term {name}: {error}", file=theory.source) from None
+        try:
+            self.monitor = OnlineMonitor(self.ontology, self.formulas, self.eps, self.tol)
+        except GstlError as error:
+            raise GstlError(error.message, file=theory.source) from None
+        self.names = tuple(self.formulas)
+
+    def update(self, frame: FrameTable) -> frozenset[str]:
+        """The terms that hold at the next frame (a one-frame table)."""
+        try:
+            self.monitor.advance(frame)
+        except GstlError as error:
+            raise GstlError(error.message, file=frame.source, frame=frame.first_frame) from None
+        t = self.monitor.n_frames - 1
+        value = self.monitor.value
+        return frozenset(name for name in self.names if value(name, t))
 
     def holds(self, table: FrameTable) -> list[frozenset[str]]:
-        """The terms that hold at each frame of ``table``."""
-        try:
-            signal = build_signal(table, self.ontology, eps=self.eps, tol=self.tol)
-        except GstlError as error:
-            raise GstlError(error.message, file=table.source, frame=table.first_frame) from None
-        monitor = Monitor(signal)
-        values = {name: monitor.holds(f) for name, f in self.formulas.items()}
-        return [frozenset(n for n, v in values.items() if bool(v[t]))
-                for t in range(table.n_frames)]
+        """The terms that hold at each frame of ``table`` (fed one frame at a time)."""
+        return [self.update(table.slice(t, t + 1)) for t in range(table.n_frames)]
+
+
+class ActionFormulas:
+    """The GSTL formulas the watcher follows each theory action by, over the debounced terms,
+    monitored online (:class:`OnlineMonitor` over propositions).
+
+    A mined action is ``□ pre ⊔^o □ hand ⊔^o □ effect``: the precondition overlaps the hand
+    term, the hand term overlaps the effect. The watcher follows the two openings, with
+    windows that the schedule bounds instead of fixed ones:
+
+    * ``start A`` = ``□_[g,g] ¬h ∧ □_[g+1,g+1] h ∧ ◇_[0,g] p₁ ∧ … ∧ ◇_[0,g] pₖ`` at t: the
+      hand term h begins at t + g + 1 (the action's start) and each precondition term held
+      in the g + 1 frames before, g being the miner's ``max_gap`` (a gap of that many frames
+      is noise to the miner; sensing can end a precondition, e.g. the cup's relation to the
+      plate when the hand hides it, a frame before the hand term begins);
+    * ``done A i`` = ``a₁ ∧ … ∧ aₘ`` at t: every term the action adds holds, one formula per
+      add set the action can have (its conditional effects decide which, by the scene at its
+      start; :meth:`done`).
+
+    The watcher reads the verdicts; that a started action must be done within its scheduled
+    length (plus slack) is the schedule's bound, checked on times.
+    """
+
+    MAX_VARIANTS = 256
+
+    def __init__(self, theory: DomainTheory, terms: Sequence[str],
+                 max_gap: int = DEFAULT_MAX_GAP) -> None:
+        if max_gap < 0:
+            raise GstlError(f"--max-gap must not be negative, found {max_gap}")
+        self.gap = max_gap
+        formulas: dict[str, Formula] = {}
+        self.variants: dict[tuple[str, frozenset[str]], str | None] = {}
+        for name, action in sorted(theory.actions.items()):
+            if action.hand_term:
+                hand = Atom(action.hand_term)
+                body: Formula = And(Always(interval(max_gap, max_gap), Not(hand)),
+                                    Always(interval(max_gap + 1, max_gap + 1), hand))
+                for term in sorted(action.pre, reverse=True):
+                    body = And(Eventually(interval(0, max_gap), Atom(term)), body)
+                formulas[f"start {name}"] = body
+            for i, adds in enumerate(self._add_sets(action)):
+                key = f"done {name} {i}"
+                self.variants[name, adds] = key if adds else None
+                if adds:
+                    body = Atom(min(adds))
+                    for term in sorted(adds - {min(adds)}):
+                        body = And(body, Atom(term))
+                    formulas[key] = body
+        missing = sorted({a.name for f in formulas.values() for a in f.walk()
+                          if isinstance(a, Atom)} - set(terms))
+        if missing:
+            raise GstlError("watching needs the GSTL text of every term an action uses; none "
+                            f"for {', '.join(missing)} (add gstl/2 facts)", file=theory.source)
+        self.formulas = formulas
+        self.terms = tuple(terms)
+        self.monitor = OnlineMonitor(None, formulas, propositions=terms)
+
+    def _add_sets(self, action) -> list[frozenset[str]]:  # noqa: ANN001
+        conditions = sorted({e.condition for e in action.conditional if e.positive},
+                            key=sorted)
+        if 2 ** len(conditions) > self.MAX_VARIANTS:
+            raise GstlError(f"action {action.name}: {len(conditions)} conditions of its "
+                            "effects, too many add sets to follow online")
+        out: list[frozenset[str]] = []
+        for mask in range(2 ** len(conditions)):
+            state = frozenset().union(*(c for k, c in enumerate(conditions) if mask >> k & 1))
+            adds, _ = action.effects_in(state)
+            if adds not in out:
+                out.append(adds)
+        return out
+
+    def update(self, state: frozenset[str]) -> int:
+        """Feed the debounced state at the next time; returns that time (from 0)."""
+        self.monitor.advance({term: term in state for term in self.terms})
+        return self.monitor.n_frames - 1
+
+    def started(self, action: str, t: int) -> bool:
+        """``start action`` holds at t − g − 1: the hand term begins at t, the precondition
+        held within the g + 1 frames before."""
+        s = t - self.gap - 1
+        return bool(self.monitor.value(f"start {action}", s)) if s >= 0 else False
+
+    def done(self, action: str, adds: frozenset[str], t: int) -> bool:
+        """Every term of ``adds`` (the action's add set in its start scene) holds at t."""
+        key = self.variants.get((action, adds))
+        if key is None:
+            if not adds:
+                return True
+            raise GstlError(f"action {action}: add set {sorted(adds)} is not one it can have")
+        return bool(self.monitor.value(key, t))
 
 
 def _stored_fps(frame: FrameTable) -> float:
@@ -153,11 +266,13 @@ class Debounce:
     """A term changes only once its new value has held ``min_run`` frames in a row; the change
     is dated to the first of them (the miner's rule against flicker, applied online)."""
 
-    def __init__(self, min_run: int = DEFAULT_MIN_RUN) -> None:
+    def __init__(self, min_run: int = DEFAULT_MIN_RUN,
+                 initial: frozenset[str] | None = None) -> None:
         if min_run < 1:
             raise GstlError(f"--min-run must be at least 1 frame, found {min_run}")
         self.min_run = min_run
-        self.state: frozenset[str] | None = None
+        #: None: the first frame's values are taken as they are (no change at frame 0)
+        self.state: frozenset[str] | None = initial
         self.pending: dict[str, tuple[int, int]] = {}  # term → (onset frame, frames seen)
 
     def update(self, frame: int, raw: frozenset[str]) -> list[tuple[int, str, bool]]:
@@ -270,6 +385,14 @@ class Settings:
     replan: bool = False
     durations: Mapping[str, tuple[Number, Number]] | None = None
     all_candidates: bool = False
+    warn_margin: float = 0.0  # metres; 0: no warnings
+
+
+#: The default warning margin, as a fraction of the theory's δ (``allen_tolerance``). Objects
+#: that stand on one surface relate through endpoint equalities (their bottoms within δ), whose
+#: margin is at most δ/2; a quarter of δ warns once half of that band is used up (δ = 1 cm:
+#: 2.5 mm), and a distance margin (ε − d)/2 below it means the gap is within δ/2 of ε.
+WARN_FRACTION = 0.25
 
 
 class Watcher:
@@ -281,7 +404,8 @@ class Watcher:
                  *, fps: float | None = None, min_run: int = DEFAULT_MIN_RUN, slack: float = 0.0,
                  replan: bool = False, durations: Mapping[str, tuple[Number, Number]] | None = None,
                  all_candidates: bool = False, source: str | None = None,
-                 deadline: float | None = None) -> None:
+                 deadline: float | None = None, warn_margin: float | None = None,
+                 max_gap: int = DEFAULT_MAX_GAP) -> None:
         if fps is not None and not (fps > 0 and math.isfinite(fps)):
             raise GstlError(f"--fps must be a positive number, found {fps}")
         if hasattr(plan, "to_json"):
@@ -289,8 +413,22 @@ class Watcher:
         if not slack >= 0:
             raise GstlError(f"--slack must not be negative, found {slack}")
         self.theory, self.problem = theory, problem
-        self.settings = Settings(fps, min_run, slack, replan, durations, all_candidates)
         self.scene = SceneTerms(theory)
+        if warn_margin is None:
+            warn_margin = WARN_FRACTION * self.scene.tol
+        if not (warn_margin >= 0 and math.isfinite(warn_margin)):
+            raise GstlError(f"--warn-margin must be a number >= 0, found {warn_margin}")
+        self.settings = Settings(fps, min_run, slack, replan, durations, all_candidates,
+                                 float(warn_margin))
+        self.margins = FrameMargins(self.scene.ontology, self.scene.eps, self.scene.tol,
+                                    self.scene.formulas)
+        #: needed terms whose margin is below warn_margin (none before the first frame)
+        self.low = Debounce(min_run, initial=frozenset())
+        self.follow = ActionFormulas(theory, self.scene.names, max_gap)
+        #: the scenes of the last max_gap + 1 judged times (an action starts in the last one
+        #: where its precondition held)
+        self.history: deque[frozenset[str]] = deque(maxlen=max_gap + 1)
+        self.falls: list[tuple[int, str]] = []  # (onset frame, term) not judged yet
         unknown = sorted((problem.goal | problem.init) - set(self.scene.formulas))
         if unknown:
             raise GstlError("watching needs the GSTL text of every term of the problem; none "
@@ -312,7 +450,8 @@ class Watcher:
         self.goal_time: float | None = None
         self.missed = False
         self.replan_wanted = False
-        self.replan_seconds: list[float] = []
+        self.replan_seconds: list[float] = []  # wall time of each replan
+        self.replan_cpu: list[float] = []  # and its process time (robust to a busy machine)
         self.agent_types = {a.agent_type for a in theory.actions.values() if a.agent_type}
         self.centres: list[dict[str, np.ndarray]] = []  # the last window's object centres
 
@@ -371,8 +510,9 @@ class Watcher:
     def update(self, frame: FrameTable) -> list[Event]:
         """The events decided by the frames of ``frame`` (usually one)."""
         events: list[Event] = []
-        for t, raw in enumerate(self.scene.holds(frame)):
-            number = frame.first_frame + t
+        for t in range(frame.n_frames):
+            one = frame if frame.n_frames == 1 else frame.slice(t, t + 1)
+            number = one.first_frame
             if self.last_frame is not None and number != self.last_frame + 1:
                 raise GstlError(f"expected frame {self.last_frame + 1}, found {number}",
                                 file=frame.source, frame=number)
@@ -380,31 +520,64 @@ class Watcher:
                 self.first_frame = number
                 if self.settings.fps is None:
                     self.settings = replace(self.settings, fps=_stored_fps(frame))
+            raw = self.scene.update(one)
             self.last_frame = number
-            self.last_boxes = frame.slice(t, t + 1)
-            self._remember_centres(self.last_boxes)
+            self.last_boxes = one
+            self._remember_centres(one)
             events += self._frame(number, raw)
+            events += self._warnings(number, one, raw)
+        return events
+
+    def _warnings(self, number: int, frame: FrameTable, raw: frozenset[str]) -> list[Event]:
+        """A term the remaining plan needs still holds but its margin fell below
+        ``warn_margin`` (for ``min_run`` frames, the terms' own noise rule): warned once, at
+        the first of those frames, until it is back above. Terms a running action may delete
+        are expected to go and are not watched."""
+        floor = self.settings.warn_margin
+        if floor <= 0 or self.goal_time is not None:
+            return []
+        watched = sorted((self._needed() & self.observed & raw) - self._running_deletes())
+        margins = self.margins.margins(frame, watched, floor)
+        low = frozenset(name for name, rho in margins.items() if rho < floor)
+        events = []
+        for onset, term, now_low in self.low.update(number, low):
+            if now_low and term in self._needed() and term in self.observed:
+                rho = margins.get(term, float("nan"))
+                users = sorted(p.step.action for p in self._waiting()
+                               if term in self.theory.actions[p.step.action].pre)
+                what = "a goal" if term in self.problem.goal else ""
+                if users:
+                    what += (" and " if what else "") + f"needed by {', '.join(users)}"
+                events.append(Event("warning", onset, self.time_of(onset), None, "low_margin",
+                                    (term,), f"{term} still holds ({what}) but a move of "
+                                    f"{1000 * rho:.1f} mm could break it (margin below "
+                                    f"{1000 * floor:.1f} mm)", margin=rho))
         return events
 
     def _frame(self, number: int, raw: frozenset[str]) -> list[Event]:
         events: list[Event] = []
         if self.goal_time is not None:
             return events
-        before = self.debounce.state if self.debounce.state is not None else raw
         changes = self.debounce.update(number, raw)
         self.observed = self.debounce.state or frozenset()
-        # hand terms first: an action that starts in this update may delete what else changed
-        changes.sort(key=lambda c: (not (c[2] and c[1] in self.hand_terms), c[0], c[1]))
-        for onset, term, holds in changes:
-            when = self.time_of(onset)
-            if holds and term in self.hand_terms:
-                events += self._hand_started(onset, when, term, before)
-            elif not holds and term not in self.hand_terms:
-                events += self._broken(onset, when, term)
-        # every term is decided up to min_run - 1 frames back: time is judged there
-        number = max(self.first_frame or 0, number - self.settings.min_run + 1)
+        # every term is decided up to min_run - 1 frames back: time is judged there, and the
+        # action formulas are fed the scene of that time
+        judged = number - self.settings.min_run + 1
+        if judged >= self.first_frame:
+            t = self.follow.update(self.observed)
+            events += self._started(judged, t)  # first: a started action may delete terms
+            self.falls += sorted((onset, term) for onset, term, holds in changes
+                                 if not holds and term not in self.hand_terms)
+            # a fall is judged once a hand term beginning up to max_gap frames after it (an
+            # action that deletes it) would be known
+            due = judged - self.follow.gap
+            while self.falls and self.falls[0][0] <= due:
+                onset, term = self.falls.pop(0)
+                events += self._broken(onset, self.time_of(onset), term)
+            events += self._effects(judged, t)
+            self.history.append(self.observed)
+        number = max(self.first_frame, judged)
         now = self.time_of(number)
-        events += self._effects(number)
         events += self._windows(number, now)
         if self.problem.goal <= self.observed:
             self.goal_time = now
@@ -423,17 +596,32 @@ class Watcher:
             events += self._replan(number, now)
         return events
 
-    def _hand_started(self, onset: int, when: float, term: str,
-                      before: frozenset[str]) -> list[Event]:
-        for p in self._next():
-            action = self.theory.actions[p.step.action]
-            if action.hand_term == term and action.pre <= before:
-                p.state, p.started, p.before = "started", when, before
-                return [Event("started", onset, when, p.step.action)]
+    def _started(self, onset: int, t: int) -> list[Event]:
+        """Actions whose ``start`` formula held at t − 1 (their hand term begins at t): per hand
+        term, the first next planned step among them starts; if none, each is unplanned."""
+        when = self.time_of(onset)
+        by_hand: dict[str, list[str]] = {}
         for name, action in sorted(self.theory.actions.items()):
-            if action.hand_term == term and action.pre <= before:
-                self.unplanned[name] = (when, onset, before)
-        return []
+            if action.hand_term and self.follow.started(name, t):
+                by_hand.setdefault(action.hand_term, []).append(name)
+        events = []
+        for names in by_hand.values():
+            step = next((p for p in self._next() if p.step.action in names), None)
+            if step is not None:
+                step.state, step.started = "started", when
+                step.before = self._start_scene(step.step.action)
+                events.append(Event("started", onset, when, step.step.action))
+                continue
+            for name in names:
+                self.unplanned[name] = (when, onset, self._start_scene(name))
+        return events
+
+    def _start_scene(self, action: str) -> frozenset[str]:
+        """The scene an action started in: the last of the recent ones with its precondition
+        (its conditional effects are decided there)."""
+        pre = self.theory.actions[action].pre
+        return next((s for s in reversed(self.history) if pre <= s),
+                    self.history[-1] if self.history else frozenset())
 
     def _broken(self, onset: int, when: float, term: str) -> list[Event]:
         if term not in self._needed() or term in self._running_deletes():
@@ -447,13 +635,15 @@ class Watcher:
         return [Event("deviation", onset, when, None, "term_broken", (term,),
                       f"{term} stopped holding: {what}")]
 
-    def _effects(self, number: int) -> list[Event]:
+    def _effects(self, number: int, t: int) -> list[Event]:
+        """Started actions whose ``done`` formula holds now; unplanned actions that finished."""
         events = []
+        done = self.follow.done
         for p in self.progress:
             if p.state != "started":
                 continue
             adds, _ = self.theory.actions[p.step.action].effects_in(p.before)
-            if adds <= self.observed:
+            if done(p.step.action, adds, t):
                 p.state = "done"
                 events.append(Event("done", number, self.time_of(number), p.step.action,
                                     terms=tuple(sorted(adds))))
@@ -461,7 +651,7 @@ class Watcher:
             started, onset, before = self.unplanned[name]
             action = self.theory.actions[name]
             adds, dels = action.effects_in(before)
-            if not adds <= self.observed:
+            if not done(name, adds, t):
                 if action.hand_term not in self.observed:
                     del self.unplanned[name]  # the hand let go without the effect
                 continue
@@ -469,15 +659,16 @@ class Watcher:
             later = [p for p in self._waiting() if p.step.action == name]
             if later:
                 later[0].state = "done"
-            done = sorted(p.step.action for p in self._waiting()
-                          if self.theory.actions[p.step.action].effects_in(self.observed)[0]
-                          <= self.observed)
+            unnecessary = sorted(
+                p.step.action for p in self._waiting()
+                if done(p.step.action, self.theory.actions[p.step.action].effects_in(
+                    self.observed)[0], t))
             reason = (f"{name} was not the next planned step "
                       f"({', '.join(sorted(p.step.action for p in self._next())) or 'none'})")
             if later:
                 reason += "; it was planned later, now done early"
-            if done:
-                reason += f"; the effects of planned {', '.join(done)} already hold"
+            if unnecessary:
+                reason += f"; the effects of planned {', '.join(unnecessary)} already hold"
             events.append(Event("deviation", number, self.time_of(number), name,
                                 "unplanned_action", tuple(sorted(adds | dels)), reason))
         return events
@@ -569,13 +760,14 @@ class Watcher:
 
         self.replan_wanted = False
         problem = self.observed_problem(now)
-        clock = _time.perf_counter()
+        clock, cpu = _time.perf_counter(), _time.process_time()
         try:
             result = Planner(self.observed_theory(), problem, durations=self.settings.durations,
                              all_candidates=self.settings.all_candidates).plan()
         except NoPlan as failure:
             result, reason = None, str(failure)
         self.replan_seconds.append(_time.perf_counter() - clock)
+        self.replan_cpu.append(_time.process_time() - cpu)
         if result is None or result.schedule is None:
             reason = reason if result is None else result.summary()
             self.progress = []

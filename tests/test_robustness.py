@@ -24,7 +24,7 @@ from gstl.logic.ast import (
 )
 from gstl.monitor import Monitor
 from gstl.resources import data_dir
-from gstl.robustness import Robustness, axis_margin, comparison_slack
+from gstl.robustness import FrameMargins, Robustness, axis_margin, comparison_slack
 from gstl.space.allen import relation
 from gstl.space.directions import DIRECTIONS
 from gstl.space.graph import build_signal
@@ -136,12 +136,37 @@ def test_comparison_slack_is_the_distance_to_the_outcome_change(p, q, tol, move,
 
 
 def test_axis_margins_of_left_of():
-    """cup [0, 0.1] left of plate [0.12, 0.3] (tol 0.01): x in {b, m}; the binding comparison
-    is the cup's end against the plate's start, 0.02 − 0.01 apart, halved for two boxes."""
+    """cup [0, 0.1] left of plate [0.12, 0.3] (tol 0.01): x in {b, m}. Shifting the cup right
+    by 1 cm makes it meet the plate (still left of it); only past 3 cm, its end 1 cm into the
+    plate, does it overlap: half of 0.03 per box. Moving apart never breaks it."""
     lower = DIRECTIONS["left"][0]
     assert relation((0, 0.1), (0.12, 0.3), 0.01) in lower
-    assert math.isclose(axis_margin((0, 0.1), (0.12, 0.3), lower, 0.01), 0.005)
+    assert math.isclose(axis_margin((0, 0.1), (0.12, 0.3), lower, 0.01), 0.015)
+    assert relation((0.03 + 1e-9, 0.13 + 1e-9), (0.12, 0.3), 0.01) not in lower
     assert axis_margin((0.2, 0.3), (0.12, 0.3), lower, 0.01) < 0
+    # "shared" (the y and z of left): ends 6 mm apart (within tol) may drift past tol into
+    # "overlapped by" without leaving it; it is left when the start comes within tol of the
+    # other's end (met by): 9.4 cm − 1 cm of shift, halved
+    shared = DIRECTIONS["left"][1]
+    assert math.isclose(axis_margin((0.1, 0.2), (0.0, 0.194), shared, 0.01), (0.094 - 0.01) / 2)
+
+
+@given(st.floats(-1, 1), st.floats(0.01, 1), st.floats(-1, 1), st.floats(0.01, 1),
+       st.sampled_from([0.0, 0.01, 0.1]), st.sampled_from(sorted(DIRECTIONS)),
+       st.integers(0, 2), st.floats(-0.999, 0.999))
+def test_axis_margin_is_the_shift_that_changes_membership(lo_a, len_a, lo_b, len_b, tol,
+                                                          name, axis, fraction):
+    """Shifting a against b by less than twice |margin| keeps membership; the reference is the
+    relation itself on the shifted interval (no comparison outcomes)."""
+    a, b = (lo_a, lo_a + len_a), (lo_b, lo_b + len_b)
+    allowed = DIRECTIONS[name][axis]
+    margin = axis_margin(a, b, allowed, tol)
+    holds = relation(a, b, tol) in allowed
+    assert (margin > 0) <= holds and (margin < 0) <= (not holds)
+    if math.isinf(margin) or margin == 0:
+        return
+    delta = fraction * 2 * abs(margin)
+    assert (relation((a[0] + delta, a[1] + delta), b, tol) in allowed) == holds
 
 
 def test_margin_on_the_example_table_and_the_cli_flag(capsys):
@@ -155,3 +180,42 @@ def test_margin_on_the_example_table_and_the_cli_flag(capsys):
     out = capsys.readouterr().out
     assert "robustness" in out and code in (0, 1)
     assert f"{rho[0]:+.4f}" in out
+
+
+@st.composite
+def drifting_scenes(draw):
+    """A few boxes over frames where each frame moves one box a little (a translation or one
+    end, by about a tenth of the scale, or nothing), as objects at rest and drifting do."""
+    table, eps, tol = draw(scenes())
+    boxes = [table.boxes[0].copy()]
+    for _ in range(draw(st.integers(2, 10))):
+        frame = boxes[-1].copy()
+        k = draw(st.integers(0, frame.shape[0] - 1))
+        step = draw(st.sampled_from([0.0, 0.001, 0.01, 0.03, 0.1]))
+        axis = draw(st.integers(0, 2))
+        ends = draw(st.sampled_from([(0, 1), (0,), (1,)]))
+        for end in ends:
+            frame[k, 2 * axis + end] += draw(st.sampled_from([-1, 1])) * step
+        if frame[k, 2 * axis] > frame[k, 2 * axis + 1]:
+            frame[k, 2 * axis:2 * axis + 2] = frame[k, 2 * axis:2 * axis + 2][::-1]
+        boxes.append(frame)
+    return FrameTable(0, table.objects, table.types, np.array(boxes)), eps, tol
+
+
+@SETTINGS
+@given(drifting_scenes(), st.lists(st.one_of(relation_terms(), spatial_terms(3).map(child2)),
+                                   min_size=1, max_size=3),
+       st.sampled_from([0.0, 0.005, 0.02, 0.1]))
+def test_frame_margins_are_on_the_true_side_of_the_floor(data, terms, floor):
+    """FrameMargins reuses a margin only when the current one is on the same side of the
+    floor: against Robustness on every frame, from scratch."""
+    table, eps, tol = data
+    named = {f"t{i}": term for i, term in enumerate(terms)}
+    margins = FrameMargins(ONTOLOGY, eps, tol, named)
+    for t in range(table.n_frames):
+        one = table.slice(t, t + 1)
+        got = margins.margins(one, sorted(named), floor)
+        exact = Robustness(build_signal(one, ONTOLOGY, eps, tol))
+        for name, term in named.items():
+            rho = float(exact.robustness(term)[0])
+            assert (got[name] < floor) == (rho < floor), (t, name, got[name], rho)
