@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import gstl
@@ -124,15 +125,20 @@ def test_moves_shorter_than_the_margin_keep_the_verdict(data, term, seed, fracti
 
 @given(st.floats(-3, 3), st.floats(-3, 3), st.floats(0, 1), st.floats(-3, 3),
        st.floats(0, 1))
+@example(1.0, -2.220446049250313e-16, 1.0, -0.0, 1.0)  # a difference one ulp past tol
+@example(1.0 + 2 ** -52, 1e-17, 1.0, -1.0, 1.0)  # float p − q rounds above the exact one
 def test_comparison_slack_is_the_distance_to_the_outcome_change(p, q, tol, move, frac):
     """Moving p − q by less than the slack keeps ``relation``'s comparison outcome."""
     slack = comparison_slack(p, q, tol)
-    step = math.copysign(frac * slack * 0.999, move)
+    # the slack is computed in floats: it is exact up to a few units in the last place of p, q
+    rounding = 4 * math.ulp(abs(p) + abs(q) + tol)
+    step = math.copysign(frac * max(0.0, slack * 0.999 - rounding), move)
 
-    def outcome(d: float) -> int:
-        return 0 if abs(d) <= tol else (1 if d > 0 else -1)
+    def outcome(d: Fraction) -> int:  # exact: the claim is about the numbers, not float sums
+        return 0 if abs(d) <= Fraction(tol) else (1 if d > 0 else -1)
 
-    assert outcome(p - q + step) == outcome(p - q)
+    d = Fraction(p) - Fraction(q)
+    assert outcome(d + Fraction(step)) == outcome(d)
 
 
 def test_axis_margins_of_left_of():
