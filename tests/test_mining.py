@@ -153,7 +153,7 @@ def noisy(table: FrameTable) -> FrameTable:
 def test_noise_leaves_the_theory_unchanged(tables, result):
     noisy_tables = [noisy(t) for t in tables]
     raw = mine(noisy_tables, ONTOLOGY, fps=[10, 10], names=["approach_a", "approach_b"],
-               settings=Settings(min_run=1, max_gap=0))
+               settings=Settings(min_run=1, max_gap=0, bridge=0))
     assert theory_to_facts(raw.theory) != theory_to_facts(result.theory)  # the noise matters
     filtered = mine(noisy_tables, ONTOLOGY, fps=[10, 10], names=["approach_a", "approach_b"])
     assert theory_to_facts(filtered.theory) == theory_to_facts(result.theory)

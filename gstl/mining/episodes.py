@@ -10,7 +10,8 @@ the terms are). Its kind:
 - ``moved``: it moved and ended elsewhere.
 
 One hand grasps one thing at a time. A run of a hand with an object lying more than half inside
-a longer run of the same hand is no episode of its own: when the object stayed still, the contact
+a longer run of the same hand (or, when the object was mostly carried through another, inside a
+run of the same hand on an object it touched) is no episode of its own: when the object stayed still, the contact
 was incidental (the hand gripping the spoon brushes the cup beside it), as in action mining; when
 it moved, it rode on what the hand held (the cup on the carried plate, a lid lifted with its jug)
 and the longer episode covers it.
@@ -48,6 +49,8 @@ class Episode:
     kind: str
     #: objects that moved with the episode's object inside it (riders, not episodes of their own)
     carried: tuple[str, ...] = ()
+    #: the hand handled the object mostly by carrying it through another (a rider)
+    rider: bool = False
 
 
 def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.0,
@@ -58,7 +61,9 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
     b = table.boxes
     centre = (b[..., 0::2] + b[..., 1::2]) / 2
     out: list[Episode] = []
-    for (h, k), (starts, ends) in zip(hands.pairs, column_runs(hands.engaged), strict=True):
+    carried = hands.carried
+    for q, ((h, k), (starts, ends)) in enumerate(zip(hands.pairs, column_runs(hands.engaged),
+                                                      strict=True)):
         for s, e in zip(starts, ends, strict=True):
             if e - s + 1 < shortest:
                 continue
@@ -68,13 +73,15 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
             else:
                 shift = np.linalg.norm(centre[e, k] - centre[s, k])
                 kind = "moved and put back" if shift < eps else "moved"
+            rider = carried is not None and 2 * int(carried[s:e + 1, q].sum()) > e - s + 1
             out.append(Episode(table.objects[h], table.objects[k], table.types[k],
-                               int(s) + table.first_frame, int(e) + table.first_frame, kind))
+                               int(s) + table.first_frame, int(e) + table.first_frame, kind,
+                               rider=rider))
     out.sort(key=lambda x: (x.first, x.agent, x.object))
     kept = [e for e in out if not _incidental(e, out)]
-    return [replace(e, carried=tuple(sorted(
+    return [replace(e, carried=tuple(sorted({
         o.object for o in out if o not in kept and o.agent == e.agent and o.kind != "held"
-        and _inside(o, e)))) for e in kept]
+        and _inside(o, e)}))) for e in kept]
 
 
 def _inside(inner: Episode, outer: Episode) -> bool:
@@ -83,12 +90,15 @@ def _inside(inner: Episode, outer: Episode) -> bool:
 
 
 def _incidental(episode: Episode, all_episodes: list[Episode]) -> bool:
-    """Whether more than half of the episode lies inside longer episodes of the same hand."""
+    """Whether more than half of the episode lies inside longer episodes of the same hand (or,
+    for a rider, inside episodes of the same hand that are no riders: a rider's run is as long
+    as its carrier's at most)."""
     length = episode.last - episode.first + 1
     covered = np.zeros(length, dtype=bool)
     for other in all_episodes:
-        if (other.agent != episode.agent or other is episode
-                or other.last - other.first + 1 <= length):
+        if other.agent != episode.agent or other is episode:
+            continue
+        if other.last - other.first + 1 <= length and not (episode.rider and not other.rider):
             continue
         lo, hi = max(other.first, episode.first), min(other.last, episode.last)
         if lo <= hi:

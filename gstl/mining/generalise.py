@@ -67,12 +67,14 @@ from gstl.mining.hands import (
     DEFAULT_CONTACT,
     DEFAULT_CONTACT_MARGIN,
     DEFAULT_MIN_MOTION,
+    DEFAULT_REACH,
     DEFAULT_SPEED,
     DEFAULT_WINDOW,
     HandSignals,
     Motion,
 )
 from gstl.mining.terms import (
+    DEFAULT_BRIDGE,
     DEFAULT_EPS,
     DEFAULT_MARGIN,
     DEFAULT_TOL,
@@ -111,10 +113,15 @@ class Settings:
     speed: float = DEFAULT_SPEED
     window: float = DEFAULT_WINDOW
     min_motion: float = DEFAULT_MIN_MOTION
+    reach: float = DEFAULT_REACH
+    bridge: float = DEFAULT_BRIDGE  # seconds
+
+    def bridge_frames(self, fps: float) -> int:
+        return max(0, int(round(self.bridge * fps)))
 
     def motion(self, fps: float) -> Motion:
         return Motion(self.contact, self.contact_margin, self.speed, self.window,
-                      self.min_motion, fps)
+                      self.min_motion, fps, reach=self.reach)
 
 
 # --------------------------------------------------------------------------- one demonstration
@@ -302,7 +309,8 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     agents = agent_types(ontology) if settings.agents is None else settings.agents
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
                         general=settings.general, margin=settings.margin,
-                        tol_margin=settings.tol_margin, motion=settings.motion(fps))
+                        tol_margin=settings.tol_margin, motion=settings.motion(fps),
+                        bridge=settings.bridge_frames(fps))
     signals = denoise(raw, settings.min_run, settings.max_gap)
     assert raw.hands is not None
     hands = clean_hands(raw.hands, settings.min_run, settings.max_gap)

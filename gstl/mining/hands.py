@@ -8,10 +8,19 @@ over the time axis:
 - ``moving[t, k]``: object k moves (its smoothed centre speed is above a threshold; hysteresis
   and a minimum run keep jitter from toggling it);
 - ``engaged[t, q]`` for every (agent instance, scene object) pair q: the hand touches the object
-  (box distance below ``contact``, released only beyond ``contact + contact_margin``), or the
-  object is **carried**: it moves, touches (same hysteresis) an object the hand engages, and
-  moves with it (their smoothed velocities differ by less than the motion threshold). Carrying is
-  followed through stacks (a cup on a plate on a tray) up to the number of objects.
+  (box distance below ``contact``) and has not left it since. It **leaves** when the gap exceeds
+  ``contact + contact_margin`` while the hand moves relative to the object (their smoothed
+  velocities differ by more than the motion threshold), or when the gap exceeds ``reach``. A
+  measured gap alone is no
+  release: a held object's box drifts by centimetres against the hand's (up to 8 cm over a
+  take), and a move pauses between its phases (the lift, the carry, the descent), while a hand
+  letting go moves away;
+- ``carried[t, q]``: the object rides on one the hand engages: it touched that object and moved
+  with it (both move, their velocities differ by less than the motion threshold) at some frame
+  of a stretch in which it stays within ``reach`` of it and the hand engages the carrier. The
+  whole stretch is carrying, pauses included (a plate lifted with the cup on it is carried while
+  it hangs still in the air): one manipulation, one move of both. Carrying is followed through
+  stacks (a cup on a plate on a tray) up to the number of objects; ``engaged`` includes it.
 
 Defaults, derived from the noise figures of real RGB-D recordings (30 fps; static objects: std of
 the box centre 0.3/0.9/0.5 cm in x/y/z, frame-to-frame 95th percentile 0.5/1.7/0.6 cm, slow drift
@@ -32,6 +41,9 @@ up to 8 cm over a take; manipulations 50–620 frames):
   1–2 s, ≥ 10 cm/s) passes; drift (8 cm over 20 s, 0.4 cm/s) stays far below. Motion ends below
   half the threshold (hysteresis), and runs shorter than ``min_motion`` = 0.2 s are dropped (a
   jump of the detector is not a move).
+- ``reach`` = 10 cm: the farthest a held object's box may stand from the hand's. The measured
+  boxes of a hand and the object it holds separate by the drift of either (up to 8 cm over a
+  take) plus the frame-to-frame jitter (95th percentile 1.7 cm in y): 8 + 1.7 ≈ 10 cm.
 """
 
 from __future__ import annotations
@@ -51,6 +63,8 @@ DEFAULT_CONTACT_MARGIN = 0.015
 DEFAULT_SPEED = 0.06
 DEFAULT_WINDOW = 0.5
 DEFAULT_MIN_MOTION = 0.2
+#: Farthest gap of a grasp (metres): the largest drift plus the jitter; see the docstring.
+DEFAULT_REACH = 0.10
 
 
 @dataclass(frozen=True)
@@ -63,9 +77,10 @@ class Motion:
     window: float = DEFAULT_WINDOW
     min_motion: float = DEFAULT_MIN_MOTION
     fps: float = 30.0
+    reach: float = DEFAULT_REACH
 
     def check(self) -> None:
-        for name in ("contact", "speed", "window", "fps"):
+        for name in ("contact", "speed", "window", "fps", "reach"):
             if not getattr(self, name) > 0:
                 raise GstlError(f"--{name.replace('_', '-')} must be positive, found "
                                 f"{getattr(self, name)}")
@@ -78,15 +93,18 @@ class Motion:
 @dataclass(frozen=True, eq=False)
 class HandSignals:
     """``engaged[t, q]``: agent instance ``pairs[q][0]`` handles scene object ``pairs[q][1]``
-    (indices into the table's objects); ``moving[t, k]``: object k moves."""
+    (indices into the table's objects); ``moving[t, k]``: object k moves; ``carried[t, q]``:
+    the handling is carrying through another object, not the hand's own contact."""
 
     objects: tuple[str, ...]
     pairs: tuple[tuple[int, int], ...]
     engaged: np.ndarray
     moving: np.ndarray
+    carried: np.ndarray | None = None
 
     def with_engaged(self, engaged: np.ndarray) -> HandSignals:
-        return HandSignals(self.objects, self.pairs, engaged, self.moving)
+        carried = None if self.carried is None else self.carried & engaged
+        return HandSignals(self.objects, self.pairs, engaged, self.moving, carried)
 
 
 def hysteresis(on: np.ndarray, off: np.ndarray, initial: np.ndarray | None = None,
@@ -194,6 +212,20 @@ def moving_objects(velocity: np.ndarray, motion: Motion) -> np.ndarray:
     return drop_short(state, int(round(motion.min_motion * motion.fps)))
 
 
+def _stretches_with(base: np.ndarray, seed: np.ndarray) -> np.ndarray:
+    """Along axis 0 of (frames, columns) Boolean arrays: the runs of ``base`` that contain a
+    frame where ``seed`` holds."""
+    n = base.shape[0]
+    starts = base & ~np.concatenate([np.zeros((1, base.shape[1]), dtype=bool), base[:-1]])
+    label = np.cumsum(starts, axis=0) * base  # 1, 2, … per run of a column; 0 outside
+    out = np.zeros_like(base)
+    for j in np.flatnonzero((seed & base).any(axis=0)):
+        kept = np.unique(label[seed[:, j] & base[:, j], j])
+        out[:, j] = np.isin(label[:, j], kept) & base[:, j]
+    assert out.shape[0] == n
+    return out
+
+
 def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Motion()
                  ) -> HandSignals:
     """Contact and carrying for every (agent instance, scene object) pair of the table."""
@@ -207,9 +239,11 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
     velocity = smoothed_velocity(table, motion)
     moving = moving_objects(velocity, motion)
     if not pairs:
-        return HandSignals(table.objects, pairs, np.zeros((n, 0), dtype=bool), moving)
+        empty = np.zeros((n, 0), dtype=bool)
+        return HandSignals(table.objects, pairs, empty, moving, empty)
     b = np.ascontiguousarray(table.boxes.transpose(2, 1, 0))  # (coordinate, object, frame)
     near2, far2 = motion.contact ** 2, (motion.contact + motion.contact_margin) ** 2
+    reach2 = max(motion.reach, motion.contact + motion.contact_margin) ** 2
     H = [h for h, _ in pairs]
     K = [k for _, k in pairs]
     d2 = _distance2(b[:, H], b[:, K])
@@ -218,39 +252,53 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
         # a zero margin reads contact frame by frame (no memory: no release margin, no hold
         # through unseen frames, no hold while moving together)
         plain = motion.contact_margin == 0
-        off = ~on if plain else d2 > far2  # NaN: neither, with a margin
-        # an object moving with the hand is held even where jitter opens the gap a little
-        hold2 = (motion.contact + 2 * motion.contact_margin) ** 2
-        cols = np.flatnonzero(moving[:, K].any(axis=1))  # frames where some object moves
-        if len(cols) and not plain:
-            v = velocity[cols]
-            rel = np.linalg.norm(v[:, H] - v[:, K], axis=-1).T
-            off[:, cols] &= ~(moving[cols][:, K].T & (rel < motion.speed)
-                              & (d2[:, cols] <= hold2))
+        if plain:
+            off = ~on
+        else:  # NaN (a box unseen): neither; the hold through unseen frames decides
+            rel = _relative_speed(velocity, H, K)
+            off = (d2 > reach2) | ((d2 > far2) & (rel >= motion.speed))
         engaged = hysteresis(on, off, axis=-1).T
         if not plain:
             engaged = through_unseen(engaged, np.isnan(d2).T)
+    direct = engaged.copy()
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
-    if len(scene) > 1 and len(rows):
+    if len(scene) > 1 and len(rows) and not plain:
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]
         I = [i for i, _ in obj_pairs]
         J = [j for _, j in obj_pairs]
         sub = b[:, :, rows]
         with np.errstate(invalid="ignore"):
-            touch = (_distance2(sub[:, I], sub[:, J]) <= far2).T  # (rows, obj pairs)
+            dd = _distance2(sub[:, I], sub[:, J]).T  # (rows, obj pairs)
             rel = np.linalg.norm(velocity[rows][:, I] - velocity[rows][:, J], axis=-1)
-            together = touch & (rel < motion.speed) & moving[rows][:, I] & moving[rows][:, J]
-        q_of = {p: q for q, p in enumerate(pairs)}
-        part = engaged[rows]
-        for _ in range(len(scene) - 1):  # follow stacks: carried by what is carried
-            grown = part.copy()
-            for c, (i, j) in enumerate(obj_pairs):  # i carried by j
-                if not together[:, c].any():
-                    continue
-                for h in hands:
-                    grown[:, q_of[(h, i)]] |= together[:, c] & part[:, q_of[(h, j)]]
-            if np.array_equal(grown, part):
-                break
-            part = grown
-        engaged[rows] = part
-    return HandSignals(table.objects, pairs, engaged, moving)
+            together_rows = ((dd <= far2) & (rel < motion.speed) & moving[rows][:, I]
+                             & moving[rows][:, J])
+        live = np.flatnonzero(together_rows.any(axis=0))
+        if len(live):
+            together = np.zeros((n, len(live)), dtype=bool)
+            together[rows] = together_rows[:, live]
+            live_pairs = [obj_pairs[c] for c in live]
+            with np.errstate(invalid="ignore"):
+                d_ij = _distance2(b[:, [i for i, _ in live_pairs]],
+                                  b[:, [j for _, j in live_pairs]]).T
+            within = ~(d_ij > reach2)  # an unseen box does not end the stretch
+            q_of = {p: q for q, p in enumerate(pairs)}
+            for _ in range(len(scene) - 1):  # follow stacks: carried by what is carried
+                grown = engaged.copy()
+                for c, (i, j) in enumerate(live_pairs):  # i carried by j
+                    for h in hands:
+                        base = within[:, c] & engaged[:, q_of[(h, j)]]
+                        grown[:, q_of[(h, i)]] |= _stretches_with(base[:, None],
+                                                                  together[:, c:c + 1])[:, 0]
+                if np.array_equal(grown, engaged):
+                    break
+                engaged = grown
+    return HandSignals(table.objects, pairs, engaged, moving, engaged & ~direct)
+
+
+def _relative_speed(velocity: np.ndarray, H: list[int], K: list[int]) -> np.ndarray:
+    """``rel[q, t]``: the speed of hand ``H[q]`` relative to object ``K[q]`` (NaN if unknown)."""
+    out = np.empty((len(H), velocity.shape[0]))
+    for q, (h, k) in enumerate(zip(H, K, strict=True)):
+        diff = velocity[:, h] - velocity[:, k]
+        out[q] = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+    return out

@@ -28,7 +28,8 @@ def term_signals(table: FrameTable, ontology: Ontology,
     return denoise(spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol,
                                  agents=settings.agents, margin=settings.margin,
                                  tol_margin=settings.tol_margin,
-                                 motion=settings.motion(fps)),
+                                 motion=settings.motion(fps),
+                                 bridge=settings.bridge_frames(fps)),
                    settings.min_run, settings.max_gap)
 
 

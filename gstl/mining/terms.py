@@ -29,6 +29,16 @@ difference between two boxes moves by up to ≈ 1.7 cm): ``margin`` = 2 cm (abov
 ``tol_margin`` = 1 cm (an endpoint comparison at δ = 1 cm then has 2 cm of slack before it
 flips). With both margins 0 the terms are the plain per-frame ones.
 
+**Dropouts.** A pair relation can vanish for a few frames while nothing moved: a box lost by
+the detector, a depth glitch while a hand passes in front, jitter beyond even the wider
+tolerance (a cup on a 2 cm plate: the plate's measured top and the cup's bottom differ by a
+centimetre and more while z jitters by 0.5 cm per box). Relations change only through a
+manipulation, and manipulations last at least 50 frames (1.7 s at 30 fps, measured on 20 real
+takes); so a relation off for fewer frames than that between two frames where it holds never
+ended: ``bridge`` (frames; the mining settings give :data:`DEFAULT_BRIDGE` seconds) holds it
+through, and the ``empty`` terms are read from the bridged relations. A lift and put back
+within the gap changed no relation either. ``bridge`` = 0 switches this off.
+
 Relations use the shared Allen table (:func:`gstl.space.allen.relation`, through a sign table
 built from it) and the shared direction table; nothing here restates either.
 """
@@ -72,6 +82,9 @@ DEFAULT_TOL = GRAPH_TOL
 #: Hysteresis margins of ε and δ (metres; derivation in the module docstring).
 DEFAULT_MARGIN = 0.02
 DEFAULT_TOL_MARGIN = 0.01
+#: Longest relation dropout held through (seconds): shorter than the shortest manipulation,
+#: 50 frames at 30 fps (the module docstring).
+DEFAULT_BRIDGE = 49 / 30
 
 KINDS = ("pair", "empty", "hand", "parthood", "general")
 #: Kinds that describe the scene state the actions change.
@@ -416,16 +429,21 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                   tol: float = DEFAULT_TOL, agents: Iterable[str] | None = None,
                   general: bool = True, chunk: int = 16384, margin: float = DEFAULT_MARGIN,
                   tol_margin: float = DEFAULT_TOL_MARGIN, motion: Motion | None = None,
-                  hands: HandSignals | None = None) -> TermSignals:
+                  hands: HandSignals | None = None, bridge: int = 0) -> TermSignals:
     """All template terms of every frame as Boolean signals (vectorised over frames).
 
-    ``hands``: the contact signals of the table (computed with ``motion`` when not given)."""
+    ``hands``: the contact signals of the table (computed with ``motion`` when not given);
+    ``bridge``: a pair relation off for at most this many frames between two frames where it
+    holds is held through them (dropouts; the module docstring), before the ``empty`` terms
+    are read from the pair relations."""
     if not eps > 0:
         raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
     if not tol >= 0:
         raise GstlError(f"the tolerance tol must not be negative, found {tol}")
     if not (margin >= 0 and tol_margin >= 0):
         raise GstlError(f"the margins must not be negative, found {margin} and {tol_margin}")
+    if bridge < 0:
+        raise GstlError(f"the dropout bridge must not be negative, found {bridge}")
     depth = check_types(table, ontology)
     agent_set = agent_types(ontology) if agents is None else frozenset(agents)
     types = table.types
@@ -486,6 +504,9 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         raise ValueError("the hand signals belong to another table or agent set")
     eps2, far2 = eps * eps, (eps + margin) ** 2
     state: np.ndarray | None = None  # hysteresis state of the pair relations between chunks
+    #: per pair that stands in some relation: ok[(i→j, j→i), direction, frame] over the take
+    relation_of: dict[int, np.ndarray] = {}
+    has_nb = np.zeros((len(scene), len(dirs), n), dtype=bool)
     for start in range(0, n, chunk):
         boxes = np.ascontiguousarray(table.boxes[start:start + chunk].transpose(2, 1, 0))
         steps = boxes.shape[2]  # boxes[coordinate, object, frame]
@@ -493,7 +514,6 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         present = ~np.isnan(boxes[0])
         for k, c in part_cols:
             out[c, rows] |= present[k]
-        has_nb = np.zeros((len(scene), len(dirs), steps), dtype=bool)
         if pairs:
             a, b = boxes[:, I], boxes[:, J]
             d2 = _distance2(a, b)
@@ -531,25 +551,36 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                 ok[:, active], ok_rev[:, active] = both[0], both[1]
                 held[:, :, active] = both[..., -1]
             state = held
-            live = set(active.tolist())
-            for p, d, c in pair_cols:
-                if p in live:
-                    out[c, rows] |= ok[d, p]
-            for p, d, c in pair_cols_rev:
-                if p in live:
-                    out[c, rows] |= ok_rev[d, p]
             for p in active:
-                i, j = pairs[p]
-                has_nb[pos[i]] |= ok[:, p]
-                has_nb[pos[j]] |= ok_rev[:, p]
-        if scene:
-            empty = present[scene_arr][:, None, :] & ~has_nb
-            for q, d, c in empty_cols:
-                out[c, rows] |= empty[q, d]
+                if ok[:, p].any() or ok_rev[:, p].any():
+                    if p not in relation_of:
+                        relation_of[p] = np.zeros((2, len(dirs), n), dtype=bool)
+                    relation_of[p][0, :, rows] = ok[:, p]
+                    relation_of[p][1, :, rows] = ok_rev[:, p]
         if hand_pairs:
             engaged = hands.engaged[rows]
             for q, c in hand_cols:
                 out[c, rows] |= engaged[:, q]
+    by_pair: dict[int, list[tuple[int, int, int]]] = {}
+    for p, d, c in pair_cols:
+        by_pair.setdefault(p, []).append((0, d, c))
+    for p, d, c in pair_cols_rev:
+        by_pair.setdefault(p, []).append((1, d, c))
+    for p, rel in relation_of.items():
+        if bridge > 0:
+            i, j = pairs[p]
+            unseen = np.isnan(table.boxes[:, i, 0]) | np.isnan(table.boxes[:, j, 0])
+            rel = bridge_gaps(rel.reshape(-1, n), bridge, unseen).reshape(rel.shape)
+        for side, d, c in by_pair[p]:
+            out[c] |= rel[side, d]
+        i, j = pairs[p]
+        has_nb[pos[i]] |= rel[0]
+        has_nb[pos[j]] |= rel[1]
+    if scene:
+        present = ~np.isnan(table.boxes[:, scene_arr, 0]).T
+        empty = present[:, None, :] & ~has_nb
+        for q, d, c in empty_cols:
+            out[c] |= empty[q, d]
     terms = []
     for shape in columns:
         terms.append(make_term(shape, term_kind(shape, agent_set)))
@@ -557,6 +588,25 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     order = sorted(range(len(terms)), key=lambda j: (KINDS.index(terms[j].kind), terms[j].name))
     return TermSignals(table.first_frame, [terms[j] for j in order], out[order].T, table.source,
                        hands=hands)
+
+
+def bridge_gaps(signal: np.ndarray, longest: int, unseen: np.ndarray | None = None
+                ) -> np.ndarray:
+    """Along the last axis of a (rows, frames) Boolean array: runs of False of at most
+    ``longest`` frames between two True frames become True; with ``unseen`` (frames, the same
+    for every row) only runs that contain an unseen frame."""
+    n = signal.shape[-1]
+    if longest <= 0 or n == 0:
+        return signal
+    frames = np.arange(n)
+    last_on = np.maximum.accumulate(np.where(signal, frames, -1), axis=-1)
+    next_on = np.minimum.accumulate(np.where(signal, frames, n)[..., ::-1], axis=-1)[..., ::-1]
+    gap = next_on - last_on - 1
+    fill = (last_on >= 0) & (next_on < n) & (gap <= longest)
+    if unseen is not None:
+        count = np.concatenate([[0], np.cumsum(unseen)])
+        fill &= count[np.minimum(next_on, n)] - count[np.maximum(last_on, -1) + 1] > 0
+    return signal | fill
 
 
 def _admitted(a: np.ndarray, b: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:

@@ -83,7 +83,7 @@ def run(folder: Path, details: bool) -> None:
     naive = Score(0, 0, 0)
     mined = Score(0, 0, 0)
     episodes_available = True
-    right = total = 0
+    right = total = strict = 0
     failures, lines = [], []
     t_mine = t_naive = 0.0
     kinds = {k: [0, 0, 0] for k in KINDS}  # truth, found by naive, found by gstl
@@ -120,6 +120,7 @@ def run(folder: Path, details: bool) -> None:
             mined += Score(0, 0, len(spans))
         r, n, why = action_score(report, truth)
         right, total = right + r, total + n
+        strict += action_score(report, truth, carried_ok=False)[0]
         lines += why
     share = right / total if total else None
     print()
@@ -140,6 +141,7 @@ def run(folder: Path, details: bool) -> None:
         print(f"{'matched episodes, right kind':32}{same_kind[0] / same_kind[1]:>12.2f}"
               f"{'(no kinds)':>12}")
     print(f"{'moved -> right action':32}{f'{right}/{total}':>12}{'(no actions)':>12}")
+    print(f"{'  ... object = the touched one':32}{f'{strict}/{total}':>12}{'(no actions)':>12}")
     print(f"{'takes with no report':32}{len(failures):>12}{0:>12}")
     print(f"{'seconds (all takes)':32}{t_mine:>12.1f}{t_naive:>12.2f}")
     if t_naive > 0:

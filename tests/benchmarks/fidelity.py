@@ -8,7 +8,9 @@ truth / all truth, precision = matched episodes / all episodes.
 
 **Actions.** A relation-changing manipulation (kind ``moved``) "became the right action" when
 some action instance of its take overlaps it by the same rule (agent compared when the report
-names instance agents), the action's object is the manipulated object (instance or type), and,
+names instance agents), the action's object is the manipulated object (instance or type) or one
+carried with it (the plate under the cup the hand holds: issue 12 calls that "one move of the
+plate (and the cup)"; ``carried_ok=False`` asks for the touched object only), and,
 reading each pre/add/del term through its GSTL text as a triple ``(subject, direction,
 reference)`` over types, restricted to triples about the moved objects (as the truth is):
 the action's effects applied to the state before give the state after (add − before =
@@ -134,14 +136,15 @@ def _about(triples: Iterable[Triple], movers: frozenset[str]) -> frozenset[Tripl
 
 
 def right_action(action: Mapping, manipulation: Mapping, texts: Mapping[str, str],
-                 types: Mapping[str, str]) -> tuple[bool, str]:
+                 types: Mapping[str, str], carried_ok: bool = True) -> tuple[bool, str]:
     """Whether a mined action says what the manipulation did; the reason when not."""
     movers = frozenset(types[o] for o in [manipulation["object"], *manipulation["carried"]])
     before = typed(manipulation["changes"]["before"], types)
     after = typed(manipulation["changes"]["after"], types)
     obj = action.get("object")
-    if obj not in (manipulation["object"], types[manipulation["object"]]):
-        return False, f"object {obj}, expected {manipulation['object']}"
+    allowed = [manipulation["object"], *(manipulation["carried"] if carried_ok else [])]
+    if obj not in {*allowed, *(types[o] for o in allowed)}:
+        return False, f"object {obj}, expected {' or '.join(allowed)}"
 
     def triples(names: Iterable[str]) -> frozenset[Triple] | None:
         out = set()
@@ -218,7 +221,8 @@ def report_instances(report: Mapping, take: str) -> list[tuple[dict, Span]]:
     return out
 
 
-def action_score(report: Mapping | None, truth: Mapping) -> tuple[int, int, list[str]]:
+def action_score(report: Mapping | None, truth: Mapping, carried_ok: bool = True
+                 ) -> tuple[int, int, list[str]]:
     """(right, relation-changing manipulations, one line per manipulation) for one take."""
     types = dict(truth["objects"])
     texts = report.get("terms", {}) if report else {}
@@ -232,11 +236,12 @@ def action_score(report: Mapping | None, truth: Mapping) -> tuple[int, int, list
                       if _same(inst.agent, span.agent) and overlaps_enough(inst, span)]
         # the verdict reported: a right one, else one about the same object, else the most
         # overlapping
-        candidates.sort(key=lambda c: (c[0].get("object") not in (m["object"],
-                                                                  types[m["object"]]),
+        movers = [m["object"], *(m["carried"] if carried_ok else [])]
+        names = {*movers, *(types[o] for o in movers)}
+        candidates.sort(key=lambda c: (c[0].get("object") not in names,
                                        -overlaps_enough(c[1], span)))
         for action, _ in candidates:
-            ok, why = right_action(action, m, texts, types)
+            ok, why = right_action(action, m, texts, types, carried_ok)
             if ok:
                 verdict = f"{action['name']}: {why}"
                 break
