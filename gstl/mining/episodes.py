@@ -11,10 +11,10 @@ the terms are). Its kind:
 
 One hand grasps one thing at a time. A run of a hand with an object lying more than half inside
 a longer run of the same hand (or, when the object was mostly carried through another, inside a
-run of the same hand on an object it touched) is no episode of its own: when the object stayed still, the contact
-was incidental (the hand gripping the spoon brushes the cup beside it), as in action mining; when
-it moved, it rode on what the hand held (the cup on the carried plate, a lid lifted with its jug)
-and the longer episode covers it.
+run of the same hand on an object it touched) is no episode of its own: when the object stayed
+still, the contact was incidental (the hand gripping the spoon brushes the cup beside it), as in
+action mining; when it moved, it rode on what the hand held (the cup on the carried plate, a lid
+lifted with its jug) and the longer episode covers it.
 
 A run shorter than ``min_episode`` (1 s) is no manipulation: real manipulations last 50–620
 frames (1.7–21 s at 30 fps), while a hand passing over an object, or a box whose depth jumps
