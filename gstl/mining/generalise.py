@@ -63,6 +63,7 @@ from gstl.mining.always import (
 )
 from gstl.mining.effects import Effects, Observed, sound_effects
 from gstl.mining.episodes import Episode, episodes
+from gstl.mining.glitches import without_glitches
 from gstl.mining.hands import (
     DEFAULT_CONTACT,
     DEFAULT_CONTACT_MARGIN,
@@ -307,6 +308,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     """Terms, Always runs, template instances, observed actions and hand–object episodes of
     one demonstration."""
     agents = agent_types(ontology) if settings.agents is None else settings.agents
+    table = without_glitches(table, settings.bridge_frames(fps), agents)
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
                         general=settings.general, margin=settings.margin,
                         tol_margin=settings.tol_margin, motion=settings.motion(fps),

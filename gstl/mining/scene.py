@@ -13,6 +13,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from gstl.frames import FrameTable
 from gstl.mining.always import denoise
 from gstl.mining.generalise import Settings
+from gstl.mining.glitches import without_glitches
 from gstl.mining.terms import TermSignals, agent_types, spatial_terms
 from gstl.ontology import Ontology
 
@@ -25,6 +26,8 @@ def term_signals(table: FrameTable, ontology: Ontology,
                  settings: Settings | None = None, fps: float = 30.0) -> TermSignals:
     """The noise-filtered term signals of a table, as mining sees them."""
     settings = settings or Settings()
+    agents = agent_types(ontology) if settings.agents is None else settings.agents
+    table = without_glitches(table, settings.bridge_frames(fps), agents)
     return denoise(spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol,
                                  agents=settings.agents, margin=settings.margin,
                                  tol_margin=settings.tol_margin,

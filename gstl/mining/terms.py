@@ -504,7 +504,11 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         raise ValueError("the hand signals belong to another table or agent set")
     eps2, far2 = eps * eps, (eps + margin) ** 2
     state: np.ndarray | None = None  # hysteresis state of the pair relations between chunks
-    #: per pair that stands in some relation: ok[(i→j, j→i), direction, frame] over the take
+    # dropouts can be bridged only for pairs with an unseen frame: their relations are kept
+    # whole, ok[(i→j, j→i), direction, frame], and bridged after the last chunk
+    unseen = np.isnan(table.boxes[:, :, 0])
+    bridged = ({p for p, (i, j) in enumerate(pairs) if unseen[:, i].any() or unseen[:, j].any()}
+               if bridge > 0 else set())
     relation_of: dict[int, np.ndarray] = {}
     has_nb = np.zeros((len(scene), len(dirs), n), dtype=bool)
     for start in range(0, n, chunk):
@@ -515,8 +519,9 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         for k, c in part_cols:
             out[c, rows] |= present[k]
         if pairs:
-            a, b = boxes[:, I], boxes[:, J]
-            d2 = _distance2(a, b)
+            d2 = np.empty((len(pairs), steps))
+            for p, (i, j) in enumerate(pairs):  # row views: no copy of every pair's boxes
+                d2[p] = _distance2(boxes[:, i], boxes[:, j])
             reach = d2 < eps2 if margin == 0 else d2 <= far2
             # only pairs near at some frame, or in a relation as the chunk starts, can stand in
             # a relation in this chunk (most pairs are far apart)
@@ -524,39 +529,45 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             if state is not None:
                 candidates |= state.any(axis=(0, 1))
             active = np.flatnonzero(candidates)
-            shape = (len(dirs), len(pairs), steps)
-            ok, ok_rev = np.zeros(shape, dtype=bool), np.zeros(shape, dtype=bool)
             held = np.zeros((2, len(dirs), len(pairs)), dtype=bool)
             if len(active):
-                sa, sb, sd2 = a[:, active], b[:, active], d2[active]
-                near = sd2 < eps2
-                fwd_ok, rev_ok = _admitted(sa, sb, tol)
-                on = np.stack([near & fwd_ok, near & rev_ok])  # (2, dirs, active, steps)
+                near = d2[active] < eps2
+                # the relation matters only within reach (beyond it a relation neither starts
+                # nor survives): read it at those (pair, frame) positions alone
+                pi, ti = np.nonzero(reach[active])
+                sa, sb = boxes[:, I[active][pi], ti], boxes[:, J[active][pi], ti]
+                shape = (2, len(dirs), len(active), steps)
+                admitted = np.zeros(shape, dtype=bool)
+                admitted[0][:, pi, ti], admitted[1][:, pi, ti] = _admitted(sa, sb, tol)
+                on = admitted & near
                 if margin == 0 and tol_margin == 0:
                     both = on
                 else:
                     far = ~reach[active]  # NaN (an object unseen) ends the relation
-                    keep = np.stack([fwd_ok, rev_ok])
+                    keep = admitted
+                    if tol_margin > 0 and len(pi):
+                        wide = _admitted(sa, sb, tol + tol_margin)
+                        keep[0][:, pi, ti] |= wide[0]
+                        keep[1][:, pi, ti] |= wide[1]
                     before = None if state is None else state[:, :, active]
-                    # the wider tolerance matters only for pairs in some relation in this chunk
-                    live = on.any(axis=(0, 1, 3))
-                    if before is not None:
-                        live |= before.any(axis=(0, 1))
-                    if tol_margin > 0 and live.any():
-                        sub = np.flatnonzero(live)
-                        fwd_w, rev_w = _admitted(sa[:, sub], sb[:, sub], tol + tol_margin)
-                        keep[0][:, sub] |= fwd_w
-                        keep[1][:, sub] |= rev_w
                     both = hysteresis(on, far | ~keep, before, axis=-1)
-                ok[:, active], ok_rev[:, active] = both[0], both[1]
                 held[:, :, active] = both[..., -1]
             state = held
-            for p in active:
-                if ok[:, p].any() or ok_rev[:, p].any():
+            slot = {int(p): a for a, p in enumerate(active)}
+            for p, d, c in pair_cols:
+                if p in slot:
+                    out[c, rows] |= both[0, d, slot[p]]
+            for p, d, c in pair_cols_rev:
+                if p in slot:
+                    out[c, rows] |= both[1, d, slot[p]]
+            for p, a in slot.items():
+                i, j = pairs[p]
+                has_nb[pos[i], :, rows] |= both[0, :, a]
+                has_nb[pos[j], :, rows] |= both[1, :, a]
+                if p in bridged:
                     if p not in relation_of:
                         relation_of[p] = np.zeros((2, len(dirs), n), dtype=bool)
-                    relation_of[p][0, :, rows] = ok[:, p]
-                    relation_of[p][1, :, rows] = ok_rev[:, p]
+                    relation_of[p][:, :, rows] = both[:, :, a]
         if hand_pairs:
             engaged = hands.engaged[rows]
             for q, c in hand_cols:
@@ -566,18 +577,18 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         by_pair.setdefault(p, []).append((0, d, c))
     for p, d, c in pair_cols_rev:
         by_pair.setdefault(p, []).append((1, d, c))
-    for p, rel in relation_of.items():
-        if bridge > 0:
-            i, j = pairs[p]
-            unseen = np.isnan(table.boxes[:, i, 0]) | np.isnan(table.boxes[:, j, 0])
-            rel = bridge_gaps(rel.reshape(-1, n), bridge, unseen).reshape(rel.shape)
-        for side, d, c in by_pair[p]:
-            out[c] |= rel[side, d]
+    for p, rel in relation_of.items():  # bridging only adds frames
         i, j = pairs[p]
-        has_nb[pos[i]] |= rel[0]
-        has_nb[pos[j]] |= rel[1]
+        rows_of = rel.reshape(-1, n)
+        full = bridge_gaps(rows_of, bridge, unseen[:, i] | unseen[:, j]).reshape(rel.shape)
+        if np.array_equal(full, rel):
+            continue
+        for side, d, c in by_pair[p]:
+            out[c] |= full[side, d]
+        has_nb[pos[i]] |= full[0]
+        has_nb[pos[j]] |= full[1]
     if scene:
-        present = ~np.isnan(table.boxes[:, scene_arr, 0]).T
+        present = ~unseen[:, scene_arr].T
         empty = present[:, None, :] & ~has_nb
         for q, d, c in empty_cols:
             out[c] |= empty[q, d]
