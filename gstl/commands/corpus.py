@@ -23,6 +23,9 @@ objects, and per manipulation the agent, object, carried objects, contact frames
 kind held | moved_and_put_back | moved, and the relations just before and after). The folder
 also gets ontology.txt with the corpus's types (pass it to gstl mine --ontology).
 Take i of a corpus has seed SEED+i and is named take_<seed>; the same seed gives the same files.
+Held-out sets: --noise scales every measurement noise, --objects sets the range of objects per
+take, --sizes spreads the objects' sizes (the defaults are the measured figures; other values
+are recorded in each truth file under "variation").
 
 Example:
   gstl corpus --takes 20 --seed 1 -o /tmp/corpus
@@ -41,22 +44,36 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
                         help="output folder (created if missing)")
     parser.add_argument("--out-dir", dest="output", type=Path, help=argparse.SUPPRESS)
+    parser.add_argument("--noise", type=float, default=1.0, metavar="X",
+                        help="scale of the measurement noise (default 1: as measured)")
+    parser.add_argument("--objects", default="5-7", metavar="LO-HI",
+                        help="scene objects per take (default 5-7)")
+    parser.add_argument("--sizes", type=float, default=0.0, metavar="S",
+                        help="spread object sizes by a factor in [1-S, 1+S] (default 0)")
     parser.add_argument("--json", action="store_true",
                         help="print one JSON object: each take's files and counts")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from gstl.video.corpus import generate_take, take_seeds, write_take
+    from gstl.video.corpus import Variation, generate_take, take_seeds, write_take
 
     if args.takes < 1:
         raise GstlError(f"--takes must be at least 1, found {args.takes}")
     if args.seed < 0:
         raise GstlError(f"--seed must not be negative, found {args.seed}")
+    lo, sep, hi = args.objects.partition("-")
+    try:
+        objects = (int(lo), int(hi or lo))
+    except ValueError:
+        raise GstlError(f"--objects must be LO-HI (two integers), found {args.objects!r}") \
+            from None
+    variation = Variation(args.noise, objects, args.sizes)
+    variation.check()
     check_output_dir(args.output)
     report = []
     for seed in take_seeds(args.takes, args.seed):
-        take = generate_take(seed)
+        take = generate_take(seed, variation=variation)
         csv_path, truth_path = write_take(take, args.output)
         report.append({"table": str(csv_path), "truth": str(truth_path), "seed": seed,
                        "frames": take.measured.n_frames,

@@ -56,6 +56,31 @@ JITTER_RHO = 0.3
 MAX_DRIFT = 0.08
 
 KINDS = ("held", "moved_and_put_back", "moved")
+
+
+@dataclass(frozen=True)
+class Variation:
+    """Settings of a corpus beyond the measured figures, for held-out sets: ``noise`` scales
+    every measurement noise (jitter, drift, size noise, slides), ``objects`` is the range of
+    scene objects per take, ``sizes`` spreads every object's size by a factor drawn from
+    [1 − sizes, 1 + sizes] per axis. The default is the corpus of the measured figures."""
+
+    noise: float = 1.0
+    objects: tuple[int, int] = N_OBJECTS
+    sizes: float = 0.0
+
+    def check(self) -> None:
+        lo, hi = self.objects
+        if not 0 <= self.noise <= 5:
+            raise GstlError(f"the noise scale must lie in 0..5, found {self.noise}")
+        if not 2 <= lo <= hi <= len(CATALOGUE):
+            raise GstlError(f"the object range must lie in 2..{len(CATALOGUE)}, found {lo}-{hi}")
+        if not 0 <= self.sizes < 0.5:
+            raise GstlError(f"the size spread must lie in 0..0.5, found {self.sizes}")
+
+    @property
+    def is_default(self) -> bool:
+        return self == Variation()
 VERB_KIND = {"hold": "held", "stir": "held", "pour": "moved_and_put_back",
              "lift": "moved_and_put_back", "move": "moved", "carry_by": "moved"}
 
@@ -106,13 +131,17 @@ class Manipulation:
     verb: str
     before: tuple[Triple, ...]
     after: tuple[Triple, ...]
+    #: the smallest |gap − ε| (metres) between a moved object and another scene object just
+    #: before and just after: below the jitter of a gap, no measurement decides the truth
+    eps_margin: float = 1.0
 
     def to_dict(self) -> dict:
         return {"id": self.id, "agent": self.agent, "object": self.object,
                 "carried": list(self.carried), "first": self.first, "last": self.last,
                 "kind": self.kind, "verb": self.verb,
                 "changes": {"before": [list(t) for t in self.before],
-                            "after": [list(t) for t in self.after]}}
+                            "after": [list(t) for t in self.after]},
+                "eps_margin": self.eps_margin}
 
 
 @dataclass(frozen=True, eq=False)
@@ -125,6 +154,7 @@ class Take:
     truth: FrameTable
     manipulations: tuple[Manipulation, ...]
     noise: Mapping[str, list] = field(default_factory=dict)
+    variation: Variation = Variation()
 
     @property
     def objects(self) -> dict[str, str]:
@@ -136,7 +166,10 @@ class Take:
                                        self.truth.first_frame + self.truth.n_frames - 1],
                 "objects": self.objects, "eps": DEFAULT_EPS, "tol": DEFAULT_TOL,
                 "manipulations": [m.to_dict() for m in self.manipulations],
-                "noise": dict(self.noise)}
+                "noise": dict(self.noise),
+                **({} if self.variation.is_default else {"variation": {
+                    "noise": self.variation.noise, "objects": list(self.variation.objects),
+                    "sizes": self.variation.sizes}})}
 
 
 # --------------------------------------------------------------------------- relations
@@ -357,10 +390,11 @@ class _World:
         self.plans.append(plan)
 
 
-def _layout(rng: np.random.Generator, world: _World) -> None:
-    """5–7 objects of distinct types placed without overlap; some stacks (a cup on a plate, a
-    whisk in a bowl) so that carrying-by and stirring can happen."""
-    n = int(rng.integers(N_OBJECTS[0], N_OBJECTS[1] + 1))
+def _layout(rng: np.random.Generator, world: _World, variation: Variation = Variation()
+            ) -> None:
+    """5–7 objects (``variation.objects``) of distinct types placed without overlap; some
+    stacks (a cup on a plate, a whisk in a bowl) so that carrying-by and stirring can happen."""
+    n = int(rng.integers(variation.objects[0], variation.objects[1] + 1))
     chosen: list[str] = []
     if rng.random() < 0.7:
         chosen += ["bowl", "whisk"]
@@ -381,6 +415,8 @@ def _layout(rng: np.random.Generator, world: _World) -> None:
         spec = CATALOGUE[typ]
         name = f"{typ}_1"
         size = np.asarray(spec.size)
+        if variation.sizes > 0:
+            size = size * rng.uniform(1 - variation.sizes, 1 + variation.sizes, 3)
         if spec.stands_in is not None:
             host = f"{spec.stands_in}_1"
             if host not in world.types:  # its container did not fit on the table
@@ -921,9 +957,11 @@ def noise_levels() -> tuple[np.ndarray, np.ndarray]:
     return jitter, drift
 
 
-def _measure(rng: np.random.Generator, world: _World, names: Sequence[str]) -> tuple:
+def _measure(rng: np.random.Generator, world: _World, names: Sequence[str],
+             scale: float = 1.0) -> tuple:
     n = world.n
     jitter, drift = noise_levels()
+    jitter, drift = jitter * scale, drift * scale
     true = np.stack([world.pos[o] for o in names], axis=1)  # (n, K, 3)
     sizes = np.stack([world.size[o] for o in names])  # (K, 3)
     centre = true.copy()
@@ -932,10 +970,10 @@ def _measure(rng: np.random.Generator, world: _World, names: Sequence[str]) -> t
     for j, name in enumerate(names):
         for k in range(3):
             centre[:, j, k] += _jitter(rng, n, jitter[k]) + drift[k] * _smooth_curve(rng, n)
-            size[:, j, k] *= 1 + 0.03 * _smooth_curve(rng, n)
-            size[:, j, k] += _jitter(rng, n, 0.0015)
+            size[:, j, k] *= 1 + 0.03 * scale * _smooth_curve(rng, n)
+            size[:, j, k] += _jitter(rng, n, 0.0015 * scale)
         if world.types[name] != "hand" and rng.random() < 0.12:
-            amount = rng.uniform(0.02, MAX_DRIFT)
+            amount = rng.uniform(0.02, MAX_DRIFT) * scale
             direction = np.array([rng.normal(0, 0.4), 1.0, 0.0])
             direction /= np.linalg.norm(direction)
             a, b = sorted(rng.integers(0, n, 2))
@@ -1011,22 +1049,25 @@ def _glitches(rng, world: _World, names: Sequence[str], true: np.ndarray,
 # --------------------------------------------------------------------------- public surface
 
 
-def generate_take(seed: int, name: str | None = None) -> Take:
+def generate_take(seed: int, name: str | None = None,
+                  variation: Variation = Variation()) -> Take:
     """One take from a seed (the same seed gives the same take, byte for byte)."""
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise GstlError(f"a take's seed must be a non-negative integer, found {seed!r}")
+    variation.check()
     rng = np.random.default_rng(seed)
     n = int(rng.integers(FRAMES[0], FRAMES[1] + 1))
+    least = variation.objects[0]
     for _ in range(50):  # a crowded draw may leave objects off the table: draw again
         world = _World(rng, n)
-        _layout(rng, world)
-        if len(world.scene) >= N_OBJECTS[0]:
+        _layout(rng, world, variation)
+        if len(world.scene) >= least:
             break
     else:
-        raise RuntimeError(f"seed {seed}: no layout with {N_OBJECTS[0]} objects")
+        raise GstlError(f"seed {seed}: no layout with {least} objects fits on the table")
     _schedule(rng, world)
     names = sorted(world.types)
-    measured, truth, noise = _measure(rng, world, names)
+    measured, truth, noise = _measure(rng, world, names, variation.noise)
     types = tuple(world.types[o] for o in names)
     truth_table = FrameTable(1, tuple(names), types, np.round(truth, 6))
     measured_table = FrameTable(1, tuple(names), types, np.round(measured, 4))
@@ -1040,11 +1081,25 @@ def generate_take(seed: int, name: str | None = None) -> Take:
         movers = [plan.obj, *plan.carried]
         before = relations(boxes_at(plan.first - 1), movers)
         after = relations(boxes_at(plan.last + 1), movers)
+        margin = min(_eps_margin(boxes_at(t), movers) for t in (plan.first - 1, plan.last + 1))
         manipulations.append(Manipulation(
             f"m{i}", plan.hand, plan.obj, plan.carried, plan.first + 1, plan.last + 1,
-            VERB_KIND[plan.verb], plan.verb, tuple(sorted(before)), tuple(sorted(after))))
+            VERB_KIND[plan.verb], plan.verb, tuple(sorted(before)), tuple(sorted(after)),
+            round(margin, 4)))
     return Take(name or f"take_{seed}", seed, measured_table, truth_table, tuple(manipulations),
-                noise)
+                noise, variation)
+
+
+def _eps_margin(boxes: Mapping[str, Sequence[float]], movers: Iterable[str],
+                eps: float = DEFAULT_EPS) -> float:
+    """The smallest |gap − ε| between a mover and another scene object (1.0 when none)."""
+    movers = set(movers)
+    out = 1.0
+    for x in sorted(movers & set(boxes)):
+        for y in sorted(boxes):
+            if y not in movers:
+                out = min(out, abs(box_distance(boxes[x], boxes[y]) - eps))
+    return out
 
 
 def write_take(take: Take, folder: str | Path) -> tuple[Path, Path]:

@@ -36,6 +36,7 @@ from tests.benchmarks.fidelity import (  # noqa: E402
     Score,
     Span,
     action_score,
+    decidable,
     episode_score,
     load_report,
     match,
@@ -84,6 +85,7 @@ def run(folder: Path, details: bool) -> None:
     mined = Score(0, 0, 0)
     episodes_available = True
     right = total = strict = 0
+    clear = [0, 0]  # right, total among decidable manipulations
     failures, lines = [], []
     t_mine = t_naive = 0.0
     kinds = {k: [0, 0, 0] for k in KINDS}  # truth, found by naive, found by gstl
@@ -121,7 +123,14 @@ def run(folder: Path, details: bool) -> None:
         r, n, why = action_score(report, truth)
         right, total = right + r, total + n
         strict += action_score(report, truth, carried_ok=False)[0]
-        lines += why
+        moved_ms = [m for m in truth["manipulations"] if m["kind"] == "moved"]
+        for m, line in zip(moved_ms, why, strict=True):
+            if decidable(m):
+                clear[0] += line.endswith(": right")
+                clear[1] += 1
+            else:
+                line += f"  [undecidable: a gap within {100 * m['eps_margin']:.1f} cm of eps]"
+            lines.append(line)
     share = right / total if total else None
     print()
     print(f"{'':32}{'gstl mine':>12}{'naive rule':>12}")
@@ -142,6 +151,7 @@ def run(folder: Path, details: bool) -> None:
               f"{'(no kinds)':>12}")
     print(f"{'moved -> right action':32}{f'{right}/{total}':>12}{'(no actions)':>12}")
     print(f"{'  ... object = the touched one':32}{f'{strict}/{total}':>12}{'(no actions)':>12}")
+    print(f"{'  ... decidable truth only':32}{f'{clear[0]}/{clear[1]}':>12}{'(no actions)':>12}")
     print(f"{'takes with no report':32}{len(failures):>12}{0:>12}")
     print(f"{'seconds (all takes)':32}{t_mine:>12.1f}{t_naive:>12.2f}")
     if t_naive > 0:
@@ -175,11 +185,14 @@ def main() -> None:
     parser.add_argument("--takes", type=int, help="generate this many takes now instead")
     parser.add_argument("--seed", type=int, default=101, help="first seed when generating")
     parser.add_argument("--details", action="store_true", help="one line per verdict")
+    parser.add_argument("--corpus-option", action="append", default=[], metavar="OPT",
+                        help="passed to gstl corpus when generating, e.g. --corpus-option=--noise=1.5")
     args = parser.parse_args()
     if args.takes:
         with tempfile.TemporaryDirectory() as tmp:
             subprocess.run([sys.executable, "-m", "gstl.cli", "-q", "corpus", "--takes",
-                            str(args.takes), "--seed", str(args.seed), "-o", tmp],
+                            str(args.takes), "--seed", str(args.seed), "-o", tmp,
+                            *args.corpus_option],
                            check=True, cwd=ROOT, env=ENV)
             run(Path(tmp), args.details)
     else:

@@ -34,6 +34,15 @@ from gstl.logic.ast import And, Atom, Child, Empty, Formula, Neighbor, Quant
 
 Triple = tuple[str, str, str]
 GOALS = {"episode_recall": 0.9, "episode_precision": 0.8, "right_actions": 0.9}
+#: A manipulation whose moved objects stand closer than this to the neighbour distance ε from
+#: another object (``eps_margin`` in the truth) has no measurable truth: the std of a gap
+#: between two boxes along y, the noisiest axis, is √2 × 0.9 cm (the measured centre std).
+DECIDABLE = 2 ** 0.5 * 0.009
+
+
+def decidable(manipulation: Mapping) -> bool:
+    """Whether noise of the measured size can decide the manipulation's relations."""
+    return manipulation.get("eps_margin", 1.0) >= DECIDABLE
 
 
 @dataclass(frozen=True)
