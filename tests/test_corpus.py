@@ -425,3 +425,73 @@ def test_every_verb_occurs_and_what_is_carried_rides_along():
             check_motion(t)
     assert verbs == {"hold", "stir", "pour", "lift", "move", "carry_by"}
     assert carried >= 2
+
+
+# --------------------------------------------------------------------------- held-out settings
+
+
+def static_spread(t) -> np.ndarray:
+    """Per axis, the median over scene objects that never move of the std of the measured
+    box centre (what the noise scale acts on)."""
+    c = centres(t.measured.boxes)
+    truth = centres(t.truth.boxes)
+    still = [k for k, typ in enumerate(t.truth.types)
+             if typ != "hand" and np.ptp(truth[:, k], axis=0).max() < 1e-9]
+    return np.median([np.nanstd(c[:, k], axis=0) for k in still], axis=0)
+
+
+def test_a_variation_scales_the_noise_and_the_object_count():
+    from gstl.video.corpus import Variation
+
+    base = take(3)
+    loud = generate_take(3, variation=Variation(noise=2.0))
+    assert loud.truth_dict()["variation"] == {"noise": 2.0, "objects": [5, 7], "sizes": 0.0}
+    assert "variation" not in base.truth_dict()
+    ratio = static_spread(loud) / static_spread(base)
+    assert np.all(ratio > 1.5) and np.all(ratio < 2.5)
+    many = generate_take(4, variation=Variation(objects=(8, 8), sizes=0.2))
+    assert sum(typ != "hand" for typ in many.truth.types) == 8
+    check_truth_relations(many)
+
+
+def check_truth_relations(t) -> None:
+    """Every manipulation's relations and eps_margin follow from the noise-free boxes."""
+    from gstl.video.corpus import relations
+
+    scene = [k for k, typ in enumerate(t.truth.types) if typ != "hand"]
+    for m in t.manipulations:
+        movers = {m.object, *m.carried}
+        margins = []
+        for frame, rel in ((m.first - 1, m.before), (m.last + 1, m.after)):
+            boxes = {t.truth.objects[k]: t.truth.boxes[frame - 1, k] for k in scene}
+            assert relations(boxes, movers) == set(rel)
+            margins += [abs(box_distance(boxes[x], boxes[y]) - 0.05)
+                        for x in movers for y in boxes if y not in movers]
+        assert m.eps_margin == round(min([1.0, *margins]), 4)
+
+
+def test_the_eps_margin_is_the_distance_of_a_gap_to_eps():
+    check_truth_relations(take(2))
+
+
+@pytest.mark.parametrize("option", [["--objects", "9-3"], ["--objects", "many"],
+                                    ["--noise", "-1"], ["--sizes", "0.7"]])
+def test_bad_corpus_settings_are_one_line_and_exit_2(option, tmp_path, capsys):
+    code = main(["corpus", "--takes", "1", "-o", str(tmp_path / "c"), *option])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "Traceback" not in err
+    assert not (tmp_path / "c").exists() or not any((tmp_path / "c").iterdir())
+
+
+def test_the_carried_object_may_name_the_action():
+    """A carry-by manipulation (the hand holds the cup, the plate under it moves): an action
+    about the plate is right, and wrong when only the touched object counts."""
+    truth = next(t for t in shipped_truths()
+                 if any(m["kind"] == "moved" and m["carried"] for m in t["manipulations"]))
+    report = truth_report(truth)
+    m = next(m for m in truth["manipulations"] if m["kind"] == "moved" and m["carried"])
+    action = next(a for a in report["actions"] if a["name"] == f"truth_{m['id']}")
+    carried = {**action, "object": m["carried"][0]}
+    assert right_action(carried, m, report["terms"], truth["objects"])[0]
+    ok, why = right_action(carried, m, report["terms"], truth["objects"], carried_ok=False)
+    assert not ok and why.startswith("object")

@@ -15,11 +15,18 @@ from gstl.mining.hands import (
     DEFAULT_CONTACT,
     DEFAULT_CONTACT_MARGIN,
     DEFAULT_MIN_MOTION,
+    DEFAULT_REACH,
     DEFAULT_SPEED,
     DEFAULT_WINDOW,
 )
 from gstl.mining.report import gstl_text, header, json_text
-from gstl.mining.terms import DEFAULT_EPS, DEFAULT_MARGIN, DEFAULT_TOL, DEFAULT_TOL_MARGIN
+from gstl.mining.terms import (
+    DEFAULT_BRIDGE,
+    DEFAULT_EPS,
+    DEFAULT_MARGIN,
+    DEFAULT_TOL,
+    DEFAULT_TOL_MARGIN,
+)
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.theory import theory_to_facts
@@ -35,14 +42,16 @@ parametric formula  []_[t1,t2] pre U^o_[alpha1,beta1] []_[t3,t4] hand U^o_[alpha
 []_[t5,t6] effect. Every pair of formulas is checked for consistency (Definition 4).
 
 Noise: a relation starts within eps and tol and ends beyond eps + --margin (or when it fails
-with tol + --tol-margin); a hand term is contact by one hand instance (--contact, released beyond
-contact + --contact-margin) or carrying (the object moves with one the hand touches; motion is a
-smoothed speed above --motion per second). Runs shorter than --min-run frames are dropped
-(default {DEFAULT_MIN_RUN}) after gaps of at most --max-gap frames are bridged (default
-{DEFAULT_MAX_GAP}). fps: --fps, else "fps" in FRAMES.json beside each table, else
-{DEFAULT_FPS:g}. Lengths are in the frame table's units. Several hand instances are several
-agents: actions are then named move_<object>_<n>_by_<instance>. A demonstration in which no
-action is found is a warning; its hand-object episodes are still in --json.
+with tol + --tol-margin); a hand term is contact by one hand instance (--contact; it ends when
+the gap exceeds contact + --contact-margin while the hand moves away, or exceeds --reach) or
+carrying (the object moved with one the hand touches; motion is a smoothed speed above --motion
+per second). Lost detections and depth glitches shorter than --bridge seconds are held through.
+Runs shorter than --min-run frames are dropped (default {DEFAULT_MIN_RUN}) after gaps of at most
+--max-gap frames are bridged (default {DEFAULT_MAX_GAP}). fps: --fps, else "fps" in
+FRAMES.json beside each table, else {DEFAULT_FPS:g}. Lengths are in the frame table's units.
+Several hand instances are several agents: actions are then named
+move_<object>_<n>_by_<instance>. A demonstration in which no action is found is a warning; its
+hand-object episodes are still in --json.
 
 Example:
   gstl mine demo1.csv demo2.csv --ontology data/ontology.txt -o asp/mined/domain.lp \\
@@ -105,6 +114,12 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
                        help=f"centre averaged over this many seconds (default {DEFAULT_WINDOW})")
     group.add_argument("--min-motion", type=float, default=DEFAULT_MIN_MOTION, metavar="S",
                        help=f"shorter motion is ignored (default {DEFAULT_MIN_MOTION})")
+    group.add_argument("--reach", type=float, default=DEFAULT_REACH,
+                       help="a grasp ends beyond this gap even with the hand still "
+                       f"(default {DEFAULT_REACH})")
+    group.add_argument("--bridge", type=float, default=DEFAULT_BRIDGE, metavar="S",
+                       help="hold relations through lost detections and depth glitches "
+                       f"shorter than this (default {DEFAULT_BRIDGE:.2f}; 0: off)")
     group.add_argument("--min-run", type=int, default=DEFAULT_MIN_RUN, metavar="FRAMES",
                        help=f"drop term runs shorter than this (default {DEFAULT_MIN_RUN})")
     group.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES",
@@ -115,11 +130,11 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
 
 def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
     """The mining settings the options of :func:`add_term_options` give."""
-    for name in ("margin", "tol_margin", "contact_margin", "min_motion"):
+    for name in ("margin", "tol_margin", "contact_margin", "min_motion", "bridge"):
         if not getattr(args, name) >= 0:
             raise GstlError(f"--{name.replace('_', '-')} must not be negative, found "
                             f"{getattr(args, name)}")
-    for name in ("contact", "motion", "motion_window"):
+    for name in ("contact", "motion", "motion_window", "reach"):
         if not getattr(args, name) > 0:
             raise GstlError(f"--{name.replace('_', '-')} must be positive, found "
                             f"{getattr(args, name)}")
@@ -128,7 +143,8 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
                     agents=frozenset(args.agent) if args.agent else None, margin=args.margin,
                     tol_margin=args.tol_margin, contact=args.contact,
                     contact_margin=args.contact_margin, speed=args.motion,
-                    window=args.motion_window, min_motion=args.min_motion)
+                    window=args.motion_window, min_motion=args.min_motion,
+                    reach=args.reach, bridge=args.bridge)
 
 
 def run(args: argparse.Namespace) -> int:

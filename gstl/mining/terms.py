@@ -36,7 +36,8 @@ centimetre and more while z jitters by 0.5 cm per box). Relations change only th
 manipulation, and manipulations last at least 50 frames (1.7 s at 30 fps, measured on 20 real
 takes); so a relation off for fewer frames than that between two frames where it holds never
 ended: ``bridge`` (frames; the mining settings give :data:`DEFAULT_BRIDGE` seconds) holds it
-through, and the ``empty`` terms are read from the bridged relations. A lift and put back
+through when the gap holds a frame where either box is unseen, and the ``empty`` terms are read
+from the bridged relations (an object unseen for fewer frames is still there). A lift and put back
 within the gap changed no relation either. ``bridge`` = 0 switches this off.
 
 Relations use the shared Allen table (:func:`gstl.space.allen.relation`, through a sign table
@@ -589,6 +590,8 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         has_nb[pos[j]] |= full[1]
     if scene:
         present = ~unseen[:, scene_arr].T
+        if bridge > 0:  # an object lost for a moment is still there
+            present = bridge_gaps(present, bridge, None)
         empty = present[:, None, :] & ~has_nb
         for q, d, c in empty_cols:
             out[c] |= empty[q, d]

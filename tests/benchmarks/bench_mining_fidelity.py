@@ -186,7 +186,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=101, help="first seed when generating")
     parser.add_argument("--details", action="store_true", help="one line per verdict")
     parser.add_argument("--corpus-option", action="append", default=[], metavar="OPT",
-                        help="passed to gstl corpus when generating, e.g. --corpus-option=--noise=1.5")
+                        help="passed to gstl corpus when generating "
+                        "(--corpus-option=--noise=1.5)")
     args = parser.parse_args()
     if args.takes:
         with tempfile.TemporaryDirectory() as tmp:

@@ -1,0 +1,186 @@
+"""Mining under the noise of real recordings: drifting boxes, pauses in a carry, riders,
+detector dropouts and depth glitches (issue 12). Tables are built with numpy (30 fps, metres) or
+read from the shipped realistic corpus (tests/data/realistic)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gstl.frames import FrameTable, read_frame_table
+from gstl.mining.generalise import Settings, mine, mine_demo
+from gstl.mining.glitches import JUMP, glitch_frames, without_glitches
+from gstl.mining.hands import Motion, hand_signals
+from gstl.mining.terms import DEFAULT_BRIDGE, bridge_gaps, spatial_terms
+from gstl.ontology import parse_ontology
+from tests.test_mining_hands import CUP, FAR, FPS, ONTOLOGY, SPOON, Take, carry
+
+SHIPPED = Path(__file__).resolve().parent / "data" / "realistic"
+CORPUS_ONTOLOGY = parse_ontology((SHIPPED / "ontology.txt").read_text())
+
+
+def pair(table: FrameTable, hand: str, obj: str) -> int:
+    return list(hand_signals(table, {"hand"}, Motion(fps=FPS)).pairs).index(
+        (table.objects.index(hand), table.objects.index(obj)))
+
+
+# --------------------------------------------------------------------------- the grasp
+
+
+def drifting_carry() -> tuple[Take, int]:
+    """The hand carries the cup; the cup's measured box slides 5 cm away from the hand's box
+    during the carry (a measurement bias: boxes drift up to 8 cm over a take)."""
+    take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    end = carry(take, "right_hand_1", "cup_1", 100, CUP, (0.70, 0.78, 0.40, 0.48, 0.0, 0.10))
+    slide = np.clip((np.arange(len(take.boxes["cup_1"])) - 150) / 60, 0, 1) * 0.05
+    take.boxes["cup_1"][:, 4:6] -= slide[:, None]  # down, away from the hand on top of it
+    return take, end
+
+
+def test_a_grasp_survives_a_drifting_box_and_ends_when_the_hand_leaves():
+    take, end = drifting_carry()
+    table = take.table(3)
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    q = pair(table, "right_hand_1", "cup_1")
+    # grasp at frame 120, release at 240 (read up to half a second early: the speed is
+    # smoothed over 0.5 s each side)
+    assert hands.engaged[125:225, q].all()
+    assert not hands.engaged[end + 5:, q].any()  # the hand has left
+    # the old reading (a gap beyond contact + margin releases) loses it while the box drifts
+    gap_only = hand_signals(table, {"hand"}, Motion(fps=FPS, reach=0.03))
+    assert not gap_only.engaged[125:225, q].all()
+
+
+def test_a_hand_resting_beside_an_object_it_never_touched_engages_nothing():
+    take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    beside = (CUP[0] - 0.11, CUP[0] - 0.03, CUP[2], CUP[3], 0.0, 0.08)  # 3 cm left of the cup
+    take.hold("right_hand_1", 0, 599, beside)
+    table = take.table(2)
+    hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+    assert not hands.engaged[:, pair(table, "right_hand_1", "cup_1")].any()
+
+
+# --------------------------------------------------------------------------- carrying
+
+
+def test_a_carried_object_is_handled_for_the_whole_stretch_and_is_no_episode():
+    """Shipped take_8: the left hand holds the glass on the plate and carries both; the plate
+    hangs still in the air between the lift and the descent. It is handled (carried) through
+    that pause, it rides in the glass's episode, and its move is the take's action."""
+    table = read_frame_table(SHIPPED / "take_8.csv")
+    truth = json.loads((SHIPPED / "take_8.truth.json").read_text())
+    (m2,) = [m for m in truth["manipulations"] if m["verb"] == "carry_by"]
+    demo = mine_demo(table, CORPUS_ONTOLOGY, name="take_8", fps=30.0)
+    plate = [(a, r) for a, r in demo.hand_runs if r.term.name == "hand_plate"]
+    assert len(plate) == 1, plate  # one run, not three pieces split by the pauses
+    _, run = plate[0]
+    assert run.first <= m2["first"] + 5 and run.last >= m2["last"] - 5
+    (episode,) = [e for e in demo.episodes if e.agent == m2["agent"]]
+    assert (episode.object, episode.carried, episode.kind) == ("glass_1", ("plate_1",), "moved")
+    moves = [o for o in demo.occurrences if o.agent == m2["agent"]]
+    assert [o.hand for o in moves] == ["hand_plate"]
+    assert "fork_right_plate" in moves[0].before - moves[0].after
+
+
+# --------------------------------------------------------------------------- dropouts
+
+
+def reference_bridge(signal: list[bool], longest: int, unseen: list[bool]) -> list[bool]:
+    out = list(signal)
+    n = len(signal)
+    t = 0
+    while t < n:
+        if signal[t]:
+            t += 1
+            continue
+        end = t
+        while end < n and not signal[end]:
+            end += 1
+        inside = t > 0 and end < n and end - t <= longest and any(unseen[t:end])
+        if inside:
+            out[t:end] = [True] * (end - t)
+        t = end
+    return out
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.tuples(st.booleans(), st.booleans()), min_size=1, max_size=40),
+       st.integers(0, 8))
+def test_bridge_gaps_matches_a_loop(frames, longest):
+    signal = np.array([a for a, _ in frames])
+    unseen = np.array([b for _, b in frames])
+    got = bridge_gaps(signal[None], longest, unseen)[0]
+    assert got.tolist() == reference_bridge(signal.tolist(), longest, unseen.tolist())
+
+
+def test_a_relation_lasts_through_a_lost_detection():
+    """The spoon (4 cm left of the cup) is not detected for 20 frames: it is still left of the
+    cup, and "nothing left of the cup" never starts; without the bridge both flicker."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON)})
+    table = take.table(6)
+    boxes = table.boxes.copy()
+    boxes[300:320, table.objects.index("spoon_1")] = np.nan
+    table = FrameTable(1, table.objects, table.types, boxes)
+    frames = int(round(DEFAULT_BRIDGE * FPS))
+    held = spatial_terms(table, ONTOLOGY, general=False, bridge=frames)
+    plain = spatial_terms(table, ONTOLOGY, general=False)
+    for signals, whole in ((held, True), (plain, False)):
+        left = signals.signals[300:320, signals.index["spoon_left_cup"]]
+        empty = signals.signals[300:320, signals.index["cup_right_empty"]]
+        spoon_empty = signals.signals[300:320, signals.index["spoon_right_empty"]]
+        assert bool(left.all()) is whole and bool(empty.any()) is not whole
+        assert bool(spoon_empty.all()) is whole  # a spoon unseen for a moment is still there
+
+
+def test_a_depth_glitch_is_read_as_unseen():
+    """A hand passes in front of the cup: its box jumps 6 cm towards the camera for 10
+    frames. Those frames are a glitch; the hand's own fast moves and the cup's jitter are not;
+    a real move of the cup is not either."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "right_hand_1": ("hand", FAR)})
+    end = carry(take, "right_hand_1", "spoon_1", 60, SPOON,
+                (0.30, 0.32, 0.20, 0.32, 0.0, 0.02))
+    take.boxes["cup_1"][400:410, 2:4] -= 0.06
+    table = take.table(9)
+    glitch = glitch_frames(table, int(round(DEFAULT_BRIDGE * FPS)), {"hand"})
+    cup = table.objects.index("cup_1")
+    assert glitch[400:410, cup].all() and glitch[:, cup].sum() == 10
+    assert not glitch[:, [k for k in range(3) if k != cup]].any()
+    assert end < 400
+    cleaned = without_glitches(table, 49, {"hand"})
+    assert np.isnan(cleaned.boxes[400:410, cup]).all()
+    assert np.array_equal(cleaned.boxes[:400], table.boxes[:400])
+    assert JUMP[1] > JUMP[0] and JUMP[1] > JUMP[2]  # y, the depth, jitters most
+
+
+def test_the_shipped_glitches_are_found():
+    """On the shipped takes, most glitch frames of the truth are found and most found frames
+    are glitches (small jumps, about 3 cm in y, are within the jitter's reach and missed)."""
+    found = truth_frames = hits = 0
+    for truth_path in sorted(SHIPPED.glob("*.truth.json")):
+        truth = json.loads(truth_path.read_text())
+        table = read_frame_table(SHIPPED / truth["table"])
+        glitch = glitch_frames(table, 49, {"hand"})
+        marked = np.zeros_like(glitch)
+        for g in truth["noise"]["glitches"]:
+            marked[g["first"] - 1:g["last"], table.objects.index(g["object"])] = True
+        found, truth_frames = found + int(glitch.sum()), truth_frames + int(marked.sum())
+        hits += int((glitch & marked).sum())
+    assert hits >= 0.75 * truth_frames and hits >= 0.75 * found
+
+
+def test_the_bridge_is_an_option_and_zero_switches_it_off():
+    take, _ = drifting_carry()
+    table = take.table(3)
+    boxes = table.boxes.copy()
+    boxes[300:310, table.objects.index("cup_1")] = np.nan
+    table = FrameTable(1, table.objects, table.types, boxes)
+    on = mine([table], ONTOLOGY, fps=[FPS], names=["t"])
+    off = mine([table], ONTOLOGY, fps=[FPS], names=["t"], settings=Settings(bridge=0))
+    some = "cup_top_empty"
+    get = [r.signals.signals[:, r.signals.index[some]] for r in (on.demos[0], off.demos[0])]
+    assert get[0][300:310].all() and not get[1][300:310].any()
