@@ -79,9 +79,10 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
                                rider=rider))
     out.sort(key=lambda x: (x.first, x.agent, x.object))
     kept = [e for e in out if not _incidental(e, out)]
+    kept_ids = {id(e) for e in kept}
+    riders = [o for o in out if id(o) not in kept_ids and o.kind != "held"]
     return [replace(e, carried=tuple(sorted({
-        o.object for o in out if o not in kept and o.agent == e.agent and o.kind != "held"
-        and _inside(o, e)}))) for e in kept]
+        o.object for o in riders if o.agent == e.agent and _inside(o, e)}))) for e in kept]
 
 
 def _inside(inner: Episode, outer: Episode) -> bool:

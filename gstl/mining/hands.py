@@ -175,22 +175,31 @@ def smoothed_velocity(table: FrameTable, motion: Motion) -> np.ndarray:
     """``v[t, k, 3]``: difference of the centre averaged over ``window`` before and after t,
     per second (NaN where the object is not seen on both sides)."""
     b = table.boxes
-    centre = (b[..., 0::2] + b[..., 1::2]) / 2  # (frames, objects, 3)
+    centre = b[..., 0::2] + b[..., 1::2]
+    centre *= 0.5  # (frames, objects, 3)
     w = max(1, int(round(motion.window * motion.fps)))
     seen = ~np.isnan(centre)
-    filled = np.where(seen, centre, 0.0)
+    all_seen = bool(seen.all())
+    filled = centre if all_seen else np.where(seen, centre, 0.0)
     n = centre.shape[0]
 
     def windows(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Sums over the w frames before t and the w frames after t, for every t."""
-        total = np.concatenate([np.zeros((1,) + values.shape[1:]), np.cumsum(values, axis=0)])
-        lo = np.concatenate([np.zeros((w,) + values.shape[1:]), total[:n + 1 - w]]) \
-            if w <= n else np.zeros_like(total)
-        hi = np.concatenate([total[w + 1:], np.repeat(total[-1:], min(w + 1, n + 1), axis=0)])
-        return total[:n] - lo[:n], hi[:n] - total[1:n + 1]
+        total = np.empty((n + 1,) + values.shape[1:])
+        total[0] = 0.0
+        np.cumsum(values, axis=0, out=total[1:])
+        before = total[:n].copy()  # values[t - w .. t - 1]: total[t] - total[max(t - w, 0)]
+        if w < n:
+            before[w:] -= total[:n - w]
+        after = np.empty_like(before)  # values[t + 1 .. t + w]: total[min(t+1+w, n)] - total[t+1]
+        k = max(0, n - w - 1)  # frames whose window ends inside the table
+        after[:k] = total[w + 1:w + 1 + k]
+        after[k:] = total[n]
+        after -= total[1:n + 1]
+        return before, after
 
     before_sum, after_sum = windows(filled)
-    if seen.all():  # every object seen in every frame: the counts follow from the positions
+    if all_seen:  # every object seen in every frame: the counts follow from the positions
         t = np.arange(n, dtype=float)
         before_count = np.minimum(t, w).reshape(-1, 1, 1)
         after_count = np.minimum(n - 1 - t, w).reshape(-1, 1, 1)

@@ -2,7 +2,11 @@
 
 Prints frames per second for the per-frame terms alone and for the whole per-demonstration
 pipeline (terms, noise filter, Always runs, Until step, actions), and the growth of the run time
-from 25k to 100k frames (4.0 is linear). Run: ``python tests/benchmarks/bench_mining.py``.
+from 25k to 100k frames (4.0 is linear). Wall-clock and CPU time (``time.process_time``) are
+both given: on a shared machine the wall clock also counts other processes. The baseline,
+measured in the same run, is one numpy pass that computes every pair's box distance at every
+frame (the least a per-frame reader of relations does); the pipeline's time is printed as a
+multiple of it. Run: ``python tests/benchmarks/bench_mining.py``.
 """
 
 from __future__ import annotations
@@ -53,30 +57,46 @@ def table(n: int, seed: int = 0) -> FrameTable:
     return FrameTable(1, objects, TYPES, boxes, "bench")
 
 
-def best_of(fn, repeat: int = 3) -> float:
-    times = []
+def best_of(fn, repeat: int = 3) -> tuple[float, float]:
+    """The shortest (wall-clock, CPU) time of ``repeat`` runs."""
+    wall, cpu = [], []
     for _ in range(repeat):
-        start = time.perf_counter()
+        w0, c0 = time.perf_counter(), time.process_time()
         fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        wall.append(time.perf_counter() - w0)
+        cpu.append(time.process_time() - c0)
+    return min(wall), min(cpu)
+
+
+def all_distances(t: FrameTable) -> np.ndarray:
+    """The baseline: every pair's box distance at every frame, in one numpy pass."""
+    b = t.boxes
+    i, j = np.triu_indices(b.shape[1], 1)
+    lo, hi = b[:, :, 0::2], b[:, :, 1::2]
+    gap = np.maximum(np.maximum(lo[:, i] - hi[:, j], lo[:, j] - hi[:, i]), 0.0)
+    return np.sqrt((gap * gap).sum(axis=-1))
 
 
 def main() -> None:
     rows = []
     for n in (25_000, 50_000, 100_000):
         t = table(n)
-        terms = best_of(lambda t=t: spatial_terms(t, ONTOLOGY))
-        whole = best_of(lambda t=t: mine_demo(t, ONTOLOGY, name="bench", fps=30.0,
-                                              settings=Settings()), repeat=2)
-        rows.append((n, terms, whole))
+        base, base_cpu = best_of(lambda t=t: all_distances(t))
+        terms, _ = best_of(lambda t=t: spatial_terms(t, ONTOLOGY))
+        whole, whole_cpu = best_of(lambda t=t: mine_demo(t, ONTOLOGY, name="bench", fps=30.0,
+                                                         settings=Settings()), repeat=2)
+        rows.append((n, terms, whole, whole_cpu))
         print(f"{n:>7} frames: terms {n / terms:>9,.0f} frames/s ({terms:.2f} s), "
-              f"whole pipeline {n / whole:>9,.0f} frames/s ({whole:.2f} s)")
-    (n0, t0, w0), (n1, t1, w1) = rows[0], rows[-1]
+              f"whole pipeline {n / whole:>9,.0f} frames/s ({whole:.2f} s; CPU "
+              f"{n / whole_cpu:,.0f} frames/s); baseline (all distances) {n / base:,.0f} "
+              f"frames/s: pipeline = x{whole / base:.1f} the baseline (CPU "
+              f"x{whole_cpu / base_cpu:.1f})")
+    (n0, t0, w0, _), (n1, t1, w1, c1) = rows[0], rows[-1]
     print(f"growth {n0 // 1000}k -> {n1 // 1000}k frames (x{n1 / n0:.0f}): terms x{t1 / t0:.2f}, "
           f"whole pipeline x{w1 / w0:.2f} (linear = x{n1 / n0:.1f})")
-    print(f"goal: >= 50,000 frames/s for 10 objects; measured {n1 / w1:,.0f} frames/s "
-          f"({(n1 / w1) / 50_000:.2f} of the goal)")
+    print(f"goal: >= 50,000 frames/s for 10 objects; measured {n1 / w1:,.0f} frames/s wall-clock "
+          f"({(n1 / w1) / 50_000:.2f} of the goal), {n1 / c1:,.0f} frames/s CPU "
+          f"({(n1 / c1) / 50_000:.2f} of the goal)")
 
 
 if __name__ == "__main__":
