@@ -184,3 +184,22 @@ def test_the_bridge_is_an_option_and_zero_switches_it_off():
     some = "cup_top_empty"
     get = [r.signals.signals[:, r.signals.index[some]] for r in (on.demos[0], off.demos[0])]
     assert get[0][300:310].all() and not get[1][300:310].any()
+
+
+def test_a_take_noisier_than_the_figures_gets_its_own_jump_size():
+    """Twice the measured jitter: out-and-back steps beyond the nominal jump are common, yet
+    no glitch is read (the jump is four of the take's own standard deviations), and a real
+    10-frame glitch of 12 cm is still found."""
+    from gstl.mining.glitches import jump_sizes
+
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "plate_1": ("plate", (0.60, 0.80, 0.36, 0.52, 0.0, 0.02))})
+    take.boxes["cup_1"][200:210, 2:4] -= 0.12
+    quiet = take.table(4)
+    exact = np.stack([take.boxes[name] for name in quiet.objects], axis=1)
+    loud = FrameTable(1, quiet.objects, quiet.types, exact + 2 * (quiet.boxes - exact))
+    centre = (loud.boxes[..., 0::2] + loud.boxes[..., 1::2]) / 2
+    assert (jump_sizes(centre, [0, 1, 2]) > np.asarray(JUMP)).any()
+    glitch = glitch_frames(loud, 49)
+    cup = loud.objects.index("cup_1")
+    assert glitch[200:210, cup].all() and glitch.sum() == 10

@@ -10,13 +10,16 @@ handles (relations and contacts are held through unseen frames when they hold on
 Only scene objects are read (a hand moves on its own, fast). A glitch is a run of at
 most ``longest`` frames that the box enters with one frame-to-frame step larger than
 :data:`JUMP` on some axis and leaves with another, landing back within :data:`JUMP` (on every
-axis) of where it was before the run. :data:`JUMP` is four standard
+axis) of where it was before the run, every frame of the run lying more than half of
+:data:`JUMP` away from there (jitter that steps out and back is no offset held for several
+frames). :data:`JUMP` is four standard
 deviations of the frame-to-frame change of a still box (95th percentile 0.5 / 1.7 / 0.6 cm in
 x / y / z, as measured on 20 real takes; a Gaussian's 95th percentile is 1.96 σ): 1.0 / 3.5 /
 1.2 cm. Jitter passes that in one frame with probability below 1e-4 per axis, and twice, out
 and back to where it was, practically never; a hand moving an object does not jump out and back
 within less than the shortest manipulation (50 frames), so ``longest`` is the dropout bridge of
-the mining settings.
+the mining settings. A take that jitters more than the figures gets four of its own standard
+deviations (:func:`jump_sizes`).
 """
 
 from __future__ import annotations
@@ -30,8 +33,25 @@ from gstl.frames import FrameTable
 
 #: Frame-to-frame 95th percentile of a still box centre (metres, x / y / z), measured.
 STEP_P95 = (0.005, 0.017, 0.006)
-#: A step beyond this (four standard deviations of the jitter) is a jump.
-JUMP = tuple(4 * p / 1.96 for p in STEP_P95)
+#: A step beyond this many standard deviations of the jitter is a jump (:data:`JUMP`).
+SIGMAS = 4.0
+JUMP = tuple(SIGMAS * p / 1.96 for p in STEP_P95)
+
+
+def jump_sizes(centre: np.ndarray, scene: list[int]) -> np.ndarray:
+    """Per axis, :data:`JUMP` or, when the take jitters more than the measured figures, four
+    of its own standard deviations of the frame-to-frame change (a robust estimate: 1.4826
+    times the median absolute change of the scene objects' centres; moves are few frames)."""
+    nominal = np.asarray(JUMP)
+    if not scene or centre.shape[0] < 2:
+        return nominal
+    with np.errstate(invalid="ignore"):
+        change = np.abs(np.diff(centre[:, scene], axis=0)).reshape(-1, 3)
+    change = change[~np.isnan(change).any(axis=1)]
+    if not len(change):
+        return nominal
+    own = SIGMAS * 1.4826 * np.median(change, axis=0)
+    return np.maximum(nominal, own)
 
 
 def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -> np.ndarray:
@@ -43,11 +63,11 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
         return out
     b = table.boxes
     centre = (b[..., 0::2] + b[..., 1::2]) / 2  # (frames, objects, 3)
-    jump = np.asarray(JUMP)
+    skip = frozenset(agents)
+    jump = jump_sizes(centre, [k for k, t in enumerate(table.types) if t not in skip])
     with np.errstate(invalid="ignore"):
         step = np.abs(np.diff(centre, axis=0)) / jump  # NaN where a box is unseen
         big = (step > 1).any(axis=-1)  # (frames - 1, objects): a jump from t to t + 1
-    skip = frozenset(agents)
     for k in np.flatnonzero(big.any(axis=0)):
         if table.types[k] in skip:
             continue
@@ -61,7 +81,8 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
                 if e - a > longest:
                     break
                 back = np.abs(centre[e + 1, k] - centre[a, k]) / jump
-                if (back < 1).all():
+                away = np.abs(centre[a + 1:e + 1, k] - centre[a, k]) / jump
+                if (back < 1).all() and (away.max(axis=-1) > 0.5).all():
                     landed = j
                     break
             if landed is None:
