@@ -221,17 +221,18 @@ def moving_objects(velocity: np.ndarray, motion: Motion) -> np.ndarray:
     return drop_short(state, int(round(motion.min_motion * motion.fps)))
 
 
-def _stretches_with(base: np.ndarray, seed: np.ndarray) -> np.ndarray:
-    """Along axis 0 of (frames, columns) Boolean arrays: the runs of ``base`` that contain a
-    frame where ``seed`` holds."""
-    n = base.shape[0]
-    starts = base & ~np.concatenate([np.zeros((1, base.shape[1]), dtype=bool), base[:-1]])
-    label = np.cumsum(starts, axis=0) * base  # 1, 2, … per run of a column; 0 outside
+def _stretch_with(base: np.ndarray, seed: np.ndarray) -> np.ndarray:
+    """The runs of the Boolean vector ``base`` that contain a frame where ``seed`` holds."""
     out = np.zeros_like(base)
-    for j in np.flatnonzero((seed & base).any(axis=0)):
-        kept = np.unique(label[seed[:, j] & base[:, j], j])
-        out[:, j] = np.isin(label[:, j], kept) & base[:, j]
-    assert out.shape[0] == n
+    if not (base & seed).any():
+        return out
+    padded = np.concatenate(([False], base, [False]))
+    change = np.flatnonzero(padded[1:] != padded[:-1])
+    starts, ends = change[0::2], change[1::2]  # [start, end) per run
+    count = np.concatenate(([0], np.cumsum(seed & base)))
+    for a, b in zip(starts, ends, strict=True):
+        if count[b] > count[a]:
+            out[a:b] = True
     return out
 
 
@@ -292,15 +293,19 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
             within = ~(d_ij > reach2)  # an unseen box does not end the stretch
             q_of = {p: q for q, p in enumerate(pairs)}
             for _ in range(len(scene) - 1):  # follow stacks: carried by what is carried
-                grown = engaged.copy()
+                changed = False
                 for c, (i, j) in enumerate(live_pairs):  # i carried by j
                     for h in hands:
-                        base = within[:, c] & engaged[:, q_of[(h, j)]]
-                        grown[:, q_of[(h, i)]] |= _stretches_with(base[:, None],
-                                                                  together[:, c:c + 1])[:, 0]
-                if np.array_equal(grown, engaged):
+                        carrier = engaged[:, q_of[(h, j)]]
+                        if not (carrier & together[:, c]).any():
+                            continue
+                        add = _stretch_with(within[:, c] & carrier, together[:, c])
+                        rider = engaged[:, q_of[(h, i)]]
+                        if (add & ~rider).any():
+                            engaged[:, q_of[(h, i)]] = rider | add
+                            changed = True
+                if not changed:
                     break
-                engaged = grown
     return HandSignals(table.objects, pairs, engaged, moving, engaged & ~direct)
 
 

@@ -115,8 +115,15 @@ def primitives(always: Sequence[Always], agents: Iterable[str] = DEFAULT_AGENTS
                 if nu1 not in s1.objects | s3.objects:
                     continue
                 out.append(Primitive(pre, hand, eff))
-    out.sort(key=lambda p: (_span(p.hand), str(p.hand.arg), _span(p.pre), str(p.pre.arg),
-                            _span(p.effect), str(p.effect.arg)))
+    text: dict[Formula, str] = {}  # a term's text, once per term (printing is not cheap)
+
+    def shown(f: Formula) -> str:
+        if f not in text:
+            text[f] = str(f)
+        return text[f]
+
+    out.sort(key=lambda p: (_span(p.hand), shown(p.hand.arg), _span(p.pre), shown(p.pre.arg),
+                            _span(p.effect), shown(p.effect.arg)))
     return out
 
 
