@@ -29,6 +29,17 @@ difference between two boxes moves by up to ≈ 1.7 cm): ``margin`` = 2 cm (abov
 ``tol_margin`` = 1 cm (an endpoint comparison at δ = 1 cm then has 2 cm of slack before it
 flips). With both margins 0 the terms are the plain per-frame ones.
 
+**Dropouts.** A pair relation can vanish for a few frames while nothing moved: a box lost by
+the detector, a depth glitch while a hand passes in front, jitter beyond even the wider
+tolerance (a cup on a 2 cm plate: the plate's measured top and the cup's bottom differ by a
+centimetre and more while z jitters by 0.5 cm per box). Relations change only through a
+manipulation, and manipulations last at least 50 frames (1.7 s at 30 fps, measured on 20 real
+takes); so a relation off for fewer frames than that between two frames where it holds never
+ended: ``bridge`` (frames; the mining settings give :data:`DEFAULT_BRIDGE` seconds) holds it
+through when the gap holds a frame where either box is unseen, and the ``empty`` terms are read
+from the bridged relations (an object unseen for fewer frames is still there). A lift and put back
+within the gap changed no relation either. ``bridge`` = 0 switches this off.
+
 Relations use the shared Allen table (:func:`gstl.space.allen.relation`, through a sign table
 built from it) and the shared direction table; nothing here restates either.
 """
@@ -72,6 +83,9 @@ DEFAULT_TOL = GRAPH_TOL
 #: Hysteresis margins of ε and δ (metres; derivation in the module docstring).
 DEFAULT_MARGIN = 0.02
 DEFAULT_TOL_MARGIN = 0.01
+#: Longest relation dropout held through (seconds): shorter than the shortest manipulation,
+#: 50 frames at 30 fps (the module docstring).
+DEFAULT_BRIDGE = 49 / 30
 
 KINDS = ("pair", "empty", "hand", "parthood", "general")
 #: Kinds that describe the scene state the actions change.
@@ -416,16 +430,21 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                   tol: float = DEFAULT_TOL, agents: Iterable[str] | None = None,
                   general: bool = True, chunk: int = 16384, margin: float = DEFAULT_MARGIN,
                   tol_margin: float = DEFAULT_TOL_MARGIN, motion: Motion | None = None,
-                  hands: HandSignals | None = None) -> TermSignals:
+                  hands: HandSignals | None = None, bridge: int = 0) -> TermSignals:
     """All template terms of every frame as Boolean signals (vectorised over frames).
 
-    ``hands``: the contact signals of the table (computed with ``motion`` when not given)."""
+    ``hands``: the contact signals of the table (computed with ``motion`` when not given);
+    ``bridge``: a pair relation off for at most this many frames between two frames where it
+    holds is held through them (dropouts; the module docstring), before the ``empty`` terms
+    are read from the pair relations."""
     if not eps > 0:
         raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
     if not tol >= 0:
         raise GstlError(f"the tolerance tol must not be negative, found {tol}")
     if not (margin >= 0 and tol_margin >= 0):
         raise GstlError(f"the margins must not be negative, found {margin} and {tol_margin}")
+    if bridge < 0:
+        raise GstlError(f"the dropout bridge must not be negative, found {bridge}")
     depth = check_types(table, ontology)
     agent_set = agent_types(ontology) if agents is None else frozenset(agents)
     types = table.types
@@ -486,6 +505,13 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         raise ValueError("the hand signals belong to another table or agent set")
     eps2, far2 = eps * eps, (eps + margin) ** 2
     state: np.ndarray | None = None  # hysteresis state of the pair relations between chunks
+    # dropouts can be bridged only for pairs with an unseen frame: their relations are kept
+    # whole, ok[(i→j, j→i), direction, frame], and bridged after the last chunk
+    unseen = np.isnan(table.boxes[:, :, 0])
+    bridged = ({p for p, (i, j) in enumerate(pairs) if unseen[:, i].any() or unseen[:, j].any()}
+               if bridge > 0 else set())
+    relation_of: dict[int, np.ndarray] = {}
+    has_nb = np.zeros((len(scene), len(dirs), n), dtype=bool)
     for start in range(0, n, chunk):
         boxes = np.ascontiguousarray(table.boxes[start:start + chunk].transpose(2, 1, 0))
         steps = boxes.shape[2]  # boxes[coordinate, object, frame]
@@ -493,10 +519,10 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         present = ~np.isnan(boxes[0])
         for k, c in part_cols:
             out[c, rows] |= present[k]
-        has_nb = np.zeros((len(scene), len(dirs), steps), dtype=bool)
         if pairs:
-            a, b = boxes[:, I], boxes[:, J]
-            d2 = _distance2(a, b)
+            d2 = np.empty((len(pairs), steps))
+            for p, (i, j) in enumerate(pairs):  # row views: no copy of every pair's boxes
+                d2[p] = _distance2(boxes[:, i], boxes[:, j])
             reach = d2 < eps2 if margin == 0 else d2 <= far2
             # only pairs near at some frame, or in a relation as the chunk starts, can stand in
             # a relation in this chunk (most pairs are far apart)
@@ -504,52 +530,71 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             if state is not None:
                 candidates |= state.any(axis=(0, 1))
             active = np.flatnonzero(candidates)
-            shape = (len(dirs), len(pairs), steps)
-            ok, ok_rev = np.zeros(shape, dtype=bool), np.zeros(shape, dtype=bool)
             held = np.zeros((2, len(dirs), len(pairs)), dtype=bool)
             if len(active):
-                sa, sb, sd2 = a[:, active], b[:, active], d2[active]
-                near = sd2 < eps2
-                fwd_ok, rev_ok = _admitted(sa, sb, tol)
-                on = np.stack([near & fwd_ok, near & rev_ok])  # (2, dirs, active, steps)
+                near = d2[active] < eps2
+                # the relation matters only within reach (beyond it a relation neither starts
+                # nor survives): read it at those (pair, frame) positions alone
+                pi, ti = np.nonzero(reach[active])
+                sa, sb = boxes[:, I[active][pi], ti], boxes[:, J[active][pi], ti]
+                shape = (2, len(dirs), len(active), steps)
+                admitted = np.zeros(shape, dtype=bool)
+                admitted[0][:, pi, ti], admitted[1][:, pi, ti] = _admitted(sa, sb, tol)
+                on = admitted & near
                 if margin == 0 and tol_margin == 0:
                     both = on
                 else:
                     far = ~reach[active]  # NaN (an object unseen) ends the relation
-                    keep = np.stack([fwd_ok, rev_ok])
+                    keep = admitted
+                    if tol_margin > 0 and len(pi):
+                        wide = _admitted(sa, sb, tol + tol_margin)
+                        keep[0][:, pi, ti] |= wide[0]
+                        keep[1][:, pi, ti] |= wide[1]
                     before = None if state is None else state[:, :, active]
-                    # the wider tolerance matters only for pairs in some relation in this chunk
-                    live = on.any(axis=(0, 1, 3))
-                    if before is not None:
-                        live |= before.any(axis=(0, 1))
-                    if tol_margin > 0 and live.any():
-                        sub = np.flatnonzero(live)
-                        fwd_w, rev_w = _admitted(sa[:, sub], sb[:, sub], tol + tol_margin)
-                        keep[0][:, sub] |= fwd_w
-                        keep[1][:, sub] |= rev_w
                     both = hysteresis(on, far | ~keep, before, axis=-1)
-                ok[:, active], ok_rev[:, active] = both[0], both[1]
                 held[:, :, active] = both[..., -1]
             state = held
-            live = set(active.tolist())
+            slot = {int(p): a for a, p in enumerate(active)}
             for p, d, c in pair_cols:
-                if p in live:
-                    out[c, rows] |= ok[d, p]
+                if p in slot:
+                    out[c, rows] |= both[0, d, slot[p]]
             for p, d, c in pair_cols_rev:
-                if p in live:
-                    out[c, rows] |= ok_rev[d, p]
-            for p in active:
+                if p in slot:
+                    out[c, rows] |= both[1, d, slot[p]]
+            for p, a in slot.items():
                 i, j = pairs[p]
-                has_nb[pos[i]] |= ok[:, p]
-                has_nb[pos[j]] |= ok_rev[:, p]
-        if scene:
-            empty = present[scene_arr][:, None, :] & ~has_nb
-            for q, d, c in empty_cols:
-                out[c, rows] |= empty[q, d]
+                has_nb[pos[i], :, rows] |= both[0, :, a]
+                has_nb[pos[j], :, rows] |= both[1, :, a]
+                if p in bridged:
+                    if p not in relation_of:
+                        relation_of[p] = np.zeros((2, len(dirs), n), dtype=bool)
+                    relation_of[p][:, :, rows] = both[:, :, a]
         if hand_pairs:
             engaged = hands.engaged[rows]
             for q, c in hand_cols:
                 out[c, rows] |= engaged[:, q]
+    by_pair: dict[int, list[tuple[int, int, int]]] = {}
+    for p, d, c in pair_cols:
+        by_pair.setdefault(p, []).append((0, d, c))
+    for p, d, c in pair_cols_rev:
+        by_pair.setdefault(p, []).append((1, d, c))
+    for p, rel in relation_of.items():  # bridging only adds frames
+        i, j = pairs[p]
+        rows_of = rel.reshape(-1, n)
+        full = bridge_gaps(rows_of, bridge, unseen[:, i] | unseen[:, j]).reshape(rel.shape)
+        if np.array_equal(full, rel):
+            continue
+        for side, d, c in by_pair[p]:
+            out[c] |= full[side, d]
+        has_nb[pos[i]] |= full[0]
+        has_nb[pos[j]] |= full[1]
+    if scene:
+        present = ~unseen[:, scene_arr].T
+        if bridge > 0:  # an object lost for a moment is still there
+            present = bridge_gaps(present, bridge, None)
+        empty = present[:, None, :] & ~has_nb
+        for q, d, c in empty_cols:
+            out[c] |= empty[q, d]
     terms = []
     for shape in columns:
         terms.append(make_term(shape, term_kind(shape, agent_set)))
@@ -557,6 +602,25 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     order = sorted(range(len(terms)), key=lambda j: (KINDS.index(terms[j].kind), terms[j].name))
     return TermSignals(table.first_frame, [terms[j] for j in order], out[order].T, table.source,
                        hands=hands)
+
+
+def bridge_gaps(signal: np.ndarray, longest: int, unseen: np.ndarray | None = None
+                ) -> np.ndarray:
+    """Along the last axis of a (rows, frames) Boolean array: runs of False of at most
+    ``longest`` frames between two True frames become True; with ``unseen`` (frames, the same
+    for every row) only runs that contain an unseen frame."""
+    n = signal.shape[-1]
+    if longest <= 0 or n == 0:
+        return signal
+    frames = np.arange(n)
+    last_on = np.maximum.accumulate(np.where(signal, frames, -1), axis=-1)
+    next_on = np.minimum.accumulate(np.where(signal, frames, n)[..., ::-1], axis=-1)[..., ::-1]
+    gap = next_on - last_on - 1
+    fill = (last_on >= 0) & (next_on < n) & (gap <= longest)
+    if unseen is not None:
+        count = np.concatenate([[0], np.cumsum(unseen)])
+        fill &= count[np.minimum(next_on, n)] - count[np.maximum(last_on, -1) + 1] > 0
+    return signal | fill
 
 
 def _admitted(a: np.ndarray, b: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
