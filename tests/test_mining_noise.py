@@ -17,7 +17,7 @@ from gstl.mining.glitches import JUMP, glitch_frames, without_glitches
 from gstl.mining.hands import Motion, hand_signals
 from gstl.mining.terms import DEFAULT_BRIDGE, bridge_gaps, spatial_terms
 from gstl.ontology import parse_ontology
-from tests.test_mining_hands import CUP, FAR, FPS, ONTOLOGY, SPOON, Take, carry
+from tests.helpers.takes import CUP, FAR, FPS, ONTOLOGY, SPOON, Take, carry
 
 SHIPPED = Path(__file__).resolve().parent / "data" / "realistic"
 CORPUS_ONTOLOGY = parse_ontology((SHIPPED / "ontology.txt").read_text())
