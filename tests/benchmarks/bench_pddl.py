@@ -1,20 +1,35 @@
 """The proposer on IPC STRIPS tasks against Fast Downward and pyperplan, in the same run.
 
-    /tmp/venv/bin/python tests/benchmarks/bench_pddl.py --tasks 8 --limit 30
+    nice -n 10 /work/venv/bin/python tests/benchmarks/bench_pddl.py --tasks 10 --limit 60
+    nice -n 10 /work/venv/bin/python tests/benchmarks/bench_pddl.py --domains rovers --tasks 5
 
-For each domain (blocks, gripper, logistics, miconic) and its first ``--tasks`` tasks, every
-planner runs in its own subprocess with a wall-clock limit: the proposer in parallel and in
-sequential mode (on facts from ``gstl import-pddl``; the import is timed apart), Fast Downward
-through up-fast-downward (``fast-downward-opt``: A* with LM-cut; ``fast-downward``: its
-satisficing default) and pyperplan (breadth-first search; greedy best-first with h_FF). Times
-are wall-clock inside the subprocess from reading the task to the plan (interpreter start-up and
-library imports excluded); FD's include its own translation. Once a planner fails a task of a
-domain, its larger tasks are skipped (marked ``skip``).
+For each shared domain (``/work/shared/benchmarks/pddl``; psr-small has one domain file per task)
+and its first ``--tasks`` tasks, every planner runs in its own subprocess, killed at ``--limit``
+seconds:
 
-Printed: one row per task (plan length / seconds; parallel mode as steps:actions), then per
-domain the coverage of each planner and the time ratio of sequential mode to FD-optimal on the
-tasks both solve, against the goals (coverage >= pyperplan BFS; ratio <= 3). ``gstl-seq-t2`` is
-sequential mode with two competing clasp solvers (``threads=2``); FD and pyperplan use one core.
+- ``fd-opt``: Fast Downward A* with LM-cut (up-fast-downward's ``fast-downward-opt``);
+- ``fd-lama``: Fast Downward's ``lama-first`` alias (``fast-downward`` engine);
+- ``pp-bfs``: pyperplan breadth-first search (optimal length);
+- ``gstl-main``: gstl sequential mode from ``--baseline`` (default /work/main: today's code,
+  imported by the worker through PYTHONPATH), the "no domain worse than today" column;
+- ``gstl-seq``: gstl sequential (optimal) mode of this checkout;
+- ``gstl-par``: gstl parallel mode (GRAPHPLAN steps; printed steps:actions);
+- ``gstl-sat``: gstl ``--satisficing`` (anytime; ``n/a`` until the proposer offers it, see
+  ``satisficing_plan``); its time is the first plan's, its length the best within the limit.
+
+gstl planners read the facts of ``gstl import-pddl`` (the import is timed apart, once per task);
+every plan they return is checked against the PDDL by unified-planning's validator (not timed):
+an invalid plan is reported as ``INVALID``. Times are wall-clock inside the subprocess from
+reading the task to the plan (interpreter start-up and library imports excluded); FD's include
+its own translation. Once a planner fails a task of a domain, its larger tasks are skipped
+(``skip``), unless ``--no-skip``.
+
+Printed: one row per task (plan length / seconds), then per domain the coverage of each planner,
+the geometric mean of the time ratio gstl / fd-opt over the tasks both solve, the ratio of
+gstl-seq to gstl-main, and the satisficing plan length over the optimal one, against the goals
+of issue 16: gstl-seq coverage >= fd-opt and geo-mean ratio <= 2; gstl-sat coverage >= fd-lama
+and length <= 1.5x optimal; gstl-seq no worse than gstl-main (coverage, and geo-mean ratio <= 1
+within noise: the machine is shared, ratios in one run are what count).
 """
 
 from __future__ import annotations
@@ -31,21 +46,61 @@ from pathlib import Path
 from worker import run_worker  # sibling module: benchmarks run as scripts
 
 BENCH = Path("/work/shared/benchmarks/pddl")
-DOMAINS = ("blocks", "gripper", "logistics", "miconic")
-PLANNERS = ("gstl-par", "gstl-seq", "gstl-seq-t2", "fd-opt", "fd-sat", "pp-bfs", "pp-gbf")
+DOMAINS = ("blocks", "gripper", "logistics", "miconic", "rovers", "satellite", "sokoban",
+           "transport", "zenotravel", "psr-small")
+PLANNERS = ("fd-opt", "fd-lama", "pp-bfs", "gstl-main", "gstl-seq", "gstl-par", "gstl-sat")
+EXTRA = ("pp-gbf", "gstl-seq-t2")
 #: sequential-optimal planners: their lengths must agree
-OPTIMAL = ("gstl-seq", "gstl-seq-t2", "fd-opt", "pp-bfs")
+OPTIMAL = ("fd-opt", "pp-bfs", "gstl-main", "gstl-seq", "gstl-seq-t2")
+GSTL = ("gstl-main", "gstl-seq", "gstl-par", "gstl-sat", "gstl-seq-t2")
+
+
+class NotAvailable(Exception):
+    """The gstl code under test has no such mode yet."""
 
 
 # --------------------------------------------------------------------------- workers
 
 
-def _pddl_plan(result) -> list[str]:
-    return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
-            for a in result.plan.actions]
+def domain_file(folder: Path, task: Path) -> Path:
+    """psr-small pairs domainNN.pddl with taskNN.pddl; the others share domain.pddl."""
+    own = folder / task.name.replace("task", "domain")
+    return own if own.is_file() else folder / "domain.pddl"
 
 
-def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> dict:
+def satisficing_plan(theory, problem, limit: float, max_horizon: int):
+    """The anytime satisficing mode (issue 16, h16b): ``(seconds to the first plan, best plan
+    within the limit)``. Raises NotAvailable while the proposer has no ``satisficing`` option;
+    adapt this one function to its interface when it lands."""
+    import inspect
+
+    from gstl.planning.proposer import Proposer
+
+    if "satisficing" not in inspect.signature(Proposer).parameters:
+        raise NotAvailable
+    start = time.perf_counter()
+    proposer = Proposer(theory, problem, max_horizon=max_horizon, satisficing=True,
+                        time_limit=limit)
+    first, best = None, None
+    for cand in proposer.candidates():
+        first = first or time.perf_counter() - start
+        if best is None or len(cand.actions()) < len(best.actions()):
+            best = cand
+        if time.perf_counter() - start > limit:
+            break
+    return first, best
+
+
+def _validate(domain: str, task: str, theory, cand) -> str:
+    from gstl.pddl.importer import pddl_actions
+    from gstl.pddl.validate import validate_steps
+
+    verdict = validate_steps(domain, task, cand.steps, pddl_actions(theory))
+    return "" if verdict.valid else verdict.reason
+
+
+def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
+         limit: float) -> dict:
     """Run one planner on one task in this (sub)process; return length, steps and time."""
     if planner.startswith("gstl"):
         from gstl.planning.proposer import Proposer
@@ -53,12 +108,21 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> 
 
         start = time.perf_counter()
         theory, problem = load(facts)
-        cand = Proposer(theory, problem, max_horizon=max_horizon,
-                        sequential=planner.startswith("gstl-seq"),
-                        threads=2 if planner.endswith("-t2") else 1).first()
-        elapsed = time.perf_counter() - start
+        if planner == "gstl-sat":
+            try:
+                elapsed, cand = satisficing_plan(theory, problem, 0.9 * limit, max_horizon)
+            except NotAvailable:
+                return {"status": "n/a"}
+        else:
+            cand = Proposer(theory, problem, max_horizon=max_horizon,
+                            sequential=planner != "gstl-par",
+                            threads=2 if planner.endswith("-t2") else 1).first()
+            elapsed = time.perf_counter() - start
         if cand is None:
             return {"status": "noplan", "time": elapsed}
+        wrong = _validate(domain, task, theory, cand)
+        if wrong:
+            return {"status": "INVALID", "time": elapsed, "error": wrong}
         return {"status": "ok", "time": elapsed, "length": len(cand.actions()),
                 "steps": cand.horizon}
     if planner.startswith("fd"):
@@ -68,8 +132,12 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> 
         get_environment().credits_stream = None
         start = time.perf_counter()
         problem = PDDLReader().parse_problem(domain, task)
-        name = "fast-downward-opt" if planner == "fd-opt" else "fast-downward"
-        with OneshotPlanner(name=name) as engine:
+        if planner == "fd-opt":
+            engine = OneshotPlanner(name="fast-downward-opt")
+        else:
+            engine = OneshotPlanner(name="fast-downward",
+                                    params={"fast_downward_alias": "lama-first"})
+        with engine:
             result = engine.solve(problem)
         elapsed = time.perf_counter() - start
         if result.plan is None:
@@ -96,10 +164,17 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int) -> 
 
 
 def run(planner: str, domain: Path, task: Path, facts: Path, limit: float,
-        max_horizon: int) -> dict:
-    """One planner in a subprocess, killed at the limit."""
-    return run_worker(__file__, [planner, str(domain), str(task), str(facts), str(max_horizon)],
-                      limit)
+        max_horizon: int, baseline: str) -> dict:
+    """One planner in a subprocess, killed at the limit (gstl-main on the baseline's code)."""
+    # the validator runs after the plan: give it room beyond the planner's limit
+    budget = limit + 15 if planner in GSTL else limit
+    result = run_worker(__file__, [planner, str(domain), str(task), str(facts),
+                                   str(max_horizon), str(limit)], budget,
+                        pythonpath=baseline if planner == "gstl-main" else
+                        str(Path(__file__).resolve().parents[2]))
+    if result.get("status") == "ok" and result["time"] > limit:
+        return {"status": "timeout"}
+    return result
 
 
 def import_task(domain: Path, task: Path, out: Path) -> tuple[float, int, int]:
@@ -124,108 +199,136 @@ def cell(result: dict, planner: str) -> str:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tasks", type=int, default=8, help="first N tasks of each domain")
-    parser.add_argument("--limit", type=float, default=30.0, help="seconds per planner and task")
-    parser.add_argument("--domains", nargs="*", default=list(DOMAINS))
-    parser.add_argument("--planners", nargs="*", default=list(PLANNERS))
-    parser.add_argument("--max-horizon", type=int, default=200)
+    parser.add_argument("--tasks", type=int, default=10, help="first N tasks of each domain")
+    parser.add_argument("--limit", type=float, default=60.0, help="seconds per planner and task")
+    parser.add_argument("--domains", nargs="*", default=list(DOMAINS), choices=DOMAINS,
+                        metavar="DOMAIN")
+    parser.add_argument("--planners", nargs="*", default=list(PLANNERS),
+                        choices=PLANNERS + EXTRA, metavar="PLANNER")
+    parser.add_argument("--baseline", default="/work/main",
+                        help="checkout whose gstl runs as gstl-main")
+    parser.add_argument("--max-horizon", type=int, default=300)
     parser.add_argument("--no-skip", action="store_true",
                         help="run larger tasks even after a planner failed a smaller one")
     parser.add_argument("--json", help="also write all results here")
     args = parser.parse_args()
 
     rows = []
+    print(header(args.planners), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         # Warm up: library imports and engine discovery are not the import's own cost.
         first = BENCH / args.domains[0]
-        import_task(first / "domain.pddl", sorted(first.glob("task*.pddl"))[0], Path(tmp) / "w.lp")
+        task0 = sorted(first.glob("task*.pddl"))[0]
+        import_task(domain_file(first, task0), task0, Path(tmp) / "w.lp")
         for domain in args.domains:
             folder = BENCH / domain
             tasks = sorted(folder.glob("task*.pddl"))[: args.tasks]
             failed: set[str] = set()
             for task in tasks:
                 facts = Path(tmp) / f"{domain}-{task.stem}.lp"
-                seconds, terms, actions = import_task(folder / "domain.pddl", task, facts)
+                dom = domain_file(folder, task)
+                seconds, terms, actions = import_task(dom, task, facts)
                 row = {"domain": domain, "task": task.stem, "import": seconds, "terms": terms,
                        "actions": actions, "results": {}}
                 for planner in args.planners:
                     if planner in failed and not args.no_skip:
                         result = {"status": "skip"}
                     else:
-                        result = run(planner, folder / "domain.pddl", task, facts, args.limit,
-                                     args.max_horizon)
-                    if result["status"] != "ok":
+                        result = run(planner, dom, task, facts, args.limit, args.max_horizon,
+                                     args.baseline)
+                    if result["status"] not in ("ok", "n/a"):
                         failed.add(planner)
                     row["results"][planner] = result
                 rows.append(row)
                 print(format_row(row, args.planners), flush=True)
+                if args.json:
+                    Path(args.json).write_text(json.dumps(rows, indent=1))
     print()
     print(summary(rows, args.planners, args.domains))
-    if args.json:
-        Path(args.json).write_text(json.dumps(rows, indent=1))
     return 0
 
 
 def header(planners: list[str]) -> str:
-    return f"{'task':<16}{'import':>8}{'terms':>7}{'acts':>6}" + "".join(
-        f"{p:>15}" for p in planners)
-
-
-_printed_header = False
+    return f"{'task':<17}{'import':>7}{'terms':>6}{'acts':>6}" + "".join(
+        f"{p:>14}" for p in planners)
 
 
 def format_row(row: dict, planners: list[str]) -> str:
-    global _printed_header
-    line = (f"{row['domain'] + '/' + row['task']:<16}{row['import']:>8.2f}{row['terms']:>7}"
-            f"{row['actions']:>6}" + "".join(f"{cell(row['results'][p], p):>15}"
+    line = (f"{row['domain'] + '/' + row['task']:<17}{row['import']:>7.2f}{row['terms']:>6}"
+            f"{row['actions']:>6}" + "".join(f"{cell(row['results'][p], p):>14}"
                                               for p in planners))
     lengths = {row["results"][p].get("length") for p in OPTIMAL
                if p in planners and row["results"][p]["status"] == "ok"}
     if len(lengths) > 1:
         line += "   <- optimal lengths differ!"
-    if not _printed_header:
-        _printed_header = True
-        return header(planners) + "\n" + line
     return line
 
 
+def geo_ratio(mine: list[dict], a: str, b: str) -> tuple[float, int] | None:
+    """Geometric mean of time(a) / time(b) over the tasks both solve, and their number."""
+    ratios = [r["results"][a]["time"] / max(r["results"][b]["time"], 1e-3) for r in mine
+              if r["results"][a]["status"] == "ok" and r["results"][b]["status"] == "ok"]
+    if not ratios:
+        return None
+    return math.exp(sum(map(math.log, ratios)) / len(ratios)), len(ratios)
+
+
+def optimal_length(row: dict) -> int | None:
+    for p in OPTIMAL:
+        result = row["results"].get(p)
+        if result and result["status"] == "ok":
+            return result["length"]
+    return None
+
+
 def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
-    seq = [p for p in ("gstl-seq", "gstl-seq-t2") if p in planners]
-    out = ["coverage (solved/tasks); time ratio gstl-seq / fd-opt over the tasks both solve "
-           "(geometric mean, worst, tasks over 3x; goal <= 3); -t2: two competing solvers",
-           f"{'domain':<12}" + "".join(f"{p:>12}" for p in planners)
-           + "".join(f"{p + '/opt':>26}" for p in seq) + f"{'goal':>24}"]
+    ratios = [(a, b) for a, b in (("gstl-seq", "fd-opt"), ("gstl-main", "fd-opt"),
+                                  ("gstl-seq", "gstl-main"), ("gstl-par", "fd-opt"),
+                                  ("gstl-sat", "fd-lama"))
+              if a in planners and b in planners]
+    out = ["coverage (solved/tasks); time ratios: geometric mean over the tasks both solve (n); "
+           "sat/opt: gstl-sat plan length over the optimal one (mean, worst)",
+           f"{'domain':<11}" + "".join(f"{p:>10}" for p in planners)
+           + "".join(f"{a.removeprefix('gstl-') + '/' + b.removeprefix('gstl-'):>14}"
+                     for a, b in ratios) + f"{'sat/opt':>12}  goals"]
     for domain in domains:
         mine = [r for r in rows if r["domain"] == domain]
+        if not mine:
+            continue
         solved = {p: sum(r["results"][p]["status"] == "ok" for r in mine) for p in planners}
-        cells, verdict_ratio = [], None
-        for p in seq:
-            ratios = [r["results"][p]["time"] / r["results"]["fd-opt"]["time"]
-                      for r in mine if "fd-opt" in planners
-                      and r["results"][p]["status"] == "ok"
-                      and r["results"]["fd-opt"]["status"] == "ok"]
-            if ratios:
-                geo = math.exp(sum(map(math.log, ratios)) / len(ratios))
-                cells.append(f"{geo:>10.2f} {max(ratios):>7.2f} {sum(x > 3 for x in ratios):>3}"
-                             f"/{len(ratios):<3}")
-                verdict_ratio = geo if verdict_ratio is None else verdict_ratio
-            else:
-                cells.append(f"{'-':>26}")
+        cells, geo = [], {}
+        for a, b in ratios:
+            value = geo_ratio(mine, a, b)
+            geo[a, b] = value[0] if value else None
+            cells.append(f"{value[0]:>9.2f} ({value[1]:>2})" if value else f"{'-':>14}")
+        lengths = [r["results"]["gstl-sat"]["length"] / optimal_length(r) for r in mine
+                   if "gstl-sat" in planners and r["results"]["gstl-sat"]["status"] == "ok"
+                   and optimal_length(r)]
+        cells.append(f"{sum(lengths) / len(lengths):>6.2f} {max(lengths):>5.2f}" if lengths
+                     else f"{'-':>12}")
         goals = []
-        if "pp-bfs" in planners:
-            best = max(solved.get(p, 0) for p in ("gstl-par", *seq) if p in planners)
-            goals.append("cov ok" if best >= solved["pp-bfs"] else "cov SHORT")
-        if verdict_ratio is not None:
-            goals.append("time ok" if verdict_ratio <= 3 else "time SHORT")
-        out.append(f"{domain:<12}" + "".join(f"{solved[p]:>9}/{len(mine):<2}" for p in planners)
-                   + "".join(cells) + f"{', '.join(goals):>24}")
+        if "gstl-seq" in planners and "fd-opt" in planners:
+            ok = solved["gstl-seq"] >= solved["fd-opt"] and (
+                geo["gstl-seq", "fd-opt"] is None or geo["gstl-seq", "fd-opt"] <= 2)
+            goals.append("seq ok" if ok else "seq SHORT")
+        if "gstl-seq" in planners and "gstl-main" in planners:
+            ok = solved["gstl-seq"] >= solved["gstl-main"]
+            goals.append("vs-main ok" if ok else "vs-main WORSE")
+        if "gstl-sat" in planners and "fd-lama" in planners:
+            if any(r["results"]["gstl-sat"]["status"] == "n/a" for r in mine):
+                goals.append("sat n/a")
+            else:
+                ok = solved["gstl-sat"] >= solved["fd-lama"] and all(x <= 1.5 for x in lengths)
+                goals.append("sat ok" if ok else "sat SHORT")
+        out.append(f"{domain:<11}" + "".join(f"{solved[p]:>7}/{len(mine):<2}" for p in planners)
+                   + "".join(cells) + "  " + ", ".join(goals))
     return "\n".join(out)
 
 
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--worker":
-        _, _, planner, domain, task, facts, horizon = sys.argv
+        _, _, planner, domain, task, facts, horizon, limit = sys.argv
         os.environ.setdefault("PYTHONWARNINGS", "ignore")
-        print(json.dumps(work(planner, domain, task, facts, int(horizon))))
+        print(json.dumps(work(planner, domain, task, facts, int(horizon), float(limit))))
         sys.exit(0)
     sys.exit(main())
