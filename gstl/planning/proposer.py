@@ -28,6 +28,7 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError
+from gstl.planning.bounds import lower_bound
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
@@ -180,6 +181,9 @@ class Proposer:
                 _symbol_text)
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
+        #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut;
+        #: gstl/planning/bounds.py), so shorter horizons are grounded but never searched
+        self._lower = (lower_bound(theory, problem) or 0) if sequential else 0
         self._ids = itertools.count(1)
         #: (id, candidate) forbidden and (id, atoms) nogoods, in the order they were given
         self._forbidden: list[tuple[int, Candidate]] = []
@@ -350,7 +354,7 @@ class _Search:
         return out
 
     def goals_ready(self) -> bool:
-        return self._fact("goals_ready", self.horizon)
+        return self.horizon >= self.p._lower and self._fact("goals_ready", self.horizon)
 
     # ---- feedback
 

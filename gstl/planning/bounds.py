@@ -1,0 +1,186 @@
+"""Admissible lower bounds on the sequential plan length: h^max and LM-cut of the initial state.
+
+Sequential mode proves a plan optimal by refuting every shorter horizon. A horizon below an
+admissible bound need not be refuted by search: it has no plan. Both bounds are computed here
+on the ground task's delete relaxation, which no domain shapes (unlike the landmark count,
+``landmarks.py``), and in Python, because they are fixpoints over costs that change between
+rounds (LM-cut cuts, lowers costs and recomputes).
+
+The relaxation R of the task: each action a becomes one unit with the preconditions of a and
+*every* term a may add (its add list and the terms of its positive conditional effects, their
+conditions dropped); deletes are dropped; each unit costs 1.
+
+Admissibility (bound <= the length of every sequential plan):
+
+1. R relaxes the task. A plan a1..an of the task, started in init, passes through states
+   s0 ⊆ ... (relaxed: r0 = init, r_k = r_{k-1} ∪ may_add(a_k)). By induction s_k ⊆ r_k: a term of
+   s_k was in s_{k-1} (⊆ r_{k-1}) or added by a_k, which may_add(a_k) contains. So every a_k is
+   applicable in R (pre(a_k) ⊆ s_{k-1} ⊆ r_{k-1}) and the goals hold in r_n: the same n units
+   are a plan of R, of cost n. Hence h+(R) <= h*.
+2. h^max <= h+(R) (the cost of reaching a set is at least that of its costliest member, by
+   induction on the order a relaxed plan reaches its terms), and LM-cut <= h+(R) (Helmert and
+   Domshlak 2009, Theorem 2: every cut is a disjunctive action landmark of R with the costs
+   still left after the earlier cuts, so the cuts' minimum costs form an admissible cost
+   partitioning).
+
+With unit costs every quantity is an integer. Terms the goals need that R never reaches give
+``None`` (no plan at any horizon).
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from gstl.theory import DomainTheory, Problem
+
+_INIT, _GOAL = "<init>", "<goal>"    # artificial terms of LM-cut (not valid gstl term names)
+
+
+@dataclass(frozen=True)
+class Unit:
+    """One action of the relaxation: preconditions, what it may add, its cost."""
+
+    name: str
+    pre: frozenset[str]
+    add: frozenset[str]
+
+
+def relaxation(theory: DomainTheory) -> tuple[Unit, ...]:
+    """The units of R (see the module docstring), in the theory's action order."""
+    return tuple(Unit(a.name, frozenset(a.pre), frozenset(a.may_add))
+                 for a in theory.actions.values())
+
+
+class _Indexed:
+    """The units over integer term ids, built once for the many h^max rounds of LM-cut."""
+
+    def __init__(self, units: Iterable[Unit], init: Iterable[str]) -> None:
+        self.units = list(units)
+        names = sorted({t for u in self.units for t in u.pre | u.add} | set(init))
+        self.id = {t: i for i, t in enumerate(names)}
+        self.pre = [[self.id[t] for t in sorted(u.pre)] for u in self.units]
+        self.add = [[self.id[t] for t in sorted(u.add)] for u in self.units]
+        self.init = [self.id[t] for t in sorted(set(init))]
+        self.users: list[list[int]] = [[] for _ in names]     # unit ids by precondition
+        self.adders: list[list[int]] = [[] for _ in names]    # unit ids by added term
+        for i in range(len(self.units)):
+            for t in self.pre[i]:
+                self.users[t].append(i)
+            for t in self.add[i]:
+                self.adders[t].append(i)
+
+    def hmax(self, cost: list[int]) -> tuple[list[float], list[int]]:
+        """h^max of every term (inf: unreachable) and, per unit, a costliest precondition (the
+        one Dijkstra settles last; -1 for an unreachable unit or one without preconditions)."""
+        inf = float("inf")
+        value: list[float] = [inf] * len(self.users)
+        chosen = [-1] * len(self.units)
+        missing = [len(p) for p in self.pre]
+        heap: list[tuple[float, int]] = []
+        for t in self.init:
+            value[t] = 0
+            heap.append((0, t))
+        heapq.heapify(heap)
+
+        def fire(i: int, base: float) -> None:
+            c = base + cost[i]
+            for t in self.add[i]:
+                if c < value[t]:
+                    value[t] = c
+                    heapq.heappush(heap, (c, t))
+
+        for i, pre in enumerate(self.pre):
+            if not pre:
+                fire(i, 0)
+        settled = [False] * len(self.users)
+        while heap:
+            c, t = heapq.heappop(heap)
+            if settled[t] or c != value[t]:
+                continue
+            settled[t] = True
+            for i in self.users[t]:
+                missing[i] -= 1
+                if missing[i] == 0:   # t is its costliest precondition (settled last)
+                    chosen[i] = t
+                    fire(i, c)
+        return value, chosen
+
+
+def hmax_costs(units: Iterable[Unit], init: Iterable[str]) -> dict[str, int]:
+    """Every reachable term's h^max cost, each unit costing 1 (unreachable terms are absent)."""
+    indexed = _Indexed(units, init)
+    value, _ = indexed.hmax([1] * len(indexed.units))
+    return {t: int(value[i]) for t, i in indexed.id.items() if value[i] != float("inf")}
+
+
+def h_max(theory: DomainTheory, problem: Problem) -> int | None:
+    """h^max of the initial state: the costliest goal's cost (None: a goal is unreachable)."""
+    value = hmax_costs(relaxation(theory), problem.init)
+    if any(g not in value for g in problem.goal):
+        return None
+    return max((value[g] for g in problem.goal), default=0)
+
+
+def lm_cut(theory: DomainTheory, problem: Problem) -> int | None:
+    """LM-cut of the initial state (Helmert and Domshlak 2009) with unit costs: None when a
+    goal is unreachable in the relaxation. The precondition choice is the costliest
+    precondition h^max settles last (any costliest one keeps the bound admissible)."""
+    units = [Unit(u.name, u.pre or frozenset([_INIT]), u.add) for u in relaxation(theory)]
+    units.append(Unit(_GOAL, frozenset(problem.goal) or frozenset([_INIT]),
+                      frozenset([_GOAL])))
+    task = _Indexed(units, frozenset(problem.init) | {_INIT})
+    cost = [1] * len(units)
+    cost[-1] = 0
+    goal = task.id[_GOAL]
+    total = 0
+    while True:
+        value, chosen = task.hmax(cost)
+        if value[goal] == float("inf"):
+            return None
+        if value[goal] == 0:
+            return total
+        # goal zone: terms from which <goal> is reached by zero-cost justification edges
+        zone = [False] * len(value)
+        zone[goal] = True
+        stack = [goal]
+        while stack:
+            t = stack.pop()
+            for i in task.adders[t]:
+                c = chosen[i]
+                if c >= 0 and cost[i] == 0 and not zone[c]:
+                    zone[c] = True
+                    stack.append(c)
+        # the terms reached from init without entering the goal zone; the cut: units whose
+        # chosen precondition is reached so and that add a term of the goal zone
+        before = [False] * len(value)
+        for t in task.init:
+            before[t] = True
+        stack = list(task.init)
+        cut: set[int] = set()
+        while stack:
+            t = stack.pop()
+            for i in task.users[t]:
+                if chosen[i] != t:
+                    continue
+                for added in task.add[i]:
+                    if zone[added]:
+                        cut.add(i)
+                    elif not before[added]:
+                        before[added] = True
+                        stack.append(added)
+        m = min(cost[i] for i in cut)
+        assert m > 0, "a cut of zero cost: the goal zone was computed wrongly"
+        total += m
+        for i in cut:
+            cost[i] -= m
+
+
+def lower_bound(theory: DomainTheory, problem: Problem) -> int | None:
+    """The larger of h^max and LM-cut (both admissible, so their maximum is); None when the
+    relaxation cannot reach the goals (no plan at all)."""
+    bounds = [h_max(theory, problem), lm_cut(theory, problem)]
+    if None in bounds:
+        return None
+    return max(bounds)
