@@ -28,6 +28,7 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError
+from gstl.planning import heuristics
 from gstl.planning.bounds import lower_bound
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
@@ -46,7 +47,7 @@ SEQUENTIAL_CONFLICTS = 2000
 PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
-                     "symmetry", "feedback")
+                     "heuristic", "symmetry", "feedback")
 
 
 @dataclass(frozen=True)
@@ -179,6 +180,7 @@ class Proposer:
         if sequential:
             self._facts += find_landmarks(theory, problem, term_predicates(theory)).facts(
                 _symbol_text)
+            self._facts += heuristics.facts(theory, problem, _symbol_text)
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
         #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut;
@@ -286,6 +288,8 @@ class _Search:
             options.append(f"--parallel-mode={self.p.threads},compete")
         if self.p._conflicts is not None:
             options.append(f"--solve-limit={self.p._conflicts}")
+        if self.p.sequential:
+            options += heuristics.SEQUENTIAL_OPTIONS
         ctl = clingo.Control(options, logger=logger)
         ctl.add("base", [], self.p._facts)
         for path in self.p.encodings + self.p.extra_encodings:
