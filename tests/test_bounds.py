@@ -1,6 +1,7 @@
 """Admissible bounds (gstl/planning/bounds.py) against brute force on random small tasks:
 h^max <= LM-cut <= h+ (optimal relaxed plan) <= the optimal sequential plan length, and None
-only when no plan exists; sequential mode started at the bound keeps the optimal length."""
+only when no plan exists; sequential mode started at the bound, and under every search setting
+of heuristics.py / heuristic.lp, keeps the optimal length."""
 
 from __future__ import annotations
 
@@ -9,9 +10,12 @@ from itertools import combinations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from gstl.planning import heuristics
 from gstl.planning.bounds import h_max, lm_cut, lower_bound, relaxation
+from gstl.planning.heuristics import relaxed_plan
 from gstl.planning.proposer import Proposer
 from gstl.planning.reference import minimal_horizon
+from gstl.planning.simulator import simulate
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.tasks import tasks
 
@@ -113,3 +117,38 @@ def test_sequential_mode_keeps_the_optimal_length(task):
     best = minimal_horizon(theory, problem, max_horizon=8, sequential=True)
     cand = Proposer(theory, problem, max_horizon=8, sequential=True).first()
     assert (cand and cand.horizon) == (best if best is not None else None)
+
+
+VARIANTS = [(), ("--configuration=trendy",), ("--heuristic=Domain", "-c", "seq_heuristic=1"),
+            ("--heuristic=Domain", "-c", "seq_heuristic=2"),
+            ("--heuristic=Domain", "-c", "seq_heuristic=3")]
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(strips_tasks(), st.sampled_from(VARIANTS))
+def test_search_settings_keep_the_optimal_length(task, options):
+    """heuristic.lp and clasp's configuration steer the search only: the optimal length is the
+    breadth-first one under every variant bench_clasp.py measures."""
+    theory, problem = task
+    best = minimal_horizon(theory, problem, max_horizon=8, sequential=True)
+    saved = heuristics.SEQUENTIAL_OPTIONS
+    heuristics.SEQUENTIAL_OPTIONS = options
+    try:
+        cand = Proposer(theory, problem, max_horizon=8, sequential=True).first()
+    finally:
+        heuristics.SEQUENTIAL_OPTIONS = saved
+    assert (cand and cand.horizon) == best
+    assert cand is None or simulate(theory, problem, cand.steps).valid
+
+
+def test_the_relaxed_plan_reaches_the_goals():
+    """relaxed_plan (heuristic.lp's preference) applied in level order, deletes ignored,
+    reaches the goals: a relaxed plan indeed."""
+    theory = DomainTheory({"p": None, "q": None, "r": None},
+                          {"mp": Action("mp", frozenset(), frozenset({"p"}), frozenset()),
+                           "mq": Action("mq", frozenset({"p"}), frozenset({"q"}),
+                                        frozenset({"p"})),
+                           "mr": Action("mr", frozenset({"p", "q"}), frozenset({"r"}),
+                                        frozenset())})
+    plan = relaxed_plan(theory, Problem(frozenset(), frozenset({"r"})))
+    assert plan == {"mp": 1, "mq": 2, "mr": 3}
