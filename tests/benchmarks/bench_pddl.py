@@ -18,11 +18,11 @@ seconds:
   ``satisficing_plan``); its time is the first plan's, its length the best within the limit.
 
 gstl planners read the facts of ``gstl import-pddl`` (the import is timed apart, once per task);
-every plan they return is checked against the PDDL by unified-planning's validator (not timed):
-an invalid plan is reported as ``INVALID``. Times are wall-clock inside the subprocess from
-reading the task to the plan (interpreter start-up and library imports excluded); FD's include
-its own translation. Once a planner fails a task of a domain, its larger tasks are skipped
-(``skip``), unless ``--no-skip``.
+every plan they return is checked against the PDDL by unified-planning's validator, in this
+process after the worker ends (not timed): an invalid plan is reported as ``INVALID``. Times
+are wall-clock inside the subprocess from reading the task to the plan (interpreter start-up
+and library imports excluded); FD's include its own translation. Once a planner fails a task of
+a domain, its larger tasks are skipped (``skip``), unless ``--no-skip``.
 
 Printed: one row per task (plan length / seconds), then per domain the coverage of each planner,
 the geometric mean of the time ratio gstl / fd-opt over the tasks both solve, the ratio of
@@ -52,7 +52,6 @@ PLANNERS = ("fd-opt", "fd-lama", "pp-bfs", "gstl-main", "gstl-seq", "gstl-par", 
 EXTRA = ("pp-gbf", "gstl-seq-t2")
 #: sequential-optimal planners: their lengths must agree
 OPTIMAL = ("fd-opt", "pp-bfs", "gstl-main", "gstl-seq", "gstl-seq-t2")
-GSTL = ("gstl-main", "gstl-seq", "gstl-par", "gstl-sat", "gstl-seq-t2")
 
 
 class NotAvailable(Exception):
@@ -91,14 +90,6 @@ def satisficing_plan(theory, problem, limit: float, max_horizon: int):
     return first, best
 
 
-def _validate(domain: str, task: str, theory, cand) -> str:
-    from gstl.pddl.importer import pddl_actions
-    from gstl.pddl.validate import validate_steps
-
-    verdict = validate_steps(domain, task, cand.steps, pddl_actions(theory))
-    return "" if verdict.valid else verdict.reason
-
-
 def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
          limit: float) -> dict:
     """Run one planner on one task in this (sub)process; return length, steps and time."""
@@ -120,11 +111,8 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
             elapsed = time.perf_counter() - start
         if cand is None:
             return {"status": "noplan", "time": elapsed}
-        wrong = _validate(domain, task, theory, cand)
-        if wrong:
-            return {"status": "INVALID", "time": elapsed, "error": wrong}
         return {"status": "ok", "time": elapsed, "length": len(cand.actions()),
-                "steps": cand.horizon}
+                "steps": cand.horizon, "plan": [sorted(step) for step in cand.steps]}
     if planner.startswith("fd"):
         from unified_planning.io import PDDLReader
         from unified_planning.shortcuts import OneshotPlanner, get_environment
@@ -164,26 +152,45 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
 
 
 def run(planner: str, domain: Path, task: Path, facts: Path, limit: float,
-        max_horizon: int, baseline: str) -> dict:
-    """One planner in a subprocess, killed at the limit (gstl-main on the baseline's code)."""
-    # the validator runs after the plan: give it room beyond the planner's limit
-    budget = limit + 15 if planner in GSTL else limit
+        max_horizon: int, code: dict[str, str], actions: dict[str, str]) -> dict:
+    """One planner in a subprocess, killed at the limit (gstl-main on the baseline's code); a
+    gstl plan is then checked here against the PDDL (``actions``: fact name -> PDDL text)."""
+    if planner == "gstl-sat" and not code["sat"]:
+        return {"status": "n/a"}
     result = run_worker(__file__, [planner, str(domain), str(task), str(facts),
-                                   str(max_horizon), str(limit)], budget,
-                        pythonpath=baseline if planner == "gstl-main" else
-                        str(Path(__file__).resolve().parents[2]))
+                                   str(max_horizon), str(limit)], limit,
+                        pythonpath=code["main"] if planner == "gstl-main" else code["seq"])
     if result.get("status") == "ok" and result["time"] > limit:
         return {"status": "timeout"}
+    if result.get("status") == "ok" and "plan" in result:
+        from gstl.pddl.validate import validate_steps
+
+        verdict = validate_steps(domain, task, result.pop("plan"), actions)
+        if not verdict.valid:
+            return {"status": "INVALID", "error": verdict.reason}
     return result
 
 
-def import_task(domain: Path, task: Path, out: Path) -> tuple[float, int, int]:
+def has_satisficing(code: str) -> bool:
+    """Whether the checkout's Proposer offers ``satisficing`` (asked in a subprocess, so that
+    this process's own gstl is not the one asked)."""
+    import subprocess
+
+    probe = ("import inspect; from gstl.planning.proposer import Proposer; "
+             "print('satisficing' in inspect.signature(Proposer).parameters)")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                         env={**os.environ, "PYTHONPATH": code})
+    return out.stdout.strip() == "True"
+
+
+def import_task(domain: Path, task: Path, out: Path):
+    """Seconds, and the grounded task (its ``actions`` map fact names to PDDL texts)."""
     from gstl.pddl.importer import import_pddl, write_facts
 
     start = time.perf_counter()
     grounded = import_pddl(domain, task)
     write_facts(grounded, out)
-    return time.perf_counter() - start, len(grounded.theory.terms), len(grounded.theory.actions)
+    return time.perf_counter() - start, grounded
 
 
 # --------------------------------------------------------------------------- report
@@ -207,12 +214,16 @@ def main() -> int:
                         choices=PLANNERS + EXTRA, metavar="PLANNER")
     parser.add_argument("--baseline", default="/work/main",
                         help="checkout whose gstl runs as gstl-main")
+    parser.add_argument("--code", default=str(Path(__file__).resolve().parents[2]),
+                        help="checkout whose gstl runs as gstl-seq, -par, -sat (default: this "
+                        "one; a copy keeps edits made during a long run out of it)")
     parser.add_argument("--max-horizon", type=int, default=300)
     parser.add_argument("--no-skip", action="store_true",
                         help="run larger tasks even after a planner failed a smaller one")
     parser.add_argument("--json", help="also write all results here")
     args = parser.parse_args()
 
+    code = {"main": args.baseline, "seq": args.code, "sat": has_satisficing(args.code)}
     rows = []
     print(header(args.planners), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
@@ -227,15 +238,16 @@ def main() -> int:
             for task in tasks:
                 facts = Path(tmp) / f"{domain}-{task.stem}.lp"
                 dom = domain_file(folder, task)
-                seconds, terms, actions = import_task(dom, task, facts)
-                row = {"domain": domain, "task": task.stem, "import": seconds, "terms": terms,
-                       "actions": actions, "results": {}}
+                seconds, grounded = import_task(dom, task, facts)
+                row = {"domain": domain, "task": task.stem, "import": seconds,
+                       "terms": len(grounded.theory.terms),
+                       "actions": len(grounded.theory.actions), "results": {}}
                 for planner in args.planners:
                     if planner in failed and not args.no_skip:
                         result = {"status": "skip"}
                     else:
                         result = run(planner, dom, task, facts, args.limit, args.max_horizon,
-                                     args.baseline)
+                                     code, dict(grounded.actions))
                     if result["status"] not in ("ok", "n/a"):
                         failed.add(planner)
                     row["results"][planner] = result
