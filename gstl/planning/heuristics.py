@@ -3,8 +3,15 @@ reads. They steer the order of decisions only, never which plans exist, so optim
 the "every shorter horizon refuted" proof stay as they are.
 
 ``SEQUENTIAL_OPTIONS`` is the setting chosen by measuring every variant on every shared domain
-(``tests/benchmarks/bench_clasp.py``; the numbers are in that file's docstring): a setting is
-kept only where it helps across domains, else clasp's default stays.
+(``tests/benchmarks/bench_clasp.py``): a setting is kept only where it helps across domains,
+else clasp's default stays. Measured (13 tasks of 9 domains, 20 s each; geometric-mean time
+ratio to clasp's default over all tasks, a timeout counted as 20 s; solved of 13, default 12):
+trendy 1.40, crafty 1.16, jumpy 1.23, handy 1.17 (11), frumpy 1.20 (11), and with
+``--heuristic=Domain``: actions false first 1.66 (11), goals latest first 1.80 (10), the relaxed
+plan first 1.86 (11). Each configuration lost on most domains (gripper: every domain heuristic
+timed out where the default took 5 s; transport: the domain heuristics 4-12x slower); the few
+wins (jumpy and handy on miconic, the domain heuristics on blocks and psr-small) were within
+30 %. So the default stays: no options, and heuristic.lp is not loaded.
 """
 
 from __future__ import annotations
@@ -16,6 +23,15 @@ from gstl.theory import DomainTheory, Problem
 
 #: clasp options added to every sequential-mode Control (see the module docstring)
 SEQUENTIAL_OPTIONS: tuple[str, ...] = ()
+
+
+def _domain_heuristic() -> bool:
+    return "--heuristic=Domain" in SEQUENTIAL_OPTIONS
+
+
+def phases() -> tuple[str, ...]:
+    """The encodings sequential mode adds: heuristic.lp only where clasp reads #heuristic."""
+    return ("heuristic",) if _domain_heuristic() else ()
 
 
 def relaxed_plan(theory: DomainTheory, problem: Problem) -> dict[str, int]:
@@ -49,7 +65,10 @@ def relaxed_plan(theory: DomainTheory, problem: Problem) -> dict[str, int]:
 
 
 def facts(theory: DomainTheory, problem: Problem, quote: Callable[[str], str]) -> str:
-    """``relaxed_plan(A)`` and ``relaxed_level(A, K)`` for ``heuristic.lp``."""
+    """``relaxed_plan(A)`` and ``relaxed_level(A, K)`` for ``heuristic.lp`` (nothing while it
+    is not loaded)."""
+    if not _domain_heuristic():
+        return ""
     lines = []
     for name, k in sorted(relaxed_plan(theory, problem).items()):
         lines += [f"relaxed_plan({quote(name)}).", f"relaxed_level({quote(name)}, {k})."]

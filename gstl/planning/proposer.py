@@ -47,7 +47,7 @@ SEQUENTIAL_CONFLICTS = 2000
 PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
-                     "heuristic", "symmetry", "feedback")
+                     "symmetry", "feedback")
 
 
 @dataclass(frozen=True)
@@ -165,7 +165,7 @@ class Proposer:
         #: _conflicts conflicts (used by sequential mode to find an optimal plan, see budget.lp)
         self._budget, self._conflicts = _budget, _conflicts
         folder = Path(encodings) if encodings is not None else encodings_dir()
-        phases = SEQUENTIAL_PHASES if sequential else PHASES
+        phases = SEQUENTIAL_PHASES + heuristics.phases() if sequential else PHASES
         phases += ("budget",) if _budget is not None else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)

@@ -204,9 +204,16 @@ def cell(result: dict, planner: str) -> str:
     return f"{result['length']}/{result['time']:.2f}"
 
 
+def task_range(text: str) -> tuple[int, int]:
+    """``N`` (tasks 1..N) or ``A-B``."""
+    first, _, last = text.partition("-")
+    return (int(first), int(last)) if last else (1, int(first))
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tasks", type=int, default=10, help="first N tasks of each domain")
+    parser.add_argument("--tasks", type=task_range, default=(1, 10),
+                        help="the first N tasks of each domain, or tasks A-B (1-based)")
     parser.add_argument("--limit", type=float, default=60.0, help="seconds per planner and task")
     parser.add_argument("--domains", nargs="*", default=list(DOMAINS), choices=DOMAINS,
                         metavar="DOMAIN")
@@ -233,7 +240,7 @@ def main() -> int:
         import_task(domain_file(first, task0), task0, Path(tmp) / "w.lp")
         for domain in args.domains:
             folder = BENCH / domain
-            tasks = sorted(folder.glob("task*.pddl"))[: args.tasks]
+            tasks = sorted(folder.glob("task*.pddl"))[args.tasks[0] - 1: args.tasks[1]]
             failed: set[str] = set()
             for task in tasks:
                 facts = Path(tmp) / f"{domain}-{task.stem}.lp"
