@@ -178,8 +178,9 @@ def has_satisficing(code: str) -> bool:
 
     probe = ("import inspect; from gstl.planning.proposer import Proposer; "
              "print('satisficing' in inspect.signature(Proposer).parameters)")
+    # cwd: ``python -c`` puts the working directory first on sys.path, before PYTHONPATH
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
-                         env={**os.environ, "PYTHONPATH": code})
+                         env={**os.environ, "PYTHONPATH": code}, cwd=code)
     return out.stdout.strip() == "True"
 
 
