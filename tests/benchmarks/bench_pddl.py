@@ -228,8 +228,20 @@ def main() -> int:
     parser.add_argument("--max-horizon", type=int, default=300)
     parser.add_argument("--no-skip", action="store_true",
                         help="run larger tasks even after a planner failed a smaller one")
-    parser.add_argument("--json", help="also write all results here")
+    parser.add_argument("--json", help="also write all results here (after every task)")
+    parser.add_argument("--report", nargs="+", metavar="JSON",
+                        help="only print the tables of earlier runs' --json files (joined)")
     args = parser.parse_args()
+    if args.report:
+        rows = [row for path in args.report for row in json.loads(Path(path).read_text())]
+        planners = [p for p in PLANNERS + EXTRA if any(p in r["results"] for r in rows)]
+        domains = list(dict.fromkeys(r["domain"] for r in rows))
+        print(header(planners))
+        for row in rows:
+            print(format_row(row, planners))
+        print()
+        print(summary(rows, planners, domains))
+        return 0
 
     code = {"main": args.baseline, "seq": args.code, "sat": has_satisficing(args.code)}
     rows = []
