@@ -2,6 +2,9 @@
 
     nice -n 10 /work/venv/bin/python tests/benchmarks/bench_pddl.py --tasks 10 --limit 60
     nice -n 10 /work/venv/bin/python tests/benchmarks/bench_pddl.py --domains rovers --tasks 5
+    # in parts, on a frozen copy of the code, then one table:
+    ... bench_pddl.py --tasks 1-5 --code /tmp/copy --json a.json; ... --tasks 6-10 --json b.json
+    ... bench_pddl.py --report a.json b.json
 
 For each shared domain (``/work/shared/benchmarks/pddl``; psr-small has one domain file per task)
 and its first ``--tasks`` tasks, every planner runs in its own subprocess, killed at ``--limit``
