@@ -231,6 +231,9 @@ def main() -> int:
     parser.add_argument("--max-horizon", type=int, default=300)
     parser.add_argument("--no-skip", action="store_true",
                         help="run larger tasks even after a planner failed a smaller one")
+    parser.add_argument("--skip-from", nargs="*", default=[], metavar="JSON",
+                        help="earlier parts of this run: a planner that failed a task of a "
+                        "domain there is skipped on that domain here")
     parser.add_argument("--json", help="also write all results here (after every task)")
     parser.add_argument("--report", nargs="+", metavar="JSON",
                         help="only print the tables of earlier runs' --json files (joined)")
@@ -257,7 +260,10 @@ def main() -> int:
         for domain in args.domains:
             folder = BENCH / domain
             tasks = sorted(folder.glob("task*.pddl"))[args.tasks[0] - 1: args.tasks[1]]
-            failed: set[str] = set()
+            failed = {p for path in args.skip_from for r in json.loads(Path(path).read_text())
+                      if r["domain"] == domain
+                      for p, result in r["results"].items()
+                      if result["status"] not in ("ok", "n/a")}
             for task in tasks:
                 facts = Path(tmp) / f"{domain}-{task.stem}.lp"
                 dom = domain_file(folder, task)
