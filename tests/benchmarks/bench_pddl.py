@@ -48,6 +48,8 @@ from pathlib import Path
 
 from worker import run_worker  # sibling module: benchmarks run as scripts
 
+from gstl.errors import GstlError
+
 BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ("blocks", "gripper", "logistics", "miconic", "rovers", "satellite", "sokoban",
            "transport", "zenotravel", "psr-small")
@@ -267,16 +269,23 @@ def main() -> int:
             for task in tasks:
                 facts = Path(tmp) / f"{domain}-{task.stem}.lp"
                 dom = domain_file(folder, task)
-                seconds, grounded = import_task(dom, task, facts)
+                try:
+                    seconds, grounded = import_task(dom, task, facts)
+                except GstlError as error:   # gstl cannot read the task: the others still run
+                    print(f"{domain}/{task.stem}: gstl import-pddl: {error}", flush=True)
+                    seconds, grounded = float("nan"), None
                 row = {"domain": domain, "task": task.stem, "import": seconds,
-                       "terms": len(grounded.theory.terms),
-                       "actions": len(grounded.theory.actions), "results": {}}
+                       "terms": len(grounded.theory.terms) if grounded else 0,
+                       "actions": len(grounded.theory.actions) if grounded else 0,
+                       "results": {}}
                 for planner in args.planners:
-                    if planner in failed and not args.no_skip:
+                    if grounded is None and planner.startswith("gstl"):
+                        result = {"status": "noimport"}
+                    elif planner in failed and not args.no_skip:
                         result = {"status": "skip"}
                     else:
                         result = run(planner, dom, task, facts, args.limit, args.max_horizon,
-                                     code, dict(grounded.actions))
+                                     code, dict(grounded.actions) if grounded else {})
                     if result["status"] not in ("ok", "n/a"):
                         failed.add(planner)
                     row["results"][planner] = result
