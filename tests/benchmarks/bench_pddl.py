@@ -256,9 +256,8 @@ def main() -> int:
     print(header(args.planners), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         # Warm up: library imports and engine discovery are not the import's own cost.
-        first = BENCH / args.domains[0]
-        task0 = sorted(first.glob("task*.pddl"))[0]
-        import_task(domain_file(first, task0), task0, Path(tmp) / "w.lp")
+        warm = BENCH / "blocks" / "task01.pddl"
+        import_task(warm.with_name("domain.pddl"), warm, Path(tmp) / "w.lp")
         for domain in args.domains:
             folder = BENCH / domain
             tasks = sorted(folder.glob("task*.pddl"))[args.tasks[0] - 1: args.tasks[1]]
