@@ -356,14 +356,21 @@ def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
         cells.append(f"{sum(lengths) / len(lengths):>6.2f} {max(lengths):>5.2f}" if lengths
                      else f"{'-':>12}")
         goals = []
-        if "gstl-seq" in planners and "fd-opt" in planners:
+        if all(r["results"].get(p, {}).get("status") == "noimport"
+               for r in mine for p in planners if p.startswith("gstl")):
+            goals.append("gstl cannot import the domain")
+        elif "gstl-seq" in planners and "fd-opt" in planners:
             ok = solved["gstl-seq"] >= solved["fd-opt"] and (
                 geo["gstl-seq", "fd-opt"] is None or geo["gstl-seq", "fd-opt"] <= 2)
             goals.append("seq ok" if ok else "seq SHORT")
-        if "gstl-seq" in planners and "gstl-main" in planners:
+        if goals[:1] == ["gstl cannot import the domain"]:
+            pass
+        elif "gstl-seq" in planners and "gstl-main" in planners:
             ok = solved["gstl-seq"] >= solved["gstl-main"]
             goals.append("vs-main ok" if ok else "vs-main WORSE")
-        if "gstl-sat" in planners and "fd-lama" in planners:
+        if goals[:1] == ["gstl cannot import the domain"]:
+            pass
+        elif "gstl-sat" in planners and "fd-lama" in planners:
             if any(r["results"]["gstl-sat"]["status"] == "n/a" for r in mine):
                 goals.append("sat n/a")
             else:
