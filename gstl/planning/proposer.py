@@ -28,6 +28,8 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError
+from gstl.planning import heuristics
+from gstl.planning.bounds import lower_bound
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
@@ -163,7 +165,7 @@ class Proposer:
         #: _conflicts conflicts (used by sequential mode to find an optimal plan, see budget.lp)
         self._budget, self._conflicts = _budget, _conflicts
         folder = Path(encodings) if encodings is not None else encodings_dir()
-        phases = SEQUENTIAL_PHASES if sequential else PHASES
+        phases = SEQUENTIAL_PHASES + heuristics.phases() if sequential else PHASES
         phases += ("budget",) if _budget is not None else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
@@ -178,8 +180,12 @@ class Proposer:
         if sequential:
             self._facts += find_landmarks(theory, problem, term_predicates(theory)).facts(
                 _symbol_text)
+            self._facts += heuristics.facts(theory, problem, _symbol_text)
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
+        #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut;
+        #: gstl/planning/bounds.py), so shorter horizons are grounded but never searched
+        self._lower = (lower_bound(theory, problem) or 0) if sequential else 0
         self._ids = itertools.count(1)
         #: (id, candidate) forbidden and (id, atoms) nogoods, in the order they were given
         self._forbidden: list[tuple[int, Candidate]] = []
@@ -282,6 +288,8 @@ class _Search:
             options.append(f"--parallel-mode={self.p.threads},compete")
         if self.p._conflicts is not None:
             options.append(f"--solve-limit={self.p._conflicts}")
+        if self.p.sequential:
+            options += heuristics.SEQUENTIAL_OPTIONS
         ctl = clingo.Control(options, logger=logger)
         ctl.add("base", [], self.p._facts)
         for path in self.p.encodings + self.p.extra_encodings:
@@ -350,7 +358,7 @@ class _Search:
         return out
 
     def goals_ready(self) -> bool:
-        return self._fact("goals_ready", self.horizon)
+        return self.horizon >= self.p._lower and self._fact("goals_ready", self.horizon)
 
     # ---- feedback
 
