@@ -50,6 +50,10 @@
 % subgoals keep their conditions, the others keep a false condition term), but the shorter plan's
 % own subgoals may differ, so it is dropped again until nothing is idle
 % (gstl.planning.reference.prune does the same).
+% #external empty_steps (base): while true, a step may be empty, so a plan of h steps is also one
+% of every longer horizon. Only the satisficing search (gstl/planning/satisficing.py) sets it,
+% to solve horizons out of order (geometrically, as Madagascar does); every other use keeps it
+% false, so each plan stays one answer set and padded plans never come back.
 % needed/2 is a choice constrained from the level above rather than derived from it: clingo's
 % incremental grounding needs every atom of level t to be defined in step(t), and the level
 % above is grounded later (or never, when t is the horizon).
@@ -57,6 +61,7 @@
 #program base.
 
 #external any_plan.
+#external empty_steps.
 holds(T, 0) :- init(T).
 { needed(T, 0) : term_at(T, 0) } :- not any_plan.
 { needed_false(C, 0) : cond_term(C) } :- not any_plan.
@@ -65,7 +70,7 @@ holds(T, 0) :- init(T).
 
 { do(A, t) : action_at(A, t) }.
 acting(t) :- do(_, t).
-:- not acting(t).
+:- not acting(t), not empty_steps.
 :- do(A, t), do(B, t), A < B, action_mutex(A, B, t).
 :- do(A, t), pre(A, T), not holds(T, t-1).
 

@@ -46,6 +46,11 @@ PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
                      "symmetry", "feedback")
+#: Parallel plans with exists-step semantics (``semantics="exists"``): ``exists_step`` replaces
+#: ``action_mutex``; candidates are ``gstl.planning.exists_step.ExistsStepCandidate``.
+EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
+                 "feedback")
+SEMANTICS = ("forall", "exists")
 
 
 @dataclass(frozen=True)
@@ -132,6 +137,11 @@ class Proposer:
     configuration): faster on the hard horizons, but which candidate comes first may then vary
     from run to run. ``mode="regrounding"`` grounds from scratch at every horizon (the
     baseline of the benchmark); the default is multi-shot.
+    ``semantics="exists"`` (parallel mode only) lets a step hold actions that interfere in one
+    order but not in a fixed order of all actions (``encodings/exists_step.lp``): far fewer
+    steps; each candidate is then an ``ExistsStepCandidate`` whose ``actions()`` is the
+    linearisation to run and check (its steps are not parallel in the simulator's sense, so the
+    verifier's loop keeps the default ``"forall"``, GRAPHPLAN's mutexes).
     """
 
     def __init__(self, theory: DomainTheory | str | os.PathLike[str],
@@ -139,7 +149,7 @@ class Proposer:
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  sequential: bool = False, trust: bool = False, *,
                  mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
-                 symmetry: bool = True, threads: int = 1,
+                 symmetry: bool = True, threads: int = 1, semantics: str = "forall",
                  _budget: int | None = None, _conflicts: int | None = None) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
@@ -152,6 +162,12 @@ class Proposer:
             raise GstlError(f"the number of threads must be at least 1, found {threads}")
         if mode not in ("multishot", "regrounding"):
             raise ValueError(f"mode must be 'multishot' or 'regrounding', not {mode!r}")
+        if semantics not in SEMANTICS:
+            raise GstlError(f"semantics must be one of {', '.join(SEMANTICS)}, not {semantics!r}")
+        if sequential and semantics != "forall":
+            raise GstlError("exists-step semantics is for parallel plans; sequential plans "
+                            "have one action per step")
+        self.semantics = semantics
         self.theory = theory
         self.problem = problem
         self.max_horizon = max_horizon
@@ -163,7 +179,8 @@ class Proposer:
         #: _conflicts conflicts (used by sequential mode to find an optimal plan, see budget.lp)
         self._budget, self._conflicts = _budget, _conflicts
         folder = Path(encodings) if encodings is not None else encodings_dir()
-        phases = SEQUENTIAL_PHASES if sequential else PHASES
+        phases = (SEQUENTIAL_PHASES if sequential
+                  else EXISTS_PHASES if semantics == "exists" else PHASES)
         phases += ("budget",) if _budget is not None else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
@@ -180,6 +197,13 @@ class Proposer:
                 _symbol_text)
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
+        #: exists-step semantics: each action's place in the fixed order of a step
+        self.step_order: dict[str, int] | None = None
+        if semantics == "exists":
+            from gstl.planning.exists_step import order_facts, step_order
+
+            self.step_order = step_order(theory)
+            self._facts += order_facts(self.step_order, _symbol_text)
         self._ids = itertools.count(1)
         #: (id, candidate) forbidden and (id, atoms) nogoods, in the order they were given
         self._forbidden: list[tuple[int, Candidate]] = []
@@ -385,7 +409,13 @@ class _Search:
         for sym in model.symbols(shown=True):
             if sym.name == "do" and len(sym.arguments) == 2:
                 steps[sym.arguments[1].number - 1].add(_name(sym.arguments[0]))
-        return Candidate(tuple(frozenset(s) for s in steps), self.horizon)
+        frozen = tuple(frozenset(s) for s in steps)
+        if self.p.step_order is not None:
+            from gstl.planning.exists_step import ExistsStepCandidate, linearise
+
+            return ExistsStepCandidate(frozen, self.horizon,
+                                       linearise(frozen, self.p.step_order))
+        return Candidate(frozen, self.horizon)
 
     def refuted(self) -> bool:
         """Before the first candidate: True when no valid plan at all has this many steps, so
