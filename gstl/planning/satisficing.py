@@ -1,0 +1,325 @@
+"""Anytime satisficing plans: a first valid plan fast, then shorter ones, within a time limit.
+
+NOT OPTIMAL. The plans come in order of decreasing length (number of actions, the sequential
+plan's length); a plan is marked ``optimal`` only when the search has proved that no plan has
+fewer actions (rare within a time limit). Use ``Proposer(..., sequential=True)`` for optimal
+plans.
+
+How (Rintanen's Madagascar scheme, on the proposer's encodings):
+
+* **Exists-step plans** by default (``encodings/exists_step.lp``): far fewer steps than
+  GRAPHPLAN's forall-steps, hence smaller horizons. Every plan is consumed as its linearisation.
+* **Horizons out of order, on one grounding.** Empty steps are allowed (``empty_steps`` of
+  ``extraction.lp``), so a plan of h steps is one of every longer horizon; the horizon solved is
+  chosen by ``query(h)`` and ``cut(k)`` for the levels above it (``encodings/satisficing.lp``).
+  The horizons grow geometrically from the first one where the goals appear (h, round(h*√2),
+  ...: 5, 7, 10, 14, 20, ...). Each round adds the next horizon and solves every open horizon,
+  smallest first, for at most ``conflicts`` conflicts; a round that adds no horizon doubles the
+  limit. An unsatisfiable horizon closes every horizon up to it. Relevance is off
+  (``any_plan``) and interchangeable objects are ordered (``break_symmetry``): both keep every
+  plan length possible.
+* **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
+  goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
+  refuting that horizon proves the last plan optimal).
+* **Action elimination** (Nakhost and Müller 2010): every plan the solver returns is shortened
+  by dropping an action together with the later actions that can no longer run, as long as the
+  goals still hold at the end, until no action can go.
+* **Every plan is re-checked** by ``gstl.planning.validation.simulate_steps`` (the validator's
+  state simulation, independent of the encodings) before it is reported.
+
+The limits count conflicts, so the plans found depend only on the time limit (and, with
+``threads`` > 1, on the solvers' race).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+
+import clingo
+
+from gstl.errors import GstlError
+from gstl.planning.proposer import Proposer, _name, _Search
+from gstl.planning.simulator import State, apply_step
+from gstl.planning.validation import simulate_steps
+from gstl.resources import encodings_dir
+from gstl.theory import DomainTheory, Problem
+
+#: Conflicts per solve in the first round; doubled after every round that opens no horizon.
+FIRST_CONFLICTS = 1000
+#: Horizons grow by this factor (Madagascar's geometric schedule).
+GROWTH = math.sqrt(2)
+
+
+@dataclass(frozen=True)
+class SatisficingPlan:
+    """One plan of the anytime search: the sequence to run (validated), when it was found
+    (seconds since the search started), the horizon of the solver's plan it came from and that
+    plan's length before action elimination. Whether the last one is optimal is the search's
+    business (``Satisficer.proved_optimal``), never assumed."""
+
+    actions: tuple[str, ...]
+    seconds: float
+    horizon: int
+    solver_length: int
+
+    @property
+    def length(self) -> int:
+        return len(self.actions)
+
+    def to_json(self) -> dict:
+        return {"length": self.length, "seconds": round(self.seconds, 3),
+                "horizon": self.horizon, "solver_length": self.solver_length,
+                "actions": list(self.actions)}
+
+
+def next_horizon(h: int) -> int:
+    """The horizon after ``h`` in the geometric schedule (at least one more)."""
+    return max(h + 1, round(h * GROWTH))
+
+
+def eliminate(theory: DomainTheory, problem: Problem, actions: Sequence[str]) -> tuple[str, ...]:
+    """Greedy action elimination: drop action i and every later action that can no longer run,
+    keep the result when the goals still hold at the end; repeat until nothing can go. The
+    input must be a valid sequential plan; so is the output (every kept action runs)."""
+    plan = list(actions)
+    changed = True
+    while changed:
+        changed = False
+        states = _states(theory, problem, plan)
+        i = 0
+        while i < len(plan):
+            trial = _without(theory, problem, plan, i, states[i])
+            if trial is None:
+                i += 1
+                continue
+            plan, changed = trial, True
+            states = _states(theory, problem, plan)
+    return tuple(plan)
+
+
+def _states(theory: DomainTheory, problem: Problem, plan: Sequence[str]) -> list[State]:
+    states = [frozenset(problem.init)]
+    for name in plan:
+        states.append(apply_step(theory, states[-1], [name]))
+    return states
+
+
+def _without(theory: DomainTheory, problem: Problem, plan: list[str], i: int,
+             before: State) -> list[str] | None:
+    state, kept = before, plan[:i]
+    for name in plan[i + 1:]:
+        if theory.actions[name].pre <= state:
+            state = apply_step(theory, state, [name])
+            kept.append(name)
+    return kept if problem.goal <= state else None
+
+
+class Satisficer:
+    """The anytime search (module docstring). ``plans()`` yields each better plan as it is
+    found; ``run()`` returns them all, the best last. Not optimal.
+
+        s = Satisficer(theory, problem, time_limit=60)
+        for plan in s.plans():
+            print(plan.length, plan.seconds)
+
+    ``semantics`` is "exists" (default) or "forall" (GRAPHPLAN's steps, more horizons);
+    ``max_horizon`` caps the steps of the solver's plans (not the plan length).
+    """
+
+    def __init__(self, theory: DomainTheory | str | os.PathLike[str],
+                 problem: Problem | str | os.PathLike[str], *, time_limit: float = 60.0,
+                 max_horizon: int = 200, semantics: str = "exists", threads: int = 1,
+                 trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
+                 first_conflicts: int = FIRST_CONFLICTS,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        if time_limit <= 0:
+            raise GstlError(f"the time limit must be more than 0 seconds, found {time_limit}")
+        if first_conflicts < 1:
+            raise GstlError(f"the conflict limit must be at least 1, found {first_conflicts}")
+        self.proposer = Proposer(theory, problem, max_horizon=max_horizon,
+                                 extra_encodings=extra_encodings, trust=trust,
+                                 threads=threads, semantics=semantics)
+        self.theory, self.problem = self.proposer.theory, self.proposer.problem
+        self.time_limit = time_limit
+        self.max_horizon = max_horizon
+        self.first_conflicts = first_conflicts
+        self.clock = clock
+        #: set after a search: why it stopped ("time limit", "optimal", "no plan", "max horizon")
+        self.stopped: str | None = None
+        #: True once the search has refuted every plan shorter than its last one
+        self.proved_optimal = False
+
+    def run(self) -> list[SatisficingPlan]:
+        return list(self.plans())
+
+    def best(self) -> SatisficingPlan | None:
+        found = self.run()
+        return found[-1] if found else None
+
+    # ---- the search
+
+    def plans(self) -> Iterator[SatisficingPlan]:
+        start = self.clock()
+        deadline = start + self.time_limit
+        run = _Run(self.proposer, deadline, self.clock)
+        lower = run.first_ready()
+        if lower is None:
+            self.stopped = "no plan"
+            return
+        bound: int | None = None     # at most this many actions (after a plan)
+        closed = lower - 1           # every horizon up to here refuted (under the bound)
+        active: list[int] = []
+        upcoming = lower
+        conflicts = self.first_conflicts
+        while self.clock() < deadline:
+            limit = self.max_horizon if bound is None else min(self.max_horizon, bound)
+            opened = False
+            top = max(active, default=closed)
+            if upcoming > limit and top < limit:
+                upcoming = limit        # the largest horizon holds every smaller one
+            if closed < upcoming <= limit:
+                active.append(upcoming)
+                run.ground_to(upcoming)
+                upcoming = next_horizon(upcoming)
+                opened = True
+            if not active:
+                self.proved_optimal = bound is not None and closed >= bound
+                self.stopped = "optimal" if self.proved_optimal else "max horizon"
+                return
+            for h in sorted(active):
+                outcome, plan = run.solve(h, conflicts)
+                if outcome == "timeout":
+                    self.stopped = "time limit"
+                    return
+                if outcome == "unsat":
+                    closed = max(closed, h)
+                    active = [k for k in active if k > h]
+                    continue
+                if outcome == "sat":
+                    found = self._report(plan, h, start)
+                    yield found
+                    bound = found.length - 1
+                    run.set_bound(bound)
+                    # shorter plans: from this horizon up (empty steps: it holds every
+                    # smaller one), the next geometric horizons after it, up to the bound
+                    active = [k for k in active if k >= h and k <= bound]
+                    upcoming = next_horizon(max(active, default=h))
+                    if not active and h <= bound:
+                        active = [h]
+                    break
+            else:
+                if not opened:
+                    conflicts *= 2
+        self.stopped = "time limit"
+
+    def _report(self, sequence: tuple[str, ...], horizon: int, start: float) -> SatisficingPlan:
+        shorter = eliminate(self.theory, self.problem, sequence)
+        _, failures = simulate_steps(self.theory, self.problem, [[a] for a in shorter])
+        if failures:
+            raise RuntimeError("internal error: a satisficing plan failed its re-check: "
+                               + "; ".join(f.text() for f in failures[:3]))
+        return SatisficingPlan(shorter, self.clock() - start, horizon, len(sequence))
+
+
+class _Run:
+    """One grounding of the proposer's program plus ``satisficing.lp``, horizons solved in any
+    order (the module docstring)."""
+
+    def __init__(self, proposer: Proposer, deadline: float, clock: Callable[[], float]) -> None:
+        self.p = proposer
+        self.deadline, self.clock = deadline, clock
+        self.search = _Search(proposer)
+        self.ctl = self.search._control()
+        self.search.ctl = self.ctl
+        path = encodings_dir() / "satisficing.lp"
+        self.ctl.load(str(path))
+        self.ctl.configuration.solve.models = "1"
+        self.grounded = 0
+        self.bound: int | None = None
+        self.bound_parts = 0
+        switches = ["any_plan", "empty_steps"]
+        if proposer.symmetry:
+            switches.append("break_symmetry")
+        for name in switches:
+            self.ctl.assign_external(clingo.Function(name), True)
+
+    def _level(self) -> None:
+        self.grounded += 1
+        self.search._level(self.ctl, self.grounded)
+        self.search.horizon = self.grounded
+
+    def first_ready(self) -> int | None:
+        """The first horizon where the goals appear (and the counting bound allows them); None
+        when the graph levels off before, or the maximum horizon comes first."""
+        while self.grounded < self.p.max_horizon and self.clock() < self.deadline:
+            if self.search._fact("goals_ready", self.grounded):
+                return self.grounded
+            if self.search._fact("level_off", self.grounded) and self.grounded > 0:
+                return None
+            self._level()
+        if self.search._fact("goals_ready", self.grounded):
+            return self.grounded
+        return None
+
+    def ground_to(self, h: int) -> None:
+        added = self.grounded < h
+        while self.grounded < h and self.clock() < self.deadline:
+            self._level()
+        if added and self.bound is not None:
+            self._ground_bound()
+
+    def set_bound(self, n: int) -> None:
+        self.bound = n
+        self._ground_bound()
+
+    def _ground_bound(self) -> None:
+        self.bound_parts += 1
+        self.search._ground(self.ctl, [("bound", [clingo.Number(self.bound_parts),
+                                                  clingo.Number(self.bound)])])
+
+    def solve(self, h: int, conflicts: int) -> tuple[str, tuple[str, ...]]:
+        """Solve horizon ``h`` for at most ``conflicts`` conflicts: "sat" with the linearised
+        plan, "unsat", "unknown" (the limit), or "timeout"."""
+        remaining = self.deadline - self.clock()
+        if remaining <= 0 or h > self.grounded:
+            return "timeout", ()
+        for k in range(0, self.grounded + 1):
+            self.ctl.assign_external(clingo.Function("query", [clingo.Number(k)]), k == h)
+            if k >= 1:
+                self.ctl.assign_external(clingo.Function("cut", [clingo.Number(k)]), k > h)
+        self.ctl.configuration.solve.solve_limit = str(conflicts)
+        found: list[frozenset[clingo.Symbol]] = []
+
+        def on_model(model: clingo.Model) -> None:
+            found.append(frozenset(s for s in model.symbols(shown=True) if s.name == "do"))
+
+        with self.ctl.solve(on_model=on_model, async_=True) as handle:
+            if not handle.wait(remaining):
+                handle.cancel()
+                handle.get()
+                return "timeout", ()
+            result = handle.get()
+        if found:
+            return "sat", self._sequence(found[0], h)
+        if result.unsatisfiable:
+            return "unsat", ()
+        return "unknown", ()
+
+    def _sequence(self, atoms: frozenset[clingo.Symbol], h: int) -> tuple[str, ...]:
+        steps: list[list[str]] = [[] for _ in range(h)]
+        for sym in atoms:
+            k = sym.arguments[1].number
+            if k <= h:
+                steps[k - 1].append(_name(sym.arguments[0]))
+        order = self.p.step_order
+        if order is None:       # forall-steps: any order of a step runs
+            return tuple(a for step in steps for a in sorted(step))
+        return tuple(a for step in steps for a in sorted(step, key=lambda n: (order[n], n)))
+
+
+__all__ = ["FIRST_CONFLICTS", "GROWTH", "SatisficingPlan", "Satisficer", "eliminate",
+           "next_horizon"]
