@@ -157,7 +157,8 @@ def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | N
     from gstl.planning.satisficing import Satisficer
     from gstl.planning.validation import pddl_source
 
-    search = Satisficer(theory, problem, time_limit=args.time_limit or 60.0,
+    limit = 60.0 if args.time_limit is None else args.time_limit
+    search = Satisficer(theory, problem, time_limit=limit,
                         max_horizon=args.max_horizon, semantics=args.semantics or "exists",
                         threads=args.threads, trust=args.trust, extra_encodings=args.encoding)
     found = []
@@ -171,7 +172,7 @@ def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | N
                   "elimination), valid", flush=True)
     if not found:
         raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))} found "
-                     f"({search.stopped}: {args.time_limit or 60.0:g} s, "
+                     f"({search.stopped}: {limit:g} s, "
                      f"{args.max_horizon} step(s))", [])
     best = found[-1]
     pddl = pddl_source(theory)

@@ -1,0 +1,119 @@
+"""Exists-step parallel plans: every plan linearises into a valid sequential plan, the minimal
+horizon is that of a breadth-first search over exists-steps (written here from the Python
+conflict rules), and never larger than the forall-step (GRAPHPLAN) horizon."""
+
+from __future__ import annotations
+
+from itertools import combinations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from gstl.errors import GstlError
+from gstl.planning.exists_step import ExistsStepCandidate, conflict, step_order, step_runs
+from gstl.planning.proposer import Proposer
+from gstl.planning.reference import minimal_horizon
+from gstl.planning.simulator import apply_step, simulate_sequence
+from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.tasks import tasks
+
+SETTINGS = settings(max_examples=40, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow])
+
+
+def exists_steps(theory, state, order):
+    """Every non-empty set of applicable actions with no conflict in the fixed order and no
+    agent twice (the reference of exists_step.lp)."""
+    applicable = sorted((a for a in theory.actions.values() if a.pre <= state),
+                        key=lambda a: order[a.name])
+    for size in range(1, len(applicable) + 1):
+        for acts in combinations(applicable, size):
+            if any(x.agent is not None and x.agent == y.agent for x, y in combinations(acts, 2)):
+                continue
+            if all(conflict(x, y) is None for x, y in combinations(acts, 2)):
+                yield [a.name for a in acts]
+
+
+def exists_horizon(theory, problem, order, max_horizon):
+    frontier = {frozenset(problem.init)}
+    seen = set(frontier)
+    for h in range(max_horizon + 1):
+        if any(problem.goal <= s for s in frontier):
+            return h
+        nxt = set()
+        for state in frontier:
+            for step in exists_steps(theory, state, order):
+                after = apply_step(theory, state, step)
+                if after not in seen:
+                    seen.add(after)
+                    nxt.add(after)
+        frontier = nxt
+    return None
+
+
+def check(task):
+    theory, problem = task
+    proposer = Proposer(theory, problem, max_horizon=4, semantics="exists")
+    cand = proposer.first()
+    order = proposer.step_order
+    expected = exists_horizon(theory, problem, order, 4)
+    forall = minimal_horizon(theory, problem, max_horizon=4)
+    if cand is None:
+        assert expected is None and forall is None
+        return
+    assert isinstance(cand, ExistsStepCandidate)
+    assert cand.horizon == expected
+    assert forall is None or cand.horizon <= forall
+    assert simulate_sequence(theory, problem, cand.actions()).valid, cand
+    state = frozenset(problem.init)
+    for step in cand.steps:          # each step means what exists_step.lp says it means
+        assert step_runs(theory, state, step, order), (cand, step)
+        state = apply_step(theory, state, step)
+
+
+@SETTINGS
+@given(tasks())
+def test_exists_plans_linearise_and_are_minimal(task):
+    check(task)
+
+
+@SETTINGS
+@given(tasks(max_actions=5, conditional=True))
+def test_exists_plans_with_conditional_effects(task):
+    check(task)
+
+
+def test_exists_steps_hold_what_forall_steps_forbid():
+    """a deletes b's precondition: GRAPHPLAN needs two steps, an exists-step runs b then a."""
+    theory = DomainTheory({t: None for t in ("p", "q", "r")}, {
+        "a": Action("a", frozenset({"p"}), frozenset({"q"}), frozenset({"p"})),
+        "b": Action("b", frozenset({"p"}), frozenset({"r"}), frozenset()),
+    })
+    problem = Problem(frozenset({"p"}), frozenset({"q", "r"}))
+    assert Proposer(theory, problem).first().horizon == 2
+    cand = Proposer(theory, problem, semantics="exists").first()
+    assert cand.horizon == 1 and cand.actions() == ("b", "a")
+    assert step_order(theory) == {"b": 0, "a": 1}
+    assert conflict(theory.actions["a"], theory.actions["b"]) is not None
+    assert conflict(theory.actions["b"], theory.actions["a"]) is None
+
+
+def test_a_cycle_of_conflicts_has_no_plan():
+    """a and b each delete the other's precondition: no order runs both, so no step holds them
+    and no sequence either."""
+    theory = DomainTheory({t: None for t in ("p", "q", "r", "s")}, {
+        "a": Action("a", frozenset({"p"}), frozenset({"r"}), frozenset({"q"})),
+        "b": Action("b", frozenset({"q"}), frozenset({"s"}), frozenset({"p"})),
+    })
+    problem = Problem(frozenset({"p", "q"}), frozenset({"r", "s"}))
+    assert Proposer(theory, problem, semantics="exists").first() is None
+
+
+def test_bad_semantics_refused():
+    theory = DomainTheory({"p": None}, {"a": Action("a", frozenset(), frozenset({"p"}),
+                                                    frozenset())})
+    problem = Problem(frozenset(), frozenset({"p"}))
+    with pytest.raises(GstlError, match="semantics"):
+        Proposer(theory, problem, semantics="relaxed")
+    with pytest.raises(GstlError, match="sequential"):
+        Proposer(theory, problem, semantics="exists", sequential=True)

@@ -1,0 +1,143 @@
+"""The anytime satisficing search: every plan valid, each shorter than the one before, the
+last one optimal when the search says it proved so (against the breadth-first reference);
+action elimination; the CLI flags."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gstl.cli import main
+from gstl.errors import GstlError
+from gstl.planning.reference import minimal_horizon
+from gstl.planning.satisficing import Satisficer, eliminate, next_horizon
+from gstl.planning.simulator import simulate_sequence
+from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
+from tests.helpers.tasks import tasks
+
+SETTINGS = settings(max_examples=30, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow])
+
+
+def check(theory, problem, semantics):
+    # tiny tasks: the search ends long before the (generous) limit, by proof or exhaustion
+    search = Satisficer(theory, problem, time_limit=120, max_horizon=6, semantics=semantics)
+    found = search.run()
+    lengths = [p.length for p in found]
+    assert lengths == sorted(set(lengths), reverse=True)      # strictly shorter each time
+    for plan in found:
+        assert simulate_sequence(theory, problem, plan.actions).valid, plan
+    optimum = minimal_horizon(theory, problem, max_horizon=6, sequential=True)
+    if search.proved_optimal:
+        assert found and found[-1].length == optimum
+    if optimum is not None and optimum <= 6:
+        assert found, "a plan of at most 6 actions fits in 6 steps"
+        assert search.stopped == "optimal"
+    if not found:
+        assert optimum is None or optimum > 6
+
+
+@SETTINGS
+@given(tasks(), st.sampled_from(["exists", "forall"]))
+def test_plans_valid_shorter_and_optimal_when_proved(task, semantics):
+    check(*task, semantics)
+
+
+@SETTINGS
+@given(tasks(max_actions=5, conditional=True))
+def test_plans_with_conditional_effects(task):
+    check(*task, "exists")
+
+
+def test_elimination_drops_idle_actions_and_their_followers():
+    actions = {
+        "make_p": Action("make_p", frozenset(), frozenset({"p"}), frozenset()),
+        "detour": Action("detour", frozenset(), frozenset({"d"}), frozenset()),
+        "use_d": Action("use_d", frozenset({"d"}), frozenset({"e"}), frozenset()),
+        "make_q": Action("make_q", frozenset({"p"}), frozenset({"q"}), frozenset()),
+    }
+    theory = DomainTheory({t: None for t in "pqde"}, actions)
+    problem = Problem(frozenset(), frozenset({"q"}))
+    plan = ("detour", "make_p", "use_d", "make_q")
+    assert simulate_sequence(theory, problem, plan).valid
+    assert eliminate(theory, problem, plan) == ("make_p", "make_q")
+
+
+def test_geometric_horizons():
+    h, seen = 5, [5]
+    while h < 40:
+        h = next_horizon(h)
+        seen.append(h)
+    assert seen == [5, 7, 10, 14, 20, 28, 40]
+    assert [next_horizon(k) for k in (0, 1, 2)] == [1, 2, 3]
+
+
+def test_bad_limits_refused():
+    theory = DomainTheory({"p": None}, {"a": Action("a", frozenset(), frozenset({"p"}),
+                                                    frozenset())})
+    problem = Problem(frozenset(), frozenset({"p"}))
+    with pytest.raises(GstlError, match="time limit"):
+        Satisficer(theory, problem, time_limit=0)
+
+
+# ---- CLI
+
+
+def propose(*args):
+    return main(["propose", *map(str, args)])
+
+
+def test_cli_json_lines(table_setting, capsys):
+    assert propose(table_setting / "domain.lp", table_setting / "problem.lp", "--satisficing",
+                   "--time-limit", "30", "--json") == 0
+    lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    plans, summary = lines[:-1], lines[-1]
+    assert plans and summary["summary"] and summary["best"] == plans[-1]["length"]
+    assert [p["plan"] for p in plans] == list(range(1, len(plans) + 1))
+    assert all(a["length"] > b["length"] for a, b in zip(plans, plans[1:]))
+    assert summary["proved_optimal"] and summary["best"] == 3     # one hand, three moves
+
+
+def test_cli_text_and_plan_file(table_setting, tmp_path, capsys):
+    out = tmp_path / "plan.ipc"
+    assert propose(table_setting / "domain.lp", table_setting / "problem.lp", "--satisficing",
+                   "--plan-file", out) == 0
+    text = capsys.readouterr().out
+    assert "plan 1:" in text and "proved optimal" in text
+    assert len([line for line in out.read_text().splitlines()
+                if line.startswith("(")]) == 3
+
+
+@pytest.mark.parametrize("extra", [["--time-limit", "5"], ["--satisficing", "--all"],
+                                   ["--satisficing", "--sequential"],
+                                   ["--semantics", "exists", "--sequential"],
+                                   ["--satisficing", "--time-limit", "0"]])
+def test_cli_refuses_bad_combinations(table_setting, extra, capsys):
+    assert propose(table_setting / "domain.lp", table_setting / "problem.lp", *extra) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_cli_exists_semantics(table_setting, capsys):
+    assert propose(table_setting / "domain.lp", table_setting / "problem.lp",
+                   "--semantics", "exists", "--json") == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["semantics"] == "exists-step" and data["horizon"] == 3
+
+
+@needs_bench
+@needs_pddl
+@pytest.mark.parametrize(("domain", "task"), [("blocks", "task01"), ("miconic", "task01"),
+                                              ("logistics", "task01")])
+def test_imported_tasks_checked_by_unified_planning(domain, task, tmp_path, capsys):
+    facts = tmp_path / "task.lp"
+    assert main(["import-pddl", str(BENCH / domain / "domain.pddl"),
+                 str(BENCH / domain / f"{task}.pddl"), "-o", str(facts)]) == 0
+    capsys.readouterr()
+    assert propose(facts, "--satisficing", "--time-limit", "1", "--json") == 0
+    summary = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert summary["pddl_valid"] is True
