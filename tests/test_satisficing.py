@@ -98,7 +98,7 @@ def test_cli_json_lines(table_setting, capsys):
     plans, summary = lines[:-1], lines[-1]
     assert plans and summary["summary"] and summary["best"] == plans[-1]["length"]
     assert [p["plan"] for p in plans] == list(range(1, len(plans) + 1))
-    assert all(a["length"] > b["length"] for a, b in zip(plans, plans[1:]))
+    assert all(a["length"] > b["length"] for a, b in zip(plans, plans[1:], strict=False))
     assert summary["proved_optimal"] and summary["best"] == 3     # one hand, three moves
 
 

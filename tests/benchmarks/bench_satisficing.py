@@ -66,8 +66,8 @@ def work(planner: str, facts: str, domain: str, task: str, sat_limit: str) -> di
                 return {"status": "noplan", "time": time.perf_counter() - start}
             return {"status": "ok", "time": setup + found[0].seconds,
                     "length": found[0].length, "steps": found[0].horizon,
-                    "final": found[-1].length, "final_time": setup + found[-1].seconds, "plans": len(found),
-                    "optimal": search.proved_optimal}
+                    "final": found[-1].length, "final_time": setup + found[-1].seconds,
+                    "plans": len(found), "optimal": search.proved_optimal}
         from gstl.planning.proposer import Proposer
 
         proposer = Proposer(theory, problem, max_horizon=200,
@@ -173,7 +173,7 @@ def main() -> int:
     for domain, results in rows.items():
         cover = [sum(r[p]["status"] == "ok" for r in results) for p in PLANNERS]
 
-        def both(a: str, b: str) -> list[tuple[dict, dict]]:
+        def both(a: str, b: str, results: list[dict] = results) -> list[tuple[dict, dict]]:
             return [(r[a], r[b]) for r in results
                     if r[a]["status"] == "ok" and r[b]["status"] == "ok"]
 
