@@ -141,3 +141,18 @@ def test_imported_tasks_checked_by_unified_planning(domain, task, tmp_path, caps
     assert propose(facts, "--satisficing", "--time-limit", "1", "--json") == 0
     summary = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert summary["pddl_valid"] is True
+
+
+def test_proposer_api(table_setting):
+    """``Proposer(..., satisficing=True)``: the same search through the proposer's API."""
+    from gstl.planning.proposer import Proposer
+    from gstl.theory import load
+
+    theory, problem = load(table_setting / "domain.lp", table_setting / "problem.lp")
+    found = list(Proposer(theory, problem, satisficing=True, time_limit=30).candidates())
+    assert found and all(len(step) == 1 for c in found for step in c.steps)
+    assert simulate_sequence(theory, problem, found[-1].actions()).valid
+    with pytest.raises(GstlError):
+        Proposer(theory, problem, time_limit=5)
+    with pytest.raises(GstlError):
+        Proposer(theory, problem, satisficing=True, sequential=True)

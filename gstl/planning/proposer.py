@@ -137,6 +137,9 @@ class Proposer:
     configuration): faster on the hard horizons, but which candidate comes first may then vary
     from run to run. ``mode="regrounding"`` grounds from scratch at every horizon (the
     baseline of the benchmark); the default is multi-shot.
+    ``satisficing=True`` (``time_limit`` seconds, default 60): ``candidates()`` yields the plans
+    of the anytime search (``gstl.planning.satisficing.Satisficer``), each shorter than the one
+    before and validated, as one-action steps; NOT optimal. Its default semantics is "exists".
     ``semantics="exists"`` (parallel mode only) lets a step hold actions that interfere in one
     order but not in a fixed order of all actions (``encodings/exists_step.lp``): far fewer
     steps; each candidate is then an ``ExistsStepCandidate`` whose ``actions()`` is the
@@ -149,7 +152,8 @@ class Proposer:
                  extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  sequential: bool = False, trust: bool = False, *,
                  mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
-                 symmetry: bool = True, threads: int = 1, semantics: str = "forall",
+                 symmetry: bool = True, threads: int = 1, semantics: str | None = None,
+                 satisficing: bool = False, time_limit: float | None = None,
                  _budget: int | None = None, _conflicts: int | None = None) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
@@ -162,6 +166,15 @@ class Proposer:
             raise GstlError(f"the number of threads must be at least 1, found {threads}")
         if mode not in ("multishot", "regrounding"):
             raise ValueError(f"mode must be 'multishot' or 'regrounding', not {mode!r}")
+        if satisficing and sequential:
+            raise GstlError("the satisficing search is parallel; sequential mode is optimal")
+        if time_limit is not None and not satisficing:
+            raise GstlError("a time limit is for the satisficing search (satisficing=True)")
+        #: the anytime satisficing search (gstl.planning.satisficing): candidates() yields its
+        #: plans, each shorter than the one before, not optimal
+        self.satisficing, self.time_limit = satisficing, time_limit
+        if semantics is None:
+            semantics = "exists" if satisficing else "forall"
         if semantics not in SEMANTICS:
             raise GstlError(f"semantics must be one of {', '.join(SEMANTICS)}, not {semantics!r}")
         if sequential and semantics != "forall":
@@ -233,14 +246,30 @@ class Proposer:
     def candidates(self) -> Iterator[Candidate]:
         """Candidates one by one: all of the minimal horizon, then those of larger horizons.
 
-        Feedback given while the generator is suspended holds for every later candidate."""
+        Feedback given while the generator is suspended holds for every later candidate.
+        With ``satisficing=True``: the anytime search's plans, shorter each time (no feedback)."""
+        if self.satisficing:
+            yield from self._satisficing()
+            return
         search = self._last = _Search(self)
         for _ in search.horizons():
             if search.goals_ready() and not search.refuted():
                 yield from search.enumerate()
 
+    def _satisficing(self) -> Iterator[Candidate]:
+        from gstl.planning.satisficing import Satisficer
+
+        search = Satisficer(self.theory, self.problem, max_horizon=self.max_horizon,
+                            time_limit=60.0 if self.time_limit is None else self.time_limit,
+                            semantics=self.semantics, threads=self.threads,
+                            extra_encodings=self.extra_encodings, _proposer=self)
+        for plan in search.plans():
+            yield Candidate(tuple(frozenset([a]) for a in plan.actions), plan.length)
+
     def all_minimal(self) -> list[Candidate]:
         """Every candidate at the minimal horizon (respecting the feedback given so far)."""
+        if self.satisficing:
+            raise GstlError("the satisficing search has no minimal horizon; use candidates()")
         search = self._last = _Search(self)
         for _ in search.horizons():
             if search.goals_ready() and not search.refuted():

@@ -135,14 +135,16 @@ class Satisficer:
                  max_horizon: int = 200, semantics: str = "exists", threads: int = 1,
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS,
-                 clock: Callable[[], float] = time.monotonic) -> None:
+                 clock: Callable[[], float] = time.monotonic,
+                 _proposer: Proposer | None = None) -> None:
         if time_limit <= 0:
             raise GstlError(f"the time limit must be more than 0 seconds, found {time_limit}")
         if first_conflicts < 1:
             raise GstlError(f"the conflict limit must be at least 1, found {first_conflicts}")
-        self.proposer = Proposer(theory, problem, max_horizon=max_horizon,
-                                 extra_encodings=extra_encodings, trust=trust,
-                                 threads=threads, semantics=semantics)
+        #: the program to solve (``Proposer(satisficing=True)`` passes itself: set up once)
+        self.proposer = _proposer or Proposer(theory, problem, max_horizon=max_horizon,
+                                              extra_encodings=extra_encodings, trust=trust,
+                                              threads=threads, semantics=semantics)
         self.theory, self.problem = self.proposer.theory, self.proposer.problem
         self.time_limit = time_limit
         self.max_horizon = max_horizon
