@@ -15,6 +15,7 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.simulator import apply_step, simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
 from tests.helpers.tasks import tasks
 
 SETTINGS = settings(max_examples=40, deadline=None,
@@ -117,3 +118,23 @@ def test_bad_semantics_refused():
         Proposer(theory, problem, semantics="relaxed")
     with pytest.raises(GstlError, match="sequential"):
         Proposer(theory, problem, semantics="exists", sequential=True)
+
+
+@needs_bench
+@needs_pddl
+@pytest.mark.parametrize(("domain", "task"), [("logistics", "task01"),
+                                              ("miconic", "task02"), ("rovers", "task01")])
+def test_imported_tasks_fewer_steps_and_valid(domain, task):
+    """On IPC tasks: never more steps than forall, and unified-planning accepts the sequence."""
+    from gstl.pddl.importer import import_pddl
+    from gstl.pddl.validate import validate_steps
+
+    paths = BENCH / domain / "domain.pddl", BENCH / domain / f"{task}.pddl"
+    grounded = import_pddl(*paths)
+    forall = Proposer(grounded.theory, grounded.problem, max_horizon=30).first()
+    exists = Proposer(grounded.theory, grounded.problem, max_horizon=30,
+                      semantics="exists").first()
+    assert exists.horizon <= forall.horizon
+    assert simulate_sequence(grounded.theory, grounded.problem, exists.actions()).valid
+    verdict = validate_steps(*paths, exists.linear_steps(), grounded.actions)
+    assert verdict.valid, verdict.reason
