@@ -13,9 +13,12 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   ``extraction.lp``), so a plan of h steps is one of every longer horizon; the horizon solved is
   chosen by ``query(h)`` and ``cut(k)`` for the levels above it (``encodings/satisficing.lp``).
   The horizons grow geometrically from the first one where the goals appear (h, round(h*√2),
-  ...: 5, 7, 10, 14, 20, ...). Each round adds the next horizon and solves every open horizon,
-  smallest first, for at most ``conflicts`` conflicts; a round that adds no horizon doubles the
-  limit. An unsatisfiable horizon closes every horizon up to it. Relevance is off
+  ...: 5, 7, 10, 14, 20, ...). Each round solves every open horizon, smallest first, for at
+  most ``conflicts`` conflicts, and a round that opens no horizon doubles the limit. The next
+  horizon opens only once the solver has spent, since the last one opened, as long as grounding
+  that one took (so neither grounding nor search starves the other: on sokoban, levels cost
+  more than the search at the right horizon). An unsatisfiable horizon closes every horizon up
+  to it. Relevance is off
   (``any_plan``) and interchangeable objects are ordered (``break_symmetry``): both keep every
   plan length possible.
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
@@ -27,8 +30,8 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
 * **Every plan is re-checked** by ``gstl.planning.validation.simulate_steps`` (the validator's
   state simulation, independent of the encodings) before it is reported.
 
-The limits count conflicts, so the plans found depend only on the time limit (and, with
-``threads`` > 1, on the solvers' race).
+The solves count conflicts, but when a horizon opens depends on measured grounding and solving
+times, so which plans come (and when) may vary with the machine's speed; every one is valid.
 """
 
 from __future__ import annotations
@@ -177,15 +180,18 @@ class Satisficer:
         active: list[int] = []
         upcoming = lower
         conflicts = self.first_conflicts
+        grounding = solving = 0.0    # seconds: the last horizon's grounding, solving since
         while self.clock() < deadline:
             limit = self.max_horizon if bound is None else min(self.max_horizon, bound)
             opened = False
             top = max(active, default=closed)
             if upcoming > limit and top < limit:
                 upcoming = limit        # the largest horizon holds every smaller one
-            if closed < upcoming <= limit:
+            if closed < upcoming <= limit and (not active or solving >= grounding):
                 active.append(upcoming)
+                began = self.clock()
                 run.ground_to(upcoming)
+                grounding, solving = self.clock() - began, 0.0
                 upcoming = next_horizon(upcoming)
                 opened = True
             if not active:
@@ -193,7 +199,9 @@ class Satisficer:
                 self.stopped = "optimal" if self.proved_optimal else "max horizon"
                 return
             for h in sorted(active):
+                began = self.clock()
                 outcome, plan = run.solve(h, conflicts)
+                solving += self.clock() - began
                 if outcome == "timeout":
                     self.stopped = "time limit"
                     return
