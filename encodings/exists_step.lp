@@ -17,10 +17,12 @@
 %       cond_deletes/2.) The converse orders are harmless: B deleting A's precondition after A
 %       ran, B adding what A deleted, B changing A's conditions after A's effects fired.
 %   action_mutex_because(A, B, t, R)   A and B of level t cannot share a step: R is one of the
-%       reasons above, with A before B in step_order; or competing_needs (a precondition of A is
-%       mutex with one of B at t-1) or same_agent (one agent does one thing per step, so the
-%       capacity bound of level_off.lp and the agents' meaning stay as they are).
-%   action_mutex(A, B, t)   the relation, symmetric; compatible(T1, T2, t) as in action_mutex.lp.
+%       reasons above, with A before B in step_order; or same_agent (one agent does one thing
+%       per step, so the capacity bound of level_off.lp and the agents' meaning stay as they are).
+%   action_mutex(A, B, t)   the relation, symmetric (what extraction.lp forbids in one step).
+%   needs_clash(A, B, t)    competing needs, for the pairs of supporters the graph examines.
+%   compatible(T1, T2, t)   as in action_mutex.lp: two distinct supporters, neither mutex nor
+%       with clashing needs.
 %
 % What a step means. A step is a set S of actions, all of whose preconditions hold in the state s
 % before it (extraction.lp); its state after is (s - deleted) | added, with each effect firing as
@@ -69,18 +71,22 @@ changes(A, T) :- condition(_, T), cond_deletes(A, T).
 #program step(t).
 
 action_mutex_because(A, B, t, R) :- ordered_conflict(A, B, R), action_at(A, t), action_at(B, t).
-action_mutex_because(A, B, t, competing_needs) :-
-    action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q), action_at(B, t), A != B.
 action_mutex_because(A, B, t, same_agent) :-
     action_at(A, t), agent(A, G), agent(B, G), action_at(B, t), A != B.
 
 action_mutex(A, B, t) :- action_mutex_because(A, B, t, _).
 action_mutex(B, A, t) :- action_mutex_because(A, B, t, _).
 
-% Two distinct actions supporting two terms, as in action_mutex.lp (with this file's relation).
+% Two distinct actions supporting two terms, as in action_mutex.lp (with this file's relation),
+% and competing needs (a precondition of A mutex with one of B at t-1), joined only for the
+% pairs the graph asks about (needs_clash/3): extraction does not need it as a constraint, since
+% both preconditions would hold at t-1, a state its term mutexes already rule out; all pairs
+% of a level would be most of the grounding (transport task03, level 6: 200,000 atoms).
+needs_clash(A, B, t) :- action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q),
+                        action_at(B, t), A != B.
 compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
                          add(A, T1), action_at(A, t), add(B, T2), action_at(B, t), A != B,
-                         not action_mutex(A, B, t).
+                         not action_mutex(A, B, t), not needs_clash(A, B, t).
 
 #program base.
 

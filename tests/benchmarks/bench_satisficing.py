@@ -171,7 +171,8 @@ def main() -> int:
           f"{'ex/fa steps':>12}{'sat1/lama t':>12}{'fin/opt len':>12}{'fin/lama len':>13}"
           f"{'max fin/opt':>12}")
     for domain, results in rows.items():
-        cover = [sum(r[p]["status"] == "ok" for r in results) for p in PLANNERS]
+        cover = [sum(r[p]["status"] == "ok" for r in results)
+                 for p in ("opt", "lama", "forall", "exists", "sat")]
 
         def both(a: str, b: str, results: list[dict] = results) -> list[tuple[dict, dict]]:
             return [(r[a], r[b]) for r in results
