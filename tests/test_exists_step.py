@@ -138,3 +138,42 @@ def test_imported_tasks_fewer_steps_and_valid(domain, task):
     assert simulate_sequence(grounded.theory, grounded.problem, exists.actions()).valid
     verdict = validate_steps(*paths, exists.linear_steps(), grounded.actions)
     assert verdict.valid, verdict.reason
+
+
+def _reaches(theory, start, goal):
+    """Is there a chain of conflicts start -> ... -> goal (breadth-first, the reference)?"""
+    seen, frontier = {start}, [start]
+    while frontier:
+        nxt = []
+        for x in frontier:
+            for y in theory.actions:
+                if y not in seen and conflict(theory.actions[x], theory.actions[y]):
+                    seen.add(y)
+                    nxt.append(y)
+        frontier = nxt
+    return goal in seen
+
+
+@SETTINGS
+@given(tasks(max_actions=5, conditional=True))
+def test_order_puts_the_disturbed_action_first(task):
+    """x conflicts with y (x before y could disturb y) and no chain of conflicts leads back from
+    y to x: then y comes first."""
+    theory, _ = task
+    order = step_order(theory)
+    assert sorted(order.values()) == list(range(len(theory.actions)))
+    for x in theory.actions:
+        for y in theory.actions:
+            if conflict(theory.actions[x], theory.actions[y]) and not _reaches(theory, y, x):
+                assert order[y] < order[x], (x, y)
+
+
+def test_cli_plan_file_is_the_linearisation(table_setting, tmp_path, capsys):
+    from gstl.cli import main
+
+    out = tmp_path / "plan.ipc"
+    domain, problem = table_setting / "two_hands.lp", table_setting / "problem.lp"
+    assert main(["propose", str(domain), str(problem), "--semantics", "exists",
+                 "--plan-file", str(out)]) == 0
+    assert "exists-steps" in capsys.readouterr().out
+    assert main(["validate", str(domain), str(problem), str(out)]) == 0
