@@ -128,6 +128,14 @@ def run(args: argparse.Namespace) -> int:
         raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))} "
                      f"within {args.max_horizon} step(s)", proposer.explain())
     exists = args.semantics == "exists"
+    if exists:   # the steps are not parallel: what runs is the linearisation, checked here
+        from gstl.planning.validation import simulate_steps
+
+        for cand in found:
+            _, failures = simulate_steps(theory, problem, cand.linear_steps())
+            if failures:
+                raise RuntimeError("internal error: an exists-step plan does not linearise: "
+                                   + failures[0].text())
     as_json = json.dumps({"horizon": found[0].horizon,
                           "semantics": "exists-step" if exists else "forall-step",
                           "candidates": [candidate_json(c) for c in found]}, indent=2)
