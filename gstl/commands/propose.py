@@ -179,9 +179,12 @@ def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | N
                   f"(solver: {plan.horizon} step(s), {plan.solver_length} action(s) before "
                   "elimination), valid", flush=True)
     if not found:
-        raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))} found "
-                     f"({search.stopped}: {limit:g} s, "
-                     f"{args.max_horizon} step(s))", [])
+        why = {"no plan": "none exists: the planning graph levels off before the goals "
+                          "appear together",
+               "time limit": f"none found within {limit:g} s (not a proof that none exists)"}
+        raise NoPlan(f"no plan for goal(s) {', '.join(sorted(problem.goal))}: "
+                     + why.get(search.stopped or "",
+                               f"none within {args.max_horizon} step(s)"), [])
     best = found[-1]
     pddl = pddl_source(theory)
     pddl_valid = None

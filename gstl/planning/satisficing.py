@@ -173,7 +173,7 @@ class Satisficer:
         run = _Run(self.proposer, deadline, self.clock)
         lower = run.first_ready()
         if lower is None:
-            self.stopped = "no plan"
+            self.stopped = run.why
             return
         bound: int | None = None     # at most this many actions (after a plan)
         closed = lower - 1           # every horizon up to here refuted (under the bound)
@@ -249,6 +249,7 @@ class _Run:
         self.ctl.load(str(path))
         self.ctl.configuration.solve.models = "1"
         self.grounded = 0
+        self.why = "no plan"        # why first_ready found no horizon
         self.bound: int | None = None
         self.bound_parts = 0
         switches = ["any_plan", "empty_steps"]
@@ -269,10 +270,12 @@ class _Run:
             if self.search._fact("goals_ready", self.grounded):
                 return self.grounded
             if self.search._fact("level_off", self.grounded) and self.grounded > 0:
+                self.why = "no plan"
                 return None
             self._level()
         if self.search._fact("goals_ready", self.grounded):
             return self.grounded
+        self.why = "max horizon" if self.grounded >= self.p.max_horizon else "time limit"
         return None
 
     def ground_to(self, h: int) -> None:
