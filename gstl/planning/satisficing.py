@@ -21,6 +21,12 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   to it. Relevance is off
   (``any_plan``) and interchangeable objects are ordered (``break_symmetry``): both keep every
   plan length possible.
+* **Two stages.** The first plan is searched on the planning graph without term mutexes
+  (``mutex.lp`` left out: fewer mutexes are sound, since extraction tracks the state exactly):
+  its levels are far cheaper to ground (transport task03: first plan 1.7 s instead of 15 s),
+  and a satisficing search need not refute horizons. The shorter plans are searched on the
+  whole graph, whose mutexes refute horizons and make the bound bite; the bound and the
+  horizons refuted carry over (both hold whatever the program).
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
   goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
   refuting that horizon proves the last plan optimal).
@@ -36,6 +42,7 @@ times, so which plans come (and when) may vary with the machine's speed; every o
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 import time
@@ -170,15 +177,34 @@ class Satisficer:
     def plans(self) -> Iterator[SatisficingPlan]:
         start = self.clock()
         deadline = start + self.time_limit
-        run = _Run(self.proposer, deadline, self.clock)
+        state = _State()
+        # the first plan on the graph without term mutexes (cheap levels), the shorter ones on
+        # the whole graph (its mutexes refute horizons, so the bound bites)
+        light = copy.copy(self.proposer)
+        light.encodings = tuple(e for e in self.proposer.encodings if e.stem != "mutex")
+        yield from self._stage(_Run(light, deadline, self.clock), state, start, first_only=True)
+        if self.stopped is None:
+            yield from self._stage(_Run(self.proposer, deadline, self.clock), state, start,
+                                   first_only=False)
+
+    def _stage(self, run: _Run, state: _State, start: float,
+               first_only: bool) -> Iterator[SatisficingPlan]:
+        """Solve horizons on one grounding (the module docstring) until the time limit, a
+        proof, or (``first_only``) the first plan; ``state`` carries the bound and the horizons
+        refuted over to the next stage (both hold whatever the program: it is sound)."""
+        deadline = run.deadline
         lower = run.first_ready()
         if lower is None:
             self.stopped = run.why
             return
-        bound: int | None = None     # at most this many actions (after a plan)
-        closed = lower - 1           # every horizon up to here refuted (under the bound)
+        bound = state.bound
+        closed = max(state.closed, lower - 1)   # every horizon up to here refuted (bound)
+        if bound is not None:
+            run.set_bound(bound)
         active: list[int] = []
-        upcoming = lower
+        upcoming = closed + 1
+        if state.horizon is not None and bound is not None and closed < state.horizon <= bound:
+            upcoming = state.horizon             # where the last plan was found
         conflicts = self.first_conflicts
         grounding = solving = 0.0    # seconds: the last horizon's grounding, solving since
         while self.clock() < deadline:
@@ -206,13 +232,16 @@ class Satisficer:
                     self.stopped = "time limit"
                     return
                 if outcome == "unsat":
-                    closed = max(closed, h)
+                    closed = state.closed = max(closed, h)
                     active = [k for k in active if k > h]
                     continue
                 if outcome == "sat":
                     found = self._report(plan, h, start)
                     yield found
-                    bound = found.length - 1
+                    bound = state.bound = found.length - 1
+                    state.horizon = h
+                    if first_only:
+                        return
                     run.set_bound(bound)
                     # shorter plans: from this horizon up (empty steps: it holds every
                     # smaller one), the next geometric horizons after it, up to the bound
@@ -233,6 +262,16 @@ class Satisficer:
             raise RuntimeError("internal error: a satisficing plan failed its re-check: "
                                + "; ".join(f.text() for f in failures[:3]))
         return SatisficingPlan(shorter, self.clock() - start, horizon, len(sequence))
+
+
+@dataclass
+class _State:
+    """What one stage hands the next: the action bound, the horizons refuted, the last plan's
+    horizon."""
+
+    bound: int | None = None
+    closed: int = -1
+    horizon: int | None = None
 
 
 class _Run:
@@ -269,7 +308,9 @@ class _Run:
         while self.grounded < self.p.max_horizon and self.clock() < self.deadline:
             if self.search._fact("goals_ready", self.grounded):
                 return self.grounded
-            if self.search._fact("level_off", self.grounded) and self.grounded > 0:
+            if (self.grounded > 0 and self.search._fact("level_off", self.grounded)
+                    and not self.search._fact("goals_nonmutex", self.grounded)):
+                # (the counting bound still grows with the horizon: not a reason to stop)
                 self.why = "no plan"
                 return None
             self._level()
