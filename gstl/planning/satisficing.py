@@ -21,12 +21,14 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   to it. Relevance is off
   (``any_plan``) and interchangeable objects are ordered (``break_symmetry``): both keep every
   plan length possible.
-* **Two stages.** The first plan is searched on the planning graph without term mutexes
-  (``mutex.lp`` left out: fewer mutexes are sound, since extraction tracks the state exactly):
-  its levels are far cheaper to ground (transport task03: first plan 1.7 s instead of 15 s),
-  and a satisficing search need not refute horizons. The shorter plans are searched on the
-  whole graph, whose mutexes refute horizons and make the bound bite; the bound and the
-  horizons refuted carry over (both hold whatever the program).
+* **Two programs, time-sliced.** The first plan is searched both on the planning graph
+  without term mutexes (``mutex.lp`` left out: fewer mutexes are sound, since extraction tracks
+  the state exactly), whose levels are far cheaper to ground (transport task03: first plan 2 s
+  instead of 15 s), and on the whole graph, whose mutexes the search needs where the task is
+  tight (sokoban: the light program finds nothing in 30 s); they alternate in slices of 1, 2,
+  4, ... seconds each, every slice resuming where the last one stopped. After the first plan
+  only the whole graph goes on (its mutexes refute horizons and make the bound bite); the bound
+  and the horizons refuted are shared (both hold whatever the program).
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
   goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
   refuting that horizon proves the last plan optimal).
@@ -62,6 +64,8 @@ from gstl.theory import DomainTheory, Problem
 FIRST_CONFLICTS = 1000
 #: Horizons grow by this factor (Madagascar's geometric schedule).
 GROWTH = math.sqrt(2)
+#: Seconds of the first time slice of each program; each round doubles it.
+SLICE = 1.0
 
 
 @dataclass(frozen=True)
@@ -176,38 +180,75 @@ class Satisficer:
 
     def plans(self) -> Iterator[SatisficingPlan]:
         start = self.clock()
-        deadline = start + self.time_limit
+        self._deadline = start + self.time_limit
         state = _State()
-        # the first plan on the graph without term mutexes (cheap levels), the shorter ones on
-        # the whole graph (its mutexes refute horizons, so the bound bites)
+        # Two programs, time-sliced (slices of 1 s, 2 s, 4 s, ... each, alternately): the graph
+        # without term mutexes (cheap levels) and the whole graph (its mutexes prune the search
+        # and refute horizons, so the bound bites). The first plan from either; after it the
+        # light one stops (first_only) and the whole graph looks for shorter plans.
         light = copy.copy(self.proposer)
         light.encodings = tuple(e for e in self.proposer.encodings if e.stem != "mutex")
-        yield from self._stage(_Run(light, deadline, self.clock), state, start, first_only=True)
-        if self.stopped is None:
-            yield from self._stage(_Run(self.proposer, deadline, self.clock), state, start,
-                                   first_only=False)
+        runs = [_Run(light, self._deadline, self.clock),
+                _Run(self.proposer, self._deadline, self.clock)]
+        stages = [self._stage(runs[0], state, start, first_only=True),
+                  self._stage(runs[1], state, start, first_only=False)]
+        alive = [True, True]
+        length = SLICE
+        while self.clock() < self._deadline and any(alive):
+            for k in (0, 1):
+                if not alive[k]:
+                    continue
+                runs[k].deadline = min(self._deadline, self.clock() + length)
+                for item in stages[k]:
+                    if item is None:          # paused at the end of its slice
+                        break
+                    yield item
+                else:
+                    alive[k] = False
+                    if self.stopped is not None:   # a proof or a limit: both programs agree
+                        return
+            length *= 2
+        self.stopped = self.stopped or "time limit"
 
     def _stage(self, run: _Run, state: _State, start: float,
-               first_only: bool) -> Iterator[SatisficingPlan]:
+               first_only: bool) -> Iterator[SatisficingPlan | None]:
         """Solve horizons on one grounding (the module docstring) until the time limit, a
-        proof, or (``first_only``) the first plan; ``state`` carries the bound and the horizons
-        refuted over to the next stage (both hold whatever the program: it is sound)."""
-        deadline = run.deadline
-        lower = run.first_ready()
-        if lower is None:
-            self.stopped = run.why
-            return
-        bound = state.bound
+        proof, or (``first_only``) the first plan. Yields each plan, and None when its slice
+        (``run.deadline``) is over: it resumes where it was. ``state`` is shared with the other
+        program: the bound and the horizons refuted hold whatever the program (it is sound)."""
+        while True:
+            lower = run.first_ready()
+            if lower is not None:
+                break
+            if run.why != "time limit" or self.clock() >= self._deadline:
+                self.stopped = run.why
+                return
+            yield None
+        bound: int | None = None
         closed = max(state.closed, lower - 1)   # every horizon up to here refuted (bound)
-        if bound is not None:
-            run.set_bound(bound)
         active: list[int] = []
         upcoming = closed + 1
-        if state.horizon is not None and bound is not None and closed < state.horizon <= bound:
-            upcoming = state.horizon             # where the last plan was found
         conflicts = self.first_conflicts
         grounding = solving = 0.0    # seconds: the last horizon's grounding, solving since
-        while self.clock() < deadline:
+        while True:
+            if self.clock() >= self._deadline:
+                self.stopped = "time limit"
+                return
+            if self.clock() >= run.deadline:
+                yield None
+                continue
+            closed = max(closed, state.closed)
+            active = [k for k in active if k > closed]
+            if state.bound is not None and (bound is None or state.bound < bound):
+                if first_only:
+                    return                       # the other program found the first plan
+                bound = state.bound              # shorter plans: from the last plan's horizon
+                run.set_bound(bound)
+                active = [k for k in active if k <= bound]
+                h = state.horizon if state.horizon is not None else closed + 1
+                if closed < h <= bound and h not in active:
+                    active.append(h)
+                upcoming = max(upcoming, next_horizon(max(active, default=h)), closed + 1)
             limit = self.max_horizon if bound is None else min(self.max_horizon, bound)
             opened = False
             top = max(active, default=closed)
@@ -224,36 +265,30 @@ class Satisficer:
                 self.proved_optimal = bound is not None and closed >= bound
                 self.stopped = "optimal" if self.proved_optimal else "max horizon"
                 return
+            paused = False
             for h in sorted(active):
                 began = self.clock()
                 outcome, plan = run.solve(h, conflicts)
                 solving += self.clock() - began
                 if outcome == "timeout":
-                    self.stopped = "time limit"
-                    return
+                    paused = True
+                    break
                 if outcome == "unsat":
                     closed = state.closed = max(closed, h)
                     active = [k for k in active if k > h]
                     continue
                 if outcome == "sat":
                     found = self._report(plan, h, start)
+                    state.bound, state.horizon = found.length - 1, h
                     yield found
-                    bound = state.bound = found.length - 1
-                    state.horizon = h
                     if first_only:
                         return
-                    run.set_bound(bound)
-                    # shorter plans: from this horizon up (empty steps: it holds every
-                    # smaller one), the next geometric horizons after it, up to the bound
-                    active = [k for k in active if k >= h and k <= bound]
-                    upcoming = next_horizon(max(active, default=h))
-                    if not active and h <= bound:
-                        active = [h]
                     break
             else:
                 if not opened:
                     conflicts *= 2
-        self.stopped = "time limit"
+            if paused:
+                continue
 
     def _report(self, sequence: tuple[str, ...], horizon: int, start: float) -> SatisficingPlan:
         shorter = eliminate(self.theory, self.problem, sequence)
@@ -338,6 +373,7 @@ class _Run:
     def solve(self, h: int, conflicts: int) -> tuple[str, tuple[str, ...]]:
         """Solve horizon ``h`` for at most ``conflicts`` conflicts: "sat" with the linearised
         plan, "unsat", "unknown" (the limit), or "timeout"."""
+        self.ground_to(h)
         remaining = self.deadline - self.clock()
         if remaining <= 0 or h > self.grounded:
             return "timeout", ()
