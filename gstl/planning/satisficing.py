@@ -323,6 +323,7 @@ class _Run:
         self.ctl.load(str(path))
         self.ctl.configuration.solve.models = "1"
         self.grounded = 0
+        self.level_seconds = 0.0    # how long the last level took to ground
         self.why = "no plan"        # why first_ready found no horizon
         self.bound: int | None = None
         self.bound_parts = 0
@@ -333,14 +334,21 @@ class _Run:
             self.ctl.assign_external(clingo.Function(name), True)
 
     def _level(self) -> None:
+        began = self.clock()
         self.grounded += 1
         self.search._level(self.ctl, self.grounded)
         self.search.horizon = self.grounded
+        self.level_seconds = self.clock() - began
+
+    def _room(self) -> bool:
+        """Is there time for one more level? Grounding cannot be interrupted, and levels only
+        grow, so one is begun only when the last one would still fit before the deadline."""
+        return self.clock() + self.level_seconds < self.deadline
 
     def first_ready(self) -> int | None:
         """The first horizon where the goals appear (and the counting bound allows them); None
         when the graph levels off before, or the maximum horizon comes first."""
-        while self.grounded < self.p.max_horizon and self.clock() < self.deadline:
+        while self.grounded < self.p.max_horizon and self._room():
             if self.search._fact("goals_ready", self.grounded):
                 return self.grounded
             if (self.grounded > 0 and self.search._fact("level_off", self.grounded)
@@ -356,7 +364,7 @@ class _Run:
 
     def ground_to(self, h: int) -> None:
         added = self.grounded < h
-        while self.grounded < h and self.clock() < self.deadline:
+        while self.grounded < h and self._room():
             self._level()
         if added and self.bound is not None:
             self._ground_bound()
