@@ -36,20 +36,8 @@ def exists_steps(theory, state, order):
 
 
 def exists_horizon(theory, problem, order, max_horizon):
-    frontier = {frozenset(problem.init)}
-    seen = set(frontier)
-    for h in range(max_horizon + 1):
-        if any(problem.goal <= s for s in frontier):
-            return h
-        nxt = set()
-        for state in frontier:
-            for step in exists_steps(theory, state, order):
-                after = apply_step(theory, state, step)
-                if after not in seen:
-                    seen.add(after)
-                    nxt.add(after)
-        frontier = nxt
-    return None
+    return minimal_horizon(theory, problem, max_horizon,
+                           steps=lambda state: exists_steps(theory, state, order))
 
 
 def check(task):

@@ -23,30 +23,15 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from gstl.planning.proposer import Candidate
-from gstl.planning.simulator import State, apply_step
+from gstl.planning.simulator import State, apply_step, conditions, ordered_conflict
 from gstl.theory import Action, DomainTheory
-
-
-def _conditions(action: Action) -> frozenset[str]:
-    return frozenset().union(*(e.condition for e in action.conditional))
 
 
 def conflict(x: Action, y: Action) -> str | None:
     """Why ``x`` must not run before ``y`` in one step, or None (``exists_step.lp``,
-    ``exists_conflict/3``, rule for rule)."""
-    if x.name == y.name:
-        return None
-    hit = x.may_delete & y.pre
-    if hit:
-        return f"{x.name} may delete {', '.join(sorted(hit))}, a precondition of {y.name}"
-    hit = x.may_add & y.may_delete
-    if hit:
-        return f"{x.name} may add {', '.join(sorted(hit))}, which {y.name} may delete"
-    hit = (x.may_add | x.may_delete) & _conditions(y)
-    if hit:
-        return (f"{x.name} may change {', '.join(sorted(hit))}, a condition of an effect of "
-                f"{y.name}")
-    return None
+    ``exists_conflict/3``, rule for rule): the simulator's table, one action never against
+    itself."""
+    return None if x.name == y.name else ordered_conflict(x, y)
 
 
 def step_order(theory: DomainTheory) -> dict[str, int]:
@@ -71,7 +56,7 @@ def step_order(theory: DomainTheory) -> dict[str, int]:
             edge(a.name, ("cond", term))
         for term in sorted(a.pre):
             edge(("pre", term), a.name)
-        for term in sorted(_conditions(a)):
+        for term in sorted(conditions(a)):
             edge(("cond", term), a.name)
     order: list[str] = []
     for component in _components(graph, [a.name for a in actions]):

@@ -9,7 +9,7 @@ pruned (``prune``), because graph extraction never chooses an action no subgoal 
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from itertools import combinations
 
 from gstl.planning.simulator import State, apply_step, interference
@@ -31,8 +31,15 @@ def executable_steps(theory: DomainTheory, state: State, sequential: bool = Fals
 
 
 def minimal_horizon(theory: DomainTheory, problem: Problem, max_horizon: int = 10,
-                    sequential: bool = False) -> int | None:
-    """The fewest parallel steps that reach the goals (None: none within ``max_horizon``)."""
+                    sequential: bool = False,
+                    steps: Callable[[State], Iterable[Iterable[str]]] | None = None,
+                    ) -> int | None:
+    """The fewest parallel steps that reach the goals (None: none within ``max_horizon``).
+    ``steps`` gives the steps of another semantics (default: :func:`executable_steps`)."""
+    if steps is None:
+        def steps(state: State) -> Iterator[frozenset[str]]:
+            return executable_steps(theory, state, sequential)
+
     frontier = {frozenset(problem.init)}
     seen = set(frontier)
     for h in range(max_horizon + 1):
@@ -40,7 +47,7 @@ def minimal_horizon(theory: DomainTheory, problem: Problem, max_horizon: int = 1
             return h
         nxt = set()
         for state in frontier:
-            for step in executable_steps(theory, state, sequential):
+            for step in steps(state):
                 after = apply_step(theory, state, step)
                 if after not in seen:
                     seen.add(after)

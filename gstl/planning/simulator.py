@@ -31,23 +31,30 @@ def conditions(action: Action) -> frozenset[str]:
     return frozenset().union(*(e.condition for e in action.conditional))
 
 
+def ordered_conflict(x: Action, y: Action) -> str | None:
+    """Why ``x`` must not run before ``y`` in one step, or None: the one table of how two
+    actions disturb each other (``exists_step.lp``'s ``exists_conflict/3``; ``action_mutex.lp``
+    is it in both directions)."""
+    hit = x.may_delete & y.pre
+    if hit:
+        return f"{x.name} may delete {', '.join(sorted(hit))}, a precondition of {y.name}"
+    hit = x.may_add & y.may_delete
+    if hit:
+        return f"{x.name} may add {', '.join(sorted(hit))}, which {y.name} may delete"
+    hit = (x.may_add | x.may_delete) & conditions(y)
+    if hit:
+        return (f"{x.name} may change {', '.join(sorted(hit))}, a condition of an effect of "
+                f"{y.name}")
+    return None
+
+
 def interference(a: Action, b: Action) -> str | None:
     """Why ``a`` and ``b`` cannot share a step, or None (``encodings/action_mutex.lp`` has the
-    same rules, apart from competing needs, which no state holding both preconditions meets)."""
+    same rules, apart from competing needs, which no state holding both preconditions meets):
+    one agent, or a conflict in either order."""
     if a.agent is not None and a.agent == b.agent:
         return f"{a.name} and {b.name} both occupy agent {a.agent}"
-    for x, y in ((a, b), (b, a)):
-        hit = x.may_delete & y.pre
-        if hit:
-            return f"{x.name} may delete {', '.join(sorted(hit))}, a precondition of {y.name}"
-        hit = x.may_delete & y.may_add
-        if hit:
-            return f"{x.name} may delete {', '.join(sorted(hit))}, which {y.name} may add"
-        hit = (x.may_add | x.may_delete) & conditions(y)
-        if hit:
-            return (f"{x.name} may change {', '.join(sorted(hit))}, a condition of an effect "
-                    f"of {y.name}")
-    return None
+    return ordered_conflict(a, b) or ordered_conflict(b, a)
 
 
 @dataclass(frozen=True)
