@@ -25,15 +25,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-from worker import run_worker  # sibling module: benchmarks run as scripts
+from ipc import geo, selected  # sibling modules: benchmarks run as scripts
+from worker import run_worker
 
-BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ["blocks", "gripper", "logistics", "miconic", "rovers", "satellite", "sokoban",
            "transport", "zenotravel", "psr-small"]
 PLANNERS = ["forall", "exists", "sat", "lama", "opt"]
@@ -94,23 +93,6 @@ def work(planner: str, facts: str, domain: str, task: str, sat_limit: str) -> di
     return {"status": "ok", "time": elapsed, "length": len(result.plan.actions)}
 
 
-def selected(args: argparse.Namespace) -> list[tuple[str, Path]]:
-    specs = args.tasks or [f"{d}:1-{args.first}" for d in args.domains]
-    out = []
-    for spec in specs:
-        domain, _, numbers = spec.partition(":")
-        low, _, high = numbers.partition("-")
-        for i in range(int(low), int(high or low) + 1):
-            task = BENCH / domain / f"task{i:02d}.pddl"
-            if task.is_file():
-                out.append((domain, task))
-    return out
-
-
-def geo(xs: list[float]) -> float:
-    return math.exp(sum(map(math.log, xs)) / len(xs)) if xs else float("nan")
-
-
 def cell(r: dict, what: str = "time") -> str:
     if r["status"] != "ok":
         return r["status"][:7]
@@ -139,7 +121,7 @@ def main() -> int:
     print(head)
     rows: dict[str, list[dict]] = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for domain, task in selected(args):
+        for domain, task in selected(args.tasks or [f"{d}:1-{args.first}" for d in args.domains]):
             dom = domain_file(task)
             facts = Path(tmp) / f"{domain}-{task.stem}.lp"
             try:

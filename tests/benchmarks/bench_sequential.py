@@ -21,16 +21,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import shutil
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-from worker import run_worker  # sibling module: benchmarks run as scripts
+from ipc import geo, selected  # sibling modules: benchmarks run as scripts
+from worker import run_worker
 
-BENCH = Path("/work/shared/benchmarks/pddl")
 DEFAULT = ["blocks:1-8", "gripper:1-3", "logistics:1-3", "miconic:1-6"]
 def baseline_encodings(folder: Path) -> Path:
     """The encodings without the landmark count."""
@@ -83,18 +82,6 @@ def run(planner: str, facts: Path, domain: Path, task: Path, encodings: Path,
                       limit)
 
 
-def selected(specs: list[str]) -> list[tuple[str, Path]]:
-    out = []
-    for spec in specs:
-        domain, _, numbers = spec.partition(":")
-        low, _, high = numbers.partition("-")
-        for i in range(int(low), int(high or low) + 1):
-            task = BENCH / domain / f"task{i:02d}.pddl"
-            if task.is_file():
-                out.append((domain, task))
-    return out
-
-
 def cell(result: dict) -> str:
     return f"{result['time']:.2f}" if result["status"] == "ok" else result["status"]
 
@@ -135,9 +122,6 @@ def main() -> int:
                   + "".join(f"{cell(results[p]):>9}" for p in planners)
                   + (f"{up:>12.2f}" if up else f"{'-':>12}") + (f"{fd:>9.2f}" if fd else "")
                   + ("   <- lengths differ!" if len(lengths) > 1 else ""), flush=True)
-
-    def geo(xs: list[float]) -> float:
-        return math.exp(sum(map(math.log, xs)) / len(xs)) if xs else float("nan")
 
     print(f"geometric means: plain/state {geo(speedups):.2f} (> 1: state is faster); "
           f"state/fd-opt {geo(to_fd):.2f} (goal <= 3)")
