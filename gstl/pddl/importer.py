@@ -38,6 +38,7 @@ from pathlib import Path
 import clingo
 
 from gstl.errors import GstlError, NoPlan, atomic_output, output_set
+from gstl.pddl.either import UnbalancedText, check_atoms, compile_either
 from gstl.planning.structure import pddl_texts
 from gstl.theory import (
     DomainTheory,
@@ -153,8 +154,20 @@ def _parse(domain_text: str, task_text: str | None):
         return PDDLReader().parse_problem_string(domain_text, task_text)
 
 
-def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
-    """Parse with unified-planning; refuse what is not STRIPS. Returns a ``up.model.Problem``."""
+def _parse_or_explain(domain_text: str, task_text: str, domain: Path, task: Path):
+    try:
+        return _parse(domain_text, task_text)
+    except Exception as error:  # pyparsing, SyntaxError, UPException: all bad input here
+        try:  # which file is wrong? the domain alone tells
+            _parse(domain_text, None)
+        except Exception as domain_error:
+            raise _syntax_error(domain_error, domain) from None
+        raise _syntax_error(error, task) from None
+
+
+def read_task(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
+    """Parse with unified-planning, ``either`` types compiled away first (:mod:`.either`);
+    refuse what is not STRIPS. Returns (``up.model.Problem``, the ``EitherCompilation``)."""
     _quiet_environment()
     domain, task = Path(domain), Path(task)
     texts = {}
@@ -167,15 +180,19 @@ def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
                 line = code.count("\n", 0, match.start()) + 1
                 raise GstlError(f"PDDL feature outside STRIPS: {feature}", file=path, line=line)
     try:
-        problem = _parse(texts[domain], texts[task])
-    except Exception as error:  # pyparsing, SyntaxError, UPException: all bad input here
-        try:  # which file is wrong? the domain alone tells
-            _parse(texts[domain], None)
-        except Exception as domain_error:
-            raise _syntax_error(domain_error, domain) from None
-        raise _syntax_error(error, task) from None
+        compiled = compile_either(texts[domain], texts[task], domain, task)
+    except UnbalancedText:  # unified-planning's message places the fault better, if it fails
+        _parse_or_explain(texts[domain], texts[task], domain, task)
+        raise
+    problem = _parse_or_explain(compiled.domain_text, compiled.task_text, domain, task)
     refuse_non_strips(problem, domain)
-    return problem
+    check_atoms(problem, compiled, domain, task)
+    return problem, compiled
+
+
+def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
+    """Parse with unified-planning; refuse what is not STRIPS. Returns a ``up.model.Problem``."""
+    return read_task(domain, task)[0]
 
 
 def remove_quantifiers(problem):
@@ -315,7 +332,8 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
     from unified_planning.plans import ActionInstance
 
     domain, task = Path(domain), Path(task)
-    lifted, unquantify = remove_quantifiers(read_pddl(domain, task))
+    parsed, compiled = read_task(domain, task)
+    lifted, unquantify = remove_quantifiers(parsed)
     result, grounder = ground(lifted)
     grounded = result.problem
 
@@ -325,7 +343,8 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
         if unquantify is not None:
             original = unquantify(original)
         args = tuple(str(p.object().name) for p in original.actual_parameters)
-        text = pddl_text(original.action.name, args)
+        name = compiled.original(original.action.name)
+        text = pddl_text(name, args)
         pos, neg, add, delete = set(), set(), set(), set()
         conditional: set[tuple[frozenset, frozenset, tuple, bool]] = set()  # (c+, c-, atom, add?)
         for condition in action.preconditions:
@@ -350,7 +369,7 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
             (add if positive else delete).add(_atom(effect.fluent))
         delete -= add  # PDDL applies deletes before adds
         if add or delete or conditional:
-            ground_actions.append(((original.action.name, *args), text, pos, neg, add, delete,
+            ground_actions.append(((name, *args), text, pos, neg, add, delete,
                                    conditional))
 
     goal_pos, goal_neg = set(), set()

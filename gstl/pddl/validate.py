@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from gstl.errors import GstlError
-from gstl.pddl.importer import _quiet_environment, read_pddl
+from gstl.pddl.either import EitherCompilation
+from gstl.pddl.importer import _quiet_environment, read_task
 
 
 @dataclass(frozen=True)
@@ -23,7 +24,8 @@ class Verdict:
     reason: str  # empty when valid
 
 
-def _instances(problem, texts: Iterable[str], source: Path):
+def _instances(problem, compiled: EitherCompilation, texts: Iterable[str], source: Path):
+    """The user's ground actions as the compiled task's (a split action by its objects' types)."""
     from unified_planning.plans import ActionInstance
 
     out = []
@@ -32,8 +34,10 @@ def _instances(problem, texts: Iterable[str], source: Path):
         if not words:
             raise GstlError(f"empty PDDL action {text!r}", file=source)
         try:
-            action = problem.action(words[0])
             objects = [problem.object(w) for w in words[1:]]
+            kinds = [str(o.type.name).lower() if o.type is not None else "object"
+                     for o in objects]
+            action = problem.action(compiled.variant(words[0], kinds))
         except Exception:
             raise GstlError(f"PDDL action {text} names an unknown action or object",
                             file=source) from None
@@ -42,16 +46,15 @@ def _instances(problem, texts: Iterable[str], source: Path):
 
 
 def validate_sequence(domain: str | os.PathLike[str], task: str | os.PathLike[str],
-                      plan: Sequence[str], *, problem=None) -> Verdict:
+                      plan: Sequence[str], *, read=None) -> Verdict:
     """Validate a sequence of ground PDDL actions, ``["(pick ball1 rooma left)", ...]``."""
     from unified_planning.engines import ValidationResultStatus
     from unified_planning.plans import SequentialPlan
     from unified_planning.shortcuts import PlanValidator
 
     _quiet_environment()
-    if problem is None:
-        problem = read_pddl(domain, task)
-    plan_ = SequentialPlan(_instances(problem, plan, Path(task)))
+    problem, compiled = read if read is not None else read_task(domain, task)
+    plan_ = SequentialPlan(_instances(problem, compiled, plan, Path(task)))
     with PlanValidator(name="sequential_plan_validator") as validator:
         result = validator.validate(problem, plan_)
     if result.status == ValidationResultStatus.VALID:
@@ -64,17 +67,17 @@ def validate_sequence(domain: str | os.PathLike[str], task: str | os.PathLike[st
 def validate_steps(domain: str | os.PathLike[str], task: str | os.PathLike[str],
                    steps: Sequence[Iterable[str]], pddl_action: Mapping[str, str]) -> Verdict:
     """Validate a (parallel) plan of fact-schema action names, mapped through ``pddl_action``."""
-    problem = read_pddl(domain, task)
+    read = read_task(domain, task)
     try:
         ordered = [sorted(pddl_action[a] for a in step) for step in steps]
     except KeyError as missing:
         raise GstlError(f"action {missing.args[0]} has no pddl_action fact") from None
     forward = [text for step in ordered for text in step]
-    verdict = validate_sequence(domain, task, forward, problem=problem)
+    verdict = validate_sequence(domain, task, forward, read=read)
     if not verdict.valid or all(len(step) < 2 for step in ordered):
         return verdict
     backward = [text for step in ordered for text in reversed(step)]
-    verdict = validate_sequence(domain, task, backward, problem=problem)
+    verdict = validate_sequence(domain, task, backward, read=read)
     if not verdict.valid:
         return Verdict(False, f"a step's actions interfere (reversed order: {verdict.reason})")
     return verdict

@@ -10,7 +10,8 @@ For each shared domain (``/work/shared/benchmarks/pddl``; psr-small has one doma
 and its first ``--tasks`` tasks, every planner runs in its own subprocess, killed at ``--limit``
 seconds:
 
-- ``fd-opt``: Fast Downward A* with LM-cut (up-fast-downward's ``fast-downward-opt``);
+- ``fd-opt``: Fast Downward A* with LM-cut (up-fast-downward's ``fast-downward-opt``; FD reads
+  the task as gstl does, ``either`` types compiled away by :mod:`gstl.pddl.either`);
 - ``fd-lama``: Fast Downward's ``lama-first`` alias (``fast-downward`` engine);
 - ``pp-bfs``: pyperplan breadth-first search (optimal length);
 - ``gstl-main``: gstl sequential mode from ``--baseline`` (default /work/main: today's code,
@@ -119,12 +120,13 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
         return {"status": "ok", "time": elapsed, "length": len(cand.actions()),
                 "steps": cand.horizon, "plan": [sorted(step) for step in cand.steps]}
     if planner.startswith("fd"):
-        from unified_planning.io import PDDLReader
         from unified_planning.shortcuts import OneshotPlanner, get_environment
+
+        from gstl.pddl.importer import read_pddl  # either types compiled away, as gstl reads them
 
         get_environment().credits_stream = None
         start = time.perf_counter()
-        problem = PDDLReader().parse_problem(domain, task)
+        problem = read_pddl(domain, task)
         if planner == "fd-opt":
             engine = OneshotPlanner(name="fast-downward-opt")
         else:
