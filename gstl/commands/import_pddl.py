@@ -17,12 +17,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "import-pddl",
         help="ground a STRIPS PDDL domain and task into domain/problem facts",
         description=(
-            "Parse and ground a STRIPS PDDL task with unified-planning (typing, constants,\n"
-            "equality, negative preconditions, conditional effects (when, forall) are\n"
-            "supported; numeric fluents, durative actions, quantified or disjunctive conditions\n"
-            "and derived predicates are refused). Each ground atom becomes a term\n"
-            "(on a b -> on_a_b), each ground action an action; pddl_atom/2 and pddl_action/2\n"
-            "facts map names back.\n\n"
+            "Parse and ground a STRIPS PDDL task with unified-planning (typing, either\n"
+            "types, constants, equality, negative preconditions, conditional effects (when,\n"
+            "forall) are supported; numeric fluents, durative actions, quantified or\n"
+            "disjunctive conditions and derived predicates are refused). Each ground atom\n"
+            "becomes a term (on a b -> on_a_b), each ground action an action; pddl_atom/2 and\n"
+            "pddl_action/2 facts map names back.\n\n"
             "Example: gstl import-pddl blocks/domain.pddl blocks/task01.pddl -o facts.lp\n"
             "Example: gstl import-pddl gripper/domain.pddl gripper/task01.pddl -o domain.lp"
             " --problem-out problem.lp && gstl propose domain.lp problem.lp --sequential"),

@@ -3,7 +3,8 @@
 Parsing and grounding are unified-planning's (``PDDLReader`` and its grounding compiler; with
 up-fast-downward installed that is Fast Downward's reachability grounder, which keeps only the
 actions reachable in the relaxed task and drops static atoms), so typing, constants, equality and
-negative preconditions come from a maintained library, not from a parser written here.
+negative preconditions come from a maintained library, not from a parser written here. The one
+thing its reader lacks, ``(either …)`` types, is compiled away exactly first (:mod:`.either`).
 
 Each ground atom becomes one term, each ground action one action, with clingo-safe names:
 ``(on a b)`` → ``on_a_b``, ``(stack a b)`` → ``stack_a_b``. Extra facts ``pddl_atom(T, "(on a b)")``
