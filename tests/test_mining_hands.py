@@ -217,7 +217,7 @@ def test_hysteresis_matches_a_loop(events, initial):
 @given(st.lists(st.sampled_from([0, 1, 2, 3, 4, 5, 7, 9, 10, 12]), min_size=2, max_size=40))
 def test_a_relation_ends_only_beyond_the_margin(gaps_cm):
     """The spoon at a gap of g cm left of the cup: 'spoon_left_cup' starts below ε = 6 cm and
-    ends only above ε + margin = 8 cm."""
+    ends only above ε + margin = 8 cm (read frame by frame: the hysteresis alone)."""
     from gstl.mining.terms import spatial_terms
 
     n = len(gaps_cm)
@@ -227,7 +227,7 @@ def test_a_relation_ends_only_beyond_the_margin(gaps_cm):
         x1 = CUP[0] - g / 100
         boxes[t, 1] = (x1 - 0.02, x1, *SPOON[2:])
     table = FrameTable(1, ("cup_1", "spoon_1"), ("cup", "spoon"), boxes)
-    signals = spatial_terms(table, ONTOLOGY, general=False)
+    signals = spatial_terms(table, ONTOLOGY, general=False, still=False)
     got = signals.signals[:, signals.index["spoon_left_cup"]].tolist()
     assert got == reference_hysteresis([g < 6 for g in gaps_cm], [g > 8 for g in gaps_cm],
                                        False)

@@ -31,8 +31,9 @@ DATA = ROOT / "tests" / "data" / "mining"
 ONTOLOGY = read_ontology(ROOT / "data" / "ontology.txt")
 
 def plain(eps: float) -> dict:
-    """The per-frame terms of the monitor: no hysteresis, hand terms at ε, nothing carried."""
-    return {"margin": 0.0, "tol_margin": 0.0,
+    """The per-frame terms of the monitor: no hysteresis, no still-stretch boxes, hand terms
+    at ε, nothing carried."""
+    return {"margin": 0.0, "tol_margin": 0.0, "still": False,
             "motion": Motion(contact=eps, contact_margin=0.0, speed=1e9)}
 
 

@@ -41,7 +41,9 @@ in seconds of the hand term and both overlap windows, support, and each action's
 parametric formula  []_[t1,t2] pre U^o_[alpha1,beta1] []_[t3,t4] hand U^o_[alpha2,beta2]
 []_[t5,t6] effect. Every pair of formulas is checked for consistency (Definition 4).
 
-Noise: a relation starts within eps and tol and ends beyond eps + --margin (or when it fails
+Noise: between two moves of an object its box is the median of that still stretch, and a
+relation of two still objects is read from those boxes (--per-frame: from every frame's); else
+a relation starts within eps and tol and ends beyond eps + --margin (or when it fails
 with tol + --tol-margin); a hand term is contact by one hand instance (--contact; it ends when
 the gap exceeds contact + --contact-margin while the hand moves away, or exceeds --reach) or
 carrying (the object moved with one the hand touches; motion is a smoothed speed above --motion
@@ -124,6 +126,9 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
                        help=f"drop term runs shorter than this (default {DEFAULT_MIN_RUN})")
     group.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES",
                        help=f"bridge gaps up to this long (default {DEFAULT_MAX_GAP})")
+    group.add_argument("--per-frame", action="store_true",
+                       help="read every relation frame by frame (default: a still object's "
+                       "box is its still stretch's median)")
     group.add_argument("--agent", action="append", metavar="TYPE",
                        help="agent type (repeatable; default: hand and body_part's children)")
 
@@ -144,7 +149,7 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
                     tol_margin=args.tol_margin, contact=args.contact,
                     contact_margin=args.contact_margin, speed=args.motion,
                     window=args.motion_window, min_motion=args.min_motion,
-                    reach=args.reach, bridge=args.bridge)
+                    reach=args.reach, bridge=args.bridge, still=not args.per_frame)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -116,6 +116,7 @@ class Settings:
     min_motion: float = DEFAULT_MIN_MOTION
     reach: float = DEFAULT_REACH
     bridge: float = DEFAULT_BRIDGE  # seconds
+    still: bool = True  # relations of still objects from their still stretch's box
 
     def bridge_frames(self, fps: float) -> int:
         return max(0, int(round(self.bridge * fps)))
@@ -312,7 +313,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
                         general=settings.general, margin=settings.margin,
                         tol_margin=settings.tol_margin, motion=settings.motion(fps),
-                        bridge=settings.bridge_frames(fps))
+                        bridge=settings.bridge_frames(fps), still=settings.still)
     signals = denoise(raw, settings.min_run, settings.max_gap)
     assert raw.hands is not None
     hands = clean_hands(raw.hands, settings.min_run, settings.max_gap)

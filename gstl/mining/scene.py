@@ -32,7 +32,7 @@ def term_signals(table: FrameTable, ontology: Ontology,
                                  agents=settings.agents, margin=settings.margin,
                                  tol_margin=settings.tol_margin,
                                  motion=settings.motion(fps),
-                                 bridge=settings.bridge_frames(fps)),
+                                 bridge=settings.bridge_frames(fps), still=settings.still),
                    settings.min_run, settings.max_gap)
 
 

@@ -21,7 +21,13 @@ hand terms, so a hand next to the fork does not make ``fork_left_empty`` false. 
 general terms are reported (Always formulas, timeline) but kept out of action mining, where they
 would only repeat the specific terms at a coarser level.
 
-**Hysteresis.** Perception jitters, so a relation starts when it holds with ε and δ and ends
+**Still stretches.** Between two moves of an object its box is the median of that still
+stretch, and a relation between two still objects is read from those boxes with ε and δ as
+they are (:mod:`~gstl.mining.stillness`): it changes only where one of them moves. ``still``
+= False reads every frame's own boxes.
+
+**Hysteresis** (frames where an object moves, or every frame without still stretches).
+Perception jitters, so a relation starts when it holds with ε and δ and ends
 only when the objects are farther apart than ε + ``margin`` or the relation fails even with the
 wider tolerance δ + ``tol_margin``. Defaults, from the noise of real RGB-D recordings (frame to
 frame 95th percentile of a static box centre 0.5/1.7/0.6 cm in x/y/z; a gap or an endpoint
@@ -67,6 +73,7 @@ from gstl.logic.ast import (
     Quant,
 )
 from gstl.mining.hands import HandSignals, Motion, hand_signals, hysteresis
+from gstl.mining.stillness import still_boxes, still_frames
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
 from gstl.space.directions import DIRECTIONS
@@ -430,13 +437,16 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                   tol: float = DEFAULT_TOL, agents: Iterable[str] | None = None,
                   general: bool = True, chunk: int = 16384, margin: float = DEFAULT_MARGIN,
                   tol_margin: float = DEFAULT_TOL_MARGIN, motion: Motion | None = None,
-                  hands: HandSignals | None = None, bridge: int = 0) -> TermSignals:
+                  hands: HandSignals | None = None, bridge: int = 0,
+                  still: bool = True) -> TermSignals:
     """All template terms of every frame as Boolean signals (vectorised over frames).
 
     ``hands``: the contact signals of the table (computed with ``motion`` when not given);
     ``bridge``: a pair relation off for at most this many frames between two frames where it
     holds is held through them (dropouts; the module docstring), before the ``empty`` terms
-    are read from the pair relations."""
+    are read from the pair relations; ``still``: a still object's box is its still stretch's
+    median, and a relation between two still objects is read from those boxes with ε and δ,
+    no hysteresis (:mod:`~gstl.mining.stillness`)."""
     if not eps > 0:
         raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
     if not tol >= 0:
@@ -452,6 +462,12 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     hand_idx = [k for k, t in enumerate(types) if t in agent_set]
     if hands is None:
         hands = hand_signals(table, agent_set, motion or Motion())
+    calm = None
+    source = table.boxes
+    if still:
+        motion = motion or Motion()
+        calm = still_frames(hands.moving, max(1, int(round(motion.window * motion.fps))))
+        source = still_boxes(table.boxes, calm)
     cat = {t: ontology.parent.get(t, t) for t in set(types)}
     dirs = list(DIRECTIONS)
 
@@ -513,7 +529,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     relation_of: dict[int, np.ndarray] = {}
     has_nb = np.zeros((len(scene), len(dirs), n), dtype=bool)
     for start in range(0, n, chunk):
-        boxes = np.ascontiguousarray(table.boxes[start:start + chunk].transpose(2, 1, 0))
+        boxes = np.ascontiguousarray(source[start:start + chunk].transpose(2, 1, 0))
         steps = boxes.shape[2]  # boxes[coordinate, object, frame]
         rows = slice(start, start + steps)
         present = ~np.isnan(boxes[0])
@@ -551,7 +567,11 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                         keep[0][:, pi, ti] |= wide[0]
                         keep[1][:, pi, ti] |= wide[1]
                     before = None if state is None else state[:, :, active]
-                    both = hysteresis(on, far | ~keep, before, axis=-1)
+                    off = far | ~keep
+                    if calm is not None:  # both still: the stretch boxes decide, as they are
+                        c = calm[rows][:, I[active]] & calm[rows][:, J[active]]
+                        off = np.where(c.T, ~on, off)
+                    both = hysteresis(on, off, before, axis=-1)
                 held[:, :, active] = both[..., -1]
             state = held
             slot = {int(p): a for a, p in enumerate(active)}

@@ -1,0 +1,65 @@
+"""Still stretches: the box of an object that does not move, estimated once per stretch.
+
+A still object's measured box jitters (std of the centre 0.3 / 0.9 / 0.5 cm in x / y / z on
+real takes) while the object itself has not moved. Read frame by frame, a relation whose true
+gap lies within about a centimetre of ε flips between frames; a hysteresis that holds it once
+it started then turns every such pair into neighbours (a gap of 5.5 cm dips below 5 cm at some
+frame of a long take, and the relation ends only beyond ε + margin). Neither is a measurement of
+the scene: between two moves nothing changed.
+
+So each object's track is cut into **still stretches**, the maximal runs of frames where its
+motion signal (:func:`gstl.mining.hands.moving_objects`) is off and has been off for ``guard``
+frames on either side, and during a stretch its box is
+the stretch's per-coordinate median (frames where it is unseen left out). The median of N
+frames has the jitter's spread shrunk by about √N (less for correlated jitter), and a glitch or
+the tail of a move at the stretch's ends does not shift it. A relation between two still
+objects is then read once from their stretch boxes, with ε and δ as they are, and changes only
+where one of them starts or stops moving — the situation the paper's "Always" formulas describe.
+The guard is the motion signal's time resolution: the speed is the difference of two averages
+over the motion window, so a move is seen up to one window after it starts (a cup lifted with
+its plate may be flagged a few frames after the plate); within a window of a moving run the
+object's own measured box is read, with hysteresis.
+Slow drift of the measurement (up to 8 cm over a take) is not removed: it is a shift of the
+whole stretch, which no average undoes.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+
+def stretches(still: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(starts, ends), inclusive, of the runs of True of a Boolean vector."""
+    padded = np.concatenate(([False], still, [False]))
+    change = np.flatnonzero(padded[1:] != padded[:-1])
+    return change[0::2], change[1::2] - 1
+
+
+def still_frames(moving: np.ndarray, guard: int = 0) -> np.ndarray:
+    """``still[t, k]``: object k does not move at any frame within ``guard`` frames of t."""
+    n = moving.shape[0]
+    if guard <= 0 or n == 0:
+        return ~moving
+    count = np.zeros((n + 1,) + moving.shape[1:], dtype=np.int64)
+    np.cumsum(moving, axis=0, out=count[1:])
+    lo = np.maximum(np.arange(n) - guard, 0)
+    hi = np.minimum(np.arange(n) + guard + 1, n)
+    return count[hi] - count[lo] == 0
+
+
+def still_boxes(boxes: np.ndarray, still: np.ndarray) -> np.ndarray:
+    """``boxes[t, k, 6]`` with every still stretch of object k (runs of ``still[:, k]``)
+    replaced by the stretch's per-coordinate median; other frames and unseen (NaN) frames as
+    they are."""
+    out = boxes.copy()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a stretch never seen: NaN median
+        for k in range(boxes.shape[1]):
+            seen = ~np.isnan(boxes[:, k, 0])
+            for a, b in zip(*stretches(still[:, k]), strict=True):
+                rows = slice(a, b + 1)
+                median = np.nanmedian(boxes[rows, k], axis=0)
+                out[rows, k] = np.where(seen[rows, None], median, np.nan)
+    return out

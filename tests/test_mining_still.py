@@ -1,0 +1,102 @@
+"""Relations of still objects read from their still stretch's box (gstl.mining.stillness)."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gstl.mining.hands import Motion
+from gstl.mining.stillness import still_boxes, still_frames, stretches
+from gstl.mining.terms import spatial_terms
+from tests.helpers.takes import CUP, FAR, FPS, ONTOLOGY, N, Take, carry
+
+
+def reference_still(moving: list[bool], guard: int) -> list[bool]:
+    return [not any(moving[max(0, t - guard):t + guard + 1]) for t in range(len(moving))]
+
+
+def reference_boxes(boxes: np.ndarray, still: np.ndarray) -> np.ndarray:
+    """Frame by frame: walk to both ends of the frame's stretch and take the median there."""
+    out = boxes.copy()
+    n = boxes.shape[0]
+    for k in range(boxes.shape[1]):
+        for t in range(n):
+            if not still[t, k] or np.isnan(boxes[t, k, 0]):
+                continue
+            a = t
+            while a > 0 and still[a - 1, k]:
+                a -= 1
+            b = t
+            while b + 1 < n and still[b + 1, k]:
+                b += 1
+            rows = boxes[a:b + 1, k]
+            rows = rows[~np.isnan(rows[:, 0])]
+            out[t, k] = np.median(rows, axis=0)
+    return out
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.booleans(), min_size=1, max_size=30), st.integers(0, 4))
+def test_still_frames_match_a_loop(moving, guard):
+    got = still_frames(np.array(moving)[:, None], guard)[:, 0]
+    assert got.tolist() == reference_still(moving, guard)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 25), st.integers(1, 3), st.integers(0, 2 ** 32 - 1))
+def test_still_boxes_match_a_per_frame_median(n, objects, seed):
+    rng = np.random.default_rng(seed)
+    boxes = rng.normal(size=(n, objects, 6))
+    boxes[rng.random((n, objects)) < 0.2] = np.nan  # unseen rows
+    still = rng.random((n, objects)) < 0.7
+    got = still_boxes(boxes, still)
+    np.testing.assert_allclose(got, reference_boxes(boxes, still), equal_nan=True)
+    starts, ends = stretches(still[:, 0])
+    assert sum(e - s + 1 for s, e in zip(starts, ends, strict=True)) == still[:, 0].sum()
+
+
+def near_eps(gap_cm: float) -> Take:
+    """A spoon behind the cup at a gap of ``gap_cm`` along y (the noisiest axis, 0.9 cm of
+    jitter) for the whole take, and a hand far away."""
+    y0 = CUP[3] + gap_cm / 100
+    spoon = (CUP[0], CUP[0] + 0.02, y0, y0 + 0.12, 0.0, 0.02)
+    return Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", spoon),
+                 "right_hand_1": ("hand", FAR)})
+
+
+def held(table, name: str, still: bool) -> np.ndarray:
+    signals = spatial_terms(table, ONTOLOGY, general=False, still=still,
+                            motion=Motion(fps=FPS))
+    return signals.signals[:, signals.index[name]] if name in signals.index \
+        else np.zeros(signals.n_frames, dtype=bool)
+
+
+def test_a_gap_near_eps_is_read_from_the_stretch_not_frame_by_frame():
+    """ε = 5 cm. At 5.6 cm the jitter dips below ε now and then: frame by frame the hysteresis
+    then holds the relation for most of the take; from the stretch's median box, never. At
+    4.4 cm it holds at every frame."""
+    for seed in (1, 2, 3):
+        far = near_eps(5.6).table(seed)
+        assert held(far, "spoon_back_cup", still=False).mean() > 0.3, seed  # the old reading
+        assert not held(far, "spoon_back_cup", still=True).any(), seed
+        near = near_eps(4.4).table(seed)
+        assert held(near, "spoon_back_cup", still=True).all(), seed
+        assert not held(near, "spoon_back_empty", still=True).any(), seed
+
+
+def test_a_relation_changes_where_the_object_moves():
+    """The hand carries the spoon from 5.6 cm behind the cup to 3 cm behind it: the relation
+    changes only while the spoon moves (frame by frame there, lifted above the cup and back),
+    and holds from the release to the end."""
+    take = near_eps(5.6)
+    start = tuple(take.boxes["spoon_1"][0])
+    end = (start[0], start[1], start[2] - 0.026, start[3] - 0.026, start[4], start[5])
+    last = carry(take, "right_hand_1", "spoon_1", 200, start, end)
+    for seed in (4, 5):
+        signal = held(take.table(seed), "spoon_back_cup", still=True)
+        changes = np.flatnonzero(np.diff(signal.astype(int)))
+        assert len(changes) and 200 <= changes[0] and changes[-1] <= last, (seed, changes)
+        assert signal[last:].all() and not signal[:200].any() and len(signal) == N
+        old = held(take.table(seed), "spoon_back_cup", still=False)
+        assert old[:200].any(), seed  # frame by frame it held before the move
