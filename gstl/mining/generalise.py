@@ -8,11 +8,14 @@ Per demonstration: template terms (:mod:`~gstl.mining.terms`), noise-filtered "A
 hand runs meet the scene runs in the Until template on their own.
 
 **One action per hand occurrence.** A hand run usually matches the template several ways (both
-orders of a relation, ``empty`` terms). The instance kept names the action: τ1 and τ3 with the
-same subject, in figure/ground order (the smaller object is located relative to the larger one,
-as in every term of the paper: cup on plate, fork left of cup, spoon left of fork), with the
-fewest ``empty`` terms, the hand's object as subject; then by name. A hand run of an object that
-does not move, lying mostly (more than half) inside a longer run of the same agent instance, is
+orders of a relation, ``empty`` terms). The instance kept names the action: first one whose
+τ1 holds in the scene state just before the hand run and whose τ3 holds just after it (a
+relation held only for a moment at the grasp, or on the way, is no precondition or effect of
+the move), then τ1 and τ3 with the same subject, in figure/ground order (the smaller object is
+located relative to the larger one, as in every term of the paper: cup on plate, fork left of
+cup, spoon left of fork), with the fewest ``empty`` terms, the hand's object as subject; then
+by name. A hand run of an object that does not move, lying mostly (more than half) inside a
+longer run of the same agent instance, is
 incidental contact — the hand brushing the fork while it grips the spoon — and is not an action.
 
 **Effects** (:mod:`~gstl.mining.effects`): from the scene states just before and after each
@@ -342,12 +345,16 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
             if (agent, run_of[p.hand]) not in skip:
                 by_hand.setdefault(p.hand, []).append(p)
         for hand, options in by_hand.items():
-            best = min(options, key=lambda p: preference(p, names, agents, sizes))
             h0, h1 = int(hand.interval.lo.value()), int(hand.interval.hi.value())
+            before = settled(signals, h0 - w, h0 - 1)
+            after = settled(signals, h1 + 1, h1 + w)
+            best = min(options, key=lambda p: (names[p.pre.arg] not in before,
+                                               names[p.effect.arg] not in after,
+                                               *preference(p, names, agents, sizes)))
             run = run_of[hand]
             occurrences.append(Occurrence(
                 name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
-                settled(signals, h0 - w, h0 - 1), settled(signals, h1 + 1, h1 + w), fps, agent,
+                before, after, fps, agent,
                 type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
     found_episodes = episodes(table, hands, settings.eps, fps)

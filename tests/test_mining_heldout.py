@@ -1,0 +1,52 @@
+"""Generated held-out takes (gstl.video.corpus), one manipulation each, that the per-frame
+reading got wrong: each test mines the take as ``gstl mine`` does and scores the manipulation
+with the benchmark's rule (tests/benchmarks/fidelity.py), then shows the old reading failing
+it, so the test can fail."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import pytest
+
+from gstl.mining.generalise import Settings, mine
+from gstl.mining.report import json_text
+from gstl.ontology import parse_ontology
+from gstl.video.corpus import ONTOLOGY_TEXT, Variation, generate_take
+from tests.benchmarks.fidelity import action_score
+
+ONTOLOGY = parse_ontology(ONTOLOGY_TEXT)
+
+
+def verdict(seed: int, variation: Variation, manipulation: str,
+            settings: Settings | None = None) -> str:
+    take = generate_take(seed, variation=variation)
+    result = mine([take.measured], ONTOLOGY, fps=[30.0], names=[take.name],
+                  settings=settings or Settings())
+    truth = json.loads(json.dumps(take.truth_dict()))
+    _, _, lines = action_score(json.loads(json_text(result)), truth)
+    moved = [m["id"] for m in truth["manipulations"] if m["kind"] == "moved"]
+    return dict(zip(moved, lines, strict=True))[manipulation]
+
+
+@pytest.mark.parametrize("seed, variation, manipulation", [
+    # the knife 5.8 cm from the plate: frame by frame it dips below eps = 5 cm, and the
+    # hysteresis holds "knife_front_plate" from there on
+    (9016, Variation(noise=0.5, objects=(4, 6)), "m3"),
+    # the bowl 5.9 cm right of the glass, the same at 1.5 times the noise
+    (8016, Variation(noise=1.5, objects=(6, 8), sizes=0.2), "m2"),
+])
+def test_still_objects_are_read_from_their_still_stretch(seed, variation, manipulation):
+    assert verdict(seed, variation, manipulation).endswith(": right")
+    old = verdict(seed, variation, manipulation, replace(Settings(), still=False))
+    assert not old.endswith(": right"), old
+
+
+def test_the_precondition_is_what_held_before_the_move():
+    """"board_front_jug" ends inside the jug's hand run, so it matches the template as τ1, but
+    it held for a minority of the second before the hand run only (the chosen instance was
+    that one until the choice asked for τ1 in the state before); the precondition is what
+    held there (jug_back_spoon)."""
+    line = verdict(9012, Variation(noise=0.5, objects=(4, 6)), "m1")
+    assert line.endswith(": right"), line
