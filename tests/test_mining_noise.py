@@ -203,3 +203,72 @@ def test_a_take_noisier_than_the_figures_gets_its_own_jump_size():
     glitch = glitch_frames(loud, 49)
     cup = loud.objects.index("cup_1")
     assert glitch[200:210, cup].all() and glitch.sum() == 10
+
+
+# --------------------------------------------------------------------------- the noise scale
+
+
+def louder(take: Take, seed: int, k: float) -> FrameTable:
+    """The take's table with its jitter and drift k times as large."""
+    table = take.table(seed)
+    exact = np.stack([take.boxes[name] for name in table.objects], axis=1)
+    return FrameTable(1, table.objects, table.types, exact + k * (table.boxes - exact))
+
+
+def still_scene() -> Take:
+    return Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "plate_1": ("plate", (0.60, 0.80, 0.36, 0.52, 0.0, 0.02)),
+                 "right_hand_1": ("hand", FAR)})
+
+
+def test_the_noise_scale_is_the_takes_jitter_over_the_measured_figures():
+    """The helpers' jitter is the measured one (scale ≈ 1); k times it reads ≈ k; no jitter at
+    all keeps the defaults (1); the hand's own motion is not read."""
+    from gstl.mining.noise import noise_scale
+
+    take = still_scene()
+    for seed in (1, 2):
+        assert 0.8 <= noise_scale(take.table(seed), {"hand"}) <= 1.25
+        assert 2.2 <= noise_scale(louder(take, seed, 2.5), {"hand"}) <= 3.1
+    exact = take.table(1)
+    clean = FrameTable(1, exact.objects, exact.types,
+                       np.stack([take.boxes[n] for n in exact.objects], axis=1))
+    assert noise_scale(clean, {"hand"}) == 1.0
+    hand = clean.objects.index("right_hand_1")
+    clean.boxes[:, hand] += np.random.default_rng(0).normal(0, 0.05, (clean.n_frames, 1))
+    assert noise_scale(clean, {"hand"}) == 1.0
+
+
+def test_the_motion_threshold_follows_the_noise_scale():
+    """At 3 times the jitter the smoothed speed of still objects passes the default 6 cm/s:
+    spurious motion; with the threshold scaled by the take's noise scale, none. An option
+    given explicitly is taken as it is."""
+    from dataclasses import replace
+
+    loud = louder(still_scene(), 3, 3.0)
+    base = hand_signals(loud, {"hand"}, Motion(fps=FPS)).moving
+    scene = [k for k, t in enumerate(loud.types) if t != "hand"]
+    assert base[:, scene].any()  # the defaults as written see motion in jitter
+    demo = mine_demo(loud, ONTOLOGY, name="loud", fps=FPS)
+    assert demo.noise_scale > 2.5
+    assert not demo.signals.hands.moving[:, scene].any()
+    fixed = mine_demo(loud, ONTOLOGY, name="loud", fps=FPS,
+                      settings=replace(Settings(), fixed=frozenset({"speed"})))
+    assert fixed.signals.hands.moving[:, scene].any()
+    given = mine_demo(loud, ONTOLOGY, name="loud", fps=FPS, settings=Settings(noise=1.0))
+    assert given.noise_scale == 1.0 and given.signals.hands.moving[:, scene].any()
+
+
+def test_the_noise_scale_is_reported_and_an_option(capsys):
+    from gstl.cli import main
+
+    take = str(SHIPPED / "take_1.csv")
+    args = ["-q", "mine", take, "--json", "--ontology", str(SHIPPED / "ontology.txt")]
+    assert main(args) == 0
+    own = json.loads(capsys.readouterr().out)["demos"][0]["noise_scale"]
+    assert 1.0 <= own < 1.2  # the shipped corpus has the measured noise
+    assert main([*args, "--noise-scale", "2"]) == 0
+    assert json.loads(capsys.readouterr().out)["demos"][0]["noise_scale"] == 2.0
+    assert main([*args, "--noise-scale", "0"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--noise-scale" in err

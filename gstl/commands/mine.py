@@ -48,6 +48,9 @@ with tol + --tol-margin); a hand term is contact by one hand instance (--contact
 the gap exceeds contact + --contact-margin while the hand moves away, or exceeds --reach) or
 carrying (the object moved with one the hand touches; motion is a smoothed speed above --motion
 per second). Lost detections and depth glitches shorter than --bridge seconds are held through.
+The margins and the motion threshold are derived from the jitter of real recordings; a table
+that jitters k times as much (its frame-to-frame change of the scene objects' centres, robust
+std per axis) gets them k times wider (the noise scale, in --json; --noise-scale sets it).
 Runs shorter than --min-run frames are dropped (default {DEFAULT_MIN_RUN}) after gaps of at most
 --max-gap frames are bridged (default {DEFAULT_MAX_GAP}). fps: --fps, else "fps" in
 FRAMES.json beside each table, else {DEFAULT_FPS:g}. Lengths are in the frame table's units.
@@ -98,20 +101,23 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
                        help=f"neighbour distance (default {DEFAULT_EPS})")
     group.add_argument("--tol", type=float, default=DEFAULT_TOL,
                        help=f"Allen endpoint tolerance (default {DEFAULT_TOL})")
-    group.add_argument("--margin", type=float, default=DEFAULT_MARGIN,
+    group.add_argument("--margin", type=float,
                        help="a relation ends only beyond eps + margin "
-                       f"(default {DEFAULT_MARGIN})")
-    group.add_argument("--tol-margin", type=float, default=DEFAULT_TOL_MARGIN,
+                       f"(default {DEFAULT_MARGIN} × the noise scale)")
+    group.add_argument("--tol-margin", type=float,
                        help="... or when it fails with tol + tol-margin "
-                       f"(default {DEFAULT_TOL_MARGIN})")
+                       f"(default {DEFAULT_TOL_MARGIN} × the noise scale)")
     group.add_argument("--contact", type=float, default=DEFAULT_CONTACT,
                        help=f"hand-object contact distance (default {DEFAULT_CONTACT})")
     group.add_argument("--contact-margin", type=float, default=DEFAULT_CONTACT_MARGIN,
                        help="contact ends beyond contact + contact-margin "
                        f"(default {DEFAULT_CONTACT_MARGIN})")
-    group.add_argument("--motion", type=float, default=DEFAULT_SPEED, metavar="SPEED",
+    group.add_argument("--motion", type=float, metavar="SPEED",
                        help=f"an object moves above this speed per second (default "
-                       f"{DEFAULT_SPEED})")
+                       f"{DEFAULT_SPEED} × the noise scale)")
+    group.add_argument("--noise-scale", type=float, metavar="X",
+                       help="multiply the defaults marked 'x the noise scale' by X (default: "
+                       "each table's own jitter over the measured figures, at least 1)")
     group.add_argument("--motion-window", type=float, default=DEFAULT_WINDOW, metavar="S",
                        help=f"centre averaged over this many seconds (default {DEFAULT_WINDOW})")
     group.add_argument("--min-motion", type=float, default=DEFAULT_MIN_MOTION, metavar="S",
@@ -133,8 +139,21 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
                        help="agent type (repeatable; default: hand and body_part's children)")
 
 
+#: Options whose default follows each table's noise scale: option name -> (field, default).
+SCALED_OPTIONS = {"margin": ("margin", DEFAULT_MARGIN),
+                  "tol_margin": ("tol_margin", DEFAULT_TOL_MARGIN),
+                  "motion": ("speed", DEFAULT_SPEED)}
+
+
 def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
-    """The mining settings the options of :func:`add_term_options` give."""
+    """The mining settings the options of :func:`add_term_options` give (an option given is
+    taken as it is; the defaults of the others follow the noise scale)."""
+    given = {name for name in SCALED_OPTIONS if getattr(args, name) is not None}
+    for name, (_, default) in SCALED_OPTIONS.items():
+        if getattr(args, name) is None:
+            setattr(args, name, default)
+    if args.noise_scale is not None and not args.noise_scale > 0:
+        raise GstlError(f"--noise-scale must be positive, found {args.noise_scale}")
     for name in ("margin", "tol_margin", "contact_margin", "min_motion", "bridge"):
         if not getattr(args, name) >= 0:
             raise GstlError(f"--{name.replace('_', '-')} must not be negative, found "
@@ -149,7 +168,9 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
                     tol_margin=args.tol_margin, contact=args.contact,
                     contact_margin=args.contact_margin, speed=args.motion,
                     window=args.motion_window, min_motion=args.min_motion,
-                    reach=args.reach, bridge=args.bridge, still=not args.per_frame)
+                    reach=args.reach, bridge=args.bridge, still=not args.per_frame,
+                    noise=args.noise_scale,
+                    fixed=frozenset(SCALED_OPTIONS[n][0] for n in given))
 
 
 def run(args: argparse.Namespace) -> int:

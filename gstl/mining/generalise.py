@@ -77,6 +77,7 @@ from gstl.mining.hands import (
     HandSignals,
     Motion,
 )
+from gstl.mining.noise import SCALED, noise_scale
 from gstl.mining.terms import (
     DEFAULT_BRIDGE,
     DEFAULT_EPS,
@@ -120,9 +121,26 @@ class Settings:
     reach: float = DEFAULT_REACH
     bridge: float = DEFAULT_BRIDGE  # seconds
     still: bool = True  # relations of still objects from their still stretch's box
+    #: the jitter-derived thresholds (noise.SCALED) are multiplied by this; None: each take's
+    #: own noise scale (:mod:`~gstl.mining.noise`)
+    noise: float | None = None
+    fixed: frozenset[str] = frozenset()  # of noise.SCALED: given explicitly, never scaled
 
     def bridge_frames(self, fps: float) -> int:
         return max(0, int(round(self.bridge * fps)))
+
+    def scaled(self, scale: float) -> Settings:
+        """The settings with the jitter-derived thresholds ``scale`` times wider (those in
+        ``fixed`` as given)."""
+        from dataclasses import replace
+
+        return replace(self, **{n: getattr(self, n) * scale for n in SCALED
+                                if n not in self.fixed})
+
+    def for_table(self, table: FrameTable, agents: frozenset[str]) -> tuple[Settings, float]:
+        """The settings a table is mined with, and its noise scale."""
+        scale = noise_scale(table, agents) if self.noise is None else self.noise
+        return self.scaled(scale), scale
 
     def motion(self, fps: float) -> Motion:
         return Motion(self.contact, self.contact_margin, self.speed, self.window,
@@ -189,6 +207,7 @@ class DemoMining:
     hand_runs: list[tuple[str, AlwaysRun]] = field(default_factory=list)  # (agent, run)
     episodes: list[Episode] = field(default_factory=list)
     agents: list[str] = field(default_factory=list)  # the agent instances of the table
+    noise_scale: float = 1.0  # the jitter-derived thresholds were this many times the defaults
 
     @property
     def terms(self) -> dict[str, MinedTerm]:
@@ -313,6 +332,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     one demonstration."""
     agents = agent_types(ontology) if settings.agents is None else settings.agents
     table = without_glitches(table, settings.bridge_frames(fps), agents)
+    settings, scale = settings.for_table(table, agents)
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
                         general=settings.general, margin=settings.margin,
                         tol_margin=settings.tol_margin, motion=settings.motion(fps),
@@ -360,7 +380,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     found_episodes = episodes(table, hands, settings.eps, fps)
     seen_agents = sorted({hands.objects[h] for h, _ in hands.pairs})
     return DemoMining(name, table.source, fps, signals, runs, prims, occurrences,
-                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents)
+                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents, scale)
 
 
 # --------------------------------------------------------------------------- across demonstrations

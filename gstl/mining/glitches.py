@@ -30,9 +30,8 @@ from dataclasses import replace
 import numpy as np
 
 from gstl.frames import FrameTable
+from gstl.mining.noise import STEP_P95, step_std
 
-#: Frame-to-frame 95th percentile of a still box centre (metres, x / y / z), measured.
-STEP_P95 = (0.005, 0.017, 0.006)
 #: A step beyond this many standard deviations of the jitter is a jump (:data:`JUMP`).
 SIGMAS = 4.0
 JUMP = tuple(SIGMAS * p / 1.96 for p in STEP_P95)
@@ -43,15 +42,8 @@ def jump_sizes(centre: np.ndarray, scene: list[int]) -> np.ndarray:
     of its own standard deviations of the frame-to-frame change (a robust estimate: 1.4826
     times the median absolute change of the scene objects' centres; moves are few frames)."""
     nominal = np.asarray(JUMP)
-    if not scene or centre.shape[0] < 2:
-        return nominal
-    with np.errstate(invalid="ignore"):
-        change = np.abs(np.diff(centre[:, scene], axis=0)).reshape(-1, 3)
-    change = change[~np.isnan(change).any(axis=1)]
-    if not len(change):
-        return nominal
-    own = SIGMAS * 1.4826 * np.median(change, axis=0)
-    return np.maximum(nominal, own)
+    own = step_std(centre, scene)
+    return nominal if own is None else np.maximum(nominal, SIGMAS * own)
 
 
 def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -> np.ndarray:

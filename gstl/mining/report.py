@@ -99,6 +99,7 @@ def to_json(result: MiningResult) -> dict:
         demos.append({
             "name": demo.name, "source": demo.source, "fps": demo.fps,
             "frames": [demo.signals.first_frame, demo.signals.last_frame],
+            "noise_scale": round(demo.noise_scale, 3),
             "agents": sorted({e.agent for e in demo.episodes} | {a for a, _ in demo.hand_runs}),
             "always": [{"term": r.term.name, "first": r.first, "last": r.last}
                        for r in demo.runs if r.term.kind in ("pair", "empty", "hand")],

@@ -28,6 +28,7 @@ def term_signals(table: FrameTable, ontology: Ontology,
     settings = settings or Settings()
     agents = agent_types(ontology) if settings.agents is None else settings.agents
     table = without_glitches(table, settings.bridge_frames(fps), agents)
+    settings, _ = settings.for_table(table, agents)
     return denoise(spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol,
                                  agents=settings.agents, margin=settings.margin,
                                  tol_margin=settings.tol_margin,

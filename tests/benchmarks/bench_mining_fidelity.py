@@ -12,6 +12,7 @@ Run by hand::
     python tests/benchmarks/bench_mining_fidelity.py                  # the shipped 8 takes
     python tests/benchmarks/bench_mining_fidelity.py --takes 20 --seed 101   # generated now
     python tests/benchmarks/bench_mining_fidelity.py --details        # one line per verdict
+    python tests/benchmarks/bench_mining_fidelity.py --mine-option=--per-frame  # old reading
 """
 
 from __future__ import annotations
@@ -51,11 +52,13 @@ ENV = {**os.environ, "PYTHONPATH": os.pathsep.join(
     [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
 
 
-def mine(csv_path: Path, ontology: Path) -> tuple[dict | None, str]:
+def mine(csv_path: Path, ontology: Path, options: tuple[str, ...] = ()
+         ) -> tuple[dict | None, str]:
     """The miner's JSON report of one take, or None and its one-line error."""
     proc = subprocess.run(
         [sys.executable, "-m", "gstl.cli", "-q", "mine", str(csv_path), "--json",
-         "--ontology", str(ontology)], capture_output=True, text=True, cwd=ROOT, env=ENV)
+         "--ontology", str(ontology), *options], capture_output=True, text=True, cwd=ROOT,
+        env=ENV)
     if proc.returncode != 0:
         lines = proc.stderr.strip().splitlines()
         return None, lines[-1] if lines else f"exit code {proc.returncode}"
@@ -74,7 +77,7 @@ def fmt(value: float | None) -> str:
     return "n/a" if value is None else f"{value:.2f}"
 
 
-def run(folder: Path, details: bool) -> None:
+def run(folder: Path, details: bool, options: tuple[str, ...] = ()) -> None:
     ontology = folder / "ontology.txt"
     takes = takes_in(folder)
     n_manip = sum(len(t["manipulations"]) for _, t in takes)
@@ -103,7 +106,7 @@ def run(folder: Path, details: bool) -> None:
         for _, j in match(found, spans):
             kinds[truth["manipulations"][j]["kind"]][1] += 1
         t0 = time.perf_counter()
-        report, status = mine(csv_path, ontology)
+        report, status = mine(csv_path, ontology, options)
         t_mine += time.perf_counter() - t0
         if report is None:
             failures.append(f"{truth['take']}: {status}")
@@ -188,16 +191,19 @@ def main() -> None:
     parser.add_argument("--corpus-option", action="append", default=[], metavar="OPT",
                         help="passed to gstl corpus when generating "
                         "(--corpus-option=--noise=1.5)")
+    parser.add_argument("--mine-option", action="append", default=[], metavar="OPT",
+                        help="passed to gstl mine (--mine-option=--per-frame)")
     args = parser.parse_args()
+    options = tuple(args.mine_option)
     if args.takes:
         with tempfile.TemporaryDirectory() as tmp:
             subprocess.run([sys.executable, "-m", "gstl.cli", "-q", "corpus", "--takes",
                             str(args.takes), "--seed", str(args.seed), "-o", tmp,
                             *args.corpus_option],
                            check=True, cwd=ROOT, env=ENV)
-            run(Path(tmp), args.details)
+            run(Path(tmp), args.details, options)
     else:
-        run(args.corpus or SHIPPED, args.details)
+        run(args.corpus or SHIPPED, args.details, options)
 
 
 if __name__ == "__main__":
