@@ -272,3 +272,30 @@ def test_the_noise_scale_is_reported_and_an_option(capsys):
     assert main([*args, "--noise-scale", "0"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--noise-scale" in err
+
+
+def offset_carry(seed: int) -> FrameTable:
+    """The hand carries the cup 26 cm to the right, but the cup's measured box sits 13 cm
+    behind the cup the whole take (a biased detector): the hand's box never comes within the
+    contact distance of it for long (5 cm of gap, 0.9 cm of jitter per box)."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "right_hand_1": ("hand", FAR)})
+    moved = (CUP[0] + 0.26, CUP[1] + 0.26, *CUP[2:])
+    carry(take, "right_hand_1", "cup_1", 100, CUP, moved)
+    take.boxes["cup_1"][:, 2:4] += 0.13
+    return take.table(seed)
+
+
+def test_an_object_moving_with_the_hand_is_handled_without_a_touch():
+    for seed in (1, 2, 3):
+        table = offset_carry(seed)
+        hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+        q = pair(table, "right_hand_1", "cup_1")
+        assert hands.engaged[150:210, q].all(), seed  # the carry
+        assert hands.carried[150:210, q].all()  # handled, not touched
+        assert not hands.engaged[:100, q].any() and not hands.engaged[300:, q].any()
+        # the contact distance alone (frame by frame) reads it now and then only
+        touch = hand_signals(table, {"hand"}, Motion(fps=FPS, contact_margin=0.0))
+        assert touch.engaged[150:210, q].mean() < 0.2
+        demo = mine_demo(table, ONTOLOGY, name="offset", fps=FPS)
+        assert [(e.object, e.kind) for e in demo.episodes] == [("cup_1", "moved")], seed

@@ -14,7 +14,11 @@ over the time axis:
   measured gap alone is no
   release: a held object's box drifts by centimetres against the hand's (up to 8 cm over a
   take), and a move pauses between its phases (the lift, the carry, the descent), while a hand
-  letting go moves away;
+  letting go moves away. The object also counts as handled from a frame where it **moves with
+  the hand** within ``reach`` (both move, their velocities differ by less than the motion
+  threshold): a box that drifted several centimetres off its object may never come within
+  ``contact`` of the hand that carries it. Handled so without a touch is not the hand's own
+  contact (``carried`` below says so), so a rider moving with the hand stays a rider;
 - ``carried[t, q]``: the object rides on one the hand engages: it touched that object and moved
   with it (both move, their velocities differ by less than the motion threshold) at some frame
   of a stretch in which it stays within ``reach`` of it and the hand engages the carrier. The
@@ -267,10 +271,17 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
         else:  # NaN (a box unseen): neither; the hold through unseen frames decides
             rel = _relative_speed(velocity, H, K)
             off = (d2 > reach2) | ((d2 > far2) & (rel >= motion.speed))
+            # moving with the hand, within reach, is a grasp too: a box that drifted off
+            # the object may never come within the contact distance of the hand holding it
+            # (it counts as carrying: handled, not touched)
+            along = (rel < motion.speed) & moving[:, H].T & moving[:, K].T & (d2 <= reach2)
         engaged = hysteresis(on, off, axis=-1).T
         if not plain:
             engaged = through_unseen(engaged, np.isnan(d2).T)
-    direct = engaged.copy()
+        direct = engaged.copy()
+        if not plain and along.any():
+            engaged = through_unseen(hysteresis(on | (along & ~off), off, axis=-1).T,
+                                     np.isnan(d2).T)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
     if len(scene) > 1 and len(rows) and not plain:
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]
