@@ -38,6 +38,8 @@ STEP_P95 = (0.005, 0.017, 0.006)
 STEP_STD = tuple(p / 1.96 for p in STEP_P95)
 #: The settings scaled by the noise scale (the others are not derived from the jitter).
 SCALED = ("margin", "tol_margin", "speed")
+#: About this many frame-to-frame changes are read (at evenly spread frames of a longer table).
+SAMPLE = 100_000
 
 
 def step_std(centre: np.ndarray, scene: Sequence[int]) -> np.ndarray | None:
@@ -45,8 +47,14 @@ def step_std(centre: np.ndarray, scene: Sequence[int]) -> np.ndarray | None:
     ``centre[t, k, 3]`` of the objects ``scene``; None when no change is seen."""
     if not len(scene) or centre.shape[0] < 2:
         return None
+    steps = centre.shape[0] - 1
+    # a long table: the changes at evenly spread frames are as good an estimate
+    take = min(steps, max(1, SAMPLE // len(scene)))
+    frames = np.unique(np.linspace(0, steps - 1, take).astype(int))
+    objects = list(scene)
     with np.errstate(invalid="ignore"):
-        change = np.abs(np.diff(centre[:, list(scene)], axis=0)).reshape(-1, 3)
+        change = np.abs(centre[frames + 1][:, objects] - centre[frames][:, objects])
+    change = change.reshape(-1, 3)
     change = change[~np.isnan(change).any(axis=1)]
     if not len(change):
         return None

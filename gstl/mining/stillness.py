@@ -26,6 +26,7 @@ whole stretch, which no average undoes.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -49,17 +50,22 @@ def still_frames(moving: np.ndarray, guard: int = 0) -> np.ndarray:
     return count[hi] - count[lo] == 0
 
 
-def still_boxes(boxes: np.ndarray, still: np.ndarray) -> np.ndarray:
+def still_boxes(boxes: np.ndarray, still: np.ndarray,
+                objects: Iterable[int] | None = None) -> np.ndarray:
     """``boxes[t, k, 6]`` with every still stretch of object k (runs of ``still[:, k]``)
     replaced by the stretch's per-coordinate median; other frames and unseen (NaN) frames as
-    they are."""
+    they are. ``objects``: only these (default all)."""
     out = boxes.copy()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # a stretch never seen: NaN median
-        for k in range(boxes.shape[1]):
+        for k in range(boxes.shape[1]) if objects is None else objects:
             seen = ~np.isnan(boxes[:, k, 0])
+            count = np.concatenate(([0], np.cumsum(~seen)))
             for a, b in zip(*stretches(still[:, k]), strict=True):
                 rows = slice(a, b + 1)
-                median = np.nanmedian(boxes[rows, k], axis=0)
-                out[rows, k] = np.where(seen[rows, None], median, np.nan)
+                if count[b + 1] == count[a]:  # seen throughout: the plain median is faster
+                    out[rows, k] = np.median(boxes[rows, k], axis=0)
+                else:
+                    median = np.nanmedian(boxes[rows, k], axis=0)
+                    out[rows, k] = np.where(seen[rows, None], median, np.nan)
     return out

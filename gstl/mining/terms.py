@@ -467,7 +467,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     if still:
         motion = motion or Motion()
         calm = still_frames(hands.moving, max(1, int(round(motion.window * motion.fps))))
-        source = still_boxes(table.boxes, calm)
+        source = still_boxes(table.boxes, calm, scene)  # agents are no scene neighbours
     cat = {t: ontology.parent.get(t, t) for t in set(types)}
     dirs = list(DIRECTIONS)
 
