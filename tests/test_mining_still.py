@@ -100,3 +100,36 @@ def test_a_relation_changes_where_the_object_moves():
         assert signal[last:].all() and not signal[:200].any() and len(signal) == N
         old = held(take.table(seed), "spoon_back_cup", still=False)
         assert old[:200].any(), seed  # frame by frame it held before the move
+
+
+def thin_plate_carry(seed: int, sink: float):
+    """The hand carries a 2 cm plate with the cup on it 30 cm to the right; after the
+    put-down the cup's measured box sits ``sink`` metres lower (a drift of the measurement)."""
+    plate = (0.60, 0.80, 0.36, 0.52, 0.0, 0.02)
+    cup = (0.66, 0.74, 0.40, 0.48, 0.02, 0.12)
+    take = Take({"plate_1": ("plate", plate), "cup_1": ("cup", cup),
+                 "right_hand_1": ("hand", FAR)})
+    moved = (plate[0] - 0.30, plate[1] - 0.30, *plate[2:])
+    last = carry(take, "right_hand_1", "plate_1", 100, plate, moved, riders=("cup_1",))
+    take.boxes["cup_1"][last - 40:, 4:6] -= sink
+    return take.table(seed), last
+
+
+def test_a_rider_keeps_its_relation_to_the_carrier_through_the_carry():
+    """Read from its own still stretch after the put-down, the sunk cup's bottom lies within δ
+    of both faces of the thin plate: not "top". Moving together with the plate, the pair's
+    joint stretch spans before, during and after the carry: "top" throughout."""
+    from dataclasses import replace
+
+    from gstl.mining.hands import hand_signals
+
+    for seed in (1, 2):
+        table, last = thin_plate_carry(seed, 0.014)
+        hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+        joint = spatial_terms(table, ONTOLOGY, general=False, hands=hands,
+                              motion=Motion(fps=FPS))
+        top = joint.signals[:, joint.index["cup_top_plate"]]
+        assert top.all(), (seed, np.flatnonzero(~top))
+        own = spatial_terms(table, ONTOLOGY, general=False, hands=replace(hands, velocity=None),
+                            motion=Motion(fps=FPS))
+        assert not own.signals[last + 20:, own.index["cup_top_plate"]].any(), seed

@@ -105,10 +105,13 @@ class HandSignals:
     engaged: np.ndarray
     moving: np.ndarray
     carried: np.ndarray | None = None
+    #: ``velocity[t, k, 3]``: the smoothed velocity the motion signal was read from
+    velocity: np.ndarray | None = None
 
     def with_engaged(self, engaged: np.ndarray) -> HandSignals:
         carried = None if self.carried is None else self.carried & engaged
-        return HandSignals(self.objects, self.pairs, engaged, self.moving, carried)
+        return HandSignals(self.objects, self.pairs, engaged, self.moving, carried,
+                           self.velocity)
 
 
 def hysteresis(on: np.ndarray, off: np.ndarray, initial: np.ndarray | None = None,
@@ -254,7 +257,7 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
     moving = moving_objects(velocity, motion)
     if not pairs:
         empty = np.zeros((n, 0), dtype=bool)
-        return HandSignals(table.objects, pairs, empty, moving, empty)
+        return HandSignals(table.objects, pairs, empty, moving, empty, velocity)
     b = np.ascontiguousarray(table.boxes.transpose(2, 1, 0))  # (coordinate, object, frame)
     near2, far2 = motion.contact ** 2, (motion.contact + motion.contact_margin) ** 2
     reach2 = max(motion.reach, motion.contact + motion.contact_margin) ** 2
@@ -317,7 +320,7 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
                             changed = True
                 if not changed:
                     break
-    return HandSignals(table.objects, pairs, engaged, moving, engaged & ~direct)
+    return HandSignals(table.objects, pairs, engaged, moving, engaged & ~direct, velocity)
 
 
 def _relative_speed(velocity: np.ndarray, H: list[int], K: list[int]) -> np.ndarray:

@@ -26,7 +26,7 @@ whole stretch, which no average undoes.
 from __future__ import annotations
 
 import warnings
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 
@@ -68,4 +68,44 @@ def still_boxes(boxes: np.ndarray, still: np.ndarray,
                 else:
                     median = np.nanmedian(boxes[rows, k], axis=0)
                     out[rows, k] = np.where(seen[rows, None], median, np.nan)
+    return out
+
+
+def joint_stretches(boxes: np.ndarray, moving: np.ndarray, velocity: np.ndarray,
+                    pairs: Sequence[tuple[int, int]], speed: float, guard: int,
+                    min_run: int) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Per pair index p of ``pairs`` (i, j) that moves together at some frame: ``(mask[t],
+    a[t, 6], b[t, 6])``, the frames of its joint stretches where both are seen and the boxes
+    of i and j there, in j's frame, replaced by their medians over each stretch."""
+    from gstl.mining.hands import drop_short, hysteresis
+
+    out = {}
+    centre = (boxes[..., 0::2] + boxes[..., 1::2]) / 2
+    for p, (i, j) in enumerate(pairs):
+        with np.errstate(invalid="ignore"):
+            rel = np.linalg.norm(velocity[:, i] - velocity[:, j], axis=-1)
+            together = moving[:, i] & moving[:, j] & (rel < speed)
+        if not together.any():
+            continue
+        with np.errstate(invalid="ignore"):
+            apart = hysteresis(rel > speed, rel < speed / 2)
+        apart = drop_short(apart[:, None], min_run)
+        calm = still_frames(apart, guard)[:, 0]
+        seen = ~(np.isnan(boxes[:, i, 0]) | np.isnan(boxes[:, j, 0]))
+        shift = np.repeat(centre[:, j], 2, axis=-1)  # (frames, 6): j's centre per coordinate
+        mask = np.zeros(len(calm), dtype=bool)
+        a = np.full((len(calm), 6), np.nan)
+        b = np.full((len(calm), 6), np.nan)
+        count = np.concatenate(([0], np.cumsum(together)))
+        for s, e in zip(*stretches(calm), strict=True):
+            if count[e + 1] == count[s]:
+                continue  # still together, never moved together: the own stretches decide
+            rows = np.arange(s, e + 1)[seen[s:e + 1]]
+            if not len(rows):
+                continue
+            mask[rows] = True
+            a[rows] = np.median(boxes[rows, i] - shift[rows], axis=0)
+            b[rows] = np.median(boxes[rows, j] - shift[rows], axis=0)
+        if mask.any():
+            out[p] = (mask, a, b)
     return out

@@ -73,7 +73,7 @@ from gstl.logic.ast import (
     Quant,
 )
 from gstl.mining.hands import HandSignals, Motion, hand_signals, hysteresis
-from gstl.mining.stillness import still_boxes, still_frames
+from gstl.mining.stillness import joint_stretches, still_boxes, still_frames
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
 from gstl.space.directions import DIRECTIONS
@@ -466,7 +466,8 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     source = table.boxes
     if still:
         motion = motion or Motion()
-        calm = still_frames(hands.moving, max(1, int(round(motion.window * motion.fps))))
+        guard = max(1, int(round(motion.window * motion.fps)))
+        calm = still_frames(hands.moving, guard)
         source = still_boxes(table.boxes, calm, scene)  # agents are no scene neighbours
     cat = {t: ontology.parent.get(t, t) for t in set(types)}
     dirs = list(DIRECTIONS)
@@ -484,6 +485,10 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         return cat[name] if general_ else name
 
     pairs = list(itertools.combinations(scene, 2))
+    joint = {}
+    if calm is not None and hands.velocity is not None:
+        joint = joint_stretches(table.boxes, hands.moving, hands.velocity, pairs, motion.speed,
+                                guard, int(round(motion.min_motion * motion.fps)))
     pair_cols: list[tuple[int, int, int]] = []  # (pair index, direction index, column), i→j
     pair_cols_rev: list[tuple[int, int, int]] = []  # the same for j→i
     for p, (i, j) in enumerate(pairs):
@@ -539,6 +544,10 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
             d2 = np.empty((len(pairs), steps))
             for p, (i, j) in enumerate(pairs):  # row views: no copy of every pair's boxes
                 d2[p] = _distance2(boxes[:, i], boxes[:, j])
+            inside = {p: np.flatnonzero(m[rows]) for p, (m, _, _) in joint.items()}
+            for p, t in inside.items():  # moving together: the joint stretch's boxes
+                if len(t):
+                    d2[p, t] = _distance2(joint[p][1][start + t].T, joint[p][2][start + t].T)
             reach = d2 < eps2 if margin == 0 else d2 <= far2
             # only pairs near at some frame, or in a relation as the chunk starts, can stand in
             # a relation in this chunk (most pairs are far apart)
@@ -553,6 +562,12 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                 # nor survives): read it at those (pair, frame) positions alone
                 pi, ti = np.nonzero(reach[active])
                 sa, sb = boxes[:, I[active][pi], ti], boxes[:, J[active][pi], ti]
+                for a_, p in enumerate(active):
+                    if int(p) in joint:
+                        m, ja, jb = joint[int(p)]
+                        sel = np.flatnonzero((pi == a_) & m[start + ti])
+                        sa[:, sel] = ja[start + ti[sel]].T
+                        sb[:, sel] = jb[start + ti[sel]].T
                 shape = (2, len(dirs), len(active), steps)
                 admitted = np.zeros(shape, dtype=bool)
                 admitted[0][:, pi, ti], admitted[1][:, pi, ti] = _admitted(sa, sb, tol)
@@ -570,6 +585,9 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                     off = far | ~keep
                     if calm is not None:  # both still: the stretch boxes decide, as they are
                         c = calm[rows][:, I[active]] & calm[rows][:, J[active]]
+                        for a_, p in enumerate(active):
+                            if int(p) in joint:
+                                c[:, a_] |= joint[int(p)][0][rows]
                         off = np.where(c.T, ~on, off)
                     both = hysteresis(on, off, before, axis=-1)
                 held[:, :, active] = both[..., -1]
