@@ -80,19 +80,24 @@ def joint_stretches(boxes: np.ndarray, moving: np.ndarray, velocity: np.ndarray,
     from gstl.mining.hands import drop_short, hysteresis
 
     out = {}
-    centre = (boxes[..., 0::2] + boxes[..., 1::2]) / 2
     for p, (i, j) in enumerate(pairs):
-        with np.errstate(invalid="ignore"):
-            rel = np.linalg.norm(velocity[:, i] - velocity[:, j], axis=-1)
-            together = moving[:, i] & moving[:, j] & (rel < speed)
-        if not together.any():
+        both = np.flatnonzero(moving[:, i] & moving[:, j])
+        if not len(both):  # most pairs never move at once
             continue
+        with np.errstate(invalid="ignore"):
+            diff = velocity[both, i] - velocity[both, j]
+            if not (np.einsum("ij,ij->i", diff, diff) < speed * speed).any():
+                continue
+            diff = velocity[:, i] - velocity[:, j]
+            rel = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+            together = moving[:, i] & moving[:, j] & (rel < speed)
         with np.errstate(invalid="ignore"):
             apart = hysteresis(rel > speed, rel < speed / 2)
         apart = drop_short(apart[:, None], min_run)
         calm = still_frames(apart, guard)[:, 0]
         seen = ~(np.isnan(boxes[:, i, 0]) | np.isnan(boxes[:, j, 0]))
-        shift = np.repeat(centre[:, j], 2, axis=-1)  # (frames, 6): j's centre per coordinate
+        centre = (boxes[:, j, 0::2] + boxes[:, j, 1::2]) / 2
+        shift = np.repeat(centre, 2, axis=-1)  # (frames, 6): j's centre per coordinate
         mask = np.zeros(len(calm), dtype=bool)
         a = np.full((len(calm), 6), np.nan)
         b = np.full((len(calm), 6), np.nan)
