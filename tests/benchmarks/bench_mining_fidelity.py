@@ -13,6 +13,16 @@ Run by hand::
     python tests/benchmarks/bench_mining_fidelity.py --takes 20 --seed 101   # generated now
     python tests/benchmarks/bench_mining_fidelity.py --details        # one line per verdict
     python tests/benchmarks/bench_mining_fidelity.py --mine-option=--per-frame  # old reading
+
+Held-out sets (kept out of the repository; each generated once, then read with ``--corpus``)::
+
+    gstl corpus --takes 20 --seed 7001 -o /tmp/h/s7001
+    gstl corpus --takes 20 --seed 8001 -o /tmp/h/s8001 --noise 1.5 --objects 6-8 --sizes 0.2
+    gstl corpus --takes 20 --seed 9001 -o /tmp/h/s9001 --noise 0.5 --objects 4-6
+    gstl corpus --takes 20 --seed 500 -o /tmp/h/s500
+    gstl corpus --takes 20 --seed 10001 -o /tmp/h/s10001 --noise 1.2 --objects 5-8 --sizes 0.3
+    gstl corpus --takes 20 --seed 11001 -o /tmp/h/s11001 --noise 0.8 --objects 6-7 --sizes 0.1
+    python tests/benchmarks/bench_mining_fidelity.py --corpus /tmp/h/s7001 --details
 """
 
 from __future__ import annotations
