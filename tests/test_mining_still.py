@@ -133,3 +133,69 @@ def test_a_rider_keeps_its_relation_to_the_carrier_through_the_carry():
         own = spatial_terms(table, ONTOLOGY, general=False, hands=replace(hands, velocity=None),
                             motion=Motion(fps=FPS))
         assert not own.signals[last + 20:, own.index["cup_top_plate"]].any(), seed
+
+
+def reference_joint(boxes, moving, velocity, pair, speed, guard, min_run):
+    """joint_stretches for one pair, frame by frame with loops."""
+    i, j = pair
+    n = len(boxes)
+    rel = [float(np.linalg.norm(velocity[t, i] - velocity[t, j])) for t in range(n)]
+    together = [bool(moving[t, i] and moving[t, j] and rel[t] < speed) for t in range(n)]
+    if not any(together):
+        return None
+    apart, state = [], False
+    for r in rel:
+        state = True if r > speed else False if r < speed / 2 else state
+        apart.append(state)
+    t = 0
+    while t < n:  # runs of relative motion shorter than min_run go
+        if apart[t]:
+            e = t
+            while e + 1 < n and apart[e + 1]:
+                e += 1
+            if e - t + 1 < min_run:
+                apart[t:e + 1] = [False] * (e - t + 1)
+            t = e + 1
+        else:
+            t += 1
+    calm = reference_still(apart, guard)
+    mask = np.zeros(n, dtype=bool)
+    a, b = np.full((n, 6), np.nan), np.full((n, 6), np.nan)
+    seen = [not (np.isnan(boxes[t, i, 0]) or np.isnan(boxes[t, j, 0])) for t in range(n)]
+    t = 0
+    while t < n:
+        if not calm[t]:
+            t += 1
+            continue
+        e = t
+        while e + 1 < n and calm[e + 1]:
+            e += 1
+        rows = [u for u in range(t, e + 1) if seen[u]]
+        if any(together[t:e + 1]) and rows:
+            shift = [np.repeat((boxes[u, j, 0::2] + boxes[u, j, 1::2]) / 2, 2) for u in rows]
+            a[rows] = np.median([boxes[u, i] - s for u, s in zip(rows, shift, strict=True)], axis=0)
+            b[rows] = np.median([boxes[u, j] - s for u, s in zip(rows, shift, strict=True)], axis=0)
+            mask[rows] = True
+        t = e + 1
+    return (mask, a, b) if mask.any() else None
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 30), st.integers(0, 3), st.integers(1, 4), st.sampled_from([0.3, 0.5]),
+       st.integers(0, 2 ** 32 - 1))
+def test_joint_stretches_match_a_loop(n, guard, min_run, spread, seed):
+    from gstl.mining.stillness import joint_stretches
+
+    rng = np.random.default_rng(seed)
+    boxes = rng.normal(size=(n, 3, 6))
+    boxes[rng.random((n, 3)) < 0.15] = np.nan
+    moving = rng.random((n, 3)) < 0.6
+    velocity = rng.normal(0, spread, (n, 3, 3))  # relative speeds on both sides of 1.2
+    pairs = [(0, 1), (0, 2), (1, 2)]
+    got = joint_stretches(boxes, moving, velocity, pairs, 1.2, guard, min_run)
+    for p, pair in enumerate(pairs):
+        want = reference_joint(boxes, moving, velocity, pair, 1.2, guard, min_run)
+        assert (p in got) == (want is not None), (p, pair)
+        if want is not None:
+            for x, y in zip(got[p], want, strict=True):
+                np.testing.assert_allclose(x, y, equal_nan=True)
