@@ -22,7 +22,12 @@ def header(result: MiningResult) -> str:
         f"contact={s.contact} contact_margin={s.contact_margin} speed={s.speed} "
         f"window={s.window} min_motion={s.min_motion} min_run={s.min_run} "
         f"max_gap={s.max_gap} min_support={s.min_support}; times in seconds.",
-        "demonstrations: " + ", ".join(f"{d.name} ({d.fps:g} fps)" for d in result.demos),
+        "demonstrations: " + ", ".join(f"{d.name} ({d.fps:g} fps, noise scale "
+                                       f"{d.noise_scale:.3g})" for d in result.demos),
+        "margin, tol_margin and speed are multiplied by each demonstration's noise scale "
+        "(its jitter over the measured figures, at least 1) unless given; relations of still "
+        "objects are read from their still stretches' median boxes"
+        + ("" if s.still else " (off: --per-frame)") + ".",
         f"parameters of every action formula: {', '.join(PARAMETERS)}",
         "overlap(A, pre|effect, Min, Max): learned bounds of the two overlap windows; "
         "hand_duration(A, Min, Max): of the hand term (seconds). No duration/3: how long a "
