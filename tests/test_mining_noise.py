@@ -203,3 +203,99 @@ def test_a_take_noisier_than_the_figures_gets_its_own_jump_size():
     glitch = glitch_frames(loud, 49)
     cup = loud.objects.index("cup_1")
     assert glitch[200:210, cup].all() and glitch.sum() == 10
+
+
+# --------------------------------------------------------------------------- the noise scale
+
+
+def louder(take: Take, seed: int, k: float) -> FrameTable:
+    """The take's table with its jitter and drift k times as large."""
+    table = take.table(seed)
+    exact = np.stack([take.boxes[name] for name in table.objects], axis=1)
+    return FrameTable(1, table.objects, table.types, exact + k * (table.boxes - exact))
+
+
+def still_scene() -> Take:
+    return Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "plate_1": ("plate", (0.60, 0.80, 0.36, 0.52, 0.0, 0.02)),
+                 "right_hand_1": ("hand", FAR)})
+
+
+def test_the_noise_scale_is_the_takes_jitter_over_the_measured_figures():
+    """The helpers' jitter is the measured one (scale ≈ 1); k times it reads ≈ k; no jitter at
+    all keeps the defaults (1); the hand's own motion is not read."""
+    from gstl.mining.noise import noise_scale
+
+    take = still_scene()
+    for seed in (1, 2):
+        assert 0.8 <= noise_scale(take.table(seed), {"hand"}) <= 1.25
+        assert 2.2 <= noise_scale(louder(take, seed, 2.5), {"hand"}) <= 3.1
+    exact = take.table(1)
+    clean = FrameTable(1, exact.objects, exact.types,
+                       np.stack([take.boxes[n] for n in exact.objects], axis=1))
+    assert noise_scale(clean, {"hand"}) == 1.0
+    hand = clean.objects.index("right_hand_1")
+    clean.boxes[:, hand] += np.random.default_rng(0).normal(0, 0.05, (clean.n_frames, 1))
+    assert noise_scale(clean, {"hand"}) == 1.0
+
+
+def test_the_motion_threshold_follows_the_noise_scale():
+    """At 3 times the jitter the smoothed speed of still objects passes the default 6 cm/s:
+    spurious motion; with the threshold scaled by the take's noise scale, none. An option
+    given explicitly is taken as it is."""
+    from dataclasses import replace
+
+    loud = louder(still_scene(), 3, 3.0)
+    base = hand_signals(loud, {"hand"}, Motion(fps=FPS)).moving
+    scene = [k for k, t in enumerate(loud.types) if t != "hand"]
+    assert base[:, scene].any()  # the defaults as written see motion in jitter
+    demo = mine_demo(loud, ONTOLOGY, name="loud", fps=FPS)
+    assert demo.noise_scale > 2.5
+    assert not demo.signals.hands.moving[:, scene].any()
+    fixed = mine_demo(loud, ONTOLOGY, name="loud", fps=FPS,
+                      settings=replace(Settings(), fixed=frozenset({"speed"})))
+    assert fixed.signals.hands.moving[:, scene].any()
+    given = mine_demo(loud, ONTOLOGY, name="loud", fps=FPS, settings=Settings(noise=1.0))
+    assert given.noise_scale == 1.0 and given.signals.hands.moving[:, scene].any()
+
+
+def test_the_noise_scale_is_reported_and_an_option(capsys):
+    from gstl.cli import main
+
+    take = str(SHIPPED / "take_1.csv")
+    args = ["-q", "mine", take, "--json", "--ontology", str(SHIPPED / "ontology.txt")]
+    assert main(args) == 0
+    own = json.loads(capsys.readouterr().out)["demos"][0]["noise_scale"]
+    assert 1.0 <= own < 1.2  # the shipped corpus has the measured noise
+    assert main([*args, "--noise-scale", "2"]) == 0
+    assert json.loads(capsys.readouterr().out)["demos"][0]["noise_scale"] == 2.0
+    assert main([*args, "--noise-scale", "0"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--noise-scale" in err
+
+
+def offset_carry(seed: int) -> FrameTable:
+    """The hand carries the cup 26 cm to the right, but the cup's measured box sits 13 cm
+    behind the cup the whole take (a biased detector): the hand's box never comes within the
+    contact distance of it for long (5 cm of gap, 0.9 cm of jitter per box)."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "right_hand_1": ("hand", FAR)})
+    moved = (CUP[0] + 0.26, CUP[1] + 0.26, *CUP[2:])
+    carry(take, "right_hand_1", "cup_1", 100, CUP, moved)
+    take.boxes["cup_1"][:, 2:4] += 0.13
+    return take.table(seed)
+
+
+def test_an_object_moving_with_the_hand_is_handled_without_a_touch():
+    for seed in (1, 2, 3):
+        table = offset_carry(seed)
+        hands = hand_signals(table, {"hand"}, Motion(fps=FPS))
+        q = pair(table, "right_hand_1", "cup_1")
+        assert hands.engaged[150:210, q].all(), seed  # the carry
+        assert hands.carried[150:210, q].all()  # handled, not touched
+        assert not hands.engaged[:100, q].any() and not hands.engaged[300:, q].any()
+        # the contact distance alone (frame by frame) reads it now and then only
+        touch = hand_signals(table, {"hand"}, Motion(fps=FPS, contact_margin=0.0))
+        assert touch.engaged[150:210, q].mean() < 0.2
+        demo = mine_demo(table, ONTOLOGY, name="offset", fps=FPS)
+        assert [(e.object, e.kind) for e in demo.episodes] == [("cup_1", "moved")], seed

@@ -8,11 +8,14 @@ Per demonstration: template terms (:mod:`~gstl.mining.terms`), noise-filtered "A
 hand runs meet the scene runs in the Until template on their own.
 
 **One action per hand occurrence.** A hand run usually matches the template several ways (both
-orders of a relation, ``empty`` terms). The instance kept names the action: τ1 and τ3 with the
-same subject, in figure/ground order (the smaller object is located relative to the larger one,
-as in every term of the paper: cup on plate, fork left of cup, spoon left of fork), with the
-fewest ``empty`` terms, the hand's object as subject; then by name. A hand run of an object that
-does not move, lying mostly (more than half) inside a longer run of the same agent instance, is
+orders of a relation, ``empty`` terms). The instance kept names the action: first one whose
+τ1 holds in the scene state just before the hand run and whose τ3 holds just after it (a
+relation held only for a moment at the grasp, or on the way, is no precondition or effect of
+the move), then τ1 and τ3 with the same subject, in figure/ground order (the smaller object is
+located relative to the larger one, as in every term of the paper: cup on plate, fork left of
+cup, spoon left of fork), with the fewest ``empty`` terms, the hand's object as subject; then
+by name. A hand run of an object that does not move, lying mostly (more than half) inside a
+longer run of the same agent instance, is
 incidental contact — the hand brushing the fork while it grips the spoon — and is not an action.
 
 **Effects** (:mod:`~gstl.mining.effects`): from the scene states just before and after each
@@ -74,6 +77,7 @@ from gstl.mining.hands import (
     HandSignals,
     Motion,
 )
+from gstl.mining.noise import SCALED, noise_scale
 from gstl.mining.terms import (
     DEFAULT_BRIDGE,
     DEFAULT_EPS,
@@ -116,9 +120,27 @@ class Settings:
     min_motion: float = DEFAULT_MIN_MOTION
     reach: float = DEFAULT_REACH
     bridge: float = DEFAULT_BRIDGE  # seconds
+    still: bool = True  # relations of still objects from their still stretch's box
+    #: the jitter-derived thresholds (noise.SCALED) are multiplied by this; None: each take's
+    #: own noise scale (:mod:`~gstl.mining.noise`)
+    noise: float | None = None
+    fixed: frozenset[str] = frozenset()  # of noise.SCALED: given explicitly, never scaled
 
     def bridge_frames(self, fps: float) -> int:
         return max(0, int(round(self.bridge * fps)))
+
+    def scaled(self, scale: float) -> Settings:
+        """The settings with the jitter-derived thresholds ``scale`` times wider (those in
+        ``fixed`` as given)."""
+        from dataclasses import replace
+
+        return replace(self, **{n: getattr(self, n) * scale for n in SCALED
+                                if n not in self.fixed})
+
+    def for_table(self, table: FrameTable, agents: frozenset[str]) -> tuple[Settings, float]:
+        """The settings a table is mined with, and its noise scale."""
+        scale = noise_scale(table, agents) if self.noise is None else self.noise
+        return self.scaled(scale), scale
 
     def motion(self, fps: float) -> Motion:
         return Motion(self.contact, self.contact_margin, self.speed, self.window,
@@ -185,6 +207,7 @@ class DemoMining:
     hand_runs: list[tuple[str, AlwaysRun]] = field(default_factory=list)  # (agent, run)
     episodes: list[Episode] = field(default_factory=list)
     agents: list[str] = field(default_factory=list)  # the agent instances of the table
+    noise_scale: float = 1.0  # the jitter-derived thresholds were this many times the defaults
 
     @property
     def terms(self) -> dict[str, MinedTerm]:
@@ -309,10 +332,11 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     one demonstration."""
     agents = agent_types(ontology) if settings.agents is None else settings.agents
     table = without_glitches(table, settings.bridge_frames(fps), agents)
+    settings, scale = settings.for_table(table, agents)
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
                         general=settings.general, margin=settings.margin,
                         tol_margin=settings.tol_margin, motion=settings.motion(fps),
-                        bridge=settings.bridge_frames(fps))
+                        bridge=settings.bridge_frames(fps), still=settings.still)
     signals = denoise(raw, settings.min_run, settings.max_gap)
     assert raw.hands is not None
     hands = clean_hands(raw.hands, settings.min_run, settings.max_gap)
@@ -341,18 +365,22 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
             if (agent, run_of[p.hand]) not in skip:
                 by_hand.setdefault(p.hand, []).append(p)
         for hand, options in by_hand.items():
-            best = min(options, key=lambda p: preference(p, names, agents, sizes))
             h0, h1 = int(hand.interval.lo.value()), int(hand.interval.hi.value())
+            before = settled(signals, h0 - w, h0 - 1)
+            after = settled(signals, h1 + 1, h1 + w)
+            best = min(options, key=lambda p: (names[p.pre.arg] not in before,
+                                               names[p.effect.arg] not in after,
+                                               *preference(p, names, agents, sizes)))
             run = run_of[hand]
             occurrences.append(Occurrence(
                 name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
-                settled(signals, h0 - w, h0 - 1), settled(signals, h1 + 1, h1 + w), fps, agent,
+                before, after, fps, agent,
                 type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
     found_episodes = episodes(table, hands, settings.eps, fps)
     seen_agents = sorted({hands.objects[h] for h, _ in hands.pairs})
     return DemoMining(name, table.source, fps, signals, runs, prims, occurrences,
-                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents)
+                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents, scale)
 
 
 # --------------------------------------------------------------------------- across demonstrations

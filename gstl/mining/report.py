@@ -22,7 +22,12 @@ def header(result: MiningResult) -> str:
         f"contact={s.contact} contact_margin={s.contact_margin} speed={s.speed} "
         f"window={s.window} min_motion={s.min_motion} min_run={s.min_run} "
         f"max_gap={s.max_gap} min_support={s.min_support}; times in seconds.",
-        "demonstrations: " + ", ".join(f"{d.name} ({d.fps:g} fps)" for d in result.demos),
+        "demonstrations: " + ", ".join(f"{d.name} ({d.fps:g} fps, noise scale "
+                                       f"{d.noise_scale:.3g})" for d in result.demos),
+        "margin, tol_margin and speed are multiplied by each demonstration's noise scale "
+        "(its jitter over the measured figures, at least 1) unless given; relations of still "
+        "objects are read from their still stretches' median boxes"
+        + ("" if s.still else " (off: --per-frame)") + ".",
         f"parameters of every action formula: {', '.join(PARAMETERS)}",
         "overlap(A, pre|effect, Min, Max): learned bounds of the two overlap windows; "
         "hand_duration(A, Min, Max): of the hand term (seconds). No duration/3: how long a "
@@ -99,6 +104,7 @@ def to_json(result: MiningResult) -> dict:
         demos.append({
             "name": demo.name, "source": demo.source, "fps": demo.fps,
             "frames": [demo.signals.first_frame, demo.signals.last_frame],
+            "noise_scale": round(demo.noise_scale, 3),
             "agents": sorted({e.agent for e in demo.episodes} | {a for a, _ in demo.hand_runs}),
             "always": [{"term": r.term.name, "first": r.first, "last": r.last}
                        for r in demo.runs if r.term.kind in ("pair", "empty", "hand")],
