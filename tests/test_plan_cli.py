@@ -11,7 +11,7 @@ import json
 import pytest
 
 from gstl.cli import main
-from gstl.planning.loop import Planner, PlanStatus
+from gstl.planning.loop import FIRST_RULE, Planner, PlanStatus
 from gstl.planning.reference import minimal_plans
 from gstl.planning.spatial import checker_for
 from gstl.planning.verifier import Rule
@@ -57,6 +57,7 @@ def test_plan_json_five_seconds(root, capsys, checker, fork_path):
     assert not any(o["term"] == "s4" for o in out["occurrences"])  # its condition s2 is gone
     assert out["notes"] == []
     assert out["summary"] == "feasible plan (1 candidate(s) tried): a3, a2, a1"
+    assert out["selection"] == FIRST_RULE and out["tie_rule"] is None  # says it did not compare
     assert out["status"] == "feasible" and out["makespan"] == 38
     assert out["candidates_tried"] == 1
     assert [p["start"] for p in out["plan"]] == [2, 14, 26]
@@ -71,6 +72,7 @@ def test_slow_plate_loop_returns_a3_a2_a1(root, capsys, tmp_path, checker):
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert [p["action"] for p in out["plan"]] == ["a3", "a2", "a1"] and out["makespan"] == 38
+    assert out["selection"] is None  # every candidate verified: the least makespan, no "first"
     assert_sound(checker, [out])
     for c in out["candidates"]:  # every order that moves the plate misses the deadline
         if ["a4"] in c["order"]:

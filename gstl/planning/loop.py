@@ -64,6 +64,9 @@ class PlanResult:
     #: chose among them (``TIE_RULE``); one order when nothing tied.
     ties: list[tuple[tuple[str, ...], ...]] = field(default_factory=list)
     tie_choice: str | None = None
+    #: Without every candidate verified: how the plan was picked (``FIRST_RULE``), since another
+    #: candidate of the horizon might have a smaller makespan or tie with it.
+    selection: str | None = None
 
     def __post_init__(self) -> None:
         self.status = PlanStatus(self.status)
@@ -118,6 +121,7 @@ class PlanResult:
         out["ties"] = [[list(step) for step in t] for t in self.ties]
         out["tie_rule"] = TIE_RULE if self.ties else None
         out["tie_choice"] = self.tie_choice
+        out["selection"] = self.selection
         out["seconds"] = round(self.seconds, 4)
         if self.validation is not None:
             out["validation"] = self.validation.to_json()
@@ -127,6 +131,8 @@ class PlanResult:
         """The summary first; the timeline of a plan; one line per candidate; the reasons of
         each failed candidate only when ``verbose``."""
         lines = [self.summary()]
+        if self.selection is not None:
+            lines.append(f"chosen: {self.selection}")
         if self.schedule is not None:
             lines.append(self.schedule.timeline())
             chosen = [v for v in self.verdicts if v.schedule is self.schedule]
@@ -148,6 +154,9 @@ class PlanResult:
         return "\n".join(lines)
 
 
+FIRST_RULE = ("the first candidate the verifier accepted, in the proposer's order; the other "
+              "candidates of its horizon were not verified (--all verifies them all, keeps the "
+              "least makespan and names every tie)")
 TIE_RULE = ("among orders of least makespan, prefer one a demonstration performed (the "
             "first such demonstration by name, from demonstrated/3 facts), then the order's "
             "action names")
@@ -330,6 +339,8 @@ class Planner:
         result = self._result(proposer, verdicts, best)
         result.ties = [v.steps for v in ties]
         result.tie_choice = choice
+        if best is not None and not self.all_candidates:
+            result.selection = FIRST_RULE
         result.validation = recheck(self, verdicts, best)
         result.seconds = time.perf_counter() - started
         return result
