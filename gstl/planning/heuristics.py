@@ -73,3 +73,90 @@ def facts(theory: DomainTheory, problem: Problem, quote: Callable[[str], str]) -
     for name, k in sorted(relaxed_plan(theory, problem).items()):
         lines += [f"relaxed_plan({quote(name)}).", f"relaxed_level({quote(name)}, {k})."]
     return "\n".join(lines) + ("\n" if lines else "")
+
+
+class GoalSupport:
+    """Rintanen's planning heuristic for SAT ("Planning as satisfiability: heuristics", AIJ
+    2012; Madagascar's Mp), as a clingo propagator's ``decide``: the satisficing search's
+    decision, whenever the partial assignment leaves a goal or subgoal unsupported, is an action
+    that supports it, found backward from the goals at the horizon.
+
+    For each open (term, t), from the goals at the horizon ``horizon``: walk down the steps
+    s = t, t-1, ...: if an action of step s that adds the term is true, the term is supported
+    and that action's preconditions at s-1 are open in turn; else if the term is false after
+    step s-1 (``holds`` false or not in that level), the first free adder of step s is the
+    decision; else (true or unassigned) go on below. When no open term needs an action, clasp's
+    own choice stands. Ties: goals in name order, depth first, adders in name order.
+
+    It orders decisions only (never which plans exist), so every plan it leads to is one the
+    program has; the satisficing search (gstl/planning/satisficing.py) uses it, sequential and
+    optimal modes do not. ``stale`` must be set after grounding (new atoms), ``horizon``
+    before each solve."""
+
+    def __init__(self, theory: DomainTheory, problem: Problem) -> None:
+        self.goals = sorted(problem.goal)
+        adders: dict[str, list[str]] = {}
+        for action in theory.actions.values():
+            for term in action.may_add:
+                adders.setdefault(term, []).append(action.name)
+        self.adders = {t: tuple(sorted(names)) for t, names in adders.items()}
+        self.pre = {a.name: tuple(sorted(a.pre)) for a in theory.actions.values()}
+        self.horizon = 0
+        self.stale = True
+        self.do_at: dict[int, dict[str, int]] = {}
+        self.holds_at: dict[int, dict[str, int]] = {}
+        #: decisions made here (the rest are clasp's)
+        self.decisions = 0
+
+    def init(self, init) -> None:  # clingo.PropagateInit
+        if not self.stale:
+            return
+        self.stale = False
+        for table, name in ((self.do_at, "do"), (self.holds_at, "holds")):
+            table.clear()
+            for atom in init.symbolic_atoms.by_signature(name, 2):
+                sym = atom.symbol
+                table.setdefault(sym.arguments[1].number, {})[_text(sym.arguments[0])] = (
+                    init.solver_literal(atom.literal))
+
+    def decide(self, thread_id: int, assignment, fallback: int) -> int:
+        value = assignment.value
+        empty: dict[str, int] = {}
+        seen: set[tuple[str, int]] = set()
+        stack = [(g, self.horizon) for g in reversed(self.goals)]
+        while stack:
+            term, t = stack.pop()
+            if (term, t) in seen:
+                continue
+            seen.add((term, t))
+            adders = self.adders.get(term, ())
+            while t >= 1:
+                lits = self.do_at.get(t, empty)
+                free = 0
+                support = None
+                for a in adders:
+                    lit = lits.get(a)
+                    if lit is None:
+                        continue
+                    v = value(lit)
+                    if v is True:
+                        support = a
+                        break
+                    if v is None and not free:
+                        free = lit
+                if support is not None:
+                    stack += [(p, t - 1) for p in reversed(self.pre[support])
+                              if (p, t - 1) not in seen]
+                    break
+                below = self.holds_at.get(t - 1, empty).get(term)
+                if below is None or value(below) is False:
+                    if free:
+                        self.decisions += 1
+                        return free
+                    break
+                t -= 1
+        return fallback
+
+
+def _text(sym) -> str:
+    return sym.string if sym.type.name == "String" else str(sym)

@@ -45,6 +45,7 @@ times, so which plans come (and when) may vary with the machine's speed; every o
 from __future__ import annotations
 
 import copy
+import itertools
 import math
 import os
 import time
@@ -54,7 +55,8 @@ from dataclasses import dataclass
 import clingo
 
 from gstl.errors import GstlError
-from gstl.planning.proposer import Proposer, _name, _Search
+from gstl.planning.heuristics import GoalSupport
+from gstl.planning.proposer import Proposer, _name, _Search, _symbol_text
 from gstl.planning.simulator import State, apply_step
 from gstl.planning.validation import simulate_steps
 from gstl.resources import encodings_dir
@@ -93,6 +95,23 @@ class SatisficingPlan:
 def next_horizon(h: int) -> int:
     """The horizon after ``h`` in the geometric schedule (at least one more)."""
     return max(h + 1, round(h * GROWTH))
+
+
+def chain_facts(theory: DomainTheory, order: dict[str, int]) -> str:
+    """``chain_next(T, X, Y)`` for ``encodings/exists_chain.lp``: for each term, the actions
+    that need, may add or may delete it, in ``order`` (the exists-step order), each with the
+    next one."""
+    touching: dict[str, list[str]] = {}
+    for action in theory.actions.values():
+        for term in action.pre | action.may_add | action.may_delete:
+            touching.setdefault(term, []).append(action.name)
+    lines = []
+    for term in sorted(touching):
+        chain = sorted(touching[term], key=lambda n: (order[n], n))
+        q = _symbol_text(term)
+        lines += [f"chain_next({q}, {_symbol_text(x)}, {_symbol_text(y)})."
+                  for x, y in itertools.pairwise(chain)]
+    return "\n".join(lines) + ("\n" if lines else "")
 
 
 def eliminate(theory: DomainTheory, problem: Problem, actions: Sequence[str]) -> tuple[str, ...]:
@@ -148,7 +167,8 @@ class Satisficer:
                  problem: Problem | str | os.PathLike[str], *, time_limit: float = 60.0,
                  max_horizon: int = 200, semantics: str = "exists", threads: int = 1,
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
-                 first_conflicts: int = FIRST_CONFLICTS,
+                 first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
+                 heuristic: bool = False, light_after: bool = True,
                  clock: Callable[[], float] = time.monotonic,
                  _proposer: Proposer | None = None) -> None:
         if time_limit <= 0:
@@ -163,6 +183,12 @@ class Satisficer:
         self.time_limit = time_limit
         self.max_horizon = max_horizon
         self.first_conflicts = first_conflicts
+        #: exists-steps in the chain encoding (exists_chain.lp) rather than action pairs
+        self.chain = chain
+        #: decisions by Rintanen's planning heuristic (heuristics.GoalSupport)
+        self.heuristic = heuristic
+        #: the program without term mutexes goes on after the first plan (with the bound)
+        self.light_after = light_after
         self.clock = clock
         #: set after a search: why it stopped ("time limit", "optimal", "no plan", "max horizon")
         self.stopped: str | None = None
@@ -186,11 +212,10 @@ class Satisficer:
         # without term mutexes (cheap levels) and the whole graph (its mutexes prune the search
         # and refute horizons, so the bound bites). The first plan from either; after it the
         # light one stops (first_only) and the whole graph looks for shorter plans.
-        light = copy.copy(self.proposer)
-        light.encodings = tuple(e for e in self.proposer.encodings if e.stem != "mutex")
-        runs = [_Run(light, self._deadline, self.clock),
-                _Run(self.proposer, self._deadline, self.clock)]
-        stages = [self._stage(runs[0], state, start, first_only=True),
+        light, whole = self._program(mutexes=False), self._program(mutexes=True)
+        runs = [_Run(light, self._deadline, self.clock, self.heuristic),
+                _Run(whole, self._deadline, self.clock, self.heuristic)]
+        stages = [self._stage(runs[0], state, start, first_only=not self.light_after),
                   self._stage(runs[1], state, start, first_only=False)]
         alive = [True, True]
         length = SLICE
@@ -209,6 +234,23 @@ class Satisficer:
                         return
             length *= 2
         self.stopped = self.stopped or "time limit"
+
+    def _program(self, mutexes: bool) -> Proposer:
+        """The proposer's program, with or without the term mutexes (mutex.lp). Without them,
+        exists-steps come in the chain encoding (``exists_chain.lp``: no pair of actions is
+        grounded; transport task04, level 7: 0.2 s instead of 7 s) unless ``chain`` is off.
+        With them the pairs stay (``exists_step.lp``): the term mutexes examine pairs of
+        supporters, and deciding their conflicts only for those pairs was measured no faster
+        (transport task03, the same mutexes)."""
+        program = copy.copy(self.proposer)
+        encodings = [e for e in self.proposer.encodings if mutexes or e.stem != "mutex"]
+        if self.proposer.step_order is not None and self.chain and not mutexes:
+            encodings = [e.with_stem("exists_chain") if e.stem == "exists_step" else e
+                         for e in encodings]
+            program._facts = self.proposer._facts + chain_facts(self.theory,
+                                                                self.proposer.step_order)
+        program.encodings = tuple(encodings)
+        return program
 
     def _stage(self, run: _Run, state: _State, start: float,
                first_only: bool) -> Iterator[SatisficingPlan | None]:
@@ -270,6 +312,10 @@ class Satisficer:
                 began = self.clock()
                 outcome, plan = run.solve(h, conflicts)
                 solving += self.clock() - began
+                if outcome == "later":
+                    yield None                   # the rest of the slice could not ground it
+                    paused = True
+                    break
                 if outcome == "timeout":
                     paused = True
                     break
@@ -313,7 +359,8 @@ class _Run:
     """One grounding of the proposer's program plus ``satisficing.lp``, horizons solved in any
     order (the module docstring)."""
 
-    def __init__(self, proposer: Proposer, deadline: float, clock: Callable[[], float]) -> None:
+    def __init__(self, proposer: Proposer, deadline: float, clock: Callable[[], float],
+                 heuristic: bool = False) -> None:
         self.p = proposer
         self.deadline, self.clock = deadline, clock
         self.search = _Search(proposer)
@@ -322,8 +369,13 @@ class _Run:
         path = encodings_dir() / "satisficing.lp"
         self.ctl.load(str(path))
         self.ctl.configuration.solve.models = "1"
+        self.goal_support: GoalSupport | None = None
+        if heuristic:
+            self.goal_support = GoalSupport(proposer.theory, proposer.problem)
+            self.ctl.register_propagator(self.goal_support)
         self.grounded = 0
         self.level_seconds = 0.0    # how long the last level took to ground
+        self.before_seconds = 0.0   # and the one before
         self.why = "no plan"        # why first_ready found no horizon
         self.bound: int | None = None
         self.bound_parts = 0
@@ -338,12 +390,18 @@ class _Run:
         self.grounded += 1
         self.search._level(self.ctl, self.grounded)
         self.search.horizon = self.grounded
-        self.level_seconds = self.clock() - began
+        if self.goal_support is not None:
+            self.goal_support.stale = True
+        self.before_seconds, self.level_seconds = self.level_seconds, self.clock() - began
 
     def _room(self) -> bool:
         """Is there time for one more level? Grounding cannot be interrupted, and levels only
-        grow, so one is begun only when the last one would still fit before the deadline."""
-        return self.clock() + self.level_seconds < self.deadline
+        grow, so one is begun only when it would fit before the deadline if it grew as the last
+        one did (its time times the last ratio, at least 1: transport's levels with term
+        mutexes take 1, 8, 48 s)."""
+        growth = (self.level_seconds / self.before_seconds if self.before_seconds > 0.05
+                  else 1.0)
+        return self.clock() + self.level_seconds * max(1.0, growth) < self.deadline
 
     def first_ready(self) -> int | None:
         """The first horizon where the goals appear (and the counting bound allows them); None
@@ -375,21 +433,28 @@ class _Run:
 
     def _ground_bound(self) -> None:
         self.bound_parts += 1
+        if self.goal_support is not None:
+            self.goal_support.stale = True
         self.search._ground(self.ctl, [("bound", [clingo.Number(self.bound_parts),
                                                   clingo.Number(self.bound)])])
 
     def solve(self, h: int, conflicts: int) -> tuple[str, tuple[str, ...]]:
         """Solve horizon ``h`` for at most ``conflicts`` conflicts: "sat" with the linearised
-        plan, "unsat", "unknown" (the limit), or "timeout"."""
+        plan, "unsat", "unknown" (the limit), "timeout", or "later" (its levels do not fit in the
+        slice)."""
         self.ground_to(h)
         remaining = self.deadline - self.clock()
-        if remaining <= 0 or h > self.grounded:
+        if remaining <= 0:
             return "timeout", ()
+        if h > self.grounded:
+            return "later", ()        # its levels do not fit in this slice
         for k in range(0, self.grounded + 1):
             self.ctl.assign_external(clingo.Function("query", [clingo.Number(k)]), k == h)
             if k >= 1:
                 self.ctl.assign_external(clingo.Function("cut", [clingo.Number(k)]), k > h)
         self.ctl.configuration.solve.solve_limit = str(conflicts)
+        if self.goal_support is not None:
+            self.goal_support.horizon = h
         found: list[frozenset[clingo.Symbol]] = []
 
         def on_model(model: clingo.Model) -> None:
