@@ -89,9 +89,19 @@ class GoalSupport:
     own choice stands. Ties: goals in name order, depth first, adders in name order.
 
     It orders decisions only (never which plans exist), so every plan it leads to is one the
-    program has; the satisficing search (gstl/planning/satisficing.py) uses it, sequential and
-    optimal modes do not. ``stale`` must be set after grounding (new atoms), ``horizon``
-    before each solve."""
+    program has. ``stale`` must be set after grounding (new atoms), ``horizon`` before each
+    solve.
+
+    Off by default (``Satisficer(heuristic=False)``), by measurement: the first satisficing
+    plan, 30 s limit, one task of each of 9 domains, default / with it (seconds/length):
+    blocks05 0.43/10, 0.47/10; gripper03 0.27/23, 0.51/23; logistics04 0.25/32, 0.18/27;
+    miconic05 1.99/19, 0.80/17; psr-small05 0.37/11, 0.43/11; rovers08 0.56/29, 1.04/29;
+    satellite06 1.37/26, 1.14/23; sokoban02 27/35, none; transport03 4.8/19, 4.7/19.
+    One solve, sokoban01 with term mutexes at horizon 49: 1488 conflicts in 2.0 s by clasp,
+    6255 in 18 s with it (every decision its own, about 2 ms each in Python); transport04
+    without term mutexes at horizon 10: 5.4 s, and over 60 s with it. Shorter first plans on
+    three domains, slower on two and sokoban lost: not kept. (A propagator in Python pays the
+    walk over goals and steps at every decision; Madagascar does it in C, incrementally.)"""
 
     def __init__(self, theory: DomainTheory, problem: Problem) -> None:
         self.goals = sorted(problem.goal)

@@ -21,14 +21,19 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   to it. Relevance is off
   (``any_plan``) and interchangeable objects are ordered (``break_symmetry``): both keep every
   plan length possible.
-* **Two programs, time-sliced.** The first plan is searched both on the planning graph
-  without term mutexes (``mutex.lp`` left out: fewer mutexes are sound, since extraction tracks
-  the state exactly), whose levels are far cheaper to ground (transport task03: first plan 2 s
-  instead of 15 s), and on the whole graph, whose mutexes the search needs where the task is
-  tight (sokoban: the light program finds nothing in 30 s); they alternate in slices of 1, 2,
-  4, ... seconds each, every slice resuming where the last one stopped. After the first plan
-  only the whole graph goes on (its mutexes refute horizons and make the bound bite); the bound
-  and the horizons refuted are shared (both hold whatever the program).
+* **Two programs, time-sliced.** Plans are searched both on the planning graph without term
+  mutexes (``mutex.lp`` left out: fewer mutexes are sound, since extraction tracks the state
+  exactly), whose levels are far cheaper to ground (transport task03: first plan 2 s instead of
+  15 s), and on the whole graph, whose mutexes the search needs where the task is tight
+  (sokoban: the light program finds nothing in 30 s); they alternate in slices of 1, 2, 4, ...
+  seconds each, every slice resuming where the last one stopped. The light program's
+  exists-steps are in Rintanen's chain encoding (``exists_chain.lp``): no pair of actions is
+  grounded (transport task04, level 7: 0.2 s instead of 7 s; satellite task07 solved in 2-5 s,
+  not in 60). Both go on after the first plan (satellite task07: 29, 28, 27 actions from the
+  light one while the whole graph was still grounding; ``light_after=False`` stops it); the
+  bound and the horizons refuted are shared (both hold whatever the program). A level is begun
+  only when it would fit in the slice if it grew as the last one did (transport's whole graph:
+  1, 8, 48 s a level), and a slice whose horizon cannot be grounded in it ends there.
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
   goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
   refuting that horizon proves the last plan optimal).

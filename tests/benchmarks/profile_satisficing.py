@@ -60,7 +60,9 @@ def main() -> None:
 
     satisficing._Run._level = traced_level
     satisficing._Run.solve = traced_solve
-    kwargs = {"chain": not args.pairs, "light_after": not args.first_only}
+    kwargs = {"chain": False} if args.pairs else {}
+    if args.first_only:
+        kwargs["light_after"] = False
     if args.heuristic is not None:
         kwargs["heuristic"] = args.heuristic == "goals"
     search = satisficing.Satisficer(theory, problem, time_limit=args.limit, **kwargs)

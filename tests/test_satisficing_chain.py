@@ -1,0 +1,116 @@
+"""The satisficing search's program without term mutexes, with exists-steps in the chain
+encoding (encodings/exists_chain.lp), and Rintanen's goal-support heuristic
+(heuristics.GoalSupport): real clingo, tiny random tasks, a breadth-first search over
+exists-steps written here from the Python conflict rules as the reference."""
+
+from __future__ import annotations
+
+import time
+from itertools import combinations
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gstl.planning.exists_step import conflict
+from gstl.planning.reference import minimal_horizon
+from gstl.planning.satisficing import Satisficer, _Run, chain_facts
+from gstl.planning.simulator import simulate_sequence
+from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.tasks import tasks
+
+SETTINGS = settings(max_examples=30, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow])
+HORIZON = 4
+
+
+def exists_steps(theory, state, order):
+    """Every non-empty set of applicable actions, no two in conflict in the fixed order, no
+    agent twice."""
+    applicable = sorted((a for a in theory.actions.values() if a.pre <= state),
+                        key=lambda a: order[a.name])
+    for size in range(1, len(applicable) + 1):
+        for acts in combinations(applicable, size):
+            if any(x.agent is not None and x.agent == y.agent for x, y in combinations(acts, 2)):
+                continue
+            if all(conflict(x, y) is None for x, y in combinations(acts, 2)):
+                yield [a.name for a in acts]
+
+
+def first_horizon(run: _Run) -> tuple[int | None, tuple[str, ...]]:
+    """The smallest horizon the program solves (empty steps allowed: a plan of h steps is one
+    of every larger horizon), with its plan."""
+    for h in range(0, HORIZON + 1):
+        outcome, plan = run.solve(h, 10**9)
+        assert outcome in ("sat", "unsat"), outcome
+        if outcome == "sat":
+            return h, plan
+    return None, ()
+
+
+def check_chain(theory, problem):
+    search = Satisficer(theory, problem, time_limit=60, max_horizon=HORIZON)
+    light = search._program(mutexes=False)
+    assert "exists_chain" in [e.stem for e in light.encodings]
+    assert "exists_step" not in [e.stem for e in light.encodings]
+    run = _Run(light, time.monotonic() + 600, time.monotonic)
+    h, plan = first_horizon(run)
+    order = search.proposer.step_order
+    expected = minimal_horizon(theory, problem, HORIZON,
+                               steps=lambda state: exists_steps(theory, state, order))
+    assert h == expected
+    if h is not None:
+        assert simulate_sequence(theory, problem, plan).valid, plan
+
+
+@SETTINGS
+@given(tasks())
+def test_chain_encoding_has_the_exists_step_horizon(task):
+    check_chain(*task)
+
+
+@SETTINGS
+@given(tasks(max_actions=5, conditional=True))
+def test_chain_encoding_with_conditional_effects(task):
+    check_chain(*task)
+
+
+def test_chain_encoding_two_agents():
+    # one agent does one thing per step: the pairwise same_agent rule stays in the chain file
+    acts = {
+        "l1": Action("l1", frozenset(), frozenset({"x"}), frozenset(), agent="left"),
+        "l2": Action("l2", frozenset(), frozenset({"y"}), frozenset(), agent="left"),
+        "r1": Action("r1", frozenset(), frozenset({"z"}), frozenset(), agent="right"),
+    }
+    theory = DomainTheory({t: None for t in "xyz"}, acts)
+    problem = Problem(frozenset(), frozenset({"x", "y", "z"}))
+    check_chain(theory, problem)
+
+
+def test_chain_facts_follow_the_order():
+    acts = {
+        "b": Action("b", frozenset({"p"}), frozenset({"q"}), frozenset({"p"})),
+        "a": Action("a", frozenset(), frozenset({"p"}), frozenset()),
+        "c": Action("c", frozenset({"q"}), frozenset({"r"}), frozenset()),
+    }
+    theory = DomainTheory({t: None for t in "pqr"}, acts)
+    text = chain_facts(theory, {"b": 0, "c": 1, "a": 2})
+    assert text.splitlines() == ["chain_next(p, b, a).", "chain_next(q, b, c)."]
+
+
+@SETTINGS
+@given(tasks(), st.booleans())
+def test_goal_support_heuristic_keeps_every_plan_reachable(task, chain):
+    # the heuristic orders decisions only: a task with a plan of at most 6 actions is solved
+    # and proved optimal within the horizons, as without it; every plan is valid
+    theory, problem = task
+    search = Satisficer(theory, problem, time_limit=120, max_horizon=6, heuristic=True,
+                        chain=chain)
+    found = search.run()
+    for plan in found:
+        assert simulate_sequence(theory, problem, plan.actions).valid, plan
+    optimum = minimal_horizon(theory, problem, max_horizon=6, sequential=True)
+    if optimum is not None:
+        assert found and search.stopped == "optimal"
+        assert found[-1].length == optimum
+    else:
+        assert not found
