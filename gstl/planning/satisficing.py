@@ -9,6 +9,10 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
 
 * **Exists-step plans** by default (``encodings/exists_step.lp``): far fewer steps than
   GRAPHPLAN's forall-steps, hence smaller horizons. Every plan is consumed as its linearisation.
+  Measured (first plan, 30 s, a loaded machine; seconds/length/horizon, exists then forall):
+  blocks05 1.2/10/11, 3.4/10/11; gripper03 0.9/23/8, 25/23/18; logistics04 1.2/32/6,
+  3.0/27/11; miconic05 6.3/20/16, none; psr-small05 0.9/11/8, 2.1/11/8; rovers08 13/29/4,
+  6.5/28/6; satellite06 18/26/6, 19/29/11; transport03 10/19/7, none; sokoban02 none, none.
 * **Horizons out of order, on one grounding.** Empty steps are allowed (``empty_steps`` of
   ``extraction.lp``), so a plan of h steps is one of every longer horizon; the horizon solved is
   chosen by ``query(h)`` and ``cut(k)`` for the levels above it (``encodings/satisficing.lp``).
