@@ -82,9 +82,8 @@ action_mutex(B, A, t) :- action_mutex_because(A, B, t, _).
 % pairs the graph asks about (needs_clash/3): extraction does not need it as a constraint, since
 % both preconditions would hold at t-1, a state its term mutexes already rule out; all pairs
 % of a level would be most of the grounding (transport task03, level 6: 200,000 atoms).
-supporter_pair(A, B, t) :- mutex_candidate(T1, T2, t), add(A, T1), action_at(A, t),
-                           add(B, T2), action_at(B, t), A != B.
-needs_clash(A, B, t) :- supporter_pair(A, B, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q).
+needs_clash(A, B, t) :- action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q),
+                        action_at(B, t), A != B.
 compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
                          add(A, T1), action_at(A, t), add(B, T2), action_at(B, t), A != B,
                          not action_mutex(A, B, t), not needs_clash(A, B, t).
