@@ -23,31 +23,31 @@
 
 #program step(t).
 
-action_mutex_because(A, B, t, inconsistent_effects) :-
+action_mutex_because(A, B, t, inconsistent_effects) :- expand(t),
     action_at(A, t), add(A, T), deletes(B, T), action_at(B, t), A != B.
-action_mutex_because(A, B, t, interference) :-
+action_mutex_because(A, B, t, interference) :- expand(t),
     action_at(A, t), deletes(A, T), pre(B, T), action_at(B, t), A != B.
 % ... what conditional effects may do (cond_adds/2, cond_deletes/2, levels.lp)
-action_mutex_because(A, B, t, inconsistent_effects) :-
+action_mutex_because(A, B, t, inconsistent_effects) :- expand(t),
     action_at(A, t), add(A, T), cond_deletes(B, T), action_at(B, t), A != B.
-action_mutex_because(A, B, t, inconsistent_effects) :-
+action_mutex_because(A, B, t, inconsistent_effects) :- expand(t),
     action_at(A, t), cond_adds(A, T), deletes(B, T), action_at(B, t), A != B.
-action_mutex_because(A, B, t, inconsistent_effects) :-
+action_mutex_because(A, B, t, inconsistent_effects) :- expand(t),
     action_at(A, t), cond_adds(A, T), cond_deletes(B, T), action_at(B, t), A != B.
-action_mutex_because(A, B, t, interference) :-
+action_mutex_because(A, B, t, interference) :- expand(t),
     action_at(A, t), cond_deletes(A, T), pre(B, T), action_at(B, t), A != B.
-action_mutex_because(A, B, t, changes_condition) :-
+action_mutex_because(A, B, t, changes_condition) :- expand(t),
     action_at(A, t), changes(A, T), condition(E, T), cond_effect(E, B, _, _), action_at(B, t),
     A != B.
-action_mutex_because(A, B, t, competing_needs) :-
+action_mutex_because(A, B, t, competing_needs) :- expand(t),
     action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q), action_at(B, t), A != B.
-action_mutex_because(A, B, t, same_agent) :-
+action_mutex_because(A, B, t, same_agent) :- expand(t),
     action_at(A, t), agent(A, G), agent(B, G), action_at(B, t), A != B.
 
-action_mutex(A, B, t) :- action_mutex_because(A, B, t, _).
-action_mutex(B, A, t) :- action_mutex_because(A, B, t, _).
+action_mutex(A, B, t) :- expand(t), action_mutex_because(A, B, t, _).
+action_mutex(B, A, t) :- expand(t), action_mutex_because(A, B, t, _).
 
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t),
                          add(A, T1), action_at(A, t), add(B, T2), action_at(B, t), A != B,
                          not action_mutex(A, B, t).
 % ... and where a conditional effect is one of the supporters (supporter/3: an action act(A) or
@@ -68,14 +68,15 @@ supporter_needs(eff(E), P) :- effect_pre(E, P).
 
 #program step(t).
 
-supporter(act(A), T, t) :- conditional_task, add(A, T), action_at(A, t).
-supporter(eff(E), T, t) :- cond_effect(E, _, T, add), effect_at(E, t).
-effect_pair(eff(E), Y, t) :- mutex_candidate(T1, T2, t), supporter(eff(E), T1, t),
+supporter(act(A), T, t) :- expand(t), conditional_task, add(A, T), action_at(A, t).
+supporter(eff(E), T, t) :- expand(t), cond_effect(E, _, T, add), effect_at(E, t).
+effect_pair(eff(E), Y, t) :- expand(t), mutex_candidate(T1, T2, t), supporter(eff(E), T1, t),
                              supporter(Y, T2, t).
-effect_pair(X, eff(F), t) :- mutex_candidate(T1, T2, t), supporter(X, T1, t),
+effect_pair(X, eff(F), t) :- expand(t), mutex_candidate(T1, T2, t), supporter(X, T1, t),
                              supporter(eff(F), T2, t).
-supporters_clash(X, Y, t) :- effect_pair(X, Y, t), supporter_needs(X, P),
+supporters_clash(X, Y, t) :- expand(t), effect_pair(X, Y, t), supporter_needs(X, P),
                              mutex_with_below(P, Q, t), supporter_needs(Y, Q).
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), supporter(X, T1, t), supporter(Y, T2, t),
+compatible(T1, T2, t) :- expand(t),
+                         mutex_candidate(T1, T2, t), supporter(X, T1, t), supporter(Y, T2, t),
                          effect_pair(X, Y, t), supporter_of(X, A), supporter_of(Y, B), A != B,
                          not action_mutex(A, B, t), not supporters_clash(X, Y, t).

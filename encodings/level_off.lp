@@ -30,9 +30,9 @@ capacity(C) :- C = #sum{ M, G : agent_gain(G, M) }.
 
 #program step(t).
 
-grew(t) :- new_term(_, t).
-mutex_dropped(t) :- mutex_below(T1, T2, t), not term_mutex(T1, T2, t).
-level_off(t) :- not grew(t), not mutex_dropped(t).
+grew(t) :- expand(t), new_term(_, t).
+mutex_dropped(t) :- expand(t), mutex_below(T1, T2, t), not term_mutex(T1, T2, t).
+level_off(t) :- expand(t), not grew(t), not mutex_dropped(t).
 
 #program check(t).
 

@@ -33,6 +33,10 @@
 % whole graph would be left to the solver instead of being computed as facts. check(t) hands
 % level t over (it must be grounded in its own call, after step(t)); check(0) hands over the
 % initial level.
+%   expand(t)            level t is derived here (every rule of step(t) in levels.lp, mutex.lp,
+%                        level_off.lp and action_mutex.lp needs it); false when the driver has
+%                        copied level t from the level where the graph levelled off
+%                        (frozen(t), encodings/frozen.lp), so nothing of it is derived twice.
 % Levels only grow (a term once present stays present by its no-op); everything here is
 % stratified and computed by the grounder; nothing is guessed.
 
@@ -48,21 +52,22 @@ term_at(T, 0) :- init(T).
 
 #program step(t).
 
-lacks_pre(A, t) :- pre(A, P), not term_below(P, t).
-needs_mutex(A, t) :- pre(A, P), pre(A, Q), P < Q, mutex_below(P, Q, t).
-action_at(A, t) :- action(A), not lacks_pre(A, t), not needs_mutex(A, t).
+expand(t) :- not frozen(t).
+lacks_pre(A, t) :- expand(t), pre(A, P), not term_below(P, t).
+needs_mutex(A, t) :- expand(t), pre(A, P), pre(A, Q), P < Q, mutex_below(P, Q, t).
+action_at(A, t) :- expand(t), action(A), not lacks_pre(A, t), not needs_mutex(A, t).
 
-term_at(T, t) :- term_below(T, t).                 % no-op persistence
-term_at(T, t) :- action_at(A, t), add(A, T).
+term_at(T, t) :- expand(t), term_below(T, t).                 % no-op persistence
+term_at(T, t) :- expand(t), action_at(A, t), add(A, T).
 
-effect_lacks(E, t) :- cond_effect(E, A, _, _), action_at(A, t), condition(E, C),
+effect_lacks(E, t) :- expand(t), cond_effect(E, A, _, _), action_at(A, t), condition(E, C),
                       not term_below(C, t).
-effect_needs_mutex(E, t) :- cond_effect(E, A, _, _), action_at(A, t),
+effect_needs_mutex(E, t) :- expand(t), cond_effect(E, A, _, _), action_at(A, t),
                             effect_pre(E, P), effect_pre(E, Q), P < Q, mutex_below(P, Q, t).
-effect_at(E, t) :- cond_effect(E, A, _, _), action_at(A, t),
+effect_at(E, t) :- expand(t), cond_effect(E, A, _, _), action_at(A, t),
                    not effect_lacks(E, t), not effect_needs_mutex(E, t).
-term_at(T, t) :- effect_at(E, t), cond_effect(E, _, T, add).
-new_term(T, t) :- term_at(T, t), not term_below(T, t).
+term_at(T, t) :- expand(t), effect_at(E, t), cond_effect(E, _, T, add).
+new_term(T, t) :- expand(t), term_at(T, t), not term_below(T, t).
 
 #program check(t).
 

@@ -40,54 +40,59 @@
 
 #program step(t).
 
-noop_mutex(T, B, t) :- action_at(B, t), deletes(B, T), term_below(T, t).
-noop_mutex(T, B, t) :- action_at(B, t), pre(B, P), mutex_with_below(P, T, t).
-noop_mutex_effect(T, E, t) :- effect_at(E, t), cond_effect(E, B, _, add), noop_mutex(T, B, t).
-noop_mutex_effect(T, E, t) :- effect_at(E, t), cond_effect(E, _, _, add), condition(E, C),
+noop_mutex(T, B, t) :- expand(t), action_at(B, t), deletes(B, T), term_below(T, t).
+noop_mutex(T, B, t) :- expand(t), action_at(B, t), pre(B, P), mutex_with_below(P, T, t).
+noop_mutex_effect(T, E, t) :- expand(t),
+                              effect_at(E, t), cond_effect(E, B, _, add), noop_mutex(T, B, t).
+noop_mutex_effect(T, E, t) :- expand(t),
+                              effect_at(E, t), cond_effect(E, _, _, add), condition(E, C),
                               mutex_with_below(C, T, t).
 
 % Pairs worth examining (every other pair is compatible by construction):
-mutex_candidate(T1, T2, t) :- mutex_below(T1, T2, t).         % mutex below, both persist
-pair_candidate(T1, T2, t) :- new_term(T2, t), add(B, T2), action_at(B, t),
+mutex_candidate(T1, T2, t) :- expand(t), mutex_below(T1, T2, t).         % mutex below, both persist
+pair_candidate(T1, T2, t) :- expand(t), new_term(T2, t), add(B, T2), action_at(B, t),
                              noop_mutex(T1, B, t).             % T1's no-op clashes with an adder
-pair_candidate(T1, T2, t) :- new_term(T2, t), cond_effect(E, _, T2, add), effect_at(E, t),
+pair_candidate(T1, T2, t) :- expand(t),
+                             new_term(T2, t), cond_effect(E, _, T2, add), effect_at(E, t),
                              noop_mutex_effect(T1, E, t).      % ... or with an effect adding it
-pair_candidate(T1, T2, t) :- new_term(T1, t), new_term(T2, t), T1 != T2.   % both new
-mutex_candidate(T1, T2, t) :- pair_candidate(T1, T2, t), T1 < T2.
-mutex_candidate(T2, T1, t) :- pair_candidate(T1, T2, t), T2 < T1.
+pair_candidate(T1, T2, t) :- expand(t), new_term(T1, t), new_term(T2, t), T1 != T2.   % both new
+mutex_candidate(T1, T2, t) :- expand(t), pair_candidate(T1, T2, t), T1 < T2.
+mutex_candidate(T2, T1, t) :- expand(t), pair_candidate(T1, T2, t), T2 < T1.
 
 % two no-ops
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T1, t), term_below(T2, t),
+compatible(T1, T2, t) :- expand(t),
+                         mutex_candidate(T1, T2, t), term_below(T1, t), term_below(T2, t),
                          not mutex_below(T1, T2, t).
 % one action adds both
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), add(A, T1), add(A, T2), action_at(A, t).
+compatible(T1, T2, t) :- expand(t),
+                         mutex_candidate(T1, T2, t), add(A, T1), add(A, T2), action_at(A, t).
 % a no-op and an action
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T1, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), term_below(T1, t),
                          add(B, T2), action_at(B, t), not noop_mutex(T1, B, t).
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T2, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), term_below(T2, t),
                          add(B, T1), action_at(B, t), not noop_mutex(T2, B, t).
 
 % one action: an unconditional add and a conditional one (the effect's needs are non-mutex,
 % effect_at/2), or two conditional ones whose needs are pairwise non-mutex at t-1
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), add(A, T1), action_at(A, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), add(A, T1), action_at(A, t),
                          cond_effect(E, A, T2, add), effect_at(E, t).
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), add(A, T2), action_at(A, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), add(A, T2), action_at(A, t),
                          cond_effect(E, A, T1, add), effect_at(E, t).
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t),
                          cond_effect(E, A, T1, add), effect_at(E, t),
                          cond_effect(F, A, T2, add), effect_at(F, t), not effects_clash(E, F, t).
-effects_clash(E, F, t) :- effect_at(E, t), cond_effect(E, A, _, add), effect_pre(E, P),
+effects_clash(E, F, t) :- expand(t), effect_at(E, t), cond_effect(E, A, _, add), effect_pre(E, P),
                           mutex_with_below(P, Q, t), effect_pre(F, Q),
                           cond_effect(F, A, _, add), effect_at(F, t).
 % a no-op and a conditional effect
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T1, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), term_below(T1, t),
                          cond_effect(E, _, T2, add), effect_at(E, t),
                          not noop_mutex_effect(T1, E, t).
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), term_below(T2, t),
+compatible(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), term_below(T2, t),
                          cond_effect(E, _, T1, add), effect_at(E, t),
                          not noop_mutex_effect(T2, E, t).
 
-term_mutex(T1, T2, t) :- mutex_candidate(T1, T2, t), not compatible(T1, T2, t).
+term_mutex(T1, T2, t) :- expand(t), mutex_candidate(T1, T2, t), not compatible(T1, T2, t).
 
 #program check(t).
 

@@ -40,14 +40,15 @@ from gstl.theory import validate as theory_validate
 
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
 #: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.
-PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "symmetry", "feedback")
+PHASES = ("levels", "mutex", "action_mutex", "level_off", "frozen", "extraction", "symmetry",
+          "feedback")
 #: Sequential mode: conflicts before a horizon's search makes way for a parallel plan within the
 #: action budget, and conflicts per solve of that parallel search (both deterministic limits).
 SEQUENTIAL_CONFLICTS = 2000
 PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
-SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
-                     "symmetry", "feedback")
+SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "frozen", "extraction", "sequential",
+                     "landmarks", "symmetry", "feedback")
 #: Parallel plans with exists-step semantics (``semantics="exists"``): ``exists_step`` replaces
 #: ``action_mutex``; candidates are ``gstl.planning.exists_step.ExistsStepCandidate``.
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
@@ -198,6 +199,9 @@ class Proposer:
                   else EXISTS_PHASES if semantics == "exists" else PHASES)
         phases += ("budget",) if _budget is not None else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
+        #: levels past level-off are copied, not re-derived (encodings/frozen.lp): GRAPHPLAN
+        #: graphs only, whose every derivation rule carries expand(t)
+        self._freeze = "frozen" in phases
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
         for path in self.encodings + self.extra_encodings:
             if not path.is_file():
@@ -362,6 +366,10 @@ class _Search:
 
     def _level(self, ctl: clingo.Control, h: int) -> None:
         # step(h) and check(h) in separate calls: check(h) hands level h over to step(h+1).
+        # Past level-off, level h is a copy of the level-off level (frozen.lp), grounded first
+        # so that step(h) knows not to derive it.
+        if self.p._freeze and self.level_off_at is not None and h > self.level_off_at:
+            self._ground(ctl, [("frozen", [clingo.Number(h), clingo.Number(self.level_off_at)])])
         self._ground(ctl, [("step", [clingo.Number(h)])])
         self._ground(ctl, [("check", [clingo.Number(h)])])
 
@@ -502,14 +510,24 @@ class _Search:
         parallel plans are found much faster (logistics task04: 0.1 s instead of 40 s). Tried
         once per pass, on the first PARALLEL_HORIZONS horizons where the goals appear, each solve
         stopped after PARALLEL_CONFLICTS conflicts (on gripper such plans are as hard to find);
-        the plan is confirmed here, under this program's rules and feedback, before it counts."""
+        the plan is confirmed here, under this program's rules and feedback, before it counts.
+        The detour is a shortcut only while its program is smaller than this one: it is
+        abandoned once its grounding holds more atoms (transport task03: the parallel graph's
+        action mutexes reach 5x the sequential program's atoms by level 5, and grounding it
+        to the plan's 9 parallel steps took 19 s, the sequential program's 13 levels 2.7 s;
+        logistics task04: 25,000 atoms against 39,000, a plan found in 0.4 s). Grounding a
+        level cannot be interrupted, so the check comes after each one."""
         assert self.ctl is not None
         h = self.horizon
         helper = Proposer(self.p.theory, self.p.problem, max_horizon=h,
                           symmetry=self.p.symmetry, encodings=self.p.encodings[0].parent,
                           _budget=h, _conflicts=PARALLEL_CONFLICTS)
         search, tries, cand = _Search(helper), 0, None
+        size = len(self.ctl.symbolic_atoms)
         for _ in search.horizons():
+            assert search.ctl is not None
+            if len(search.ctl.symbolic_atoms) > size:
+                return None    # no longer a shortcut: larger than the program it would spare
             if not search.goals_ready():
                 continue
             if not search.refuted():
