@@ -127,6 +127,19 @@ def lm_cut(theory: DomainTheory, problem: Problem) -> int | None:
     """LM-cut of the initial state (Helmert and Domshlak 2009) with unit costs: None when a
     goal is unreachable in the relaxation. The precondition choice is the costliest
     precondition h^max settles last (any costliest one keeps the bound admissible)."""
+    cuts = lm_cut_landmarks(theory, problem)
+    return None if cuts is None else len(cuts)
+
+
+def lm_cut_landmarks(theory: DomainTheory,
+                     problem: Problem) -> tuple[frozenset[str], ...] | None:
+    """The cuts of LM-cut (``lm_cut`` is their number): disjunctive action landmarks, each
+    holding an action of every sequential plan (every plan of the task is one of R, point 1 of
+    the module docstring, and each cut is a landmark of R). With unit costs they are pairwise
+    disjoint: a cut holds only actions of cost 1 (an action of cost 0 whose chosen precondition
+    is reached before the goal zone would put that precondition in the zone), its minimum cost
+    is 1, and its actions cost 0 afterwards, so no later cut holds them. None when a goal is
+    unreachable in the relaxation."""
     units = [Unit(u.name, u.pre or frozenset([_INIT]), u.add) for u in relaxation(theory)]
     units.append(Unit(_GOAL, frozenset(problem.goal) or frozenset([_INIT]),
                       frozenset([_GOAL])))
@@ -134,13 +147,13 @@ def lm_cut(theory: DomainTheory, problem: Problem) -> int | None:
     cost = [1] * len(units)
     cost[-1] = 0
     goal = task.id[_GOAL]
-    total = 0
+    cuts: list[frozenset[str]] = []
     while True:
         value, chosen = task.hmax(cost)
         if value[goal] == float("inf"):
             return None
         if value[goal] == 0:
-            return total
+            return tuple(cuts)
         # goal zone: terms from which <goal> is reached by zero-cost justification edges
         zone = [False] * len(value)
         zone[goal] = True
@@ -170,11 +183,10 @@ def lm_cut(theory: DomainTheory, problem: Problem) -> int | None:
                     elif not before[added]:
                         before[added] = True
                         stack.append(added)
-        m = min(cost[i] for i in cut)
-        assert m > 0, "a cut of zero cost: the goal zone was computed wrongly"
-        total += m
+        assert all(cost[i] == 1 for i in cut), "unit costs: a cut holds actions of cost 1 only"
+        cuts.append(frozenset(units[i].name for i in cut))
         for i in cut:
-            cost[i] -= m
+            cost[i] = 0
 
 
 def lower_bound(theory: DomainTheory, problem: Problem) -> int | None:

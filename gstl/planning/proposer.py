@@ -29,7 +29,7 @@ import clingo
 
 from gstl.errors import GstlError
 from gstl.planning import heuristics
-from gstl.planning.bounds import lower_bound
+from gstl.planning.bounds import h_max, lm_cut_landmarks
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
@@ -48,7 +48,7 @@ SEQUENTIAL_CONFLICTS = 2000
 PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "frozen", "extraction", "sequential",
-                     "landmarks", "symmetry", "feedback")
+                     "landmarks", "action_landmarks", "symmetry", "feedback")
 #: Parallel plans with exists-step semantics (``semantics="exists"``): ``exists_step`` replaces
 #: ``action_mutex``; candidates are ``gstl.planning.exists_step.ExistsStepCandidate``.
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
@@ -117,6 +117,13 @@ def conditional_facts(theory: DomainTheory) -> str:
             lines.append(f"cond_effect({number}, {q(action.name)}, {q(effect.term)}, {kind}).")
             lines += [f"condition({number}, {q(c)})." for c in sorted(effect.condition)]
     return "\n".join(lines) + ("\n" if lines else "")
+
+
+def cut_facts(cuts: Sequence[frozenset[str]]) -> str:
+    """LM-cut's action landmarks for ``action_landmarks.lp``: ``cut(I, A)``, ``cut_count(K)``."""
+    q = _symbol_text
+    lines = [f"cut({i}, {q(a)})." for i, cut in enumerate(cuts, start=1) for a in sorted(cut)]
+    return "\n".join(lines + [f"cut_count({len(cuts)})."]) + "\n"
 
 
 def validate(theory: DomainTheory, problem: Problem) -> None:
@@ -218,8 +225,14 @@ class Proposer:
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
         #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut;
-        #: gstl/planning/bounds.py), so shorter horizons are grounded but never searched
-        self._lower = (lower_bound(theory, problem) or 0) if sequential else 0
+        #: gstl/planning/bounds.py), so shorter horizons are grounded but never searched; and
+        #: LM-cut's cuts, action landmarks each plan hits one per step (action_landmarks.lp)
+        self._lower = 0
+        if sequential:
+            cuts, low = lm_cut_landmarks(theory, problem), h_max(theory, problem)
+            if cuts is not None and low is not None:
+                self._lower = max(low, len(cuts))
+                self._facts += cut_facts(cuts)
         #: exists-step semantics: each action's place in the fixed order of a step
         self.step_order: dict[str, int] | None = None
         if semantics == "exists":

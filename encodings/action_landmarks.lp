@@ -1,0 +1,31 @@
+% action_landmarks.lp -- sequential plans: LM-cut's action landmarks, at most one hit per step.
+%
+% Reads (from the driver, gstl/planning/bounds.py, lm_cut_landmarks):
+%   cut(I, A)        action A is in cut I of LM-cut on the initial state: every plan holds an
+%                    action of every cut, and with unit costs the cuts are pairwise disjoint.
+%   cut_count(K)     the number of cuts (LM-cut's bound).
+% Derives:
+%   hit(I, t)        an action of cut I is among steps 1..t.
+%   fresh(t)         step t's action hits a cut not hit before it (an action is in one cut at
+%                    most, so a step makes at most one cut hit).
+% Constraints (horizon h): every cut is hit, and at least K of the h steps are fresh. The count
+% says the same as the clauses (K distinct cuts, each made hit by one fresh step) in a form clasp
+% propagates as a cardinality: a plan of h steps may spend at most h - K of them on actions
+% that hit nothing new, so once that slack is used up every remaining step must hit a new cut.
+% At h = K (LM-cut exact) no step may be wasted at all. Clause learning alone has to rediscover
+% this count, a pigeonhole argument, for every assignment of the steps (rovers task05 and
+% satellite task07: refuting a horizon 1-3 steps above LM-cut ran out of 60 s).
+% Sound for every valid plan of one action per step (so under relevance and feedback too), and
+% it never removes a plan: the fact landmarks of landmarks.lp and this count bound different
+% things (terms that must become true, and actions that must be taken).
+
+#program step(t).
+
+hit(I, t) :- do(A, t), cut(I, A).
+hit(I, t) :- hit(I, t-1).
+fresh(t) :- do(A, t), cut(I, A), not hit(I, t-1).
+
+#program check(t).
+
+:- query(t), cut(I, _), not hit(I, t).
+:- query(t), cut_count(K), #count{ T : fresh(T), T <= t } < K.
