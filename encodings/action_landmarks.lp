@@ -1,14 +1,17 @@
 % action_landmarks.lp -- sequential plans: LM-cut's action landmarks, at most one hit per step.
 %
-% Reads (from the driver, gstl/planning/bounds.py, lm_cut_landmarks):
-%   cut(I, A)        action A is in cut I of LM-cut on the initial state: every plan holds an
-%                    action of every cut, and with unit costs the cuts are pairwise disjoint.
-%   cut_count(K)     the number of cuts (LM-cut's bound).
+% Reads (from the driver, gstl/planning/bounds.py, lm_cut_landmarks), per family F (LM-cut run
+% with each tie order of its precondition choice; the families differ in their cuts):
+%   cut(F, I, A)     action A is in cut I of family F of LM-cut on the initial state: every plan
+%                    holds an action of every cut, and with unit costs the cuts of one family
+%                    are pairwise disjoint.
+%   cut_count(F, K)  the number of cuts of family F (its LM-cut bound).
 % Derives:
-%   hit(I, t)        an action of cut I is among steps 1..t.
-%   fresh(t)         step t's action hits a cut not hit before it (an action is in one cut at
-%                    most, so a step makes at most one cut hit).
-% Constraints (horizon h): every cut is hit, and at least K of the h steps are fresh. The count
+%   hit(F, I, t)     an action of cut I of family F is among steps 1..t.
+%   fresh(F, t)      step t's action hits a cut of F not hit before it (an action is in one cut
+%                    of a family at most, so a step makes at most one of its cuts hit).
+% Constraints (horizon h), per family: every cut is hit, and at least K of the h steps are
+% fresh. The count
 % says the same as the clauses (K distinct cuts, each made hit by one fresh step) in a form clasp
 % propagates as a cardinality: a plan of h steps may spend at most h - K of them on actions
 % that hit nothing new, so once that slack is used up every remaining step must hit a new cut.
@@ -21,11 +24,11 @@
 
 #program step(t).
 
-hit(I, t) :- do(A, t), cut(I, A).
-hit(I, t) :- hit(I, t-1).
-fresh(t) :- do(A, t), cut(I, A), not hit(I, t-1).
+hit(F, I, t) :- do(A, t), cut(F, I, A).
+hit(F, I, t) :- hit(F, I, t-1).
+fresh(F, t) :- do(A, t), cut(F, I, A), not hit(F, I, t-1).
 
 #program check(t).
 
-:- query(t), cut(I, _), not hit(I, t).
-:- query(t), cut_count(K), #count{ T : fresh(T), T <= t } < K.
+:- query(t), cut(F, I, _), not hit(F, I, t).
+:- query(t), cut_count(F, K), #count{ T : fresh(F, T), T <= t } < K.

@@ -6,6 +6,7 @@ the count keeps the reference's optimal length."""
 from __future__ import annotations
 
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from gstl.planning.bounds import lm_cut, lm_cut_landmarks
 from gstl.planning.proposer import Proposer
@@ -36,15 +37,15 @@ def sequential_plans(theory, problem, longest: int) -> list[tuple[str, ...]]:
 
 
 @SETTINGS
-@given(tasks(max_actions=5, conditional=True))
-def test_cuts_are_disjoint_landmarks_of_every_plan(task):
+@given(tasks(max_actions=5, conditional=True), st.booleans())
+def test_cuts_are_disjoint_landmarks_of_every_plan(task, reverse):
     theory, problem = task
-    cuts = lm_cut_landmarks(theory, problem)
+    cuts = lm_cut_landmarks(theory, problem, reverse)
     optimum = minimal_horizon(theory, problem, 6, sequential=True)
     if cuts is None:
         assert optimum is None
         return
-    assert len(cuts) == lm_cut(theory, problem)
+    assert len(cuts) == lm_cut(theory, problem, reverse)
     assert all(cut and cut <= set(theory.actions) for cut in cuts)
     assert sum(len(c) for c in cuts) == len(frozenset().union(*cuts))   # disjoint
     if optimum is None:
@@ -75,7 +76,8 @@ def test_one_cut_per_independent_goal_and_no_slack_at_the_bound():
     problem = Problem(frozenset(), frozenset("pqr"))
     assert sorted(map(sorted, lm_cut_landmarks(theory, problem))) == [["mp"], ["mq"], ["mr"]]
     proposer = Proposer(theory, problem, max_horizon=5, sequential=True)
-    assert "cut_count(3)." in proposer._facts
+    assert "cut_count(1, 3)." in proposer._facts   # both tie orders give these cuts: one family
+    assert "cut_count(2," not in proposer._facts
     found = proposer.all_minimal()
     assert found and {c.horizon for c in found} == {3}
     assert all("waste" not in c.actions() for c in found)

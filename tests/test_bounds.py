@@ -72,9 +72,11 @@ def check_bounds(theory: DomainTheory, problem: Problem) -> None:
         assert low is None and cut is None and best is None
         return
     assert low is not None and cut is not None
-    assert low <= cut <= relaxed          # LM-cut dominates h^max, both below h+
+    other = lm_cut(theory, problem, reverse=True)     # the other tie order
+    assert other is not None
+    assert low <= cut <= relaxed and low <= other <= relaxed   # LM-cut dominates h^max, < h+
     assert best is None or relaxed <= best
-    assert lower_bound(theory, problem) == cut
+    assert lower_bound(theory, problem) == max(cut, other)
 
 
 @SETTINGS

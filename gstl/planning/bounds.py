@@ -56,9 +56,10 @@ def relaxation(theory: DomainTheory) -> tuple[Unit, ...]:
 class _Indexed:
     """The units over integer term ids, built once for the many h^max rounds of LM-cut."""
 
-    def __init__(self, units: Iterable[Unit], init: Iterable[str]) -> None:
+    def __init__(self, units: Iterable[Unit], init: Iterable[str], reverse: bool = False) -> None:
         self.units = list(units)
-        names = sorted({t for u in self.units for t in u.pre | u.add} | set(init))
+        names = sorted({t for u in self.units for t in u.pre | u.add} | set(init),
+                       reverse=reverse)
         self.id = {t: i for i, t in enumerate(names)}
         self.pre = [[self.id[t] for t in sorted(u.pre)] for u in self.units]
         self.add = [[self.id[t] for t in sorted(u.add)] for u in self.units]
@@ -123,16 +124,19 @@ def h_max(theory: DomainTheory, problem: Problem) -> int | None:
     return max((value[g] for g in problem.goal), default=0)
 
 
-def lm_cut(theory: DomainTheory, problem: Problem) -> int | None:
+def lm_cut(theory: DomainTheory, problem: Problem, reverse: bool = False) -> int | None:
     """LM-cut of the initial state (Helmert and Domshlak 2009) with unit costs: None when a
     goal is unreachable in the relaxation. The precondition choice is the costliest
-    precondition h^max settles last (any costliest one keeps the bound admissible)."""
-    cuts = lm_cut_landmarks(theory, problem)
+    precondition h^max settles last (any costliest one keeps the bound admissible); among
+    terms of equal cost the heap settles the one first in name order, or, with ``reverse``, in
+    reverse name order: another choice, other cuts, often another bound (satellite task06: 15
+    and 18; transport task03: 9 and 10)."""
+    cuts = lm_cut_landmarks(theory, problem, reverse)
     return None if cuts is None else len(cuts)
 
 
-def lm_cut_landmarks(theory: DomainTheory,
-                     problem: Problem) -> tuple[frozenset[str], ...] | None:
+def lm_cut_landmarks(theory: DomainTheory, problem: Problem,
+                     reverse: bool = False) -> tuple[frozenset[str], ...] | None:
     """The cuts of LM-cut (``lm_cut`` is their number): disjunctive action landmarks, each
     holding an action of every sequential plan (every plan of the task is one of R, point 1 of
     the module docstring, and each cut is a landmark of R). With unit costs they are pairwise
@@ -143,7 +147,7 @@ def lm_cut_landmarks(theory: DomainTheory,
     units = [Unit(u.name, u.pre or frozenset([_INIT]), u.add) for u in relaxation(theory)]
     units.append(Unit(_GOAL, frozenset(problem.goal) or frozenset([_INIT]),
                       frozenset([_GOAL])))
-    task = _Indexed(units, frozenset(problem.init) | {_INIT})
+    task = _Indexed(units, frozenset(problem.init) | {_INIT}, reverse)
     cost = [1] * len(units)
     cost[-1] = 0
     goal = task.id[_GOAL]
@@ -190,9 +194,10 @@ def lm_cut_landmarks(theory: DomainTheory,
 
 
 def lower_bound(theory: DomainTheory, problem: Problem) -> int | None:
-    """The larger of h^max and LM-cut (both admissible, so their maximum is); None when the
-    relaxation cannot reach the goals (no plan at all)."""
-    bounds = [h_max(theory, problem), lm_cut(theory, problem)]
+    """The largest of h^max and LM-cut with either tie order (all admissible, so their maximum
+    is); None when the relaxation cannot reach the goals (no plan at all)."""
+    bounds = [h_max(theory, problem), lm_cut(theory, problem),
+              lm_cut(theory, problem, reverse=True)]
     if None in bounds:
         return None
     return max(bounds)

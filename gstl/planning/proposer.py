@@ -119,11 +119,16 @@ def conditional_facts(theory: DomainTheory) -> str:
     return "\n".join(lines) + ("\n" if lines else "")
 
 
-def cut_facts(cuts: Sequence[frozenset[str]]) -> str:
-    """LM-cut's action landmarks for ``action_landmarks.lp``: ``cut(I, A)``, ``cut_count(K)``."""
+def cut_facts(families: Sequence[Sequence[frozenset[str]]]) -> str:
+    """LM-cut's action landmarks for ``action_landmarks.lp``, one family per tie order:
+    ``cut(F, I, A)`` (action A is in cut I of family F), ``cut_count(F, K)``."""
     q = _symbol_text
-    lines = [f"cut({i}, {q(a)})." for i, cut in enumerate(cuts, start=1) for a in sorted(cut)]
-    return "\n".join(lines + [f"cut_count({len(cuts)})."]) + "\n"
+    lines = []
+    for f, cuts in enumerate(families, start=1):
+        lines += [f"cut({f}, {i}, {q(a)})." for i, cut in enumerate(cuts, start=1)
+                  for a in sorted(cut)]
+        lines.append(f"cut_count({f}, {len(cuts)}).")
+    return "\n".join(lines) + "\n"
 
 
 def validate(theory: DomainTheory, problem: Problem) -> None:
@@ -229,10 +234,12 @@ class Proposer:
         #: LM-cut's cuts, action landmarks each plan hits one per step (action_landmarks.lp)
         self._lower = 0
         if sequential:
-            cuts, low = lm_cut_landmarks(theory, problem), h_max(theory, problem)
-            if cuts is not None and low is not None:
-                self._lower = max(low, len(cuts))
-                self._facts += cut_facts(cuts)
+            families = [lm_cut_landmarks(theory, problem, reverse) for reverse in (False, True)]
+            low = h_max(theory, problem)
+            if low is not None and None not in families:
+                distinct = list(dict.fromkeys(frozenset(f) for f in families))
+                self._lower = max([low] + [len(f) for f in distinct])
+                self._facts += cut_facts([sorted(f, key=sorted) for f in distinct])
         #: exists-step semantics: each action's place in the fixed order of a step
         self.step_order: dict[str, int] | None = None
         if semantics == "exists":
