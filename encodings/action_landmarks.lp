@@ -1,5 +1,8 @@
 % action_landmarks.lp -- sequential plans: LM-cut's action landmarks, at most one hit per step.
 %
+% Opt-in (Proposer(..., _action_landmarks=True); gstl/planning/proposer.py, ACTION_LANDMARKS):
+% it made rovers faster and satellite slower, so it is not loaded by default.
+%
 % Reads (from the driver, gstl/planning/bounds.py, lm_cut_landmarks), per family F (LM-cut run
 % with each tie order of its precondition choice; the families differ in their cuts):
 %   cut(F, I, A)     action A is in cut I of family F of LM-cut on the initial state: every plan

@@ -1,7 +1,7 @@
 """LM-cut's cuts as action landmarks (bounds.lm_cut_landmarks, encodings/action_landmarks.lp):
 pairwise disjoint, as many as LM-cut's bound, hit by every plan of the task (checked against
 every plan up to one step past the optimum, found by brute force), and sequential mode with
-the count keeps the reference's optimal length."""
+the count (opt-in, ``_action_landmarks=True``) keeps the reference's optimal length."""
 
 from __future__ import annotations
 
@@ -59,7 +59,8 @@ def test_cuts_are_disjoint_landmarks_of_every_plan(task, reverse):
 def test_sequential_optimum_with_the_count(task):
     theory, problem = task
     optimum = minimal_horizon(theory, problem, 6, sequential=True)
-    cand = Proposer(theory, problem, max_horizon=6, sequential=True).first()
+    cand = Proposer(theory, problem, max_horizon=6, sequential=True,
+                    _action_landmarks=True).first()
     if optimum is None:
         assert cand is None
     else:
@@ -75,7 +76,8 @@ def test_one_cut_per_independent_goal_and_no_slack_at_the_bound():
     theory = DomainTheory({t: None for t in "pqrs"}, actions)
     problem = Problem(frozenset(), frozenset("pqr"))
     assert sorted(map(sorted, lm_cut_landmarks(theory, problem))) == [["mp"], ["mq"], ["mr"]]
-    proposer = Proposer(theory, problem, max_horizon=5, sequential=True)
+    proposer = Proposer(theory, problem, max_horizon=5, sequential=True,
+                        _action_landmarks=True)
     assert "cut_count(1, 3)." in proposer._facts   # both tie orders give these cuts: one family
     assert "cut_count(2," not in proposer._facts
     found = proposer.all_minimal()

@@ -48,7 +48,13 @@ SEQUENTIAL_CONFLICTS = 2000
 PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
 SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "frozen", "extraction", "sequential",
-                     "landmarks", "action_landmarks", "symmetry", "feedback")
+                     "landmarks", "symmetry", "feedback")
+#: Sequential mode, off by default: LM-cut's cuts as action landmarks (action_landmarks.lp).
+#: Measured (CPU seconds, one run each): rovers task05 refutes h=18 in 10.5 s instead of over
+#: 88 s, but satellite task06 takes over 60 s instead of 23.6 s (bench_pddl, 60 s limit:
+#: 46 s against main's 21 s); a technique kept must not make a domain worse, so it is opt-in
+#: (``_action_landmarks=True``).
+ACTION_LANDMARKS = False
 #: Parallel plans with exists-step semantics (``semantics="exists"``): ``exists_step`` replaces
 #: ``action_mutex``; candidates are ``gstl.planning.exists_step.ExistsStepCandidate``.
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
@@ -169,7 +175,8 @@ class Proposer:
                  mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
                  symmetry: bool = True, threads: int = 1, semantics: str | None = None,
                  satisficing: bool = False, time_limit: float | None = None,
-                 _budget: int | None = None, _conflicts: int | None = None) -> None:
+                 _budget: int | None = None, _conflicts: int | None = None,
+                 _action_landmarks: bool = ACTION_LANDMARKS) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -210,6 +217,7 @@ class Proposer:
         phases = (SEQUENTIAL_PHASES + heuristics.phases() if sequential
                   else EXISTS_PHASES if semantics == "exists" else PHASES)
         phases += ("budget",) if _budget is not None else ()
+        phases += ("action_landmarks",) if sequential and _action_landmarks else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
         #: levels past level-off are copied, not re-derived (encodings/frozen.lp): GRAPHPLAN
         #: graphs only, whose every derivation rule carries expand(t)
@@ -229,9 +237,9 @@ class Proposer:
             self._facts += heuristics.facts(theory, problem, _symbol_text)
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
-        #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut;
-        #: gstl/planning/bounds.py), so shorter horizons are grounded but never searched; and
-        #: LM-cut's cuts, action landmarks each plan hits one per step (action_landmarks.lp)
+        #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut with
+        #: both tie orders; gstl/planning/bounds.py), so shorter horizons are grounded but never
+        #: searched; with _action_landmarks, LM-cut's cuts too (action_landmarks.lp)
         self._lower = 0
         if sequential:
             families = [lm_cut_landmarks(theory, problem, reverse) for reverse in (False, True)]
@@ -239,7 +247,8 @@ class Proposer:
             if low is not None and None not in families:
                 distinct = list(dict.fromkeys(frozenset(f) for f in families))
                 self._lower = max([low] + [len(f) for f in distinct])
-                self._facts += cut_facts([sorted(f, key=sorted) for f in distinct])
+                if _action_landmarks:
+                    self._facts += cut_facts([sorted(f, key=sorted) for f in distinct])
         #: exists-step semantics: each action's place in the fixed order of a step
         self.step_order: dict[str, int] | None = None
         if semantics == "exists":
