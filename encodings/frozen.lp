@@ -11,6 +11,8 @@
 % saved. Loaded for GRAPHPLAN graphs (sequential and forall-parallel), whose step(t) rules
 % all carry expand(t); not for exists-step plans.
 %
+% Opt-in (Proposer(..., _freeze=True); proposer.FREEZE): same graph, same plans, but the ground
+% program's order changes clasp's search, and gripper became slower.
 % Copies, for level t from level l:
 %   term_at/2, action_at/2, effect_at/2, term_mutex/3, action_mutex/3 (parallel plans);
 %   level_off(t), which holds at t as it did at l.

@@ -1,5 +1,6 @@
 """Levels past level-off copied from the level-off level (encodings/frozen.lp) are exactly the
-levels the encodings would derive, and the plans found over them are the reference's."""
+levels the encodings would derive, and the plans found over them are the reference's
+(opt-in: ``_freeze=True``, see proposer.FREEZE)."""
 
 from __future__ import annotations
 
@@ -43,7 +44,8 @@ def test_plans_past_level_off_match_the_reference(task, sequential):
     theory, problem = task
     horizon, reference = minimal_plans(theory, problem, max_horizon=HORIZON,
                                        sequential=sequential)
-    cand = Proposer(theory, problem, max_horizon=HORIZON, sequential=sequential).first()
+    cand = Proposer(theory, problem, max_horizon=HORIZON, sequential=sequential,
+                    _freeze=True).first()
     if horizon is None:
         assert cand is None
         return
@@ -62,7 +64,7 @@ def test_a_level_past_level_off_is_not_derived_again():
         "b": Action("b", frozenset("q"), frozenset("r"), frozenset("q")),
     })
     search = _Search(Proposer(theory, Problem(frozenset("p"), frozenset("s")), max_horizon=5,
-                              sequential=True))
+                              sequential=True, _freeze=True))
     assert list(search.horizons(stop_at_level_off=False)) == [0, 1, 2, 3, 4, 5]
     assert search.level_off_at == 4
     assert search._fact("frozen", 5) and not search._fact("expand", 5)

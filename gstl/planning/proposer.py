@@ -55,6 +55,12 @@ SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "frozen", "extraction", "se
 #: 46 s against main's 21 s); a technique kept must not make a domain worse, so it is opt-in
 #: (``_action_landmarks=True``).
 ACTION_LANDMARKS = False
+#: Off by default: levels past level-off copied from the level-off level (frozen.lp). The graph
+#: and the plans are the same (tests/test_frozen_levels.py), and satellite task07 grounds its 21
+#: levels in 2.8 s instead of 4.5 s, but the ground program's order changes and with it clasp's
+#: search: gripper task04 took 15 s against main's 5.7 s (bench_pddl, three runs alike; CPU
+#: alone 9.6 s against 3.3 s), so it is opt-in (``_freeze=True``).
+FREEZE = False
 #: Parallel plans with exists-step semantics (``semantics="exists"``): ``exists_step`` replaces
 #: ``action_mutex``; candidates are ``gstl.planning.exists_step.ExistsStepCandidate``.
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
@@ -176,7 +182,7 @@ class Proposer:
                  symmetry: bool = True, threads: int = 1, semantics: str | None = None,
                  satisficing: bool = False, time_limit: float | None = None,
                  _budget: int | None = None, _conflicts: int | None = None,
-                 _action_landmarks: bool = ACTION_LANDMARKS) -> None:
+                 _action_landmarks: bool = ACTION_LANDMARKS, _freeze: bool = FREEZE) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -219,9 +225,9 @@ class Proposer:
         phases += ("budget",) if _budget is not None else ()
         phases += ("action_landmarks",) if sequential and _action_landmarks else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
-        #: levels past level-off are copied, not re-derived (encodings/frozen.lp): GRAPHPLAN
-        #: graphs only, whose every derivation rule carries expand(t)
-        self._freeze = "frozen" in phases
+        #: levels past level-off are copied, not re-derived (encodings/frozen.lp, FREEZE):
+        #: GRAPHPLAN graphs only, whose every derivation rule carries expand(t)
+        self._freeze = _freeze and "frozen" in phases
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
         for path in self.encodings + self.extra_encodings:
             if not path.is_file():
