@@ -29,7 +29,7 @@ import clingo
 
 from gstl.errors import GstlError
 from gstl.planning import heuristics
-from gstl.planning.bounds import lower_bound
+from gstl.planning.bounds import h_max, lm_cut_landmarks
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
@@ -40,14 +40,27 @@ from gstl.theory import validate as theory_validate
 
 #: The phases, in the order they are loaded: parallel plans (the paper's GRAPHPLAN), and
 #: sequential plans, where ``sequential`` (one action per step) replaces ``action_mutex``.
-PHASES = ("levels", "mutex", "action_mutex", "level_off", "extraction", "symmetry", "feedback")
+PHASES = ("levels", "mutex", "action_mutex", "level_off", "frozen", "extraction", "symmetry",
+          "feedback")
 #: Sequential mode: conflicts before a horizon's search makes way for a parallel plan within the
 #: action budget, and conflicts per solve of that parallel search (both deterministic limits).
 SEQUENTIAL_CONFLICTS = 2000
 PARALLEL_CONFLICTS = 2000
 PARALLEL_HORIZONS = 3
-SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "extraction", "sequential", "landmarks",
-                     "symmetry", "feedback")
+SEQUENTIAL_PHASES = ("levels", "mutex", "level_off", "frozen", "extraction", "sequential",
+                     "landmarks", "symmetry", "feedback")
+#: Sequential mode, off by default: LM-cut's cuts as action landmarks (action_landmarks.lp).
+#: Measured (CPU seconds, one run each): rovers task05 refutes h=18 in 10.5 s instead of over
+#: 88 s, but satellite task06 takes over 60 s instead of 23.6 s (bench_pddl, 60 s limit:
+#: 46 s against main's 21 s); a technique kept must not make a domain worse, so it is opt-in
+#: (``_action_landmarks=True``).
+ACTION_LANDMARKS = False
+#: Off by default: levels past level-off copied from the level-off level (frozen.lp). The graph
+#: and the plans are the same (tests/test_frozen_levels.py), and satellite task07 grounds its 21
+#: levels in 2.8 s instead of 4.5 s, but the ground program's order changes and with it clasp's
+#: search: gripper task04 took 15 s against main's 5.7 s (bench_pddl, three runs alike; CPU
+#: alone 9.6 s against 3.3 s), so it is opt-in (``_freeze=True``).
+FREEZE = False
 #: Parallel plans with exists-step semantics (``semantics="exists"``): ``exists_step`` replaces
 #: ``action_mutex``; candidates are ``gstl.planning.exists_step.ExistsStepCandidate``.
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
@@ -118,6 +131,18 @@ def conditional_facts(theory: DomainTheory) -> str:
     return "\n".join(lines) + ("\n" if lines else "")
 
 
+def cut_facts(families: Sequence[Sequence[frozenset[str]]]) -> str:
+    """LM-cut's action landmarks for ``action_landmarks.lp``, one family per tie order:
+    ``cut(F, I, A)`` (action A is in cut I of family F), ``cut_count(F, K)``."""
+    q = _symbol_text
+    lines = []
+    for f, cuts in enumerate(families, start=1):
+        lines += [f"cut({f}, {i}, {q(a)})." for i, cut in enumerate(cuts, start=1)
+                  for a in sorted(cut)]
+        lines.append(f"cut_count({f}, {len(cuts)}).")
+    return "\n".join(lines) + "\n"
+
+
 def validate(theory: DomainTheory, problem: Problem) -> None:
     """What ``theory.load`` checks, for theories built in Python (``gstl.theory.validate``)."""
     theory_validate(theory, problem)
@@ -156,7 +181,8 @@ class Proposer:
                  mode: str = "multishot", encodings: str | os.PathLike[str] | None = None,
                  symmetry: bool = True, threads: int = 1, semantics: str | None = None,
                  satisficing: bool = False, time_limit: float | None = None,
-                 _budget: int | None = None, _conflicts: int | None = None) -> None:
+                 _budget: int | None = None, _conflicts: int | None = None,
+                 _action_landmarks: bool = ACTION_LANDMARKS, _freeze: bool = FREEZE) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -197,7 +223,11 @@ class Proposer:
         phases = (SEQUENTIAL_PHASES + heuristics.phases() if sequential
                   else EXISTS_PHASES if semantics == "exists" else PHASES)
         phases += ("budget",) if _budget is not None else ()
+        phases += ("action_landmarks",) if sequential and _action_landmarks else ()
         self.encodings = tuple(folder / f"{p}.lp" for p in phases)
+        #: levels past level-off are copied, not re-derived (encodings/frozen.lp, FREEZE):
+        #: GRAPHPLAN graphs only, whose every derivation rule carries expand(t)
+        self._freeze = _freeze and "frozen" in phases
         self.extra_encodings = tuple(Path(e) for e in extra_encodings)
         for path in self.encodings + self.extra_encodings:
             if not path.is_file():
@@ -213,9 +243,18 @@ class Proposer:
             self._facts += heuristics.facts(theory, problem, _symbol_text)
         if _budget is not None:
             self._facts += f"action_budget({_budget}).\n"
-        #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut;
-        #: gstl/planning/bounds.py), so shorter horizons are grounded but never searched
-        self._lower = (lower_bound(theory, problem) or 0) if sequential else 0
+        #: sequential mode: no plan is shorter than this admissible bound (h^max, LM-cut with
+        #: both tie orders; gstl/planning/bounds.py), so shorter horizons are grounded but never
+        #: searched; with _action_landmarks, LM-cut's cuts too (action_landmarks.lp)
+        self._lower = 0
+        if sequential:
+            families = [lm_cut_landmarks(theory, problem, reverse) for reverse in (False, True)]
+            low = h_max(theory, problem)
+            if low is not None and None not in families:
+                distinct = list(dict.fromkeys(frozenset(f) for f in families))
+                self._lower = max([low] + [len(f) for f in distinct])
+                if _action_landmarks:
+                    self._facts += cut_facts([sorted(f, key=sorted) for f in distinct])
         #: exists-step semantics: each action's place in the fixed order of a step
         self.step_order: dict[str, int] | None = None
         if semantics == "exists":
@@ -362,6 +401,10 @@ class _Search:
 
     def _level(self, ctl: clingo.Control, h: int) -> None:
         # step(h) and check(h) in separate calls: check(h) hands level h over to step(h+1).
+        # Past level-off, level h is a copy of the level-off level (frozen.lp), grounded first
+        # so that step(h) knows not to derive it.
+        if self.p._freeze and self.level_off_at is not None and h > self.level_off_at:
+            self._ground(ctl, [("frozen", [clingo.Number(h), clingo.Number(self.level_off_at)])])
         self._ground(ctl, [("step", [clingo.Number(h)])])
         self._ground(ctl, [("check", [clingo.Number(h)])])
 
@@ -502,14 +545,24 @@ class _Search:
         parallel plans are found much faster (logistics task04: 0.1 s instead of 40 s). Tried
         once per pass, on the first PARALLEL_HORIZONS horizons where the goals appear, each solve
         stopped after PARALLEL_CONFLICTS conflicts (on gripper such plans are as hard to find);
-        the plan is confirmed here, under this program's rules and feedback, before it counts."""
+        the plan is confirmed here, under this program's rules and feedback, before it counts.
+        The detour is a shortcut only while its program is smaller than this one: it is
+        abandoned once its grounding holds more atoms (transport task03: the parallel graph's
+        action mutexes reach 5x the sequential program's atoms by level 5, and grounding it
+        to the plan's 9 parallel steps took 19 s, the sequential program's 13 levels 2.7 s;
+        logistics task04: 25,000 atoms against 39,000, a plan found in 0.4 s). Grounding a
+        level cannot be interrupted, so the check comes after each one."""
         assert self.ctl is not None
         h = self.horizon
         helper = Proposer(self.p.theory, self.p.problem, max_horizon=h,
                           symmetry=self.p.symmetry, encodings=self.p.encodings[0].parent,
                           _budget=h, _conflicts=PARALLEL_CONFLICTS)
         search, tries, cand = _Search(helper), 0, None
+        size = len(self.ctl.symbolic_atoms)
         for _ in search.horizons():
+            assert search.ctl is not None
+            if len(search.ctl.symbolic_atoms) > size:
+                return None    # no longer a shortcut: larger than the program it would spare
             if not search.goals_ready():
                 continue
             if not search.refuted():
