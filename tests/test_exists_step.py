@@ -1,10 +1,8 @@
 """Exists-step parallel plans: every plan linearises into a valid sequential plan, the minimal
-horizon is that of a breadth-first search over exists-steps (written here from the Python
+horizon is that of a breadth-first search over exists-steps (reference.exists_steps, from the
 conflict rules), and never larger than the forall-step (GRAPHPLAN) horizon."""
 
 from __future__ import annotations
-
-from itertools import combinations
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -12,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from gstl.errors import GstlError
 from gstl.planning.exists_step import ExistsStepCandidate, conflict, step_order, step_runs
 from gstl.planning.proposer import Proposer
-from gstl.planning.reference import minimal_horizon
+from gstl.planning.reference import exists_steps, minimal_horizon
 from gstl.planning.simulator import apply_step, simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
@@ -20,19 +18,6 @@ from tests.helpers.tasks import tasks
 
 SETTINGS = settings(max_examples=40, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
-
-
-def exists_steps(theory, state, order):
-    """Every non-empty set of applicable actions with no conflict in the fixed order and no
-    agent twice (the reference of exists_step.lp)."""
-    applicable = sorted((a for a in theory.actions.values() if a.pre <= state),
-                        key=lambda a: order[a.name])
-    for size in range(1, len(applicable) + 1):
-        for acts in combinations(applicable, size):
-            if any(x.agent is not None and x.agent == y.agent for x, y in combinations(acts, 2)):
-                continue
-            if all(conflict(x, y) is None for x, y in combinations(acts, 2)):
-                yield [a.name for a in acts]
 
 
 def exists_horizon(theory, problem, order, max_horizon):

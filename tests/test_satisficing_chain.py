@@ -1,18 +1,16 @@
 """The satisficing search's program without term mutexes, with exists-steps in the chain
 encoding (encodings/exists_chain.lp), and Rintanen's goal-support heuristic
 (heuristics.GoalSupport): real clingo, tiny random tasks, a breadth-first search over
-exists-steps written here from the Python conflict rules as the reference."""
+exists-steps (reference.exists_steps, from the conflict table) as the reference."""
 
 from __future__ import annotations
 
 import time
-from itertools import combinations
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gstl.planning.exists_step import conflict
-from gstl.planning.reference import minimal_horizon
+from gstl.planning.reference import exists_steps, minimal_horizon
 from gstl.planning.satisficing import Satisficer, _Run, chain_facts
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
@@ -21,19 +19,6 @@ from tests.helpers.tasks import tasks
 SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
 HORIZON = 4
-
-
-def exists_steps(theory, state, order):
-    """Every non-empty set of applicable actions, no two in conflict in the fixed order, no
-    agent twice."""
-    applicable = sorted((a for a in theory.actions.values() if a.pre <= state),
-                        key=lambda a: order[a.name])
-    for size in range(1, len(applicable) + 1):
-        for acts in combinations(applicable, size):
-            if any(x.agent is not None and x.agent == y.agent for x, y in combinations(acts, 2)):
-                continue
-            if all(conflict(x, y) is None for x, y in combinations(acts, 2)):
-                yield [a.name for a in acts]
 
 
 def first_horizon(run: _Run) -> tuple[int | None, tuple[str, ...]]:

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from itertools import combinations
 
-from gstl.planning.simulator import State, apply_step, interference
+from gstl.planning.simulator import State, apply_step, interference, ordered_conflict
 from gstl.theory import DomainTheory, Problem
 
 Plan = tuple[frozenset[str], ...]
@@ -28,6 +28,21 @@ def executable_steps(theory: DomainTheory, state: State, sequential: bool = Fals
             acts = [theory.actions[n] for n in names]
             if all(interference(x, y) is None for x, y in combinations(acts, 2)):
                 yield frozenset(names)
+
+
+def exists_steps(theory: DomainTheory, state: State, order: dict[str, int],
+                 ) -> Iterator[list[str]]:
+    """The steps of exists-step semantics (the reference of ``exists_step.lp`` and
+    ``exists_chain.lp``): every non-empty set of applicable actions in which none disturbs a
+    later one in the fixed ``order`` (action → place), and no agent acts twice."""
+    applicable = sorted((a for a in theory.actions.values() if a.pre <= state),
+                        key=lambda a: order[a.name])
+    for size in range(1, len(applicable) + 1):
+        for acts in combinations(applicable, size):
+            if any(x.agent is not None and x.agent == y.agent for x, y in combinations(acts, 2)):
+                continue
+            if all(ordered_conflict(x, y) is None for x, y in combinations(acts, 2)):
+                yield [a.name for a in acts]
 
 
 def minimal_horizon(theory: DomainTheory, problem: Problem, max_horizon: int = 10,
