@@ -8,6 +8,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -299,3 +300,16 @@ def test_an_object_moving_with_the_hand_is_handled_without_a_touch():
         assert touch.engaged[150:210, q].mean() < 0.2
         demo = mine_demo(table, ONTOLOGY, name="offset", fps=FPS)
         assert [(e.object, e.kind) for e in demo.episodes] == [("cup_1", "moved")], seed
+
+
+@pytest.mark.parametrize("option", ["--noise-scale", "--eps", "--tol", "--margin", "--reach",
+                                    "--fps"])
+def test_an_infinite_setting_is_refused(option, capsys):
+    """inf would silently mine nothing (every gap within ε, every margin unreachable)."""
+    from gstl.cli import main
+
+    args = ["-q", "mine", str(SHIPPED / "take_1.csv"), "--ontology",
+            str(SHIPPED / "ontology.txt"), option, "inf"]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "finite" in err and "Traceback" not in err

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import sys
 from pathlib import Path
 
@@ -152,15 +153,15 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
     for name, (_, default) in SCALED_OPTIONS.items():
         if getattr(args, name) is None:
             setattr(args, name, default)
-    if args.noise_scale is not None and not args.noise_scale > 0:
-        raise GstlError(f"--noise-scale must be positive, found {args.noise_scale}")
+    if args.noise_scale is not None and not 0 < args.noise_scale < math.inf:
+        raise GstlError(f"--noise-scale must be positive and finite, found {args.noise_scale}")
     for name in ("margin", "tol_margin", "contact_margin", "min_motion", "bridge"):
-        if not getattr(args, name) >= 0:
-            raise GstlError(f"--{name.replace('_', '-')} must not be negative, found "
-                            f"{getattr(args, name)}")
+        if not 0 <= getattr(args, name) < math.inf:
+            raise GstlError(f"--{name.replace('_', '-')} must not be negative and be finite, "
+                            f"found {getattr(args, name)}")
     for name in ("contact", "motion", "motion_window", "reach"):
-        if not getattr(args, name) > 0:
-            raise GstlError(f"--{name.replace('_', '-')} must be positive, found "
+        if not 0 < getattr(args, name) < math.inf:
+            raise GstlError(f"--{name.replace('_', '-')} must be positive and finite, found "
                             f"{getattr(args, name)}")
     return Settings(eps=args.eps, tol=args.tol, min_run=args.min_run, max_gap=args.max_gap,
                     min_support=min_support,
@@ -175,8 +176,8 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
 
 def run(args: argparse.Namespace) -> int:
     ontology = read_ontology(args.ontology or data_dir() / "ontology.txt")
-    if args.fps is not None and not args.fps > 0:
-        raise GstlError(f"--fps must be positive, found {args.fps}")
+    if args.fps is not None and not 0 < args.fps < math.inf:
+        raise GstlError(f"--fps must be positive and finite, found {args.fps}")
     inputs = [*args.frames, *([args.ontology] if args.ontology else [])]
     for path in (args.output, args.gstl, args.plot_timeline):
         if path is not None:

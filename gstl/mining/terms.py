@@ -53,6 +53,7 @@ built from it) and the shared direction table; nothing here restates either.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
@@ -447,10 +448,10 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     are read from the pair relations; ``still``: a still object's box is its still stretch's
     median, and a relation between two still objects is read from those boxes with ε and δ,
     no hysteresis (:mod:`~gstl.mining.stillness`)."""
-    if not eps > 0:
-        raise GstlError(f"the neighbour distance eps must be positive, found {eps}")
-    if not tol >= 0:
-        raise GstlError(f"the tolerance tol must not be negative, found {tol}")
+    if not 0 < eps < math.inf:
+        raise GstlError(f"the neighbour distance eps must be positive and finite, found {eps}")
+    if not 0 <= tol < math.inf:
+        raise GstlError(f"the tolerance tol must not be negative and be finite, found {tol}")
     if not (margin >= 0 and tol_margin >= 0):
         raise GstlError(f"the margins must not be negative, found {margin} and {tol_margin}")
     if bridge < 0:
