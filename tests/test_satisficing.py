@@ -80,8 +80,9 @@ def test_bad_limits_refused():
     theory = DomainTheory({"p": None}, {"a": Action("a", frozenset(), frozenset({"p"}),
                                                     frozenset())})
     problem = Problem(frozenset(), frozenset({"p"}))
-    with pytest.raises(GstlError, match="time limit"):
-        Satisficer(theory, problem, time_limit=0)
+    for limit in (0, -1.0, float("nan")):
+        with pytest.raises(GstlError, match="time limit"):
+            Satisficer(theory, problem, time_limit=limit)
 
 
 # ---- CLI
@@ -115,7 +116,8 @@ def test_cli_text_and_plan_file(table_setting, tmp_path, capsys):
 @pytest.mark.parametrize("extra", [["--time-limit", "5"], ["--satisficing", "--all"],
                                    ["--satisficing", "--sequential"],
                                    ["--semantics", "exists", "--sequential"],
-                                   ["--satisficing", "--time-limit", "0"]])
+                                   ["--satisficing", "--time-limit", "0"],
+                                   ["--satisficing", "--time-limit", "nan"]])
 def test_cli_refuses_bad_combinations(table_setting, extra, capsys):
     assert propose(table_setting / "domain.lp", table_setting / "problem.lp", *extra) == 2
     err = capsys.readouterr().err

@@ -180,7 +180,7 @@ class Satisficer:
                  heuristic: bool = False, light_after: bool = True,
                  clock: Callable[[], float] = time.monotonic,
                  _proposer: Proposer | None = None) -> None:
-        if time_limit <= 0:
+        if not time_limit > 0:  # nan too
             raise GstlError(f"the time limit must be more than 0 seconds, found {time_limit}")
         if first_conflicts < 1:
             raise GstlError(f"the conflict limit must be at least 1, found {first_conflicts}")
