@@ -7,7 +7,7 @@ import json
 import logging
 
 from gstl.errors import check_output
-from gstl.pddl.importer import header, import_pddl, write_facts
+from gstl.pddl.importer import GROUNDERS, header, import_pddl, write_facts
 
 log = logging.getLogger("gstl")
 
@@ -17,7 +17,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "import-pddl",
         help="ground a STRIPS PDDL domain and task into domain/problem facts",
         description=(
-            "Parse and ground a STRIPS PDDL task with unified-planning (typing, either\n"
+            "Parse a STRIPS PDDL task with unified-planning and ground it by relaxed\n"
+            "reachability in clingo (typing, either\n"
             "types, constants, equality, negative preconditions, conditional effects (when,\n"
             "forall) are supported; numeric fluents, durative actions, quantified or\n"
             "disjunctive conditions and derived predicates are refused). Each ground atom\n"
@@ -34,6 +35,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="fact file to write (domain theory and problem together)")
     parser.add_argument("--problem-out", metavar="FILE",
                         help="write the problem facts (init, goal) here instead of into -o")
+    parser.add_argument("--grounder", choices=GROUNDERS, default="clingo",
+                        help="clingo (default): relaxed reachability as one logic program; "
+                        "unified-planning: its (Fast Downward's) grounder, the same actions, "
+                        "much slower on large tasks (a cross-check)")
     parser.add_argument("--json", action="store_true",
                         help="print one JSON object: the files written and their counts")
     parser.set_defaults(func=run)
@@ -43,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     for path in (args.output, args.problem_out):
         if path:
             check_output(path, (args.domain, args.task))
-    grounded = import_pddl(args.domain, args.task)
+    grounded = import_pddl(args.domain, args.task, args.grounder)
     write_facts(grounded, args.output, args.problem_out,
                 note=header(args.domain, args.task, grounded), source=(args.domain, args.task))
     log.info("%s: %d terms, %d actions, %d initial, %d goal terms (%s)", args.output,

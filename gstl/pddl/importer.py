@@ -1,10 +1,13 @@
 """Ground a STRIPS PDDL task (with conditional effects) into the fact schema of ``asp/README.md``.
 
-Parsing and grounding are unified-planning's (``PDDLReader`` and its grounding compiler; with
-up-fast-downward installed that is Fast Downward's reachability grounder, which keeps only the
-actions reachable in the relaxed task and drops static atoms), so typing, constants, equality and
-negative preconditions come from a maintained library, not from a parser written here. The one
-thing its reader lacks, ``(either …)`` types, is compiled away exactly first (:mod:`.either`).
+Parsing is unified-planning's (``PDDLReader``), so typing, constants, equality and negative
+preconditions come from a maintained library, not from a parser written here; the one thing its
+reader lacks, ``(either …)`` types, is compiled away exactly first (:mod:`.either`). Grounding is
+relaxed reachability as one clingo program (:mod:`.grounder`): the actions Fast Downward's
+reachability grounder keeps, without unified-planning's cost per ground action (transport
+task10, 8334 actions: 106 s through unified-planning, 21 s here on a loaded machine, most of it
+building the theory). ``grounder="unified-planning"`` (``--grounder``) grounds with
+unified-planning's (Fast Downward's) grounder instead; the tests hold the two equal.
 
 Each ground atom becomes one term, each ground action one action, with clingo-safe names:
 ``(on a b)`` → ``on_a_b``, ``(stack a b)`` → ``stack_a_b``. Extra facts ``pddl_atom(T, "(on a b)")``
@@ -328,16 +331,13 @@ def _annotations(paths: Iterable[Path]) -> list[clingo.Symbol]:
     return facts
 
 
-def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) -> GroundTask:
-    """Parse, check and ground a STRIPS task; return it in the fact schema."""
+def _reference_ground(lifted, unquantify, compiled, domain: Path, task: Path):
+    """Ground with unified-planning's grounder (Fast Downward's, if installed): the reference
+    the clingo grounder is tested against. Returns what :func:`_clingo_ground` returns."""
     from unified_planning.plans import ActionInstance
 
-    domain, task = Path(domain), Path(task)
-    parsed, compiled = read_task(domain, task)
-    lifted, unquantify = remove_quantifiers(parsed)
     result, grounder = ground(lifted)
     grounded = result.problem
-
     ground_actions = []  # (ground name parts, pddl text, pre+, pre-, add, del, conditional)
     for action in grounded.actions:
         original = result.map_back_action_instance(ActionInstance(action))
@@ -372,13 +372,57 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]) ->
         if add or delete or conditional:
             ground_actions.append(((name, *args), text, pos, neg, add, delete,
                                    conditional))
-
     goal_pos, goal_neg = set(), set()
     for goal in grounded.goals:
         for positive, atom in _literals(goal, task):
             (goal_pos if positive else goal_neg).add(atom)
     true_init = {_atom(f) for f, v in grounded.initial_values.items()
                  if f.is_fluent_exp() and v.is_bool_constant() and v.bool_constant_value()}
+
+    return ground_actions, goal_pos, goal_neg, true_init, grounder
+
+
+def _clingo_ground(lifted, compiled, domain: Path, task: Path):
+    """Ground by relaxed reachability in clingo (:mod:`.grounder`)."""
+    from gstl.pddl.grounder import ground_task
+
+    try:
+        grounded = ground_task(lifted)
+    except GstlError as error:
+        raise GstlError(error.message, file=domain) from None
+    ground_actions = []
+    for action in grounded.actions:
+        name = compiled.original(action.name)
+        text = pddl_text(name, action.args)
+        conditional = {c for c in action.conditional if not c[0] & c[1]}  # else never fires
+        delete = set(action.delete) - action.add  # PDDL applies deletes before adds
+        if action.add or delete or conditional:
+            ground_actions.append(((name, *action.args), text, set(action.pre),
+                                   set(action.pre_not), set(action.add), delete, conditional))
+    return (ground_actions, set(grounded.goal), set(grounded.goal_not), set(grounded.init),
+            "gstl clingo reachability grounder")
+
+
+#: The grounders :func:`import_pddl` knows: clingo's (default) and unified-planning's.
+GROUNDERS = ("clingo", "unified-planning")
+
+
+def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str],
+                grounder: str = "clingo") -> GroundTask:
+    """Parse, check and ground a STRIPS task; return it in the fact schema. ``grounder``
+    "unified-planning" grounds with its (Fast Downward's) grounder instead: slower, the same
+    actions, kept as the reference."""
+    if grounder not in GROUNDERS:
+        raise GstlError(f"unknown grounder {grounder!r}: expected one of {', '.join(GROUNDERS)}")
+    domain, task = Path(domain), Path(task)
+    parsed, compiled = read_task(domain, task)
+    lifted, unquantify = remove_quantifiers(parsed)
+    if grounder == "clingo":
+        ground_actions, goal_pos, goal_neg, true_init, grounder = _clingo_ground(
+            lifted, compiled, domain, task)
+    else:
+        ground_actions, goal_pos, goal_neg, true_init, grounder = _reference_ground(
+            lifted, unquantify, compiled, domain, task)
 
     used = set(goal_pos) | goal_neg
     negated = set(goal_neg)
