@@ -25,7 +25,7 @@ import difflib
 import functools
 import os
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from pathlib import Path
@@ -217,6 +217,13 @@ def _decode(path: Path, data: bytes) -> str:
     return text
 
 
+#: What the scanner skips in one step: a name (``_*`` letter, then letters, digits, ``_``,
+#: ``'``), underscores not starting a name, and any run of characters that cannot start a
+#: string, comment, directive, script call or number.
+_PLAIN = re.compile(r"(?:_*[^\W\d_][\w']*|_+|[^\"%#@\w]+)*")
+_WORD = re.compile(r"\w*")
+
+
 class _Scanner:
     """Clingo's lexical layer as far as directives need it: strings (with backslash escapes,
     ending at the line's end at the latest), ``%`` line comments and nested ``%* … *%`` block
@@ -281,6 +288,10 @@ class _Scanner:
         text = self.text
         size = len(text)
         while self.pos < size:
+            plain = _PLAIN.match(text, self.pos)  # names, blanks, punctuation: nothing to do
+            if plain.end() > self.pos:
+                self.pos = plain.end()
+                continue
             char = text[self.pos]
             if char == '"':
                 self.string()
@@ -288,9 +299,7 @@ class _Scanner:
                 self.skip_comment()
             elif char == "#":
                 start = self.pos
-                self.pos += 1
-                while self.pos < size and (text[self.pos].isalnum() or text[self.pos] == "_"):
-                    self.pos += 1
+                self.pos = _WORD.match(text, self.pos + 1).end()
                 yield text[start:self.pos], start
             elif char == "@":
                 end = self.pos + 1
@@ -302,12 +311,6 @@ class _Scanner:
                            "@ is not allowed in a fact file (weak constraints and their "
                            "priorities make the domain an optimisation problem)")
                 raise GstlError(message, file=self.path, line=self.line(self.pos))
-            elif char.isalpha() or char == "_":  # a name is _* letter [A-Za-z0-9_']*
-                while self.pos < size and text[self.pos] == "_":
-                    self.pos += 1
-                if self.pos < size and text[self.pos].isalpha():
-                    while self.pos < size and (text[self.pos].isalnum() or text[self.pos] in "_'"):
-                        self.pos += 1
             elif char.isdigit():
                 self.number()
             else:
@@ -671,7 +674,8 @@ def load_facts(paths: Iterable[str | os.PathLike[str]], *,
 def _name(sym: clingo.Symbol) -> str:
     """A name as gstl keeps it: a string's text, otherwise the symbol as clingo prints it
     (``move(cup,left)`` for a compound action of a lifted domain)."""
-    return str(sym) if sym.type != clingo.SymbolType.String else sym.string
+    text = str(sym)  # one call into clingo; only a string prints with a leading quote
+    return sym.string if text.startswith('"') else text
 
 
 def symbol_text(name: str) -> str:
@@ -733,22 +737,27 @@ class _Places:
             raise self.error(f"{what} of {name}: min {lo} is above max {hi}", atom)
         return lo, hi
 
-    def singletons(self, atoms: Iterable[clingo.Symbol]) -> None:
+    def singletons(self, entries: Iterable[tuple[clingo.Symbol, str, list[clingo.Symbol]]],
+                   ) -> None:
         """A singleton (one deadline, one duration of an action...) stated twice differently
-        is an error; the same value twice is not."""
+        is an error; the same value twice is not. ``entries``: (atom, name, arguments)."""
         seen: dict[tuple, clingo.Symbol] = {}
         files = list(dict.fromkeys(f for f, _line in self.where.values()))
         order = {f: i for i, f in enumerate(files)}
 
-        def stated(atom: clingo.Symbol) -> tuple:  # the later statement is the one refused
-            place = self.where.get(atom)
-            return (0, 0, str(atom)) if place is None else (order[place[0]], place[1], str(atom))
+        def stated(entry) -> tuple:  # the later statement is the one refused
+            place = self.where.get(entry[0])
+            text = str(entry[0])
+            return (0, 0, text) if place is None else (order[place[0]], place[1], text)
 
-        for atom in sorted(atoms, key=stated):
-            pred = _SIGNATURES.get((atom.name, len(atom.arguments)))
-            if pred is None or pred.key is None:
-                continue
-            key = (pred.name, pred.arity, tuple(atom.arguments[:pred.key]))
+        keyed = []
+        for entry in entries:
+            pred = _SIGNATURES.get((entry[1], len(entry[2])))
+            if pred is not None and pred.key is not None:
+                keyed.append((pred, entry))
+        keyed.sort(key=lambda item: stated(item[1]))
+        for pred, (atom, _, args) in keyed:
+            key = (pred.name, pred.arity, tuple(args[:pred.key]))
             first = seen.setdefault(key, atom)
             if first != atom and _canonical(first) != _canonical(atom):
                 there = self.where.get(first)
@@ -797,39 +806,46 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
     goal: set[str] = set()
     deadline: Number | None = None
     extra: list[str] = []
-    pending: list[clingo.Symbol] = []
-    atoms = list(atoms)
+    # Each atom's name and arguments are read once: every read is a call into clingo, and a
+    # grounded PDDL task has tens of thousands of atoms.
+    pending: list[tuple[clingo.Symbol, str, list[clingo.Symbol]]] = []
+    kept: list[tuple[clingo.Symbol, str, list[clingo.Symbol]]] = []
     for atom in atoms:
-        sig = (atom.name, len(atom.arguments))
-        if sig in THEORY_FACTS and sig not in _EXTRA_FACTS:
-            pending.append(atom)
+        entry = (atom, atom.name, atom.arguments)
+        sig = (entry[1], len(entry[2]))
+        if sig in _EXTRA_FACTS:
+            kept.append(entry)
+            extra.append(f"{atom}.")
+        elif sig in THEORY_FACTS:
+            pending.append(entry)
         else:
             extra.append(f"{atom}.")
-    kept = [a for a in atoms if (a.name, len(a.arguments)) in _EXTRA_FACTS]
     places.singletons(pending + kept)
-    for atom in kept:
-        if atom.name == "task":
-            places.gstl_text(atom, atom.arguments[0], "the task formula")
-    order = ["term", "action"]
-    pending.sort(key=lambda a: (order.index(a.name) if a.name in order else 2, str(a)))
+    for atom, _pred, args in kept:
+        if _pred == "task":
+            places.gstl_text(atom, args[0], "the task formula")
+    order = {"term": 0, "action": 1}
+    pending.sort(key=lambda e: order.get(e[1], 2))  # declarations first; stable: file order
 
-    def act(name: str, what: str, atom: clingo.Symbol) -> dict:
+    def act(name: str, what: Callable[[], str], atom: clingo.Symbol) -> dict:
         if name not in acts:
-            raise places.error(f"{what} mentions undeclared action {name} (add "
+            raise places.error(f"{what()} mentions undeclared action {name} (add "
                                f"action({symbol_text(name)}).)", atom)
         return acts[name]
 
-    def known(term: str, what: str, atom: clingo.Symbol) -> str:
+    def known(term: str, what: Callable[[], str], atom: clingo.Symbol) -> str:
         if term not in terms:
-            raise places.error(f"{what} mentions undeclared term {term} (add "
+            raise places.error(f"{what()} mentions undeclared term {term} (add "
                                f"term({symbol_text(term)}).)", atom)
         return term
 
-    for atom in pending:
-        pred, args = atom.name, atom.arguments
+    for atom, pred, args in pending:
         names = [_name(a) for a in args]
-        what = f"{pred}({', '.join(names)})" if pred not in ("gstl", "formula") \
-            else f"{pred}({names[0]}, …)"
+
+        def what(pred: str = pred, names: list[str] = names) -> str:  # for messages only
+            return (f"{pred}({', '.join(names)})" if pred not in ("gstl", "formula")
+                    else f"{pred}({names[0]}, …)")
+
         if pred == "term":
             terms.setdefault(names[0], None)
         elif pred == "action":
@@ -855,7 +871,7 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
         elif pred == "overlap":
             part = names[1]
             if part not in ("pre", "effect"):
-                raise places.error(f"{what}: the window is pre or effect", atom)
+                raise places.error(f"{what()}: the window is pre or effect", atom)
             bounds = places.bounds(atom, names[0], args[2], args[3], "overlap")
             act(names[0], what, atom)[f"overlap_{part}"] = bounds
         elif pred == "hand_duration":

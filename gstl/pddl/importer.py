@@ -113,8 +113,8 @@ def _quiet_environment() -> None:
     try:
         import unified_planning.shortcuts as up
     except ImportError:
-        raise GstlError("the PDDL bridge needs unified-planning and up-fast-downward "
-                        "(pip install 'gstl[pddl]')") from None
+        raise GstlError("needs gstl[pddl]: pip install 'gstl[pddl]' (unified_planning is "
+                        "missing)") from None  # the words of gstl.cli for a missing extra
 
     up.get_environment().credits_stream = None
 
