@@ -426,3 +426,59 @@ def test_conjunctive_negative_condition_round_trips_through_the_facts(tmp_path):
     out, pddl_task = export_pddl(theory, problem, tmp_path / "out")
     assert "(when (and (not_q_a) (p_a)) (r_a))" in out.read_text()
     assert len(fd_blind(out, pddl_task)) == 2
+
+
+COSTS = """(define (domain c) (:requirements :strips :typing :action-costs) (:types x)
+ (:predicates (p ?a - x) (q ?a - x) (r ?a - x)) (:functions (total-cost) - number)
+ (:action one :parameters (?a - x) :precondition (p ?a)
+   :effect (and (q ?a) (increase (total-cost) {one})))
+ (:action two :parameters (?a - x) :precondition (p ?a)
+   :effect (and (r ?a) {two}))
+ (:action three :parameters (?a - x) :precondition (r ?a)
+   :effect (and (q ?a) (not (p ?a)) (increase (total-cost) {one}))))"""
+COST_TASK = ("(define (problem t) (:domain c) (:objects a b - x) (:init (p a) (p b)"
+             " (= (total-cost) 0)) (:goal (and (q a) (q b))) (:metric minimize (total-cost)))")
+
+
+@pytest.mark.parametrize("cost", [1, 3])
+def test_uniform_action_costs_plan_for_the_fewest_actions(cost, tmp_path, capsys):
+    """Every action costs the same: the fewest actions are a cheapest plan, so the metric is
+    read and dropped; the shortest plan is as long as Fast Downward's cost-optimal one (A* on
+    the task with its metric), and passes unified-planning's validator."""
+    domain, task = tmp_path / "d.pddl", tmp_path / "t.pddl"
+    domain.write_text(COSTS.format(one=cost, two=f"(increase (total-cost) {cost})"))
+    task.write_text(COST_TASK)
+    out = tmp_path / "f.lp"
+    assert main(["import-pddl", str(domain), str(task), "-o", str(out), "--json"]) == 0
+    assert f'"action_cost": {cost}' in capsys.readouterr().out
+    grounded = import_pddl(domain, task)
+    assert grounded.action_cost == cost
+    plan = bfs(grounded.theory, grounded.problem)
+    assert len(plan) == 2
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        problem = PDDLReader().parse_problem(str(domain), str(task))  # the metric kept
+        assert problem.quality_metrics
+        with OneshotPlanner(name="fast-downward-opt") as planner:
+            optimal = planner.solve(problem).plan
+    assert len(optimal.actions) == len(plan)  # FD minimised cost = cost x length
+    assert validate_sequence(domain, task, [grounded.actions[a] for a in plan]).valid
+
+
+@pytest.mark.parametrize(("one", "two", "named"), [
+    (1, "(increase (total-cost) 2)", "one costs 1, three costs 1, two costs 2"),
+    (1, "", "two costs 0"),  # no increase: the default cost 0
+    (0, "(increase (total-cost) 0)", "one costs 0"),
+])
+def test_other_action_costs_are_refused(one, two, named, tmp_path, capsys):
+    domain, task = tmp_path / "d.pddl", tmp_path / "t.pddl"
+    domain.write_text(COSTS.format(one=one, two=two))
+    task.write_text(COST_TASK)
+    out = tmp_path / "f.lp"
+    assert main(["import-pddl", str(domain), str(task), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "action costs differ or are not positive" in err and named in err, err
+    assert "d.pddl" in err and len(err.strip().splitlines()) == 1 and not out.exists()

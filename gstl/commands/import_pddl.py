@@ -18,10 +18,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="ground a STRIPS PDDL domain and task into domain/problem facts",
         description=(
             "Parse a STRIPS PDDL task with unified-planning and ground it by relaxed\n"
-            "reachability in clingo (typing, either\n"
-            "types, constants, equality, negative preconditions, conditional effects (when,\n"
-            "forall) are supported; numeric fluents, durative actions, quantified or\n"
-            "disjunctive conditions and derived predicates are refused). Each ground atom\n"
+            "reachability in clingo. Typing, either types, constants, equality, negative\n"
+            "preconditions, conditional effects (when, forall) are supported, and action costs\n"
+            "when every action costs the same (the fewest actions are then the cheapest plan);\n"
+            "numeric fluents, other action costs, durative actions, quantified or disjunctive\n"
+            "conditions and derived predicates are refused. Each ground atom\n"
             "becomes a term (on a b -> on_a_b), each ground action an action; pddl_atom/2 and\n"
             "pddl_action/2 facts map names back.\n\n"
             "Example: gstl import-pddl blocks/domain.pddl blocks/task01.pddl -o facts.lp\n"
@@ -54,10 +55,14 @@ def run(args: argparse.Namespace) -> int:
     log.info("%s: %d terms, %d actions, %d initial, %d goal terms (%s)", args.output,
              len(grounded.theory.terms), len(grounded.theory.actions), len(grounded.problem.init),
              len(grounded.problem.goal), grounded.grounder)
+    if grounded.action_cost is not None:
+        log.info("every action costs %s: a plan with the fewest actions is a cheapest one",
+                 grounded.action_cost)
     if args.json:
         print(json.dumps({"domain": args.output, "problem": args.problem_out,
                           "terms": len(grounded.theory.terms),
                           "actions": len(grounded.theory.actions),
                           "init": len(grounded.problem.init), "goal": len(grounded.problem.goal),
-                          "grounder": grounded.grounder}, indent=2))
+                          "grounder": grounded.grounder,
+                          "action_cost": grounded.action_cost}, indent=2))
     return 0

@@ -23,11 +23,13 @@ of an atom a conditional effect changes changes with it under the same condition
 an effect is expanded over the task's objects by unified-planning's quantifier remover before
 grounding (exact: the objects are finite). An action that may add and delete one atom that has a
 complement, under conditions that can hold together, is refused: "adding wins" would leave both
-the atom and its complement true. Anything else (numeric fluents and action costs, durative
-actions, disjunctive or quantified conditions, derived predicates) is refused naming the feature
-and the file. Comment lines ``; gstl: FACT.`` (written by :mod:`gstl.pddl.exporter`) carry
-the schema facts PDDL has no word for (agents, hand terms, durations, GSTL texts, the deadline),
-so an exported theory comes back whole.
+the atom and its complement true. Action costs (``:action-costs``, ``(:metric minimize
+(total-cost))``) are read when every action costs the same positive amount: a plan with the
+fewest actions is then a cheapest one, which is what gstl finds; other costs are refused.
+Anything else (numeric fluents, durative actions, disjunctive or quantified conditions, derived
+predicates) is refused naming the feature and the file. Comment lines ``; gstl: FACT.``
+(written by :mod:`gstl.pddl.exporter`) carry the schema facts PDDL has no word for (agents, hand
+terms, durations, GSTL texts, the deadline), so an exported theory comes back whole.
 """
 
 from __future__ import annotations
@@ -107,6 +109,8 @@ class GroundTask:
     atoms: Mapping[str, str]  # term → "(on a b)" (complements: "(not (on a b))")
     actions: Mapping[str, str]  # action → "(stack a b)"
     grounder: str
+    #: the cost every action has (a plan costs it times its length), or None: no action costs
+    action_cost: int | float | None = None
 
 
 def _quiet_environment() -> None:
@@ -169,9 +173,13 @@ def _parse_or_explain(domain_text: str, task_text: str, domain: Path, task: Path
         raise _syntax_error(error, task) from None
 
 
-def read_task(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
-    """Parse with unified-planning, ``either`` types compiled away first (:mod:`.either`);
-    refuse what is not STRIPS. Returns (``up.model.Problem``, the ``EitherCompilation``)."""
+def read_task(domain: str | os.PathLike[str], task: str | os.PathLike[str], *,
+              with_cost: bool = False):
+    """Parse with unified-planning, ``either`` types compiled away first (:mod:`.either`),
+    the metric dropped when every action costs the same (:func:`uniform_cost`); refuse what
+    is not STRIPS.
+    Returns (``up.model.Problem``, the ``EitherCompilation``), and the uniform cost (or None)
+    as a third item when ``with_cost``."""
     _quiet_environment()
     domain, task = Path(domain), Path(task)
     texts = {}
@@ -189,9 +197,42 @@ def read_task(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
         _parse_or_explain(texts[domain], texts[task], domain, task)
         raise
     problem = _parse_or_explain(compiled.domain_text, compiled.task_text, domain, task)
+    cost = uniform_cost(problem, compiled, domain)
+    if cost is not None:
+        problem = problem.clone()
+        problem.clear_quality_metrics()
     refuse_non_strips(problem, domain)
     check_atoms(problem, compiled, domain, task)
-    return problem, compiled
+    return (problem, compiled, cost) if with_cost else (problem, compiled)
+
+
+def uniform_cost(problem, compiled=None, source: str | os.PathLike[str] | None = None):
+    """The one cost every action has under ``(:metric minimize (total-cost))``, or None when
+    the task has no action costs. Raises a GstlError when costs differ, are not positive, or
+    depend on the state: gstl plans for the fewest actions, which is the cheapest plan exactly
+    when every action costs the same positive amount."""
+    from unified_planning.model.metrics import MinimizeActionCosts
+
+    metrics = list(problem.quality_metrics)
+    if len(metrics) != 1 or not isinstance(metrics[0], MinimizeActionCosts):
+        return None  # no metric, or one refuse_non_strips names
+    metric = metrics[0]
+    costs: dict[str, object] = {}
+    for action in problem.actions:
+        name = compiled.original(action.name) if compiled is not None else action.name
+        cost = metric.get_action_cost(action)
+        if cost is None or not (cost.is_int_constant() or cost.is_real_constant()):
+            raise GstlError(f"the cost of {name} depends on the state ({cost}): not supported "
+                            "(gstl plans for the fewest actions)", file=source)
+        costs.setdefault(name, cost.constant_value())
+    values = sorted(set(costs.values()))
+    if len(values) > 1 or (values and values[0] <= 0):
+        shown = ", ".join(f"{n} costs {c}" for n, c in sorted(costs.items())[:4])
+        raise GstlError("action costs differ or are not positive (" + shown
+                        + ("" if len(costs) <= 4 else ", …") + "): gstl plans for the fewest "
+                        "actions, the cheapest plan only when every action costs the same "
+                        "positive amount", file=source)
+    return values[0] if values else None
 
 
 def read_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str]):
@@ -415,7 +456,7 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str],
     if grounder not in GROUNDERS:
         raise GstlError(f"unknown grounder {grounder!r}: expected one of {', '.join(GROUNDERS)}")
     domain, task = Path(domain), Path(task)
-    parsed, compiled = read_task(domain, task)
+    parsed, compiled, cost = read_task(domain, task, with_cost=True)
     lifted, unquantify = remove_quantifiers(parsed)
     if grounder == "clingo":
         ground_actions, goal_pos, goal_neg, true_init, grounder = _clingo_ground(
@@ -499,7 +540,7 @@ def import_pddl(domain: str | os.PathLike[str], task: str | os.PathLike[str],
         symbols.append(symbol)
 
     theory, problem = theory_from_symbols(symbols, source=f"{domain}, {task}")
-    return GroundTask(theory, problem, atoms, actions, grounder)
+    return GroundTask(theory, problem, atoms, actions, grounder, cost)
 
 
 def header(domain: str | os.PathLike[str], task: str | os.PathLike[str], grounded: GroundTask,
