@@ -2,6 +2,8 @@
 
     nice -n 10 /work/venv/bin/python tests/benchmarks/bench_pddl.py --tasks 10 --limit 60
     nice -n 10 /work/venv/bin/python tests/benchmarks/bench_pddl.py --domains rovers --tasks 5
+    # domains nobody here tuned for: a folder of domain folders
+    ... bench_pddl.py --root /path/to/ipc --domains parking mystery --planners fd-opt gstl-seq
     # in parts, on a frozen copy of the code, then one table:
     ... bench_pddl.py --tasks 1-5 --code /tmp/copy --json a.json; ... --tasks 6-10 --json b.json
     ... bench_pddl.py --report a.json b.json
@@ -42,6 +44,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 import time
@@ -212,6 +215,17 @@ def cell(result: dict, planner: str) -> str:
     return f"{result['length']}/{result['time']:.2f}"
 
 
+def natural(path: Path) -> list:
+    """task2 before task10, instance-9 before instance-10."""
+    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", path.name)]
+
+
+def task_files(folder: Path) -> list[Path]:
+    """A domain folder's tasks: every ``.pddl`` file but its domain files, in natural order."""
+    return sorted((p for p in folder.glob("*.pddl") if not p.name.startswith("domain")),
+                  key=natural)
+
+
 def task_range(text: str) -> tuple[int, int]:
     """``N`` (tasks 1..N) or ``A-B``."""
     first, _, last = text.partition("-")
@@ -223,8 +237,13 @@ def main() -> int:
     parser.add_argument("--tasks", type=task_range, default=(1, 10),
                         help="the first N tasks of each domain, or tasks A-B (1-based)")
     parser.add_argument("--limit", type=float, default=60.0, help="seconds per planner and task")
-    parser.add_argument("--domains", nargs="*", default=list(DOMAINS), choices=DOMAINS,
-                        metavar="DOMAIN")
+    parser.add_argument("--root", type=Path, default=BENCH,
+                        help="folder of domain folders (default: the shared benchmarks); a "
+                        "domain folder holds domain.pddl (or domainN.pddl beside taskN.pddl) "
+                        "and its tasks")
+    parser.add_argument("--domains", nargs="*", metavar="DOMAIN",
+                        help="domain folders under --root (default: the shared ten, or every "
+                        "folder of another --root)")
     parser.add_argument("--planners", nargs="*", default=list(PLANNERS),
                         choices=PLANNERS + EXTRA, metavar="PLANNER")
     parser.add_argument("--baseline", default="/work/main",
@@ -253,16 +272,25 @@ def main() -> int:
         print(summary(rows, planners, domains))
         return 0
 
+    if args.domains is None:
+        args.domains = (list(DOMAINS) if args.root == BENCH else
+                        sorted(p.name for p in args.root.iterdir() if p.is_dir()))
+    for domain in args.domains:
+        if not task_files(args.root / domain):
+            parser.error(f"{args.root / domain}: no PDDL tasks there")
     code = {"main": args.baseline, "seq": args.code, "sat": has_satisficing(args.code)}
     rows = []
     print(header(args.planners), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         # Warm up: library imports and engine discovery are not the import's own cost.
-        warm = BENCH / "blocks" / "task01.pddl"
-        import_task(warm.with_name("domain.pddl"), warm, Path(tmp) / "w.lp")
+        warm = task_files(args.root / args.domains[0])[0]
+        try:
+            import_task(domain_file(warm.parent, warm), warm, Path(tmp) / "w.lp")
+        except GstlError:
+            pass  # reported with its task below
         for domain in args.domains:
-            folder = BENCH / domain
-            tasks = sorted(folder.glob("task*.pddl"))[args.tasks[0] - 1: args.tasks[1]]
+            folder = args.root / domain
+            tasks = task_files(folder)[args.tasks[0] - 1: args.tasks[1]]
             failed = {p for path in args.skip_from for r in json.loads(Path(path).read_text())
                       if r["domain"] == domain
                       for p, result in r["results"].items()
