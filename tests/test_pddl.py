@@ -482,3 +482,21 @@ def test_other_action_costs_are_refused(one, two, named, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "action costs differ or are not positive" in err and named in err, err
     assert "d.pddl" in err and len(err.strip().splitlines()) == 1 and not out.exists()
+
+
+@pytest.mark.parametrize(("task", "expected"), [
+    ("(define (problem p) (:domain elsewhere) (:objects a - x) (:init (p a)) (:goal (q a)))",
+     "t.pddl, line 1: the task is for domain elsewhere, but the domain file defines d"),
+    ("(define (problem p) (:domain d) (:objects a - y) (:init (p a)) (:goal (q a)))",
+     "t.pddl: PDDL syntax error: 'y' is not declared (no such type, predicate or object)"),
+])
+def test_task_of_another_domain_or_undeclared_type_is_refused(task, expected, tmp_path,
+                                                               capsys):
+    (tmp_path / "d.pddl").write_text(BASE.format(
+        extra="", action="(:action go :parameters (?a - x) :precondition (p ?a) :effect (q ?a))"))
+    (tmp_path / "t.pddl").write_text(task)
+    out = tmp_path / "f.lp"
+    assert main(["import-pddl", str(tmp_path / "d.pddl"), str(tmp_path / "t.pddl"), "-o",
+                 str(out)]) == 2
+    err = capsys.readouterr().err
+    assert expected in err and len(err.strip().splitlines()) == 1 and not out.exists(), err

@@ -292,11 +292,25 @@ def _effect_edits(node: Node, tree: TypeTree, text: str, source: Path,
         _effect_edits(item, tree, text, source, edits)
 
 
+def _same_domain(define: Node, problem: Node, task_text: str, task: Path) -> None:
+    """The task names the domain it is for; another domain's task is refused, not planned."""
+    declared = define.items[1] if len(define.items) > 1 else None
+    if declared is None or not declared.is_list or declared.head() != "domain" \
+            or len(declared.items) < 2:
+        return  # unified-planning reports a malformed header
+    wanted = next((node for node in _section(problem, ":domain") if len(node.items) > 1), None)
+    if wanted is not None and wanted.items[1].word() != declared.items[1].word():
+        raise GstlError(f"the task is for domain {wanted.items[1].text}, but the domain file "
+                        f"defines {declared.items[1].text}", file=task,
+                        line=_line(task_text, wanted.start))
+
+
 def compile_either(domain_text: str, task_text: str, domain: Path, task: Path,
                    ) -> EitherCompilation:
     """The task with every ``either`` compiled away (the texts unchanged when there is none)."""
     define = parse_sexpr(domain_text, domain)
     problem = parse_sexpr(task_text, task)
+    _same_domain(define, problem, task_text, task)
     _refuse_typed_objects(define, (":constants",), domain_text, domain)
     _refuse_typed_objects(problem, (":objects",), task_text, task)
     tree = _types(define, domain_text, domain)

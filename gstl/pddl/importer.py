@@ -144,6 +144,8 @@ def _syntax_error(error: Exception, path: Path) -> GstlError:
     line = getattr(error, "lineno", None)
     column = getattr(error, "col", None)
     message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+    if isinstance(error, KeyError) and error.args:  # unified-planning: an undeclared name
+        message = f"{error.args[0]!r} is not declared (no such type, predicate or object)"
     if line is None:
         match = _POSITION.search(str(error))
         if match:
