@@ -278,3 +278,24 @@ def test_bad_inputs(clip, tmp_path, capsys):
 def test_synth_bad_size(tmp_path, capsys):
     code, err = _run(capsys, "synth", "--demo", "1", "--size", "big", "-o", str(tmp_path))
     assert code == 2 and "WIDTHxHEIGHT" in err
+
+
+def test_webm_writer_keeps_stderr_clean_and_the_video_readable(tmp_path, capfd):
+    """OpenCV's FFmpeg backend prints a tag warning for a VP8 writer (this OpenCV: checked
+    first, with cv2's own writer); gstl's writer silences it and still writes a video OpenCV
+    reads back."""
+    from gstl.video.io import VideoWriter
+
+    frame = np.full((48, 64, 3), 90, np.uint8)
+    raw = cv2.VideoWriter(str(tmp_path / "raw.webm"), cv2.VideoWriter_fourcc(*"VP80"), 10,
+                          (64, 48))
+    raw.write(frame)
+    raw.release()
+    warned = capfd.readouterr().err
+    with VideoWriter(tmp_path / "quiet.webm", 10) as writer:
+        writer.write(frame)
+    assert capfd.readouterr().err == ""
+    assert warned == "" or "VP80" in warned  # what there was to silence
+    capture = cv2.VideoCapture(str(tmp_path / "quiet.webm"))
+    ok, back = capture.read()
+    assert ok and back.shape == frame.shape

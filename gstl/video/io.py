@@ -15,9 +15,12 @@ measurement:
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import os
 import queue
 import re
+import sys
 import threading
 import zipfile
 import zlib
@@ -319,6 +322,26 @@ def fourcc_for(path: Path) -> str:
     return {".avi": "MJPG", ".webm": "VP80"}.get(suffix, "mp4v")
 
 
+@contextlib.contextmanager
+def _quiet_c_stderr() -> Iterator[None]:
+    """OpenCV's FFmpeg backend prints "tag 'VP80' is not supported ... WebM" on every VP8
+    writer (then picks the right tag), past OPENCV_LOG_LEVEL; gstl checks ``isOpened()`` and
+    reports a writer that failed itself, so the C library's stderr is silenced while the writer
+    opens, unless gstl runs verbose."""
+    if logging.getLogger("gstl").isEnabledFor(logging.DEBUG):
+        yield
+        return
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
 class VideoWriter:
     """Writes a colour video whole or not at all (``mp4v`` for .mp4, ``MJPG`` for .avi, VP8
     for .webm)."""
@@ -338,7 +361,8 @@ class VideoWriter:
         if self._writer is None:
             h, w = image.shape[:2]
             fourcc = cv2.VideoWriter_fourcc(*fourcc_for(self.path))
-            self._writer = cv2.VideoWriter(str(self._tmp), fourcc, self.fps, (w, h))
+            with _quiet_c_stderr():
+                self._writer = cv2.VideoWriter(str(self._tmp), fourcc, self.fps, (w, h))
             if not self._writer.isOpened():
                 raise GstlError(f"OpenCV cannot write {fourcc_for(self.path)} video",
                                 file=str(self.path))
