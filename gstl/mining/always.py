@@ -7,7 +7,18 @@ Perception noise is handled before the runs are taken, per term signal:
 
 1. gaps (frames where the term is missing) of at most ``max_gap`` frames between two runs are
    bridged, so a detection dropout does not split a run;
-2. runs shorter than ``min_run`` frames are dropped, so a flicker does not invent a term.
+2. runs shorter than ``min_run`` frames are dropped, so a flicker does not invent a term;
+3. filtering never makes two **exclusive** terms hold at one frame. ``fork_left_empty`` is, by
+   definition, the absence of every ``fork_left_*`` pair term: for a type with one instance in
+   the table the two cannot hold together. Filtered one by one they can: where a relation
+   starts with a flicker (the pair term on at frame 511, off at 512–513 while the empty term is
+   on, then on for good), bridging the gaps of both makes them overlap for three frames. The
+   action mined over that transition then has windows that force its precondition
+   (``glass_back_empty``) and its effect (``glass_back_jug``) to overlap, so Definition 4
+   rightly calls it inconsistent and drops it, and a manipulation goes unexplained. At such
+   frames the measurement decides: each frame keeps the term that held there before filtering,
+   and the pieces left shorter than ``min_run`` are dropped like any flicker. Frames where only
+   one of the two holds are not touched.
 
 Defaults (:data:`DEFAULT_MIN_RUN` = 5 frames, :data:`DEFAULT_MAX_GAP` = 3 frames) are meant for
 video at 10–30 fps: a flicker of up to 4 frames and a dropout of up to 3 disappear. Set both to 1
@@ -16,7 +27,7 @@ and 0 to switch the filter off.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -85,9 +96,40 @@ def check_filter(min_run: int, max_gap: int) -> None:
         raise GstlError(f"--max-gap must not be negative, found {max_gap}")
 
 
+def exclusive_terms(terms: Sequence[MinedTerm], single: Iterable[str]
+                    ) -> list[tuple[int, int]]:
+    """Index pairs (pair term, empty term) that cannot hold at one frame: ``X_dir_Y`` and
+    ``X_dir_empty`` for a type X with one instance (``single``), specific terms only."""
+    single = frozenset(single)
+    empty = {(t.shape.subject, t.shape.direction): j for j, t in enumerate(terms)
+             if t.kind == "empty" and not t.shape.is_general and t.shape.subject in single}
+    return [(j, empty[(t.shape.subject, t.shape.direction)]) for j, t in enumerate(terms)
+            if t.kind == "pair" and not t.shape.is_general
+            and (t.shape.subject, t.shape.direction) in empty]
+
+
+def _exclusive_resolved(raw: np.ndarray, out: np.ndarray, pairs: Iterable[tuple[int, int]],
+                        min_run: int) -> set[int]:
+    """Where the filtered signals ``out`` make both terms of an exclusive pair hold, keep at
+    each frame the one that held ``raw``, then drop the pieces shorter than ``min_run``; the
+    columns changed (in place)."""
+    changed: set[int] = set()
+    for a, b in pairs:
+        both = out[:, a] & out[:, b]
+        if not both.any():
+            continue
+        out[both, a] = raw[both, a]
+        out[both, b] = raw[both, b]
+        changed |= {a, b}
+    for j in changed:
+        out[:, j] = clean(out[:, j], min_run, 0)
+    return changed
+
+
 def denoise(signals: TermSignals, min_run: int = DEFAULT_MIN_RUN,
-            max_gap: int = DEFAULT_MAX_GAP) -> TermSignals:
-    """The same terms with every signal cleaned (see the module docstring)."""
+            max_gap: int = DEFAULT_MAX_GAP, single: Iterable[str] = ()) -> TermSignals:
+    """The same terms with every signal cleaned (see the module docstring); ``single``: the
+    types with one instance in the table, whose pair and empty terms exclude each other."""
     check_filter(min_run, max_gap)
     out = signals.signals.copy(order="K")
     runs = column_runs(signals.signals)
@@ -102,6 +144,9 @@ def denoise(signals: TermSignals, min_run: int = DEFAULT_MIN_RUN,
             column[a:b + 1] = True
         out[:, j] = column
         runs[j] = (new_starts, new_ends)
+    for j in _exclusive_resolved(signals.signals, out, exclusive_terms(signals.terms, single),
+                                 min_run):
+        runs[j] = runs_of(out[:, j])
     cleaned = signals.with_signals(out)
     cleaned.runs = runs  # the runs of the cleaned signals, for always_runs
     return cleaned

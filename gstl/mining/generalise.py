@@ -337,7 +337,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
                         general=settings.general, margin=settings.margin,
                         tol_margin=settings.tol_margin, motion=settings.motion(fps),
                         bridge=settings.bridge_frames(fps), still=settings.still)
-    signals = denoise(raw, settings.min_run, settings.max_gap)
+    signals = denoise(raw, settings.min_run, settings.max_gap, single_instance_types([table]))
     assert raw.hands is not None
     hands = clean_hands(raw.hands, settings.min_run, settings.max_gap)
     runs = always_runs(signals)

@@ -12,7 +12,7 @@ from collections.abc import Iterable, Mapping, Sequence
 
 from gstl.frames import FrameTable
 from gstl.mining.always import denoise
-from gstl.mining.generalise import Settings
+from gstl.mining.generalise import Settings, single_instance_types
 from gstl.mining.glitches import without_glitches
 from gstl.mining.terms import TermSignals, agent_types, spatial_terms
 from gstl.ontology import Ontology
@@ -34,7 +34,7 @@ def term_signals(table: FrameTable, ontology: Ontology,
                                  tol_margin=settings.tol_margin,
                                  motion=settings.motion(fps),
                                  bridge=settings.bridge_frames(fps), still=settings.still),
-                   settings.min_run, settings.max_gap)
+                   settings.min_run, settings.max_gap, single_instance_types([table]))
 
 
 def scene_agents(table: FrameTable, ontology: Ontology, settings: Settings | None = None,
