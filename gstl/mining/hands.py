@@ -52,6 +52,7 @@ up to 8 cm over a take; manipulations 50–620 frames):
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -285,6 +286,8 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
         if not plain and along.any():
             engaged = through_unseen(hysteresis(on | (along & ~off), off, axis=-1).T,
                                      np.isnan(d2).T)
+    if not plain:
+        moving = moving | pushed(table, direct, pairs, moving, motion)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
     if len(scene) > 1 and len(rows) and not plain:
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]
@@ -321,6 +324,47 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
                 if not changed:
                     break
     return HandSignals(table.objects, pairs, engaged, moving, engaged & ~direct, velocity)
+
+
+def pushed(table: FrameTable, direct: np.ndarray, pairs: tuple[tuple[int, int], ...],
+           moving: np.ndarray, motion: Motion) -> np.ndarray:
+    """``moving[t, k]`` for objects a hand moved too slowly for the speed signal: a contact
+    run of one hand (``direct[t, q]``) in which object k never moves by speed, but its box
+    ends displaced from where it started, by more than ``contact + contact_margin`` (the gap
+    at which a grasp is let go) and, within half that displacement, as the hand's own box did.
+
+    A knife slid 14 cm across the table over 15 s moves at about 1 cm/s, slower than the slow
+    drift of a measured box (up to 8 cm over a take); the speed threshold, set above the
+    jitter, never sees it, the object's still stretch then spans the whole take, and no
+    relation it changed is read. What tells the push from drift is the hand: a measured box
+    drifts on its own, while a pushed object travels with the hand that touches it. Ends of the
+    run are read as medians over the motion window, so jitter does not move them. The whole
+    run is motion (frames inside it are read as they are, with hysteresis)."""
+    out = np.zeros_like(moving)
+    w = max(1, int(round(motion.window * motion.fps)))
+    least = motion.contact + motion.contact_margin
+    b = table.boxes
+    for q, (h, k) in enumerate(pairs):
+        column = direct[:, q]
+        if not column.any():
+            continue
+        padded = np.concatenate(([False], column, [False]))
+        change = np.flatnonzero(padded[1:] != padded[:-1])
+        for s, e in zip(change[0::2], change[1::2] - 1, strict=True):
+            if e - s + 1 < 2 * w or moving[s:e + 1, k].any():
+                continue
+            ends = []
+            for j in (k, h):
+                c = (b[:, j, 0::2] + b[:, j, 1::2]) / 2
+                with np.errstate(all="ignore"), warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)  # unseen: NaN, no push
+                    ends.append(np.nanmedian(c[e + 1 - w:e + 1], axis=0)
+                                - np.nanmedian(c[s:s + w], axis=0))
+            own, hand = ends
+            shift = float(np.linalg.norm(own))
+            if shift > least and float(np.linalg.norm(own - hand)) < shift / 2:
+                out[s:e + 1, k] = True
+    return out
 
 
 def _relative_speed(velocity: np.ndarray, H: list[int], K: list[int]) -> np.ndarray:
