@@ -6,15 +6,18 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from gstl.cli import main
 from gstl.errors import GstlError
 from gstl.frames import FrameTable, read_frame_table, write_frame_table
 from gstl.logic import parse
-from gstl.mining.always import clean
+from gstl.mining.always import clean, denoise, runs_of
 from gstl.mining.consistency import inconsistent_pairs, satisfiable
 from gstl.mining.generalise import Settings, mine, read_fps, replay
 from gstl.mining.paper import TERMS
+from gstl.mining.terms import Shape, TermSignals, make_term
 from gstl.ontology import read_ontology
 from gstl.theory import ConditionalEffect, load, theory_to_facts
 
@@ -321,3 +324,58 @@ def test_write_frame_table_round_trip_keeps_mining(tables, tmp_path, result):
     again = mine([read_frame_table(path), tables[1]], ONTOLOGY, fps=[10, 10],
                  names=["approach_a", "approach_b"])
     assert theory_to_facts(again.theory) == theory_to_facts(result.theory)
+
+
+def reference_exclusive_filter(pair: list[bool], empty: list[bool], min_run: int,
+                               max_gap: int) -> tuple[list[bool], list[bool]]:
+    """Loops: each signal cleaned on its own; at frames where both then hold, the raw one
+    stays; pieces shorter than min_run go."""
+    def cleaned(x: list[bool]) -> list[bool]:
+        out = list(x)
+        ons = [t for t, v in enumerate(x) if v]
+        for a, b in zip(ons, ons[1:], strict=False):
+            if 1 < b - a <= max_gap + 1:
+                out[a:b] = [True] * (b - a)
+        return drop(out)
+
+    def drop(x: list[bool]) -> list[bool]:
+        out, t = list(x), 0
+        while t < len(x):
+            if x[t]:
+                u = t
+                while u < len(x) and x[u]:
+                    u += 1
+                if u - t < min_run:
+                    out[t:u] = [False] * (u - t)
+                t = u
+            else:
+                t += 1
+        return out
+
+    p, e = cleaned(pair), cleaned(empty)
+    if not any(a and b for a, b in zip(p, e, strict=True)):
+        return p, e
+    both = [a and b for a, b in zip(p, e, strict=True)]
+    p = drop([pair[t] if both[t] else p[t] for t in range(len(p))])
+    e = drop([empty[t] if both[t] else e[t] for t in range(len(e))])
+    return p, e
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.booleans(), min_size=1, max_size=60), st.integers(1, 6), st.integers(0, 4))
+def test_the_noise_filter_keeps_pair_and_empty_terms_exclusive(pair, min_run, max_gap):
+    """``cup_back_plate`` and ``cup_back_empty`` (one cup): never both after filtering, and
+    what the filter gives is the reference's (the empty term is the pair's complement, as
+    spatial_terms computes it for an object always seen)."""
+    empty = [not v for v in pair]
+    terms = [make_term(Shape("cup", "back", "plate"), "pair"),
+             make_term(Shape("cup", "back", None), "empty")]
+    raw = TermSignals(1, terms, np.array([pair, empty], dtype=bool).T)
+    out = denoise(raw, min_run, max_gap, {"cup"})
+    assert not (out.signals[:, 0] & out.signals[:, 1]).any()
+    want = reference_exclusive_filter(pair, empty, min_run, max_gap)
+    assert (out.signals[:, 0].tolist(), out.signals[:, 1].tolist()) == want
+    assert [(s.tolist(), e.tolist()) for s, e in out.runs] == [
+        tuple(x.tolist() for x in runs_of(out.signals[:, j])) for j in range(2)]
+    two_cups = denoise(raw, min_run, max_gap)  # not exclusive: filtered one by one
+    assert two_cups.signals[:, 0].tolist() == clean(np.array(pair), min_run, max_gap).tolist()

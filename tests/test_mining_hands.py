@@ -29,7 +29,14 @@ from gstl.mining.generalise import (
     parametric_formula,
     replay,
 )
-from gstl.mining.hands import Motion, hand_signals, hysteresis, through_unseen
+from gstl.mining.hands import (
+    Motion,
+    hand_signals,
+    hysteresis,
+    moving_objects,
+    smoothed_velocity,
+    through_unseen,
+)
 from gstl.mining.paper import TERMS
 from gstl.mining.terms import describe, make_term
 from gstl.theory import Action
@@ -456,3 +463,40 @@ def test_settled_state_is_the_majority_beside_a_frame(spoon_signals, lo, width):
         for name in s.at(f, STATE_KINDS):
             counts[name] = counts.get(name, 0) + 1
     assert settled(s, lo, hi) == {n for n, c in counts.items() if 2 * c > len(frames)}
+
+
+def shifted(box: Box, dx: float = 0.0, dy: float = 0.0) -> Box:
+    return (box[0] + dx, box[1] + dx, box[2] + dy, box[3] + dy, box[4], box[5])
+
+
+@pytest.mark.parametrize("pushed", [True, False])
+def test_an_object_pushed_slower_than_drift_moves_only_with_the_hand(pushed):
+    """The hand on the cup for 400 frames while the cup's box travels 12 cm (0.9 cm/s, far
+    below the speed threshold). Pushed, the hand's box travels with it: the cup moved, and
+    the move ends "cup_left_plate". Held still while the measurement slides (the hand stays
+    put): no motion, a held episode, no action."""
+    take = Take({"cup_1": ("cup", CUP), "plate_1": ("plate", PLATE),
+                 "right_hand_1": ("hand", FAR)})
+    end = shifted(CUP, dx=0.12)  # 4 cm left of the plate
+    take.glide("right_hand_1", 60, 79, FAR, grip(CUP))
+    take.glide("cup_1", 80, 479, CUP, end)
+    take.after("cup_1", 480, end)
+    if pushed:
+        take.glide("right_hand_1", 80, 479, grip(CUP), grip(end))
+        take.hold("right_hand_1", 480, 499, grip(end))
+        take.glide("right_hand_1", 500, 519, grip(end), FAR)
+    else:
+        take.hold("right_hand_1", 80, 499, grip(CUP))
+        take.glide("right_hand_1", 500, 519, grip(CUP), FAR)
+    take.after("right_hand_1", 520, FAR)
+    table = take.table(3)
+    motion = Motion(fps=FPS)
+    cup = table.objects.index("cup_1")
+    assert not moving_objects(smoothed_velocity(table, motion), motion)[:, cup].any()
+    hands = hand_signals(table, {"hand"}, motion)
+    assert hands.moving[100:460, cup].all() == pushed and hands.moving[:, cup].any() == pushed
+    result = mine([table], ONTOLOGY, fps=[FPS])
+    kinds = [e.kind for e in result.demos[0].episodes if e.object == "cup_1"]
+    assert kinds == (["moved"] if pushed else ["held"])
+    effects = {t for a in result.actions for t in a.action.add}
+    assert ("cup_left_plate" in effects) == pushed

@@ -10,8 +10,11 @@ from dataclasses import replace
 
 import pytest
 
+from gstl.mining.always import denoise
 from gstl.mining.generalise import Settings, mine
+from gstl.mining.hands import hand_signals, moving_objects, smoothed_velocity
 from gstl.mining.report import json_text
+from gstl.mining.terms import spatial_terms
 from gstl.ontology import parse_ontology
 from gstl.video.corpus import ONTOLOGY_TEXT, Variation, generate_take
 from tests.benchmarks.fidelity import action_score
@@ -50,3 +53,40 @@ def test_the_precondition_is_what_held_before_the_move():
     held there (jug_back_spoon)."""
     line = verdict(9012, Variation(noise=0.5, objects=(4, 6)), "m1")
     assert line.endswith(": right"), line
+
+
+def test_a_flicker_at_the_placement_keeps_the_action():
+    """The glass set down behind the jug: "glass_back_jug" flickers on at one frame, off for
+    two, then on for good, while "glass_back_empty" fills the two. Filtered one by one, both
+    bridge their gaps and overlap for three frames; the action's learned windows then force its
+    precondition and effect to overlap, Definition 4 dropped it, and the manipulation was
+    unexplained. The filter keeps them exclusive, and the action is right."""
+    variation = Variation(noise=1.3, objects=(4, 7), sizes=0.25)
+    line = verdict(12020, variation, "m2")
+    assert line.endswith(": right"), line
+    take = generate_take(12020, variation=variation)
+    settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
+    raw = spatial_terms(take.measured, ONTOLOGY, eps=settings.eps, tol=settings.tol,
+                        margin=settings.margin, tol_margin=settings.tol_margin,
+                        motion=settings.motion(30.0), bridge=settings.bridge_frames(30.0))
+    one_by_one = denoise(raw, settings.min_run, settings.max_gap)
+    together = denoise(raw, settings.min_run, settings.max_gap, {"glass", "jug"})
+    a, b = (raw.index[n] for n in ("glass_back_jug", "glass_back_empty"))
+    assert (one_by_one.signals[:, a] & one_by_one.signals[:, b]).any()  # the old reading
+    assert not (together.signals[:, a] & together.signals[:, b]).any()
+
+
+def test_a_knife_pushed_slower_than_drift_is_moved():
+    """The knife slid 14 cm across the table over 15 s by the hand touching it: about 1 cm/s,
+    below the speed threshold at every frame (the old reading: held, no action). It ends
+    displaced as the hand did, so it moved, and the action is right."""
+    variation = Variation(noise=1.3, objects=(4, 7), sizes=0.25)
+    line = verdict(12016, variation, "m2")
+    assert line.endswith(": right"), line
+    take = generate_take(12016, variation=variation)
+    settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
+    motion = settings.motion(30.0)
+    k = take.measured.objects.index("knife_1")
+    by_speed = moving_objects(smoothed_velocity(take.measured, motion), motion)
+    assert not by_speed[78:682, k].any()  # the old reading never sees it move
+    assert hand_signals(take.measured, {"hand"}, motion).moving[78:682, k].all()
