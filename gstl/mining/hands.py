@@ -284,8 +284,13 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
             engaged = through_unseen(engaged, np.isnan(d2).T)
         direct = engaged.copy()
         if not plain and along.any():
-            engaged = through_unseen(hysteresis(on | (along & ~off), off, axis=-1).T,
-                                     np.isnan(d2).T)
+            start = on | (along & ~off)
+            # the hand that carries it off held it from when it came to rest at it: the frames
+            # before, where it stays within reach and still relative to the object
+            rest = (d2 <= reach2) & (rel < motion.speed)
+            for q in np.flatnonzero(along.any(axis=1)):
+                start[q] |= _stretch_with(rest[q], along[q])
+            engaged = through_unseen(hysteresis(start, off, axis=-1).T, np.isnan(d2).T)
     if not plain:
         moving = moving | pushed(table, direct, pairs, moving, motion)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
