@@ -349,26 +349,27 @@ def pushed(table: FrameTable, direct: np.ndarray, pairs: tuple[tuple[int, int], 
     w = max(1, int(round(motion.window * motion.fps)))
     least = motion.contact + motion.contact_margin
     b = table.boxes
-    for q, (h, k) in enumerate(pairs):
-        column = direct[:, q]
-        if not column.any():
+    used = np.flatnonzero(direct.any(axis=0))
+    if not len(used):
+        return out
+    padded = np.zeros((len(used), direct.shape[0] + 2), dtype=np.int8)
+    padded[:, 1:-1] = direct[:, used].T
+    col, pos = np.nonzero(np.diff(padded, axis=1))  # run starts and ends + 1, per column
+    for c, s, e in zip(col[0::2], pos[0::2], pos[1::2] - 1, strict=True):
+        h, k = pairs[used[c]]
+        if e - s + 1 < 2 * w or moving[s:e + 1, k].any():
             continue
-        padded = np.concatenate(([False], column, [False]))
-        change = np.flatnonzero(padded[1:] != padded[:-1])
-        for s, e in zip(change[0::2], change[1::2] - 1, strict=True):
-            if e - s + 1 < 2 * w or moving[s:e + 1, k].any():
-                continue
-            ends = []
-            for j in (k, h):
-                c = (b[:, j, 0::2] + b[:, j, 1::2]) / 2
-                with np.errstate(all="ignore"), warnings.catch_warnings():
-                    warnings.simplefilter("ignore", RuntimeWarning)  # unseen: NaN, no push
-                    ends.append(np.nanmedian(c[e + 1 - w:e + 1], axis=0)
-                                - np.nanmedian(c[s:s + w], axis=0))
-            own, hand = ends
-            shift = float(np.linalg.norm(own))
-            if shift > least and float(np.linalg.norm(own - hand)) < shift / 2:
-                out[s:e + 1, k] = True
+        ends = []
+        for j in (k, h):
+            head, tail = b[s:s + w, j], b[e + 1 - w:e + 1, j]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # unseen: NaN, no push
+                ends.append(np.nanmedian((tail[:, 0::2] + tail[:, 1::2]) / 2, axis=0)
+                            - np.nanmedian((head[:, 0::2] + head[:, 1::2]) / 2, axis=0))
+        own, hand = ends
+        shift = float(np.linalg.norm(own))
+        if shift > least and float(np.linalg.norm(own - hand)) < shift / 2:
+            out[s:e + 1, k] = True
     return out
 
 
