@@ -285,12 +285,18 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
         direct = engaged.copy()
         if not plain and along.any():
             start = on | (along & ~off)
-            # the hand that carries it off held it from when it came to rest at it: the frames
-            # before, where it stays within reach and still relative to the object
-            rest = (d2 <= reach2) & (rel < motion.speed)
-            for q in np.flatnonzero(along.any(axis=1)):
-                start[q] |= _stretch_with(rest[q], along[q])
-            engaged = through_unseen(hysteresis(start, off, axis=-1).T, np.isnan(d2).T)
+            held = hysteresis(start, off, axis=-1)
+            # a grasp first seen when the hand carries the object off (its box drifted off
+            # the hand's, never within contact): the hand held it from when it came to rest at
+            # it, the frames before where it stays within reach and still relative to it
+            late = held & ~on
+            late[:, 1:] &= ~held[:, :-1]
+            if late.any():
+                rest = (d2 <= reach2) & (rel < motion.speed)
+                for q in np.flatnonzero(late.any(axis=1)):
+                    start[q] |= _stretch_with(rest[q], late[q])
+                held = hysteresis(start, off, axis=-1)
+            engaged = through_unseen(held.T, np.isnan(d2).T)
     if not plain:
         moving = moving | pushed(table, direct, pairs, moving, motion)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
