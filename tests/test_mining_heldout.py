@@ -90,3 +90,27 @@ def test_a_knife_pushed_slower_than_drift_is_moved():
     by_speed = moving_objects(smoothed_velocity(take.measured, motion), motion)
     assert not by_speed[78:682, k].any()  # the old reading never sees it move
     assert hand_signals(take.measured, {"hand"}, motion).moving[78:682, k].all()
+
+
+def test_a_grasp_first_seen_as_carrying_starts_when_the_hand_came_to_rest():
+    """The knife's box slid 6 cm off the knife (a slow slide of the measurement): the hand
+    resting on it from frame 372 stays 3–6 cm from the box, beyond the contact distance, and
+    the grasp was first read at the lift (frame 404), when knife and hand move together. The
+    second before that was the grasp itself, where the knife's box, read frame by frame near
+    its move, stood "left of" the cup it stands in front of: a wrong precondition. The hand
+    held it from when it came to rest within reach, and the action is right."""
+    variation = Variation(noise=1.5, objects=(6, 8), sizes=0.2)
+    line = verdict(8006, variation, "m3")
+    assert line.endswith(": right"), line
+    take = generate_take(8006, variation=variation)
+    settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
+    motion = settings.motion(30.0)
+    k = take.measured.objects.index("knife_1")
+    assert not moving_objects(smoothed_velocity(take.measured, motion), motion)[370:400, k].any()
+    hands = hand_signals(take.measured, {"hand"}, motion)
+    q = hands.pairs.index((take.measured.objects.index("left_hand_1"), k))
+    held = hands.engaged[:, q]
+    start = 450  # inside the carry: back to the first frame of its grasp
+    while held[start - 1]:
+        start -= 1
+    assert 365 <= start + 1 <= 385  # truth: contact from frame 372; the lift at 404

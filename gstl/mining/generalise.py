@@ -293,27 +293,6 @@ def _incidental(hand_runs: Sequence[tuple[str, AlwaysRun]], first: int, n: int,
     return out
 
 
-def _still_until(hands: HandSignals, table: FrameTable, run: AlwaysRun, guard: int) -> int:
-    """The first frame after the last still-stretch frame of the run's object before it moves
-    in the run (the run's last frame + 1 when it does not move).
-
-    The state a move starts from is the one its object's still stretch shows. Within ``guard``
-    frames of a move the object's own box is read frame by frame (the stretch ends there): when
-    the hand run starts late, because the hand was read to carry the object only once it moved
-    (its box had drifted off the hand), the second before the run lies in those frames, and a
-    box sliding with drift there gave a relation the object never had (the knife "left of" the
-    cup it stood in front of)."""
-    first = run.first - table.first_frame
-    last = run.last - table.first_frame
-    typ = run.term.shape.obj
-    starts = [first + int(np.argmax(hands.moving[first:last + 1, k]))
-              for k in range(len(table.types)) if table.types[k] == typ
-              and hands.moving[first:last + 1, k].any()]
-    if not starts:
-        return run.last + 1
-    return min(starts) - guard + table.first_frame
-
-
 def clean_hands(hands: HandSignals, min_run: int, max_gap: int) -> HandSignals:
     """The per-instance contact signals noise-filtered as the term signals are."""
     engaged = hands.engaged.copy()
@@ -374,7 +353,6 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     prims: list[Primitive] = []
     occurrences = []
     w = max(1, int(round(SETTLE * fps)))
-    guard = max(1, int(round(settings.window * fps)))  # as the still stretches are cut
     agent_names = sorted({a for a, _, _ in per_agent})
     type_of = dict(zip(table.objects, table.types, strict=True))
     for agent in agent_names:
@@ -388,8 +366,7 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
                 by_hand.setdefault(p.hand, []).append(p)
         for hand, options in by_hand.items():
             h0, h1 = int(hand.interval.lo.value()), int(hand.interval.hi.value())
-            end = min(h0, _still_until(hands, table, run_of[hand], guard)) - 1
-            before = settled(signals, end - w + 1, end)
+            before = settled(signals, h0 - w, h0 - 1)
             after = settled(signals, h1 + 1, h1 + w)
             best = min(options, key=lambda p: (names[p.pre.arg] not in before,
                                                names[p.effect.arg] not in after,

@@ -18,7 +18,12 @@ over the time axis:
   the hand** within ``reach`` (both move, their velocities differ by less than the motion
   threshold): a box that drifted several centimetres off its object may never come within
   ``contact`` of the hand that carries it. Handled so without a touch is not the hand's own
-  contact (``carried`` below says so), so a rider moving with the hand stays a rider;
+  contact (``carried`` below says so), so a rider moving with the hand stays a rider. A grasp
+  first seen that way started when the hand came to rest at the object: it is held back
+  through the frames before where the hand stays within ``reach`` and still relative to it
+  (the hand sat on the knife from the grasp, the lift only showed it);
+- a **push** too slow for the speed signal is motion (:func:`pushed`): the object ends a
+  contact run displaced by more than ``contact + contact_margin``, as the hand's own box did;
 - ``carried[t, q]``: the object rides on one the hand engages: it touched that object and moved
   with it (both move, their velocities differ by less than the motion threshold) at some frame
   of a stretch in which it stays within ``reach`` of it and the hand engages the carrier. The
