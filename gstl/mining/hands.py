@@ -366,21 +366,32 @@ def pushed(table: FrameTable, direct: np.ndarray, pairs: tuple[tuple[int, int], 
     padded = np.zeros((len(used), direct.shape[0] + 2), dtype=np.int8)
     padded[:, 1:-1] = direct[:, used].T
     col, pos = np.nonzero(np.diff(padded, axis=1))  # run starts and ends + 1, per column
-    for c, s, e in zip(col[0::2], pos[0::2], pos[1::2] - 1, strict=True):
-        h, k = pairs[used[c]]
-        if e - s + 1 < 2 * w or moving[s:e + 1, k].any():
-            continue
-        ends = []
-        for j in (k, h):
-            head, tail = b[s:s + w, j], b[e + 1 - w:e + 1, j]
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", RuntimeWarning)  # unseen: NaN, no push
-                ends.append(np.nanmedian((tail[:, 0::2] + tail[:, 1::2]) / 2, axis=0)
-                            - np.nanmedian((head[:, 0::2] + head[:, 1::2]) / 2, axis=0))
-        own, hand = ends
-        shift = float(np.linalg.norm(own))
-        if shift > least and float(np.linalg.norm(own - hand)) < shift / 2:
-            out[s:e + 1, k] = True
+    runs = [(s, e, *pairs[used[c]]) for c, s, e in zip(col[0::2], pos[0::2], pos[1::2] - 1,
+                                                          strict=True)
+            if e - s + 1 >= 2 * w and not moving[s:e + 1, pairs[used[c]][1]].any()]
+    if not runs:
+        return out
+    # per run and end (first / last w frames), the centres of the object and the hand
+    s_, e_, h_, k_ = (np.array(x) for x in zip(*runs, strict=True))
+    frames = np.arange(w)
+    heads = (s_[:, None] + frames)[:, :, None]  # (runs, w, 1)
+    tails = (e_[:, None] + 1 - w + frames)[:, :, None]
+    who = np.stack([k_, h_], axis=1)[:, None, :]  # (runs, 1, 2): object, hand
+    centre = (b[..., 0::2] + b[..., 1::2]) / 2 if len(runs) > 64 else None
+
+    def at(rows: np.ndarray) -> np.ndarray:
+        if centre is not None:
+            return centre[rows, who]
+        box = b[rows, who]  # (runs, w, 2, 6)
+        return (box[..., 0::2] + box[..., 1::2]) / 2
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # unseen throughout: NaN, no push
+        shift = np.nanmedian(at(tails), axis=1) - np.nanmedian(at(heads), axis=1)  # (runs, 2, 3)
+    own = np.linalg.norm(shift[:, 0], axis=-1)
+    apart = np.linalg.norm(shift[:, 0] - shift[:, 1], axis=-1)
+    for r in np.flatnonzero((own > least) & (apart < own / 2)):
+        out[s_[r]:e_[r] + 1, k_[r]] = True
     return out
 
 
