@@ -22,7 +22,12 @@ Held-out sets (kept out of the repository; each generated once, then read with `
     gstl corpus --takes 20 --seed 500 -o /tmp/h/s500
     gstl corpus --takes 20 --seed 10001 -o /tmp/h/s10001 --noise 1.2 --objects 5-8 --sizes 0.3
     gstl corpus --takes 20 --seed 11001 -o /tmp/h/s11001 --noise 0.8 --objects 6-7 --sizes 0.1
+    gstl corpus --takes 20 --seed 12001 -o /tmp/h/s12001 --noise 1.3 --objects 4-7 --sizes 0.25
+    gstl corpus --takes 20 --seed 13001 -o /tmp/h/s13001 --noise 1.1 --objects 5-7 --sizes 0.2
     python tests/benchmarks/bench_mining_fidelity.py --corpus /tmp/h/s7001 --details
+
+What no box-median reading of one take can get right (drift, size drift, slides of the
+measurement): ``tests/benchmarks/noise_floor.py --corpus DIR --details OUT``.
 """
 
 from __future__ import annotations
