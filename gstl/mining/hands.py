@@ -18,7 +18,12 @@ over the time axis:
   the hand** within ``reach`` (both move, their velocities differ by less than the motion
   threshold): a box that drifted several centimetres off its object may never come within
   ``contact`` of the hand that carries it. Handled so without a touch is not the hand's own
-  contact (``carried`` below says so), so a rider moving with the hand stays a rider;
+  contact (``carried`` below says so), so a rider moving with the hand stays a rider. A grasp
+  first seen that way started when the hand came to rest at the object: it is held back
+  through the frames before where the hand stays within ``reach`` and still relative to it
+  (the hand sat on the knife from the grasp, the lift only showed it);
+- a **push** too slow for the speed signal is motion (:func:`pushed`): the object ends a
+  contact run displaced by more than ``contact + contact_margin``, as the hand's own box did;
 - ``carried[t, q]``: the object rides on one the hand engages: it touched that object and moved
   with it (both move, their velocities differ by less than the motion threshold) at some frame
   of a stretch in which it stays within ``reach`` of it and the hand engages the carrier. The
@@ -52,6 +57,7 @@ up to 8 cm over a take; manipulations 50–620 frames):
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -283,8 +289,21 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
             engaged = through_unseen(engaged, np.isnan(d2).T)
         direct = engaged.copy()
         if not plain and along.any():
-            engaged = through_unseen(hysteresis(on | (along & ~off), off, axis=-1).T,
-                                     np.isnan(d2).T)
+            start = on | (along & ~off)
+            held = hysteresis(start, off, axis=-1)
+            # a grasp first seen when the hand carries the object off (its box drifted off
+            # the hand's, never within contact): the hand held it from when it came to rest at
+            # it, the frames before where it stays within reach and still relative to it
+            late = held & ~on
+            late[:, 1:] &= ~held[:, :-1]
+            if late.any():
+                rest = (d2 <= reach2) & (rel < motion.speed)
+                for q in np.flatnonzero(late.any(axis=1)):
+                    start[q] |= _stretch_with(rest[q], late[q])
+                held = hysteresis(start, off, axis=-1)
+            engaged = through_unseen(held.T, np.isnan(d2).T)
+    if not plain:
+        moving = moving | pushed(table, direct, pairs, moving, motion)
     rows = np.flatnonzero(moving[:, scene].sum(axis=1) >= 2)  # carrying needs two moving
     if len(scene) > 1 and len(rows) and not plain:
         obj_pairs = [(i, j) for i in scene for j in scene if i != j]
@@ -321,6 +340,59 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
                 if not changed:
                     break
     return HandSignals(table.objects, pairs, engaged, moving, engaged & ~direct, velocity)
+
+
+def pushed(table: FrameTable, direct: np.ndarray, pairs: tuple[tuple[int, int], ...],
+           moving: np.ndarray, motion: Motion) -> np.ndarray:
+    """``moving[t, k]`` for objects a hand moved too slowly for the speed signal: a contact
+    run of one hand (``direct[t, q]``) in which object k never moves by speed, but its box
+    ends displaced from where it started, by more than ``contact + contact_margin`` (the gap
+    at which a grasp is let go) and, within half that displacement, as the hand's own box did.
+
+    A knife slid 14 cm across the table over 15 s moves at about 1 cm/s, slower than the slow
+    drift of a measured box (up to 8 cm over a take); the speed threshold, set above the
+    jitter, never sees it, the object's still stretch then spans the whole take, and no
+    relation it changed is read. What tells the push from drift is the hand: a measured box
+    drifts on its own, while a pushed object travels with the hand that touches it. Ends of the
+    run are read as medians over the motion window, so jitter does not move them. The whole
+    run is motion (frames inside it are read as they are, with hysteresis)."""
+    out = np.zeros_like(moving)
+    w = max(1, int(round(motion.window * motion.fps)))
+    least = motion.contact + motion.contact_margin
+    b = table.boxes
+    used = np.flatnonzero(direct.any(axis=0))
+    if not len(used):
+        return out
+    padded = np.zeros((len(used), direct.shape[0] + 2), dtype=np.int8)
+    padded[:, 1:-1] = direct[:, used].T
+    col, pos = np.nonzero(np.diff(padded, axis=1))  # run starts and ends + 1, per column
+    runs = [(s, e, *pairs[used[c]]) for c, s, e in zip(col[0::2], pos[0::2], pos[1::2] - 1,
+                                                          strict=True)
+            if e - s + 1 >= 2 * w and not moving[s:e + 1, pairs[used[c]][1]].any()]
+    if not runs:
+        return out
+    # per run and end (first / last w frames), the centres of the object and the hand
+    s_, e_, h_, k_ = (np.array(x) for x in zip(*runs, strict=True))
+    frames = np.arange(w)
+    heads = (s_[:, None] + frames)[:, :, None]  # (runs, w, 1)
+    tails = (e_[:, None] + 1 - w + frames)[:, :, None]
+    who = np.stack([k_, h_], axis=1)[:, None, :]  # (runs, 1, 2): object, hand
+    centre = (b[..., 0::2] + b[..., 1::2]) / 2 if len(runs) > 64 else None
+
+    def at(rows: np.ndarray) -> np.ndarray:
+        if centre is not None:
+            return centre[rows, who]
+        box = b[rows, who]  # (runs, w, 2, 6)
+        return (box[..., 0::2] + box[..., 1::2]) / 2
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # unseen throughout: NaN, no push
+        shift = np.nanmedian(at(tails), axis=1) - np.nanmedian(at(heads), axis=1)  # (runs, 2, 3)
+    own = np.linalg.norm(shift[:, 0], axis=-1)
+    apart = np.linalg.norm(shift[:, 0] - shift[:, 1], axis=-1)
+    for r in np.flatnonzero((own > least) & (apart < own / 2)):
+        out[s_[r]:e_[r] + 1, k_[r]] = True
+    return out
 
 
 def _relative_speed(velocity: np.ndarray, H: list[int], K: list[int]) -> np.ndarray:
