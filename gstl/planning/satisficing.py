@@ -177,7 +177,7 @@ class Satisficer:
                  max_horizon: int = 200, semantics: str = "exists", threads: int = 1,
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
-                 heuristic: bool = False, light_after: bool = True,
+                 heuristic: bool = False, inertia: bool = True, light_after: bool = True,
                  clock: Callable[[], float] = time.monotonic,
                  _proposer: Proposer | None = None) -> None:
         if not time_limit > 0:  # nan too
@@ -196,6 +196,8 @@ class Satisficer:
         self.chain = chain
         #: decisions by Rintanen's planning heuristic (heuristics.GoalSupport)
         self.heuristic = heuristic
+        #: clasp's domain heuristic with encodings/inertia.lp (true terms persist backwards)
+        self.inertia = inertia
         #: the program without term mutexes goes on after the first plan (with the bound)
         self.light_after = light_after
         self.clock = clock
@@ -222,7 +224,7 @@ class Satisficer:
         # and refute horizons, so the bound bites). The first plan from either; after it the
         # light one stops (first_only) and the whole graph looks for shorter plans.
         light, whole = self._program(mutexes=False), self._program(mutexes=True)
-        runs = [_Run(light, self._deadline, self.clock, self.heuristic),
+        runs = [_Run(light, self._deadline, self.clock, self.heuristic, self.inertia),
                 _Run(whole, self._deadline, self.clock, self.heuristic)]
         stages = [self._stage(runs[0], state, start, first_only=not self.light_after),
                   self._stage(runs[1], state, start, first_only=False)]
@@ -369,7 +371,7 @@ class _Run:
     order (the module docstring)."""
 
     def __init__(self, proposer: Proposer, deadline: float, clock: Callable[[], float],
-                 heuristic: bool = False) -> None:
+                 heuristic: bool = False, inertia: bool = False) -> None:
         self.p = proposer
         self.deadline, self.clock = deadline, clock
         self.search = _Search(proposer)
@@ -377,6 +379,9 @@ class _Run:
         self.search.ctl = self.ctl
         path = encodings_dir() / "satisficing.lp"
         self.ctl.load(str(path))
+        if inertia:
+            self.ctl.load(str(encodings_dir() / "inertia.lp"))
+            self.ctl.configuration.solver.heuristic = "Domain"
         self.ctl.configuration.solve.models = "1"
         self.goal_support: GoalSupport | None = None
         if heuristic:
