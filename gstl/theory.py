@@ -183,6 +183,8 @@ DURATION_FACTS = frozenset({("duration", 2), ("duration", 3)})
 #: Kept verbatim in ``DomainTheory.extra`` (written by other tools; read by the modules that
 #: need them, and passed to the proposer).
 _EXTRA_FACTS = frozenset(s for s, p in _SIGNATURES.items() if p.part == "extra")
+#: the signatures ``_Places.singletons`` checks (a key: stated at most once per key)
+_SINGLETONS = frozenset(s for s in THEORY_FACTS if _SIGNATURES[s].key is not None)
 #: Clingo's integers are 32-bit and it wraps a longer literal without a word.
 _MAX_INT = 2**31 - 1
 
@@ -215,6 +217,14 @@ def _decode(path: Path, data: bytes) -> str:
         raise GstlError("a NUL character in a fact file", file=path,
                         line=text.count("\n", 0, text.index("\0")) + 1)
     return text
+
+
+#: what ``_Scanner.directives`` may skip at once: a run of ASCII characters that start no
+#: token it looks at (no quote, %, #, @, letter, digit, underscore), or an ASCII name that
+#: ends before an ASCII character or the end (never before a non-ASCII one, which
+#: ``str.isalnum`` might count as part of the name; possessive, so a name is never split)
+_SKIP = re.compile(r"(?:[^\"%#@A-Za-z0-9_\x80-\U0010FFFF]+"
+                   r"|_*+[A-Za-z][A-Za-z0-9_']*+(?![^\x00-\x7f]))+")
 
 
 class _Scanner:
@@ -274,13 +284,23 @@ class _Scanner:
         self.pos = pos + 1
         return "".join(out)
 
-    def directives(self) -> Iterable[tuple[str, int]]:
+    def directives(self, fast: bool = True) -> Iterable[tuple[str, int]]:
         """Every directive ``#name`` in code, with its offset. On the way, refuses an ``@``
         (a script call) and an integer literal beyond clingo's 32 bits (clingo would wrap it
-        silently): a digit that does not continue a name starts a literal, as in clingo."""
+        silently): a digit that does not continue a name starts a literal, as in clingo.
+
+        ``fast`` skips runs of plain ASCII code and whole ASCII names by one regular
+        expression (``_SKIP``) instead of character by character: the same tokens, since
+        anything else (a name running into a non-ASCII character, a digit, a special
+        character) goes the character-wise way (a 7 MB transport task: 1.6 s -> 0.1 s;
+        tests/test_fact_reader.py compares both ways)."""
         text = self.text
         size = len(text)
+        skip = _SKIP.match if fast else None
         while self.pos < size:
+            if skip is not None and (run := skip(text, self.pos)):
+                self.pos = run.end()
+                continue
             char = text[self.pos]
             if char == '"':
                 self.string()
@@ -475,11 +495,13 @@ class _Reader:
             symbol = clingo.parse_term(text[:-1], logger=_quiet)
         except RuntimeError:
             return False
-        if (f"{symbol}." != text or symbol.type != clingo.SymbolType.Function
-                or not symbol.name or not symbol.positive):
+        if f"{symbol}." != text or symbol.type != clingo.SymbolType.Function:
+            return False
+        name = symbol.name
+        if not name or not symbol.positive:
             return False
         where = (str(path), line)
-        self.heads.setdefault((symbol.name, len(symbol.arguments)), where)
+        self.heads.setdefault((name, len(symbol.arguments)), where)
         self.facts.setdefault(symbol, where)
         self.statements.append(statement)
         return True
@@ -674,9 +696,11 @@ def _name(sym: clingo.Symbol) -> str:
     return str(sym) if sym.type != clingo.SymbolType.String else sym.string
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def symbol_text(name: str) -> str:
     """A name as clingo text: the name itself when it reads back as that name, else a
-    string (``_name`` reads both back the same)."""
+    string (``_name`` reads both back the same). Cached: writing a task's facts asks for each
+    term's text once per action that mentions it (transport task07: 79,000 calls, 6 s)."""
     try:
         symbol = clingo.parse_term(name, logger=_quiet)
         if str(symbol) == name and symbol.type != clingo.SymbolType.String:
@@ -797,21 +821,35 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
     goal: set[str] = set()
     deadline: Number | None = None
     extra: list[str] = []
-    pending: list[clingo.Symbol] = []
-    atoms = list(atoms)
+    # Each symbol's name, arguments and text are read from clingo once (every read is a call
+    # through cffi: on a task of 8000 actions they were most of the load time).
+    read: list[tuple[clingo.Symbol, str, list[clingo.Symbol]]] = []
+    kept: list[clingo.Symbol] = []
+    single: list[clingo.Symbol] = []
     for atom in atoms:
-        sig = (atom.name, len(atom.arguments))
+        name, args = atom.name, atom.arguments
+        sig = (name, len(args))
         if sig in THEORY_FACTS and sig not in _EXTRA_FACTS:
-            pending.append(atom)
+            read.append((atom, name, args))
         else:
             extra.append(f"{atom}.")
-    kept = [a for a in atoms if (a.name, len(a.arguments)) in _EXTRA_FACTS]
-    places.singletons(pending + kept)
+            if sig in _EXTRA_FACTS:
+                kept.append(atom)
+        if sig in _SINGLETONS:
+            single.append(atom)
+    places.singletons(single)
     for atom in kept:
         if atom.name == "task":
             places.gstl_text(atom, atom.arguments[0], "the task formula")
-    order = ["term", "action"]
-    pending.sort(key=lambda a: (order.index(a.name) if a.name in order else 2, str(a)))
+    order = {"term": 0, "action": 1}
+    pending = sorted(read, key=lambda r: (order.get(r[1], 2), str(r[0])))
+    names_of: dict[clingo.Symbol, str] = {}
+
+    def name_of(sym: clingo.Symbol) -> str:
+        text = names_of.get(sym)
+        if text is None:
+            text = names_of[sym] = _name(sym)
+        return text
 
     def act(name: str, what: str, atom: clingo.Symbol) -> dict:
         if name not in acts:
@@ -825,9 +863,8 @@ def theory_from_symbols(atoms: Iterable[clingo.Symbol], source: str | None = Non
                                f"term({symbol_text(term)}).)", atom)
         return term
 
-    for atom in pending:
-        pred, args = atom.name, atom.arguments
-        names = [_name(a) for a in args]
+    for atom, pred, args in pending:
+        names = [name_of(a) for a in args]
         what = f"{pred}({', '.join(names)})" if pred not in ("gstl", "formula") \
             else f"{pred}({names[0]}, …)"
         if pred == "term":

@@ -547,3 +547,38 @@ def test_ground_quotes_names_that_are_not_clingo_terms_and_prints_nothing_else(t
     assert main(["ground", str(path)]) == 0
     out, err = capfd.readouterr()
     assert 'pre("A b", "two words").' in out and err == ""
+
+
+def _scan(text: str, fast: bool):
+    from gstl.theory import _Scanner
+
+    try:
+        return list(_Scanner(text, Path("x.lp")).directives(fast))
+    except GstlError as error:
+        return str(error)
+
+
+# The characters the scanner treats apart (quotes, comments, directives, scripts, digits,
+# names, escapes) and non-ASCII letters and digits that str.isalnum counts as name characters.
+_PIECES = st.sampled_from(['"', "%", "%*", "*%", "#", "@", "\\", "\n", " ", ".", "(", ")", ",",
+                           "'", "_", "a", "Z", "0", "7", "99999999999", "0x", "b", "é", "٣",
+                           "²", "ß", "a٣", "include", "program", "term(a)"])
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.lists(_PIECES, max_size=30).map("".join))
+def test_the_fast_directive_scan_finds_what_the_character_wise_one_finds(text):
+    # _SKIP is a shortcut for plain ASCII runs and names: the same directives, offsets and
+    # refusals as reading one character at a time, whatever the text.
+    assert _scan(text, True) == _scan(text, False)
+
+
+def test_the_character_wise_scan_is_a_real_reference():
+    # The property above compares two ways that could both be wrong: here they see what they
+    # must (a directive after a name, none inside a string or comment, a long literal refused,
+    # a non-ASCII name character never splitting the name into a literal).
+    assert _scan('abc #x. "#y" % #z\n', True) == [("#x", 4)]
+    assert "outside clingo's integer range" in _scan("p(99999999999).", True)
+    assert _scan("ab99999999999٣.", True) == []
+    assert _scan("a٣99999999999.", True) == []      # one name: ٣ is alphanumeric
+    assert _scan("_٣99999999999.", True) != []      # a literal: no letter after the _

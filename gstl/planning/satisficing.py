@@ -77,6 +77,11 @@ FIRST_CONFLICTS = 1000
 GROWTH = math.sqrt(2)
 #: Seconds of the first time slice of each program; each round doubles it.
 SLICE = 1.0
+#: Grounding one pair of actions in exists_step.lp's base, against reading and grounding one
+#: fact of the task: the prediction of the whole graph's base (Satisficer._base_ratio), measured
+#: (predicted / grounded seconds: transport04 1.2/0.7, transport07 13/12, sokoban05 1.6/0.9,
+#: satellite08 0.5/0.3, rovers08 0.1/0.1; an over-estimate only starts it one slice later).
+PAIR_COST = 0.25
 
 
 @dataclass(frozen=True)
@@ -223,17 +228,28 @@ class Satisficer:
         # without term mutexes (cheap levels) and the whole graph (its mutexes prune the search
         # and refute horizons, so the bound bites). The first plan from either; after it the
         # light one stops (first_only) and the whole graph looks for shorter plans.
-        light, whole = self._program(mutexes=False), self._program(mutexes=True)
-        runs = [_Run(light, self._deadline, self.clock, self.heuristic, self.inertia),
-                _Run(whole, self._deadline, self.clock, self.heuristic)]
-        stages = [self._stage(runs[0], state, start, first_only=not self.light_after),
-                  self._stage(runs[1], state, start, first_only=False)]
+        # The whole graph's program is set up at its first slice, and only once its base
+        # (the exists-step conflicts of every pair of actions, grounded at once and beyond
+        # interruption) is predicted to fit in that slice (base_cost: transport task07's took
+        # 28 s before the light program could start).
+        light = self._program(mutexes=False)
+        runs: list[_Run | None] = [
+            _Run(light, self._deadline, self.clock, self.heuristic, self.inertia), None]
+        stages: list[Iterator[SatisficingPlan | None] | None] = [
+            self._stage(runs[0], state, start, first_only=not self.light_after), None]
+        base_cost = runs[0].base_seconds * self._base_ratio()
         alive = [True, True]
         length = SLICE
         while self.clock() < self._deadline and any(alive):
             for k in (0, 1):
                 if not alive[k]:
                     continue
+                if runs[k] is None:
+                    if self.clock() + base_cost >= min(self._deadline, self.clock() + length):
+                        continue     # its base would not fit in this slice: the next, longer
+                    runs[k] = _Run(self._program(mutexes=True), self._deadline, self.clock,
+                                   self.heuristic)
+                    stages[k] = self._stage(runs[k], state, start, first_only=False)
                 runs[k].deadline = min(self._deadline, self.clock() + length)
                 for item in stages[k]:
                     if item is None:          # paused at the end of its slice
@@ -245,6 +261,28 @@ class Satisficer:
                         return
             length *= 2
         self.stopped = self.stopped or "time limit"
+
+    def _base_ratio(self) -> float:
+        """How much larger the whole graph's base is than the light program's: with exists-steps
+        exists_step.lp grounds a conflict for every ordered pair of actions sharing a term (one
+        deleting what the other needs or adds), the light program only the facts; both counted
+        here per term, as the grounder joins them. 1 for forall-steps (no pairs in the base)."""
+        if self.proposer.step_order is None:
+            return 1.0
+        pre: dict[str, int] = {}
+        add: dict[str, int] = {}
+        delete: dict[str, int] = {}
+        facts = 0
+        for action in self.theory.actions.values():
+            facts += 1 + len(action.pre) + len(action.may_add) + len(action.may_delete)
+            for term in action.pre:
+                pre[term] = pre.get(term, 0) + 1
+            for term in action.may_add:
+                add[term] = add.get(term, 0) + 1
+            for term in action.may_delete:
+                delete[term] = delete.get(term, 0) + 1
+        pairs = sum(n * (pre.get(t, 0) + add.get(t, 0)) for t, n in delete.items())
+        return (facts + PAIR_COST * pairs) / max(facts, 1)
 
     def _program(self, mutexes: bool) -> Proposer:
         """The proposer's program, with or without the term mutexes (mutex.lp). Without them,
@@ -375,7 +413,10 @@ class _Run:
         self.p = proposer
         self.deadline, self.clock = deadline, clock
         self.search = _Search(proposer)
+        began = clock()
         self.ctl = self.search._control()
+        #: seconds to set up the control and ground its base
+        self.base_seconds = clock() - began
         self.search.ctl = self.ctl
         path = encodings_dir() / "satisficing.lp"
         self.ctl.load(str(path))
@@ -498,5 +539,5 @@ class _Run:
         return tuple(a for step in steps for a in sorted(step, key=lambda n: (order[n], n)))
 
 
-__all__ = ["FIRST_CONFLICTS", "GROWTH", "SatisficingPlan", "Satisficer", "eliminate",
+__all__ = ["FIRST_CONFLICTS", "GROWTH", "PAIR_COST", "SatisficingPlan", "Satisficer", "eliminate",
            "next_horizon"]
