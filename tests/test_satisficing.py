@@ -23,9 +23,10 @@ SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
 
 
-def check(theory, problem, semantics):
+def check(theory, problem, semantics, inertia=True, search_class=Satisficer):
     # tiny tasks: the search ends long before the (generous) limit, by proof or exhaustion
-    search = Satisficer(theory, problem, time_limit=120, max_horizon=6, semantics=semantics)
+    search = search_class(theory, problem, time_limit=120, max_horizon=6, semantics=semantics,
+                          inertia=inertia)
     found = search.run()
     lengths = [p.length for p in found]
     assert lengths == sorted(set(lengths), reverse=True)      # strictly shorter each time
@@ -42,9 +43,58 @@ def check(theory, problem, semantics):
 
 
 @SETTINGS
-@given(tasks(), st.sampled_from(["exists", "forall"]))
-def test_plans_valid_shorter_and_optimal_when_proved(task, semantics):
-    check(*task, semantics)
+@given(tasks(), st.sampled_from(["exists", "forall"]), st.booleans())
+def test_plans_valid_shorter_and_optimal_when_proved(task, semantics, inertia):
+    # with and without inertia.lp's decision preference: it must never change which plans exist
+    check(*task, semantics, inertia)
+
+
+class _LightOnly(Satisficer):
+    """The whole graph's base predicted never to fit: the light program searches alone."""
+
+    def _base_ratio(self) -> float:
+        return float("inf")
+
+
+@SETTINGS
+@given(tasks())
+def test_the_light_program_alone_finds_and_proves(task):
+    # the whole graph is set up only when its base fits in a slice; without it the light
+    # program must still find every plan length and prove the optimum
+    check(*task, "exists", search_class=_LightOnly)
+
+
+def test_inertia_only_orders_decisions():
+    # inertia.lp holds #heuristic statements only (no rule, constraint or choice), so the
+    # answer sets, the plans, are those of the program without it
+    import clingo.ast
+
+    from gstl.resources import encodings_dir
+
+    kinds = []
+    clingo.ast.parse_string((encodings_dir() / "inertia.lp").read_text(),
+                            lambda s: kinds.append(s.ast_type))
+    assert clingo.ast.ASTType.Heuristic in kinds
+    assert set(kinds) <= {clingo.ast.ASTType.Program, clingo.ast.ASTType.Heuristic,
+                          clingo.ast.ASTType.Comment}
+
+
+@SETTINGS
+@given(tasks())
+def test_base_ratio_counts_the_conflicting_pairs(task):
+    # the prediction counts, per term, each action that may delete it against each one that
+    # needs or may add it: the (A, B, T) triples exists_step.lp's base joins, by brute force
+    from gstl.planning.satisficing import PAIR_COST
+
+    theory, problem = task
+    search = Satisficer(theory, problem, time_limit=5)
+    acts = list(theory.actions.values())
+    triples = sum(1 for a in acts for b in acts for t in a.may_delete
+                  if t in b.pre) + sum(1 for a in acts for b in acts for t in a.may_delete
+                                       if t in b.may_add)
+    facts = sum(1 + len(a.pre) + len(a.may_add) + len(a.may_delete) for a in acts)
+    assert search._base_ratio() == pytest.approx((facts + PAIR_COST * triples) / facts)
+    assert Satisficer(theory, problem, time_limit=5, semantics="forall")._base_ratio() == 1.0
 
 
 @SETTINGS

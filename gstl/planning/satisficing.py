@@ -245,7 +245,8 @@ class Satisficer:
                 if not alive[k]:
                     continue
                 if runs[k] is None:
-                    if self.clock() + base_cost >= min(self._deadline, self.clock() + length):
+                    if alive[0] and self.clock() + base_cost >= min(self._deadline,
+                                                                     self.clock() + length):
                         continue     # its base would not fit in this slice: the next, longer
                     runs[k] = _Run(self._program(mutexes=True), self._deadline, self.clock,
                                    self.heuristic)
