@@ -38,6 +38,14 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   bound and the horizons refuted are shared (both hold whatever the program). A level is begun
   only when it would fit in the slice if it grew as the last one did (transport's whole graph:
   1, 8, 48 s a level), and a slice whose horizon cannot be grounded in it ends there.
+* **Decisions.** The light program decides with clasp's domain heuristic and
+  ``encodings/inertia.lp``: a term true after step t is first assumed true before it (Rintanen's
+  backward persistence; transport task04, horizons 10/12/16: 2759/1795/1788 conflicts instead of
+  5654/22287/37628). Not on the whole graph (sokoban task02, horizon 44: 7718 conflicts instead
+  of 77). ``inertia=False`` switches it off.
+* **The whole graph starts when its base fits.** Its base grounds the exists-step conflicts of
+  every pair of actions at once (transport task07: 12-28 s); it is set up at the first slice
+  it is predicted to fit in (``_base_ratio``), so the light program never waits for it.
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
   goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
   refuting that horizon proves the last plan optimal).

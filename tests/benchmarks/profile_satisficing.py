@@ -26,6 +26,8 @@ def main() -> None:
     parser.add_argument("--pairs", action="store_true", help="exists_step.lp, not the chain")
     parser.add_argument("--first-only", action="store_true", help="light program: first plan only")
     parser.add_argument("--quiet", action="store_true", help="totals only")
+    parser.add_argument("--no-inertia", action="store_true", help="light program without "
+                        "encodings/inertia.lp")
     args = parser.parse_args()
     start = time.monotonic()
     theory, problem = load(args.facts)
@@ -58,9 +60,21 @@ def main() -> None:
                   f"{outcome} c={conflicts}" + (f" len={len(plan)}" if plan else ""))
         return outcome, plan
 
+    init = satisficing._Run.__init__
+
+    def traced_init(self, proposer, *rest, **kw) -> None:
+        init(self, proposer, *rest, **kw)
+        kind = "whole" if any(e.stem == "mutex" for e in proposer.encodings) else "light"
+        names[id(self)] = kind
+        totals[kind]["ground"] += self.base_seconds
+        print(f"{time.monotonic() - start:7.2f} {kind:5} base      {self.base_seconds:6.2f}")
+
+    satisficing._Run.__init__ = traced_init
     satisficing._Run._level = traced_level
     satisficing._Run.solve = traced_solve
     kwargs = {"chain": False} if args.pairs else {}
+    if args.no_inertia:
+        kwargs["inertia"] = False
     if args.first_only:
         kwargs["light_after"] = False
     if args.heuristic is not None:
