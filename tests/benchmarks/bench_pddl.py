@@ -86,6 +86,8 @@ def satisficing_plan(theory, problem, limit: float, max_horizon: int):
     start = time.perf_counter()
     proposer = Proposer(theory, problem, max_horizon=max_horizon, satisficing=True,
                         time_limit=limit)
+    # the search's clock starts at candidates(): the setup above is part of the limit too
+    proposer.time_limit = max(limit - (time.perf_counter() - start), 1.0)
     first, best = None, None
     for cand in proposer.candidates():
         first = first or time.perf_counter() - start
@@ -107,7 +109,14 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
         theory, problem = load(facts)
         if planner == "gstl-sat":
             try:
-                elapsed, cand = satisficing_plan(theory, problem, 0.9 * limit, max_horizon)
+                # the worker is killed at the limit, so the anytime search gets what is left of
+                # it after reading the task (a plan found after 3 s was lost when reading and
+                # the full 0.9 * limit overran the limit on a loaded machine)
+                read = time.perf_counter() - start
+                elapsed, cand = satisficing_plan(theory, problem, max(0.9 * limit - read, 1.0),
+                                                 max_horizon)
+                if elapsed is not None:      # from reading the task, as for the other modes
+                    elapsed += read
             except NotAvailable:
                 return {"status": "n/a"}
         else:
