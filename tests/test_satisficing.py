@@ -190,7 +190,9 @@ def test_imported_tasks_checked_by_unified_planning(domain, task, tmp_path, caps
     assert main(["import-pddl", str(BENCH / domain / "domain.pddl"),
                  str(BENCH / domain / f"{task}.pddl"), "-o", str(facts)]) == 0
     capsys.readouterr()
-    assert propose(facts, "--satisficing", "--time-limit", "1", "--json") == 0
+    # a generous limit (the search ends at its optimality proof): with 1 s a loaded machine
+    # found no plan of logistics task01 at all, a timing the test must not depend on
+    assert propose(facts, "--satisficing", "--time-limit", "20", "--json") == 0
     summary = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert summary["pddl_valid"] is True
 
