@@ -217,11 +217,12 @@ def _decode(path: Path, data: bytes) -> str:
     return text
 
 
-#: What the scanner skips in one step: a name (``_*`` letter, then letters, digits, ``_``,
-#: ``'``), underscores not starting a name, and any run of characters that cannot start a
-#: string, comment, directive, script call or number.
-_PLAIN = re.compile(r"(?:_*[^\W\d_][\w']*|_+|[^\"%#@\w]+)*")
-_WORD = re.compile(r"\w*")
+#: what ``_Scanner.directives`` may skip at once: a run of ASCII characters that start no
+#: token it looks at (no quote, %, #, @, letter, digit, underscore), or an ASCII name that
+#: ends before an ASCII character or the end (never before a non-ASCII one, which
+#: ``str.isalnum`` might count as part of the name; possessive, so a name is never split)
+_SKIP = re.compile(r"(?:[^\"%#@A-Za-z0-9_\x80-\U0010FFFF]+"
+                   r"|_*+[A-Za-z][A-Za-z0-9_']*+(?![^\x00-\x7f]))+")
 
 
 class _Scanner:
@@ -281,16 +282,22 @@ class _Scanner:
         self.pos = pos + 1
         return "".join(out)
 
-    def directives(self) -> Iterable[tuple[str, int]]:
+    def directives(self, fast: bool = True) -> Iterable[tuple[str, int]]:
         """Every directive ``#name`` in code, with its offset. On the way, refuses an ``@``
         (a script call) and an integer literal beyond clingo's 32 bits (clingo would wrap it
-        silently): a digit that does not continue a name starts a literal, as in clingo."""
+        silently): a digit that does not continue a name starts a literal, as in clingo.
+
+        ``fast`` skips runs of plain ASCII code and whole ASCII names by one regular
+        expression (``_SKIP``) instead of character by character: the same tokens, since
+        anything else (a name running into a non-ASCII character, a digit, a special
+        character) goes the character-wise way (a 7 MB transport task: 1.6 s -> 0.1 s;
+        tests/test_fact_reader.py compares both ways)."""
         text = self.text
         size = len(text)
+        skip = _SKIP.match if fast else None
         while self.pos < size:
-            plain = _PLAIN.match(text, self.pos)  # names, blanks, punctuation: nothing to do
-            if plain.end() > self.pos:
-                self.pos = plain.end()
+            if skip is not None and (run := skip(text, self.pos)):
+                self.pos = run.end()
                 continue
             char = text[self.pos]
             if char == '"':
@@ -299,7 +306,9 @@ class _Scanner:
                 self.skip_comment()
             elif char == "#":
                 start = self.pos
-                self.pos = _WORD.match(text, self.pos + 1).end()
+                self.pos += 1
+                while self.pos < size and (text[self.pos].isalnum() or text[self.pos] == "_"):
+                    self.pos += 1
                 yield text[start:self.pos], start
             elif char == "@":
                 end = self.pos + 1
@@ -311,6 +320,12 @@ class _Scanner:
                            "@ is not allowed in a fact file (weak constraints and their "
                            "priorities make the domain an optimisation problem)")
                 raise GstlError(message, file=self.path, line=self.line(self.pos))
+            elif char.isalpha() or char == "_":  # a name is _* letter [A-Za-z0-9_']*
+                while self.pos < size and text[self.pos] == "_":
+                    self.pos += 1
+                if self.pos < size and text[self.pos].isalpha():
+                    while self.pos < size and (text[self.pos].isalnum() or text[self.pos] in "_'"):
+                        self.pos += 1
             elif char.isdigit():
                 self.number()
             else:
@@ -478,11 +493,13 @@ class _Reader:
             symbol = clingo.parse_term(text[:-1], logger=_quiet)
         except RuntimeError:
             return False
-        if (f"{symbol}." != text or symbol.type != clingo.SymbolType.Function
-                or not symbol.name or not symbol.positive):
+        if f"{symbol}." != text or symbol.type != clingo.SymbolType.Function:
+            return False
+        name = symbol.name
+        if not name or not symbol.positive:
             return False
         where = (str(path), line)
-        self.heads.setdefault((symbol.name, len(symbol.arguments)), where)
+        self.heads.setdefault((name, len(symbol.arguments)), where)
         self.facts.setdefault(symbol, where)
         self.statements.append(statement)
         return True
@@ -678,9 +695,11 @@ def _name(sym: clingo.Symbol) -> str:
     return sym.string if text.startswith('"') else text
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def symbol_text(name: str) -> str:
     """A name as clingo text: the name itself when it reads back as that name, else a
-    string (``_name`` reads both back the same)."""
+    string (``_name`` reads both back the same). Cached: writing a task's facts asks for each
+    term's text once per action that mentions it (transport task07: 79,000 calls, 6 s)."""
     try:
         symbol = clingo.parse_term(name, logger=_quiet)
         if str(symbol) == name and symbol.type != clingo.SymbolType.String:
