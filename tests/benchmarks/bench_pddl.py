@@ -73,7 +73,7 @@ class NotAvailable(Exception):
 def domain_file(folder: Path, task: Path) -> Path:
     """psr-small pairs domainNN.pddl with taskNN.pddl; the others share domain.pddl."""
     own = folder / task.name.replace("task", "domain")
-    return own if own.is_file() else folder / "domain.pddl"
+    return own if own != task and own.is_file() else folder / "domain.pddl"
 
 
 def satisficing_plan(theory, problem, limit: float, max_horizon: int):
