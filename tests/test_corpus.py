@@ -26,6 +26,8 @@ from gstl.video.corpus import (
     ONTOLOGY_TEXT,
     generate_take,
     read_truth,
+    relations,
+    tol_margins,
     write_take,
 )
 from tests.benchmarks.fidelity import (
@@ -38,6 +40,7 @@ from tests.benchmarks.fidelity import (
     truth_report,
     truth_spans,
     typed,
+    undecidable_reason,
 )
 from tests.benchmarks.naive_contact import box_gaps, naive_episodes, runs
 
@@ -472,6 +475,44 @@ def check_truth_relations(t) -> None:
 
 def test_the_eps_margin_is_the_distance_of_a_gap_to_eps():
     check_truth_relations(take(2))
+
+
+def test_the_tol_margin_of_a_cup_on_a_plate():
+    """A cup standing on a plate: 1 cm (δ) of lift in z makes it overlap the plate, not stand on
+    it; sideways the plate must slide 15 cm before the cup leaves its top."""
+    boxes = {"cup_1": (0.0, 0.08, 0.0, 0.08, 0.02, 0.12),
+             "plate_1": (-0.08, 0.16, -0.08, 0.16, 0.0, 0.02)}
+    assert ("cup_1", "top", "plate_1") in relations(boxes, {"cup_1"})
+    assert tol_margins(boxes, {"cup_1"}) == pytest.approx([0.15, 0.15, 0.01])
+    far = {**boxes, "plate_1": (0.5, 0.6, 0.5, 0.6, 0.0, 0.02)}  # no neighbour: no margin
+    assert tol_margins(far, {"cup_1"}) == [1.0, 1.0, 1.0]
+
+
+@pytest.mark.parametrize("seed", [3, 5])
+def test_no_shift_below_the_margins_changes_the_truth(seed):
+    """Reference check of tol_margin: shifting any scene box along one axis by less than both
+    margins leaves every manipulation's relations as they are."""
+    t = take(seed)
+    scene = [k for k, typ in enumerate(t.truth.types) if typ != "hand"]
+    for m in t.manipulations:
+        for frame, rel in ((m.first - 1, m.before), (m.last + 1, m.after)):
+            boxes = {t.truth.objects[k]: t.truth.boxes[frame - 1, k] for k in scene}
+            for k in range(3):
+                # rounding of the margins in the truth: stay 0.1 mm inside
+                limit = min(m.eps_margin, m.tol_margin[k]) - 2e-4
+                for name in boxes:
+                    for s in np.linspace(-limit, limit, 9) if limit > 0 else ():
+                        moved = {**boxes, name: boxes[name].copy()}
+                        moved[name][2 * k:2 * k + 2] += s
+                        assert relations(moved, movers_of(m)) == set(rel), (m.id, name, k, s)
+
+
+def test_undecidable_reasons_scale_with_the_noise():
+    m = {"eps_margin": 0.03, "tol_margin": [1.0, 1.0, 0.005]}
+    assert "along z" in undecidable_reason(m)  # below √2 × 0.5 cm
+    assert undecidable_reason(m, noise=0.5) is None
+    assert "of eps" in undecidable_reason({"eps_margin": 0.01})
+    assert undecidable_reason({}) is None  # truth files without margins: decidable
 
 
 @pytest.mark.parametrize("option", [["--objects", "9-3"], ["--objects", "many"],

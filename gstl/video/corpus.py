@@ -134,6 +134,9 @@ class Manipulation:
     #: the smallest |gap − ε| (metres) between a moved object and another scene object just
     #: before and just after: below the jitter of a gap, no measurement decides the truth
     eps_margin: float = 1.0
+    #: per axis x, y, z: the smallest shift of a box along it that makes an endpoint
+    #: comparison deciding a direction cross δ (1.0: none near), just before and just after
+    tol_margin: tuple[float, float, float] = (1.0, 1.0, 1.0)
 
     def to_dict(self) -> dict:
         return {"id": self.id, "agent": self.agent, "object": self.object,
@@ -141,7 +144,7 @@ class Manipulation:
                 "kind": self.kind, "verb": self.verb,
                 "changes": {"before": [list(t) for t in self.before],
                             "after": [list(t) for t in self.after]},
-                "eps_margin": self.eps_margin}
+                "eps_margin": self.eps_margin, "tol_margin": list(self.tol_margin)}
 
 
 @dataclass(frozen=True, eq=False)
@@ -1081,11 +1084,14 @@ def generate_take(seed: int, name: str | None = None,
         movers = [plan.obj, *plan.carried]
         before = relations(boxes_at(plan.first - 1), movers)
         after = relations(boxes_at(plan.last + 1), movers)
-        margin = min(_eps_margin(boxes_at(t), movers) for t in (plan.first - 1, plan.last + 1))
+        frames = (plan.first - 1, plan.last + 1)
+        margin = min(_eps_margin(boxes_at(t), movers) for t in frames)
+        tol_margin = tuple(round(min(v), 4) for v in zip(
+            *(tol_margins(boxes_at(t), movers) for t in frames), strict=True))
         manipulations.append(Manipulation(
             f"m{i}", plan.hand, plan.obj, plan.carried, plan.first + 1, plan.last + 1,
             VERB_KIND[plan.verb], plan.verb, tuple(sorted(before)), tuple(sorted(after)),
-            round(margin, 4)))
+            round(margin, 4), tol_margin))
     return Take(name or f"take_{seed}", seed, measured_table, truth_table, tuple(manipulations),
                 noise, variation)
 
@@ -1099,6 +1105,48 @@ def _eps_margin(boxes: Mapping[str, Sequence[float]], movers: Iterable[str],
         for y in sorted(boxes):
             if y not in movers:
                 out = min(out, abs(box_distance(boxes[x], boxes[y]) - eps))
+    return out
+
+
+def tol_margins(boxes: Mapping[str, Sequence[float]], movers: Iterable[str],
+                eps: float = DEFAULT_EPS, tol: float = DEFAULT_TOL) -> list[float]:
+    """Per axis, the smallest shift of one box of a pair closer than ε (a mover and another
+    object) along it at which an endpoint comparison crosses δ and :func:`relations` about
+    the movers reads otherwise (1.0 when none is that near).
+
+    A shift of the other box by s moves each of its endpoints b against an endpoint a of the
+    mover on that axis; a comparison flips where ``a − b − s = ±δ``; each such s is tried just
+    below and just above, and counts when the relations differ (a comparison that decides no
+    direction, as between the starts of two overlapping boxes, does not count)."""
+    movers = set(movers)
+    shifts: list[list[tuple[float, float, str]]] = [[], [], []]
+    for x in sorted(movers & set(boxes)):
+        for y in sorted(boxes):
+            if y == x or (y in movers and y < x):
+                continue
+            if box_distance(boxes[x], boxes[y]) >= eps:
+                continue
+            for k in range(3):
+                for a in boxes[x][2 * k:2 * k + 2]:
+                    for b in boxes[y][2 * k:2 * k + 2]:
+                        for sign in (-1, 1):
+                            s = float(a - b + sign * tol)
+                            shifts[k].append((abs(s), s, y))
+    moved = {n: np.asarray(v, dtype=float) for n, v in boxes.items()}
+    out = [1.0, 1.0, 1.0]
+    for k in range(3):
+        for size, shift, y in sorted(shifts[k]):
+            if size >= 1.0:
+                break
+            seen = []
+            for s in (shift - 1e-7, shift + 1e-7):
+                trial = dict(moved)
+                trial[y] = moved[y].copy()
+                trial[y][2 * k:2 * k + 2] += s
+                seen.append(relations(trial, movers, eps, tol))
+            if seen[0] != seen[1]:
+                out[k] = size
+                break
     return out
 
 

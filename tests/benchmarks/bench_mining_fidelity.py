@@ -52,12 +52,12 @@ from tests.benchmarks.fidelity import (  # noqa: E402
     Score,
     Span,
     action_score,
-    decidable,
     episode_score,
     load_report,
     match,
     report_episodes,
     truth_spans,
+    undecidable_reason,
 )
 from tests.benchmarks.naive_contact import naive_episodes  # noqa: E402
 
@@ -143,11 +143,12 @@ def run(folder: Path, details: bool, options: tuple[str, ...] = ()) -> None:
         strict += action_score(report, truth, carried_ok=False)[0]
         moved_ms = [m for m in truth["manipulations"] if m["kind"] == "moved"]
         for m, line in zip(moved_ms, why, strict=True):
-            if decidable(m):
+            why_not = undecidable_reason(m, truth.get("variation", {}).get("noise", 1.0))
+            if why_not is None:
                 clear[0] += line.endswith(": right")
                 clear[1] += 1
             else:
-                line += f"  [undecidable: a gap within {100 * m['eps_margin']:.1f} cm of eps]"
+                line += f"  [undecidable: {why_not}]"
             lines.append(line)
     share = right / total if total else None
     print()

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from gstl.errors import GstlError
 from gstl.logic import parse
 from gstl.logic.ast import And, Atom, Child, Empty, Formula, Neighbor, Quant
+from gstl.video.corpus import CENTRE_STD
 
 Triple = tuple[str, str, str]
 GOALS = {"episode_recall": 0.9, "episode_precision": 0.8, "right_actions": 0.9}
@@ -38,11 +39,28 @@ GOALS = {"episode_recall": 0.9, "episode_precision": 0.8, "right_actions": 0.9}
 #: another object (``eps_margin`` in the truth) has no measurable truth: the std of a gap
 #: between two boxes along y, the noisiest axis, is √2 × 0.9 cm (the measured centre std).
 DECIDABLE = 2 ** 0.5 * 0.009
+#: The same per axis x, y, z for an endpoint comparison that decides a direction
+#: (``tol_margin``: the smallest shift of a box along the axis that changes the relations):
+#: √2 × the measured centre std of that axis.
+DECIDABLE_AXIS = tuple(2 ** 0.5 * s / 100 for s in CENTRE_STD)
 
 
-def decidable(manipulation: Mapping) -> bool:
+def undecidable_reason(manipulation: Mapping, noise: float = 1.0) -> str | None:
+    """Why noise of the measured size (``noise`` times the measured figures: a held-out set's
+    scale) cannot decide the manipulation's relations, or None."""
+    eps_margin = manipulation.get("eps_margin", 1.0)
+    if eps_margin < DECIDABLE * noise:
+        return f"a gap within {100 * eps_margin:.1f} cm of eps"
+    tol_margin = manipulation.get("tol_margin", (1.0, 1.0, 1.0))
+    for axis, margin, limit in zip("xyz", tol_margin, DECIDABLE_AXIS, strict=True):
+        if margin < limit * noise:
+            return f"a {100 * margin:.1f} cm shift along {axis} flips a direction (tol)"
+    return None
+
+
+def decidable(manipulation: Mapping, noise: float = 1.0) -> bool:
     """Whether noise of the measured size can decide the manipulation's relations."""
-    return manipulation.get("eps_margin", 1.0) >= DECIDABLE
+    return undecidable_reason(manipulation, noise) is None
 
 
 @dataclass(frozen=True)
