@@ -68,7 +68,8 @@ def test_a_flicker_at_the_placement_keeps_the_action():
     settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
     raw = spatial_terms(take.measured, ONTOLOGY, eps=settings.eps, tol=settings.tol,
                         margin=settings.margin, tol_margin=settings.tol_margin,
-                        motion=settings.motion(30.0), bridge=settings.bridge_frames(30.0))
+                        motion=settings.motion(30.0), bridge=settings.bridge_frames(30.0),
+                        rest=settings.rest)
     one_by_one = denoise(raw, settings.min_run, settings.max_gap)
     together = denoise(raw, settings.min_run, settings.max_gap, {"glass", "jug"})
     a, b = (raw.index[n] for n in ("glass_back_jug", "glass_back_empty"))

@@ -199,3 +199,35 @@ def test_joint_stretches_match_a_loop(n, guard, min_run, spread, seed):
         if want is not None:
             for x, y in zip(got[p], want, strict=True):
                 np.testing.assert_allclose(x, y, equal_nan=True)
+
+
+def stack_terms(cup: tuple, support: tuple, rest: float | None = None, seed: int = 1):
+    """Terms of a still take: a cup and a support (a 3 cm plate, or a spoon), a hand far away."""
+    take = Take({"cup_1": ("cup", cup), "plate_1": ("plate", support),
+                 "right_hand_1": ("hand", FAR)})
+    extra = {} if rest is None else {"rest": rest}
+    return spatial_terms(take.table(seed), ONTOLOGY, general=False, motion=Motion(fps=FPS),
+                         **extra)
+
+
+def test_a_cup_whose_measured_bottom_sinks_into_its_plate_is_set_down_on_it():
+    """The cup's measured bottom 1.3 cm inside a 3 cm plate (its height drifted): beyond δ the
+    boxes overlap in z, so as measured the cup is not on the plate; set down, it is."""
+    plate = (0.60, 0.80, 0.36, 0.52, 0.0, 0.03)
+    cup = (0.66, 0.74, 0.40, 0.48, 0.017, 0.13)
+    for seed in (1, 2):
+        as_measured = stack_terms(cup, plate, rest=0.0, seed=seed)
+        assert "cup_top_plate" not in as_measured.index or not as_measured.signals[
+            :, as_measured.index["cup_top_plate"]].any()
+        set_down = stack_terms(cup, plate, seed=seed)
+        assert set_down.signals[:, set_down.index["cup_top_plate"]].all(), seed
+
+
+def test_objects_side_by_side_are_no_stack():
+    """A cup beside a 2 cm plate whose measured footprint overlaps the cup's by 1.5 cm: the
+    cup's bottom is as near the plate's bottom as its top, so it is not lifted onto it."""
+    plate = (0.465, 0.60, 0.40, 0.52, 0.0, 0.02)
+    for seed in (1, 2):
+        terms = stack_terms(CUP, plate, seed=seed)
+        assert "cup_top_plate" not in terms.index or not terms.signals[
+            :, terms.index["cup_top_plate"]].any(), seed

@@ -25,6 +25,7 @@ from gstl.mining.terms import (
     DEFAULT_BRIDGE,
     DEFAULT_EPS,
     DEFAULT_MARGIN,
+    DEFAULT_REST,
     DEFAULT_TOL,
     DEFAULT_TOL_MARGIN,
 )
@@ -133,6 +134,9 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
                        help=f"drop term runs shorter than this (default {DEFAULT_MIN_RUN})")
     group.add_argument("--max-gap", type=int, default=DEFAULT_MAX_GAP, metavar="FRAMES",
                        help=f"bridge gaps up to this long (default {DEFAULT_MAX_GAP})")
+    group.add_argument("--rest", type=float, metavar="BAND",
+                       help="a still box whose bottom lies within BAND of a still support's top "
+                       f"is set down on it (default {DEFAULT_REST} × the noise scale; 0: off)")
     group.add_argument("--per-frame", action="store_true",
                        help="read every relation frame by frame (default: a still object's "
                        "box is its still stretch's median)")
@@ -143,7 +147,8 @@ def add_term_options(parser: argparse.ArgumentParser) -> None:
 #: Options whose default follows each table's noise scale: option name -> (field, default).
 SCALED_OPTIONS = {"margin": ("margin", DEFAULT_MARGIN),
                   "tol_margin": ("tol_margin", DEFAULT_TOL_MARGIN),
-                  "motion": ("speed", DEFAULT_SPEED)}
+                  "motion": ("speed", DEFAULT_SPEED),
+                  "rest": ("rest", DEFAULT_REST)}
 
 
 def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
@@ -155,7 +160,7 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
             setattr(args, name, default)
     if args.noise_scale is not None and not 0 < args.noise_scale < math.inf:
         raise GstlError(f"--noise-scale must be positive and finite, found {args.noise_scale}")
-    for name in ("margin", "tol_margin", "contact_margin", "min_motion", "bridge"):
+    for name in ("margin", "tol_margin", "contact_margin", "min_motion", "bridge", "rest"):
         if not 0 <= getattr(args, name) < math.inf:
             raise GstlError(f"--{name.replace('_', '-')} must not be negative and be finite, "
                             f"found {getattr(args, name)}")
@@ -170,6 +175,7 @@ def settings_from(args: argparse.Namespace, min_support: int = 1) -> Settings:
                     contact_margin=args.contact_margin, speed=args.motion,
                     window=args.motion_window, min_motion=args.min_motion,
                     reach=args.reach, bridge=args.bridge, still=not args.per_frame,
+                    rest=args.rest,
                     noise=args.noise_scale,
                     fixed=frozenset(SCALED_OPTIONS[n][0] for n in given))
 

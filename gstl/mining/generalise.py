@@ -82,6 +82,7 @@ from gstl.mining.terms import (
     DEFAULT_BRIDGE,
     DEFAULT_EPS,
     DEFAULT_MARGIN,
+    DEFAULT_REST,
     DEFAULT_TOL,
     DEFAULT_TOL_MARGIN,
     STATE_KINDS,
@@ -113,6 +114,7 @@ class Settings:
     agents: frozenset[str] | None = None  # None: hand + children of body_part
     margin: float = DEFAULT_MARGIN
     tol_margin: float = DEFAULT_TOL_MARGIN
+    rest: float = DEFAULT_REST
     contact: float = DEFAULT_CONTACT
     contact_margin: float = DEFAULT_CONTACT_MARGIN
     speed: float = DEFAULT_SPEED
@@ -336,7 +338,8 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     raw = spatial_terms(table, ontology, eps=settings.eps, tol=settings.tol, agents=agents,
                         general=settings.general, margin=settings.margin,
                         tol_margin=settings.tol_margin, motion=settings.motion(fps),
-                        bridge=settings.bridge_frames(fps), still=settings.still)
+                        bridge=settings.bridge_frames(fps), still=settings.still,
+                        rest=settings.rest)
     signals = denoise(raw, settings.min_run, settings.max_gap, single_instance_types([table]))
     assert raw.hands is not None
     hands = clean_hands(raw.hands, settings.min_run, settings.max_gap)

@@ -1,13 +1,13 @@
 """A take's own measurement noise, and the thresholds that follow it.
 
-The defaults of the hysteresis margins (``margin``, ``tol_margin``) and of the motion threshold
-(``speed``) are derived from the jitter of real RGB-D recordings: a still box centre changes
-from frame to frame with a 95th percentile of 0.5 / 1.7 / 0.6 cm in x / y / z
-(:data:`STEP_P95`). Each is a multiple of that jitter, so a take that jitters k times as much
-needs them k times as wide: at 2.5 times the jitter the smoothed speed of a still object, or of
-a hand against the object it holds, passes 6 cm/s now and then, and one manipulation falls
-into several episodes (held-out takes at 2.5 times the noise: episode precision 0.83 with the
-defaults, 0.89 with the motion threshold scaled).
+The defaults of the hysteresis margins (``margin``, ``tol_margin``), of the support band
+(``rest``) and of the motion threshold (``speed``) are derived from the jitter of real RGB-D
+recordings: a still box centre changes from frame to frame with a 95th percentile of 0.5 / 1.7
+/ 0.6 cm in x / y / z (:data:`STEP_P95`). Each is a multiple of that jitter, so a take that
+jitters k times as much needs them k times as wide: at 2.5 times the jitter the smoothed speed
+of a still object, or of a hand against the object it holds, passes 6 cm/s now and then, and
+one manipulation falls into several episodes (held-out takes at 2.5 times the noise: episode
+precision 0.83 with the defaults, 0.89 with the motion threshold scaled).
 
 The grasp's release margin (``contact_margin``) is not scaled: a grasp ends where the gap
 exceeds it *while the hand moves away* (faster than ``speed``, which is scaled), so a jittering
@@ -37,7 +37,7 @@ STEP_P95 = (0.005, 0.017, 0.006)
 #: The standard deviation of that change (a Gaussian's 95th percentile is 1.96 σ).
 STEP_STD = tuple(p / 1.96 for p in STEP_P95)
 #: The settings scaled by the noise scale (the others are not derived from the jitter).
-SCALED = ("margin", "tol_margin", "speed")
+SCALED = ("margin", "tol_margin", "speed", "rest")
 #: About this many frame-to-frame changes are read (at evenly spread frames of a longer table).
 SAMPLE = 100_000
 

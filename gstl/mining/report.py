@@ -21,10 +21,10 @@ def header(result: MiningResult) -> str:
         f"eps={s.eps} tol={s.tol} margin={s.margin} tol_margin={s.tol_margin} "
         f"contact={s.contact} contact_margin={s.contact_margin} speed={s.speed} "
         f"window={s.window} min_motion={s.min_motion} min_run={s.min_run} "
-        f"max_gap={s.max_gap} min_support={s.min_support}; times in seconds.",
+        f"max_gap={s.max_gap} min_support={s.min_support} rest={s.rest}; times in seconds.",
         "demonstrations: " + ", ".join(f"{d.name} ({d.fps:g} fps, noise scale "
                                        f"{d.noise_scale:.3g})" for d in result.demos),
-        "margin, tol_margin and speed are multiplied by each demonstration's noise scale "
+        "margin, tol_margin, speed and rest are multiplied by each demonstration's noise scale "
         "(its jitter over the measured figures, at least 1) unless given; relations of still "
         "objects are read from their still stretches' median boxes"
         + ("" if s.still else " (off: --per-frame)") + ".",
@@ -126,7 +126,7 @@ def to_json(result: MiningResult) -> dict:
                      "contact": s.contact, "contact_margin": s.contact_margin,
                      "speed": s.speed, "window": s.window, "min_motion": s.min_motion,
                      "min_run": s.min_run, "max_gap": s.max_gap,
-                     "min_support": s.min_support},
+                     "min_support": s.min_support, "rest": s.rest},
         "terms": dict(result.theory.terms),
         "actions": actions,
         "legend": result.legend,

@@ -33,7 +33,8 @@ def term_signals(table: FrameTable, ontology: Ontology,
                                  agents=settings.agents, margin=settings.margin,
                                  tol_margin=settings.tol_margin,
                                  motion=settings.motion(fps),
-                                 bridge=settings.bridge_frames(fps), still=settings.still),
+                                 bridge=settings.bridge_frames(fps), still=settings.still,
+                                 rest=settings.rest),
                    settings.min_run, settings.max_gap, single_instance_types([table]))
 
 

@@ -114,3 +114,42 @@ def joint_stretches(boxes: np.ndarray, moving: np.ndarray, velocity: np.ndarray,
         if mask.any():
             out[p] = (mask, a, b)
     return out
+
+
+def rest_on_supports(boxes: np.ndarray, still: np.ndarray, objects: Sequence[int],
+                     tol: float, band: float) -> np.ndarray:
+    """``boxes`` with a still object that stands on another still one set down on it.
+
+    Rigid objects do not sink into each other, and a stacked object rests on what is under it:
+    when the footprints of two still boxes share more than ``tol`` in x and in y, and the
+    upper box's bottom lies within ``band`` of the lower box's top (nearer to that top than to
+    the lower box's bottom: two objects side by side on the table are no stack), the measured
+    gap or overlap in z is noise (the height of a tall box drifts with its measured size), and
+    the upper box is shifted in z to touch. The nearest support wins; one pass (a stack of
+    three is set down on the measured middle box). Other frames and unseen boxes as they are.
+    """
+    out = boxes.copy()
+    if band <= 0 or len(objects) < 2:
+        return out
+    best = np.full((boxes.shape[0], len(objects)), np.inf)
+    shift = np.zeros_like(best)
+    with np.errstate(invalid="ignore"):
+        for a, x in enumerate(objects):
+            bx = boxes[:, x]
+            for y in objects:
+                if y == x:
+                    continue
+                by = boxes[:, y]
+                d = bx[:, 4] - by[:, 5]
+                near = (still[:, x] & still[:, y] & (np.abs(d) < band)
+                        & (np.abs(d) < np.abs(bx[:, 4] - by[:, 4])))
+                for k in (0, 1):
+                    near &= (np.minimum(bx[:, 2 * k + 1], by[:, 2 * k + 1])
+                             - np.maximum(bx[:, 2 * k], by[:, 2 * k])) > tol
+                closer = near & (np.abs(d) < best[:, a])
+                best[closer, a] = np.abs(d[closer])
+                shift[closer, a] = d[closer]
+    for a, x in enumerate(objects):
+        out[:, x, 4] -= shift[:, a]
+        out[:, x, 5] -= shift[:, a]
+    return out

@@ -24,7 +24,11 @@ would only repeat the specific terms at a coarser level.
 **Still stretches.** Between two moves of an object its box is the median of that still
 stretch, and a relation between two still objects is read from those boxes with ε and δ as
 they are (:mod:`~gstl.mining.stillness`): it changes only where one of them moves. ``still``
-= False reads every frame's own boxes.
+= False reads every frame's own boxes. A still box standing on a still support (footprints
+shared, its bottom within ``rest`` of the support's top) is set down on it: rigid objects do not
+sink into each other, and the measured bottom of a tall box moves with its measured height
+(on 7 held-out sets of 156 relation-changing manipulations the idealised still-window reader
+gets 132 right as the boxes are, 135 set down, with a band from 1 to 3 cm alike).
 
 **Hysteresis** (frames where an object moves, or every frame without still stretches).
 Perception jitters, so a relation starts when it holds with ε and δ and ends
@@ -74,7 +78,7 @@ from gstl.logic.ast import (
     Quant,
 )
 from gstl.mining.hands import HandSignals, Motion, hand_signals, hysteresis
-from gstl.mining.stillness import joint_stretches, still_boxes, still_frames
+from gstl.mining.stillness import joint_stretches, rest_on_supports, still_boxes, still_frames
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
 from gstl.space.directions import DIRECTIONS
@@ -91,6 +95,10 @@ DEFAULT_TOL = GRAPH_TOL
 #: Hysteresis margins of ε and δ (metres; derivation in the module docstring).
 DEFAULT_MARGIN = 0.02
 DEFAULT_TOL_MARGIN = 0.01
+#: Band within which a still box standing on another is set down on it (metres; scaled by the
+#: take's noise): three times the std of a z endpoint difference between two boxes at the
+#: measured z centre std, 3 × √2 × 0.5 cm (:func:`~gstl.mining.stillness.rest_on_supports`).
+DEFAULT_REST = 0.02
 #: Longest relation dropout held through (seconds): shorter than the shortest manipulation,
 #: 50 frames at 30 fps (the module docstring).
 DEFAULT_BRIDGE = 49 / 30
@@ -439,7 +447,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
                   general: bool = True, chunk: int = 16384, margin: float = DEFAULT_MARGIN,
                   tol_margin: float = DEFAULT_TOL_MARGIN, motion: Motion | None = None,
                   hands: HandSignals | None = None, bridge: int = 0,
-                  still: bool = True) -> TermSignals:
+                  still: bool = True, rest: float = DEFAULT_REST) -> TermSignals:
     """All template terms of every frame as Boolean signals (vectorised over frames).
 
     ``hands``: the contact signals of the table (computed with ``motion`` when not given);
@@ -447,7 +455,8 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
     holds is held through them (dropouts; the module docstring), before the ``empty`` terms
     are read from the pair relations; ``still``: a still object's box is its still stretch's
     median, and a relation between two still objects is read from those boxes with ε and δ,
-    no hysteresis (:mod:`~gstl.mining.stillness`)."""
+    no hysteresis (:mod:`~gstl.mining.stillness`); ``rest``: with still stretches, a still box
+    whose bottom lies within this of a still support's top is set down on it (0: off)."""
     if not 0 < eps < math.inf:
         raise GstlError(f"the neighbour distance eps must be positive and finite, found {eps}")
     if not 0 <= tol < math.inf:
@@ -470,6 +479,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         guard = max(1, int(round(motion.window * motion.fps)))
         calm = still_frames(hands.moving, guard)
         source = still_boxes(table.boxes, calm, scene)  # agents are no scene neighbours
+        source = rest_on_supports(source, calm, scene, tol, rest)
     cat = {t: ontology.parent.get(t, t) for t in set(types)}
     dirs = list(DIRECTIONS)
 

@@ -19,8 +19,9 @@ the whole take: a rigid object's size is a constant), ``trim:Q`` (the mean with 
 from either end, per coordinate) and ``mean``. On the 7 held-out sets of
 bench_mining_fidelity.py (156 relation-changing manipulations) none beat the median: median
 132, local:5 90, local:40 114, local:160 112, head:30 97, head:60 104, slide:60:0.03 131,
-rigid 131, trim:0.1 132, trim:0.2 132, mean 126 (session h12f): what these readings miss is
-beyond them, not a fault of the miner.
+rigid 131, trim:0.1 132, trim:0.2 132, mean 126 (session h12f). A prior does: ``rest:B``, the
+medians with a box that stands on another set down on it (the miner's reading, the band B in
+metres times the take's noise scale): rest:0.01 135, rest:0.02 135, rest:0.03 135.
 
 Run::
 
@@ -45,6 +46,8 @@ ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from gstl.mining.stillness import rest_on_supports  # noqa: E402
+from gstl.mining.terms import DEFAULT_TOL  # noqa: E402
 from gstl.video.corpus import Variation, generate_take, relations  # noqa: E402
 
 
@@ -127,10 +130,19 @@ def read_box(spec: str, take, k: int, t: int, side: str) -> np.ndarray:
 def ideal_boxes(take, t: int, reader: str = "median", side: str = "before"
                 ) -> dict[str, np.ndarray]:
     """Scene objects' measured boxes at frame index t, each read from its true still window
-    (by default the window's median)."""
-    return {name: read_box(reader, take, k, t, side)
-            for k, (name, typ) in enumerate(zip(take.truth.objects, take.truth.types,
-                                                strict=True)) if typ != "hand"}
+    (by default the window's median); ``rest:B``: the medians, then a box standing on another
+    set down on it within B metres times the take's noise scale, as the miner does
+    (:func:`gstl.mining.stillness.rest_on_supports`)."""
+    name, *args = reader.split(":")
+    scene = [(k, n) for k, (n, typ) in enumerate(zip(take.truth.objects, take.truth.types,
+                                                     strict=True)) if typ != "hand"]
+    if name != "rest":
+        return {n: read_box(reader, take, k, t, side) for k, n in scene}
+    boxes = np.stack([read_box("median", take, k, t, side) for k, _ in scene])[None]
+    band = float(args[0]) * take.variation.noise
+    rested = rest_on_supports(boxes, np.ones(boxes.shape[:2], dtype=bool),
+                              list(range(len(scene))), DEFAULT_TOL, band)[0]
+    return {n: rested[i] for i, (_, n) in enumerate(scene)}
 
 
 def ideal_verdicts(truth: dict, reader: str = "median") -> dict[str, bool]:
