@@ -231,3 +231,43 @@ def test_objects_side_by_side_are_no_stack():
         terms = stack_terms(CUP, plate, seed=seed)
         assert "cup_top_plate" not in terms.index or not terms.signals[
             :, terms.index["cup_top_plate"]].any(), seed
+
+
+def reference_rest(boxes, still, objects, tol, band):
+    """rest_on_supports frame by frame, object by object, with loops."""
+    out = boxes.copy()
+    for t in range(boxes.shape[0]):
+        for x in objects:
+            best = None
+            for y in objects:
+                bx, by = boxes[t, x], boxes[t, y]
+                if y == x or not (still[t, x] and still[t, y]) or np.isnan(bx[0] + by[0]):
+                    continue
+                shared = all(min(bx[2 * k + 1], by[2 * k + 1]) - max(bx[2 * k], by[2 * k]) > tol
+                             for k in (0, 1))
+                d = bx[4] - by[5]
+                if shared and abs(d) < band and abs(d) < abs(bx[4] - by[4]) and (
+                        best is None or abs(d) < abs(best)):
+                    best = d
+            if best is not None:
+                out[t, x, 4:6] -= best
+    return out
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 12), st.integers(2, 4), st.integers(0, 2 ** 32 - 1))
+def test_rest_on_supports_matches_a_loop(n, objects, seed):
+    from gstl.mining.stillness import rest_on_supports
+
+    rng = np.random.default_rng(seed)
+    lo = rng.uniform(0, 0.1, (n, objects, 3)).round(3)
+    lo[..., 2] = rng.choice([0.0, 0.02, 0.03], (n, objects)) + rng.normal(0, 0.01, (n, objects))
+    boxes = np.empty((n, objects, 6))
+    boxes[..., 0::2] = lo
+    boxes[..., 1::2] = lo + rng.uniform(0.01, 0.1, (n, objects, 3))
+    boxes[rng.random((n, objects)) < 0.1] = np.nan
+    still = rng.random((n, objects)) < 0.8
+    boxes = still_boxes(boxes, still)  # what the miner passes: constant over each stretch
+    got = rest_on_supports(boxes, still, list(range(objects)), 0.01, 0.02)
+    want = reference_rest(boxes, still, list(range(objects)), 0.01, 0.02)
+    assert np.allclose(got, want, equal_nan=True)

@@ -117,7 +117,7 @@ def joint_stretches(boxes: np.ndarray, moving: np.ndarray, velocity: np.ndarray,
 
 
 def rest_on_supports(boxes: np.ndarray, still: np.ndarray, objects: Sequence[int],
-                     tol: float, band: float) -> np.ndarray:
+                     tol: float, band: float, inplace: bool = False) -> np.ndarray:
     """``boxes`` with a still object that stands on another still one set down on it.
 
     Rigid objects do not sink into each other, and a stacked object rests on what is under it:
@@ -127,10 +127,84 @@ def rest_on_supports(boxes: np.ndarray, still: np.ndarray, objects: Sequence[int
     gap or overlap in z is noise (the height of a tall box drifts with its measured size), and
     the upper box is shifted in z to touch. The nearest support wins; one pass (a stack of
     three is set down on the measured middle box). Other frames and unseen boxes as they are.
+    ``boxes`` are still boxes (:func:`still_boxes`: constant over each still stretch);
+    ``inplace``: change them rather than a copy.
     """
-    out = boxes.copy()
-    if band <= 0 or len(objects) < 2:
+    objects = list(objects)
+    if band <= 0 or len(objects) < 2 or not len(boxes):
+        return boxes if inplace else boxes.copy()
+    # a still box changes only where its stretch (or its being seen) does: the test runs once
+    # per run of frames where neither changes for any object, on that run's first frame
+    calm = still[:, objects]
+    unseen = np.isnan(boxes[:, objects, 0])
+    cut = ((calm[1:] != calm[:-1]) | (unseen[1:] != unseen[:-1])).any(axis=1)
+    starts = np.concatenate(([0], 1 + np.flatnonzero(cut)))
+    sub, calm = boxes[starts][:, objects], calm[starts]
+    best = np.full((len(starts), len(objects)), np.inf)
+    shift = np.zeros_like(best)
+    with np.errstate(invalid="ignore"):
+        for a in range(len(objects)):
+            for b in range(len(objects)):
+                if a == b:
+                    continue
+                # footprints shared in x first: most pairs never share one, and the rest of
+                # the test runs on the frames that pass
+                shared = (np.minimum(sub[:, a, 1], sub[:, b, 1])
+                          - np.maximum(sub[:, a, 0], sub[:, b, 0])) > tol
+                t = np.flatnonzero(shared & calm[:, a] & calm[:, b])
+                if not len(t):
+                    continue
+                bx, by = sub[t, a], sub[t, b]
+                d = bx[:, 4] - by[:, 5]
+                near = ((np.abs(d) < band) & (np.abs(d) < np.abs(bx[:, 4] - by[:, 4]))
+                        & ((np.minimum(bx[:, 3], by[:, 3])
+                            - np.maximum(bx[:, 2], by[:, 2])) > tol)
+                        & (np.abs(d) < best[t, a]))
+                t, d = t[near], d[near]
+                best[t, a] = np.abs(d)
+                shift[t, a] = d
+    out = boxes if inplace else boxes.copy()
+    if not shift.any():
         return out
+    run = np.zeros(len(boxes), dtype=np.int64)
+    run[starts[1:]] = 1
+    run = np.cumsum(run)
+    for a, x in enumerate(objects):
+        if shift[:, a].any():
+            down = shift[run, a]
+            out[:, x, 4] -= down
+            out[:, x, 5] -= down
+    return out
+    best = np.full((boxes.shape[0], len(objects)), np.inf)
+    shift = np.zeros_like(best)
+    objects = list(objects)
+    sub = boxes[:, objects]
+    calm = still[:, objects]
+    with np.errstate(invalid="ignore"):
+        for a in range(len(objects)):
+            for b in range(len(objects)):
+                if a == b:
+                    continue
+                # footprints shared in x first: most pairs never share one, and the rest of
+                # the test runs on the frames that pass
+                shared = (np.minimum(sub[:, a, 1], sub[:, b, 1])
+                          - np.maximum(sub[:, a, 0], sub[:, b, 0])) > tol
+                t = np.flatnonzero(shared & calm[:, a] & calm[:, b])
+                if not len(t):
+                    continue
+                bx, by = sub[t, a], sub[t, b]
+                d = bx[:, 4] - by[:, 5]
+                near = ((np.abs(d) < band) & (np.abs(d) < np.abs(bx[:, 4] - by[:, 4]))
+                        & ((np.minimum(bx[:, 3], by[:, 3])
+                            - np.maximum(bx[:, 2], by[:, 2])) > tol)
+                        & (np.abs(d) < best[t, a]))
+                t, d = t[near], d[near]
+                best[t, a] = np.abs(d)
+                shift[t, a] = d
+    for a, x in enumerate(objects):
+        out[:, x, 4] -= shift[:, a]
+        out[:, x, 5] -= shift[:, a]
+    return out
     best = np.full((boxes.shape[0], len(objects)), np.inf)
     shift = np.zeros_like(best)
     with np.errstate(invalid="ignore"):

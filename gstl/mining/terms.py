@@ -479,7 +479,7 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         guard = max(1, int(round(motion.window * motion.fps)))
         calm = still_frames(hands.moving, guard)
         source = still_boxes(table.boxes, calm, scene)  # agents are no scene neighbours
-        source = rest_on_supports(source, calm, scene, tol, rest)
+        source = rest_on_supports(source, calm, scene, tol, rest, inplace=True)
     cat = {t: ontology.parent.get(t, t) for t in set(types)}
     dirs = list(DIRECTIONS)
 
