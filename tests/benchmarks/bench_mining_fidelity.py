@@ -24,7 +24,15 @@ Held-out sets (kept out of the repository; each generated once, then read with `
     gstl corpus --takes 20 --seed 11001 -o /tmp/h/s11001 --noise 0.8 --objects 6-7 --sizes 0.1
     gstl corpus --takes 20 --seed 12001 -o /tmp/h/s12001 --noise 1.3 --objects 4-7 --sizes 0.25
     gstl corpus --takes 20 --seed 13001 -o /tmp/h/s13001 --noise 1.1 --objects 5-7 --sizes 0.2
+    gstl corpus --takes 20 --seed 14001 -o /tmp/h/s14001 --noise 1.0 --objects 5-7 --sizes 0.2
     python tests/benchmarks/bench_mining_fidelity.py --corpus /tmp/h/s7001 --details
+
+"Decidable truth only" leaves out manipulations whose truth turns on a gap within noise of ε or
+on an endpoint comparison within noise of δ (``eps_margin``, ``tol_margin`` in the truth; both
+scaled by the set's noise). Right actions, session h12f (support set-down on), before → after
+(same files, deterministic miner): 7001 19 → 19/23, 8001 16 → 17/21, 9001 28 → 28/28, 500 12 →
+12/14, 10001 25 → 25/28, 11001 16 → 16/20, 12001 18 → 20/22 (134 → 137/156); untouched 13001 20
+→ 21/24, new 14001 18 → 18/26; episodes unchanged on every set.
 
 What no box-median reading of one take can get right (drift, size drift, slides of the
 measurement): ``tests/benchmarks/noise_floor.py --corpus DIR --details OUT``.
