@@ -551,7 +551,10 @@ class _Search:
         action mutexes reach 5x the sequential program's atoms by level 5, and grounding it
         to the plan's 9 parallel steps took 19 s, the sequential program's 13 levels 2.7 s;
         logistics task04: 25,000 atoms against 39,000, a plan found in 0.4 s). Grounding a
-        level cannot be interrupted, so the check comes after each one."""
+        level cannot be interrupted, so the check comes after each one, and a level is not
+        begun when, growing by the factor the last one grew, it would already be larger
+        (transport task03 at h=12: levels 3 and 4 of 18,000 and 61,000 atoms against the
+        sequential program's 190,000; level 5 took longer to ground than levels 1-4)."""
         assert self.ctl is not None
         h = self.horizon
         helper = Proposer(self.p.theory, self.p.problem, max_horizon=h,
@@ -559,17 +562,21 @@ class _Search:
                           _budget=h, _conflicts=PARALLEL_CONFLICTS)
         search, tries, cand = _Search(helper), 0, None
         size = len(self.ctl.symbolic_atoms)
+        before = None
         for _ in search.horizons():
             assert search.ctl is not None
-            if len(search.ctl.symbolic_atoms) > size:
+            atoms = len(search.ctl.symbolic_atoms)
+            if atoms > size:
                 return None    # no longer a shortcut: larger than the program it would spare
-            if not search.goals_ready():
-                continue
-            if not search.refuted():
-                cand = search.solve_one()
-            tries += 1
-            if cand is not None or tries == PARALLEL_HORIZONS:
-                break
+            if search.goals_ready():
+                if not search.refuted():
+                    cand = search.solve_one()
+                tries += 1
+                if cand is not None or tries == PARALLEL_HORIZONS:
+                    break
+            if before is not None and before > 0 and atoms * atoms > size * before:
+                return None    # the next level, growing as this one did, would not fit
+            before = atoms
         if cand is None or len(cand.actions()) != h:
             return None
         atoms = [clingo.Function("do", [clingo.parse_term(_symbol_text(a)), clingo.Number(k)])
