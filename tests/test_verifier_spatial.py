@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import os
 import subprocess
 import sys
 
@@ -250,3 +251,29 @@ def test_table_plan_with_the_self_check(monkeypatch, table_setting):
     assert result.status == "feasible"
     assert result.schedule.makespan == 38
     assert not any("skipped" in n for v in result.verdicts for n in v.notes)
+
+
+_LAYOUT_CLAUSES = """
+import hashlib, sys
+from gstl.planning.spatial import checker_for
+from gstl.theory import load
+theory, _ = load(sys.argv[1], sys.argv[2])
+checker = checker_for(theory, instances=2)
+checker.clauses, checker._top, checker.rel, checker.adj = [], 0, {}, {}
+checker._algebra()          # the layout's clauses again (the solver was given the first ones)
+assert checker.clauses
+print(hashlib.sha256(repr(checker.clauses).encode()).hexdigest())
+"""
+
+
+def test_the_layout_clauses_do_not_follow_string_hashing(table_setting):
+    # the composition clauses once listed relations in a frozenset's order, which follows
+    # PYTHONHASHSEED: other SAT models, other layouts for z3, the demo's plan in 2-26 s
+    digests = set()
+    for seed in ("1", "2", "6"):
+        run = subprocess.run([sys.executable, "-c", _LAYOUT_CLAUSES,
+                              str(table_setting / "domain.lp"), str(table_setting / "problem.lp")],
+                             capture_output=True, text=True, check=True,
+                             env={**os.environ, "PYTHONHASHSEED": seed})
+        digests.add(run.stdout.strip())
+    assert len(digests) == 1

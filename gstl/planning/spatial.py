@@ -232,8 +232,13 @@ class SpatialChecker:
                         comp = table[r1, r2]
                         if comp == ALL:
                             continue
+                        # r3 in the table's fixed order: a frozenset of Allen (a StrEnum)
+                        # iterates in string-hash order, which PYTHONHASHSEED changes, and
+                        # with it the SAT models, the layouts z3 is asked and the time (the
+                        # demo's plan: 2 to 26 s from run to run, the same answers)
                         self.clauses.append([-self.r(u, v, k, r1), -self.r(v, w, k, r2)]
-                                            + [self.r(u, w, k, r3) for r3 in comp])
+                                            + [self.r(u, w, k, r3) for r3 in _RELS
+                                               if r3 in comp])
     # ------------------------------------------------------------------ Tseitin over terms
 
     def _and(self, lits: Iterable[int | bool]) -> int | bool:
