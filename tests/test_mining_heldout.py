@@ -77,17 +77,21 @@ def test_a_flicker_at_the_placement_keeps_the_action():
     assert not (together.signals[:, a] & together.signals[:, b]).any()
 
 
+def _right_and_read(seed: int, variation: Variation, manipulation: str, obj: str):
+    """The manipulation's verdict is right; the take, its motion settings, the object's index."""
+    line = verdict(seed, variation, manipulation)
+    assert line.endswith(": right"), line
+    take = generate_take(seed, variation=variation)
+    settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
+    return take, settings.motion(30.0), take.measured.objects.index(obj)
+
+
 def test_a_knife_pushed_slower_than_drift_is_moved():
     """The knife slid 14 cm across the table over 15 s by the hand touching it: about 1 cm/s,
     below the speed threshold at every frame (the old reading: held, no action). It ends
     displaced as the hand did, so it moved, and the action is right."""
-    variation = Variation(noise=1.3, objects=(4, 7), sizes=0.25)
-    line = verdict(12016, variation, "m2")
-    assert line.endswith(": right"), line
-    take = generate_take(12016, variation=variation)
-    settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
-    motion = settings.motion(30.0)
-    k = take.measured.objects.index("knife_1")
+    take, motion, k = _right_and_read(12016, Variation(noise=1.3, objects=(4, 7), sizes=0.25),
+                                      "m2", "knife_1")
     by_speed = moving_objects(smoothed_velocity(take.measured, motion), motion)
     assert not by_speed[78:682, k].any()  # the old reading never sees it move
     assert hand_signals(take.measured, {"hand"}, motion).moving[78:682, k].all()
@@ -100,13 +104,8 @@ def test_a_grasp_first_seen_as_carrying_starts_when_the_hand_came_to_rest():
     second before that was the grasp itself, where the knife's box, read frame by frame near
     its move, stood "left of" the cup it stands in front of: a wrong precondition. The hand
     held it from when it came to rest within reach, and the action is right."""
-    variation = Variation(noise=1.5, objects=(6, 8), sizes=0.2)
-    line = verdict(8006, variation, "m3")
-    assert line.endswith(": right"), line
-    take = generate_take(8006, variation=variation)
-    settings, _ = Settings().for_table(take.measured, frozenset({"hand"}))
-    motion = settings.motion(30.0)
-    k = take.measured.objects.index("knife_1")
+    take, motion, k = _right_and_read(8006, Variation(noise=1.5, objects=(6, 8), sizes=0.2),
+                                      "m3", "knife_1")
     assert not moving_objects(smoothed_velocity(take.measured, motion), motion)[370:400, k].any()
     hands = hand_signals(take.measured, {"hand"}, motion)
     q = hands.pairs.index((take.measured.objects.index("left_hand_1"), k))
