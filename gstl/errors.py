@@ -6,6 +6,7 @@ a bug in gstl and keeps its traceback.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import tempfile
@@ -193,3 +194,51 @@ def atomic_path(path: str | os.PathLike[str],
     """Like :func:`atomic_output` for writers that want a file name (OpenCV, matplotlib)."""
     with output_set(inputs) as outputs:
         yield outputs.path(path)
+
+
+def read_user_text(path: str | os.PathLike[str], what: str) -> str:
+    """The UTF-8 text of a user file (a leading BOM dropped); a byte that is not UTF-8 is a
+    :class:`GstlError` naming its line rather than a ``UnicodeDecodeError`` traceback."""
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read()
+    except IsADirectoryError:
+        raise GstlError(f"is a folder; expected a {what}", file=path) from None
+    except OSError as error:
+        raise GstlError(f"cannot read {what} ({error.strerror})", file=path) from None
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise GstlError(f"not UTF-8 text (byte 0x{data[error.start]:02x} cannot be decoded)",
+                        file=path, line=data[:error.start].count(b"\n") + 1) from None
+
+
+def _json_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a JSON number")
+
+
+def _json_float(text: str) -> float:
+    value = float(text)
+    if value in (float("inf"), float("-inf")):
+        raise ValueError(f"{text[:40]} is beyond a double's range")
+    return value
+
+
+def _json_int(text: str) -> int:
+    if len(text.lstrip("-")) > 4000:  # Python's int() refuses more than 4300 digits
+        raise ValueError(f"an integer of {len(text)} digits")
+    return int(text)
+
+
+def loads_json(text: str, file: str | os.PathLike[str] | None = None) -> object:
+    """Strict JSON (RFC 8259): no NaN or Infinity, no number that overflows a double; every
+    fault is a :class:`GstlError` naming the file and, for syntax, the line and column."""
+    try:
+        return json.loads(text, parse_constant=_json_constant, parse_float=_json_float,
+                          parse_int=_json_int)
+    except json.JSONDecodeError as error:
+        raise GstlError(f"not JSON: {error.msg}", file=file, line=error.lineno,
+                        column=error.colno) from None
+    except (ValueError, RecursionError) as error:
+        message = "nested too deeply" if isinstance(error, RecursionError) else str(error)
+        raise GstlError(f"not JSON: {message}", file=file) from None

@@ -13,9 +13,10 @@ Tables without the column load as fully visible; readers of boxes may ignore it.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -96,32 +97,45 @@ def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
     """Read and validate a frame-table CSV; every problem names the file and line."""
     name = str(path)
     try:
-        handle = open(path, newline="", encoding="utf-8-sig")  # a BOM (Excel) is not a column
+        with open(path, "rb") as handle:
+            raw = handle.read()
     except OSError as error:
         raise GstlError(f"cannot read frame table ({error.strerror})", file=name) from None
-    with handle:
-        reader = csv.reader(handle)
-        try:
-            header = next(reader)
-        except StopIteration:
-            raise GstlError("empty frame table (expected a header line)", file=name) from None
-        header = [h.strip() for h in header]
-        missing = [c for c in COLUMNS if c not in header]
-        if missing:
-            raise GstlError(
-                f"missing column(s) {', '.join(missing)}; expected {','.join(COLUMNS)}",
-                file=name, line=1)
-        index = [header.index(c) for c in COLUMNS]
-        if VISIBLE in header:
-            index.append(header.index(VISIBLE))
-        records = []
-        for row in reader:
-            if not row or all(not cell.strip() for cell in row):
-                continue
-            if len(row) < len(header):
-                raise GstlError(f"expected {len(header)} fields, found {len(row)}",
-                                file=name, line=reader.line_num)
-            records.append((reader.line_num, tuple(row[i].strip() for i in index)))
+    try:
+        text = raw.decode("utf-8-sig")  # a BOM (Excel) is not a column
+    except UnicodeDecodeError as error:
+        raise GstlError(f"byte 0x{raw[error.start]:02x} is not UTF-8 text",
+                        file=name, line=raw[:error.start].count(b"\n") + 1) from None
+    reader = csv.reader(io.StringIO(text, newline=""))
+    try:
+        return _read_rows(reader, name)
+    except csv.Error as error:  # a NUL byte, an unclosed quote, a field beyond csv's limit
+        raise GstlError(f"not CSV: {error}", file=name, line=reader.line_num) from None
+
+
+def _read_rows(reader: Iterator[list[str]], name: str) -> FrameTable:
+    """The header and rows of a frame table, every problem with its line."""
+    try:
+        header = next(reader)
+    except StopIteration:
+        raise GstlError("empty frame table (expected a header line)", file=name) from None
+    header = [h.strip() for h in header]
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise GstlError(
+            f"missing column(s) {', '.join(missing)}; expected {','.join(COLUMNS)}",
+            file=name, line=1)
+    index = [header.index(c) for c in COLUMNS]
+    if VISIBLE in header:
+        index.append(header.index(VISIBLE))
+    records = []
+    for row in reader:
+        if not row or all(not cell.strip() for cell in row):
+            continue
+        if len(row) < len(header):
+            raise GstlError(f"expected {len(header)} fields, found {len(row)}",
+                            file=name, line=reader.line_num)
+        records.append((reader.line_num, tuple(row[i].strip() for i in index)))
     return _build(records, name, line_offset=0)
 
 

@@ -17,7 +17,7 @@ import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, read_user_text
 
 
 @dataclass(frozen=True)
@@ -92,9 +92,4 @@ def parse_ontology(text: str, source: str | None = None) -> Ontology:
 
 
 def read_ontology(path: str | os.PathLike[str]) -> Ontology:
-    try:
-        with open(path) as handle:
-            text = handle.read()
-    except OSError as error:
-        raise GstlError(f"cannot read ontology ({error.strerror})", file=str(path)) from None
-    return parse_ontology(text, source=str(path))
+    return parse_ontology(read_user_text(path, "ontology"), source=str(path))

@@ -300,6 +300,8 @@ class _Scanner:
                 self.pos = run.end()
                 continue
             char = text[self.pos]
+            if not char.isascii():
+                self.not_ascii()
             if char == '"':
                 self.string()
             elif char == "%":
@@ -307,7 +309,8 @@ class _Scanner:
             elif char == "#":
                 start = self.pos
                 self.pos += 1
-                while self.pos < size and (text[self.pos].isalnum() or text[self.pos] == "_"):
+                while self.pos < size and text[self.pos].isascii() and (
+                        text[self.pos].isalnum() or text[self.pos] == "_"):
                     self.pos += 1
                 yield text[start:self.pos], start
             elif char == "@":
@@ -324,17 +327,28 @@ class _Scanner:
                 while self.pos < size and text[self.pos] == "_":
                     self.pos += 1
                 if self.pos < size and text[self.pos].isalpha():
-                    while self.pos < size and (text[self.pos].isalnum() or text[self.pos] in "_'"):
+                    while self.pos < size and text[self.pos].isascii() and (
+                            text[self.pos].isalnum() or text[self.pos] in "_'"):
                         self.pos += 1
             elif char.isdigit():
                 self.number()
             else:
                 self.pos += 1
 
+    def not_ascii(self) -> None:
+        """Clingo's tokens outside strings and comments are ASCII; its lexer reports a stray
+        UTF-8 byte in a message its Python logger cannot decode, and that aborts the process
+        (PANIC: exception in nothrow scope), so the character is refused here first."""
+        text, pos = self.text, self.pos
+        column = len(text[text.rfind("\n", 0, pos) + 1:pos].encode()) + 1
+        raise GstlError(f"{text[pos]!r} (U+{ord(text[pos]):04X}) outside a string: clingo "
+                        "names, numbers and operators are ASCII (write it in a quoted string)",
+                        file=self.path, line=self.line(pos), column=column)
+
     def number(self) -> None:
         text, start = self.text, self.pos
         end = start + 1
-        while end < len(text) and (text[end].isalnum() or text[end] == "_"):
+        while end < len(text) and text[end].isascii() and (text[end].isalnum() or text[end] == "_"):
             end += 1
         written = text[start:end]
         try:
@@ -348,6 +362,29 @@ class _Scanner:
                             f"(at most {_MAX_INT}; a larger value can be written as a string, "
                             f'"{value}")', file=self.path, line=line, column=column)
         self.pos = end
+
+
+def check_clingo_text(path: str | os.PathLike[str]) -> None:
+    """An encoding clingo loads as it is (``--encoding``) must be UTF-8 without a NUL and have
+    only ASCII outside its strings and comments: clingo's lexer would report the stray byte in
+    a message its Python logger cannot decode, which aborts the whole process."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise GstlError(f"cannot read encoding ({error.strerror})", file=path) from None
+    scanner = _Scanner(_decode(path, data), path)
+    text, size = scanner.text, len(scanner.text)
+    while scanner.pos < size:
+        char = text[scanner.pos]
+        if char == '"':
+            scanner.string()
+        elif char == "%":
+            scanner.skip_comment()
+        elif not char.isascii():
+            scanner.not_ascii()
+        else:
+            scanner.pos += 1
 
 
 def _refuse_directives(path: Path, text: str, trust: bool,

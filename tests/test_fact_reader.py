@@ -576,9 +576,11 @@ def test_the_fast_directive_scan_finds_what_the_character_wise_one_finds(text):
 def test_the_character_wise_scan_is_a_real_reference():
     # The property above compares two ways that could both be wrong: here they see what they
     # must (a directive after a name, none inside a string or comment, a long literal refused,
-    # a non-ASCII name character never splitting the name into a literal).
+    # a non-ASCII character outside a string refused where it stands: clingo's lexer is ASCII,
+    # and its report of the stray UTF-8 byte aborts the process, so it must not see one).
     assert _scan('abc #x. "#y" % #z\n', True) == [("#x", 4)]
     assert "outside clingo's integer range" in _scan("p(99999999999).", True)
-    assert _scan("ab99999999999٣.", True) == []
-    assert _scan("a٣99999999999.", True) == []      # one name: ٣ is alphanumeric
-    assert _scan("_٣99999999999.", True) != []      # a literal: no letter after the _
+    assert "column 14: '٣' (U+0663) outside a string" in _scan("ab99999999999٣.", True)
+    assert "column 2: '٣' (U+0663) outside a string" in _scan("a٣99999999999.", True)
+    assert "column 2: '٣'" in _scan("_٣99999999999.", True)
+    assert _scan('p("٣"). % ٣\n', True) == []

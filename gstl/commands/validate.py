@@ -17,9 +17,8 @@ import json
 from collections.abc import Iterator
 from dataclasses import dataclass
 from fractions import Fraction
-from pathlib import Path
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, loads_json, read_user_text
 from gstl.planning.schedule import ActionTiming, Link, Occurrence, Schedule, Window
 from gstl.planning.simulator import interference
 from gstl.planning.validation import Failure, Validation, pddl_source, validate
@@ -272,11 +271,7 @@ def _exact(value: float) -> Fraction:
 
 
 def read_json(text: str, theory: DomainTheory, file: str) -> list[PlanFile]:
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise GstlError(f"not JSON ({error.msg})", file=file, line=error.lineno,
-                        column=error.colno) from None
+    data = loads_json(text, file)
     j = _Json(file)
     data = j.obj(data, "the plan")
     if "candidates" in data and "status" not in data:  # gstl propose --json
@@ -370,12 +365,7 @@ def _occurrence(j: _Json, value: object, path: str) -> Occurrence:
 
 def read_plan(path: str, theory: DomainTheory, fmt: str | None = None) -> list[PlanFile]:
     """The plan(s) in a file, in the given or detected format."""
-    try:
-        text = Path(path).read_text()
-    except OSError as error:
-        raise GstlError(f"cannot read plan file ({error.strerror})", file=path) from None
-    except UnicodeDecodeError:
-        raise GstlError("the plan file is not text", file=path) from None
+    text = read_user_text(path, "plan file")
     fmt = fmt or detect(text)
     if fmt == "json":
         return read_json(text, theory, path)

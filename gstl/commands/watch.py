@@ -9,7 +9,7 @@ import sys
 from collections.abc import Iterator
 from pathlib import Path
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, loads_json, read_user_text
 
 DESCRIPTION = """\
 Follow the execution of PLAN.json (gstl plan --json output) in FRAMES: a frame-table CSV, a
@@ -143,13 +143,7 @@ def run(args: argparse.Namespace) -> int:
     from gstl.watch import Watcher
 
     theory, problem = load(args.domain, args.problem, trust=args.trust)
-    try:
-        plan = json.loads(Path(args.plan).read_text())
-    except OSError as error:
-        raise GstlError(f"cannot read the plan ({error.strerror})", file=args.plan) from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as error:
-        line = getattr(error, "lineno", None)
-        raise GstlError(f"not JSON ({error})", file=args.plan, line=line) from None
+    plan = loads_json(read_user_text(args.plan, "plan"), args.plan)
     durations = load_durations(args.durations, trust=args.trust) if args.durations else None
     frames, stored_fps = _frames(args)
     fps = args.fps if args.fps is not None else stored_fps

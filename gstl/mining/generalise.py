@@ -39,7 +39,6 @@ in; ``min_support`` filters.
 from __future__ import annotations
 
 import itertools
-import json
 import logging
 import math
 import os
@@ -50,7 +49,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, loads_json, read_user_text
 from gstl.frames import FrameTable
 from gstl.logic.ast import Always, Formula, Until, UntilLink, interval
 from gstl.mining import paper
@@ -703,10 +702,10 @@ def read_fps(frames_path: str | os.PathLike[str]) -> float | None:
         if not path.is_file():
             continue
         try:
-            data = json.loads(path.read_text())
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+            data = loads_json(read_user_text(path, "fps file"), path)
+        except GstlError:
             if path == own:
-                raise GstlError(f"cannot read fps ({error})", file=path) from None
+                raise
             continue
         if not isinstance(data, dict) or "fps" not in data:
             continue

@@ -437,7 +437,7 @@ def _first_line_of_type(source: str | None, typ: str) -> int | None:
             for row in reader:
                 if len(row) > col and row[col].strip() == typ:
                     return reader.line_num
-    except (OSError, StopIteration, ValueError):
+    except (OSError, StopIteration, ValueError, csv.Error):
         return None
     return None
 

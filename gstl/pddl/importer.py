@@ -43,7 +43,7 @@ from pathlib import Path
 
 import clingo
 
-from gstl.errors import GstlError, NoPlan, atomic_output, output_set
+from gstl.errors import GstlError, NoPlan, atomic_output, output_set, read_user_text
 from gstl.pddl.either import UnbalancedText, check_atoms, compile_either
 from gstl.planning.structure import pddl_texts
 from gstl.theory import (
@@ -128,12 +128,7 @@ def _strip_comments(text: str) -> str:
 
 
 def _read_text(path: Path) -> str:
-    try:
-        return path.read_text()
-    except OSError as error:
-        raise GstlError(f"cannot read PDDL file ({error.strerror})", file=path) from None
-    except UnicodeDecodeError:
-        raise GstlError("PDDL file is not text (UTF-8)", file=path) from None
+    return read_user_text(path, "PDDL file")
 
 
 _POSITION = re.compile(r"line:?\s*(?P<line>\d+),\s*col:?\s*(?P<col>\d+)")

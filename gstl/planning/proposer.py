@@ -34,7 +34,15 @@ from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
 from gstl.resources import encodings_dir
-from gstl.theory import DomainTheory, Problem, clingo_error, effect_key, load, symbol_text
+from gstl.theory import (
+    DomainTheory,
+    Problem,
+    check_clingo_text,
+    clingo_error,
+    effect_key,
+    load,
+    symbol_text,
+)
 from gstl.theory import planning_facts as theory_planning_facts
 from gstl.theory import validate as theory_validate
 
@@ -232,6 +240,8 @@ class Proposer:
         for path in self.encodings + self.extra_encodings:
             if not path.is_file():
                 raise GstlError("encoding file not found", file=path)
+        for path in self.extra_encodings:
+            check_clingo_text(path)
         self._facts = planning_facts(theory, problem) + conditional_facts(theory)
         #: interchangeable objects (none with extra encodings: their rules may name objects)
         self.symmetry = (object_symmetry(theory, problem) if symmetry and not extra_encodings

@@ -8,16 +8,14 @@ columns in world coordinates, so ``world = rotation @ cam + position``.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, loads_json, read_user_text
 
 _KEYS = {"width", "height", "fx", "fy", "cx", "cy", "position", "rotation", "depth_scale"}
 
@@ -139,13 +137,7 @@ class Camera:
 def read_camera(path: str | os.PathLike[str]) -> Camera:
     """A camera JSON file: either the camera object itself or a file with a ``camera`` key."""
     name = str(path)
-    try:
-        data = json.loads(Path(path).read_text())
-    except OSError as error:
-        raise GstlError(f"cannot read camera file ({error.strerror})", file=name) from None
-    except json.JSONDecodeError as error:
-        raise GstlError(f"not valid JSON: {error.msg}", file=name, line=error.lineno,
-                        column=error.colno) from None
+    data = loads_json(read_user_text(path, "camera file"), name)
     if isinstance(data, dict) and "camera" in data:
         data = data["camera"]
     return Camera.from_dict(data, name)

@@ -8,15 +8,18 @@ the HSV detector.
 from __future__ import annotations
 
 import csv
+import io
 import json
+import math
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import cv2
 import numpy as np
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, read_user_text
 from gstl.frames import FrameTable, from_rows
 from gstl.video.camera import Camera
 from gstl.video.detect import Segmenter, Tracker
@@ -413,36 +416,41 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
 def read_boxes(path: str | os.PathLike[str]) -> dict[int, list[tuple]]:
     """2D boxes of another detector: ``frame,object,type,u0,v0,u1,v1[,mask]`` per row."""
     name = str(path)
+    reader = csv.reader(io.StringIO(read_user_text(path, "boxes file"), newline=""))
     try:
-        handle = open(path, newline="")
-    except OSError as error:
-        raise GstlError(f"cannot read boxes ({error.strerror})", file=name) from None
+        return _read_box_rows(reader, name)
+    except csv.Error as error:  # a NUL byte, an unclosed quote, a field beyond csv's limit
+        raise GstlError(f"not CSV: {error}", file=name, line=reader.line_num) from None
+
+
+def _read_box_rows(reader: Iterator[list[str]], name: str) -> dict[int, list[tuple]]:
+    """The header and rows of a boxes file, every problem with its line."""
     out: dict[int, list[tuple]] = {}
-    with handle:
-        reader = csv.reader(handle)
-        header = [h.strip() for h in next(reader, [])]
-        missing = [c for c in BOX_COLUMNS if c not in header]
-        if missing:
-            raise GstlError(f"missing column(s) {', '.join(missing)}; expected "
-                            f"{','.join(BOX_COLUMNS)}[,mask]", file=name, line=1)
-        index = [header.index(c) for c in BOX_COLUMNS]
-        mask_col = header.index("mask") if "mask" in header else None
-        for row in reader:
-            if not row or all(not c.strip() for c in row):
-                continue
-            line = reader.line_num
-            try:
-                frame = int(row[index[0]])
-                u0, v0, u1, v1 = (float(row[i]) for i in index[3:])
-            except (ValueError, IndexError):
-                raise GstlError("expected an integer frame and numeric u0,v0,u1,v1", file=name,
-                                line=line) from None
-            if u1 <= u0 or v1 <= v0:
-                raise GstlError("empty box (need u0 < u1 and v0 < v1)", file=name, line=line)
-            mask = row[mask_col].strip() if mask_col is not None and mask_col < len(row) else ""
-            out.setdefault(frame, []).append(
-                (row[index[1]].strip(), row[index[2]].strip(), u0, v0, u1, v1,
-                 str(Path(name).parent / mask) if mask else None, line))
+    header = [h.strip() for h in next(reader, [])]
+    missing = [c for c in BOX_COLUMNS if c not in header]
+    if missing:
+        raise GstlError(f"missing column(s) {', '.join(missing)}; expected "
+                        f"{','.join(BOX_COLUMNS)}[,mask]", file=name, line=1)
+    index = [header.index(c) for c in BOX_COLUMNS]
+    mask_col = header.index("mask") if "mask" in header else None
+    for row in reader:
+        if not row or all(not c.strip() for c in row):
+            continue
+        line = reader.line_num
+        try:
+            frame = int(row[index[0]])
+            u0, v0, u1, v1 = (float(row[i]) for i in index[3:])
+        except (ValueError, IndexError):
+            raise GstlError("expected an integer frame and numeric u0,v0,u1,v1", file=name,
+                            line=line) from None
+        if not all(math.isfinite(v) for v in (u0, v0, u1, v1)):
+            raise GstlError("u0,v0,u1,v1 must be finite numbers", file=name, line=line)
+        if u1 <= u0 or v1 <= v0:
+            raise GstlError("empty box (need u0 < u1 and v0 < v1)", file=name, line=line)
+        mask = row[mask_col].strip() if mask_col is not None and mask_col < len(row) else ""
+        out.setdefault(frame, []).append(
+            (row[index[1]].strip(), row[index[2]].strip(), u0, v0, u1, v1,
+             str(Path(name).parent / mask) if mask else None, line))
     if not out:
         raise GstlError("no boxes", file=name)
     return out

@@ -17,14 +17,13 @@ place every command reads (:data:`gstl.space.graph.DEFAULT_EPS`, ``DEFAULT_TOL``
 
 from __future__ import annotations
 
-import json
 import os
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gstl.errors import GstlError
+from gstl.errors import GstlError, loads_json, read_user_text
 from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL
 from gstl.video.camera import Camera, read_camera
 
@@ -72,15 +71,9 @@ class Profile:
 def read_profile(path: str | os.PathLike[str]) -> Profile:
     name = str(path)
     p = Path(path)
+    text = read_user_text(p, "colour profile")
     try:
-        text = p.read_text()
-    except OSError as error:
-        raise GstlError(f"cannot read colour profile ({error.strerror})", file=name) from None
-    try:
-        data = tomllib.loads(text) if p.suffix == ".toml" else json.loads(text)
-    except json.JSONDecodeError as error:
-        raise GstlError(f"not valid JSON: {error.msg}", file=name, line=error.lineno,
-                        column=error.colno) from None
+        data = tomllib.loads(text) if p.suffix == ".toml" else loads_json(text, name)
     except tomllib.TOMLDecodeError as error:
         raise GstlError(f"not valid TOML: {error}", file=name) from None
     return profile_from_dict(data, name, p.parent)
