@@ -373,6 +373,9 @@ def check_clingo_text(path: str | os.PathLike[str]) -> None:
         data = path.read_bytes()
     except OSError as error:
         raise GstlError(f"cannot read encoding ({error.strerror})", file=path) from None
+    if data.startswith(b"\xef\xbb\xbf"):  # clingo loads the file itself and lexes the BOM
+        raise GstlError("starts with a byte-order mark, which clingo reads as code; save the "
+                        "encoding as UTF-8 without a BOM", file=path, line=1)
     scanner = _Scanner(_decode(path, data), path)
     text, size = scanner.text, len(scanner.text)
     while scanner.pos < size:
