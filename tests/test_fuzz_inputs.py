@@ -24,7 +24,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from gstl.cli import main
-from gstl.errors import loads_json, read_user_text
+from gstl.errors import GstlError, loads_json, read_user_text
 from gstl.frames import read_frame_table
 from gstl.theory import load, read_facts
 from tests.helpers.paths import ROOT
@@ -434,3 +434,36 @@ def test_import_a_corrupted_pddl_domain_or_task(tmp_path, data):
         load(out, problem)
     else:
         assert problem.read_bytes() == OLD
+
+
+# --------------------------------------------------------------------------- synth scripts
+
+
+def _script_seed() -> bytes:
+    import json
+
+    script = loads_json(read_user_text(DEMOS / "demo1.json", "demo"))["script"]
+    return json.dumps(script, indent=1).encode()
+
+
+@FUZZ
+@given(data=corrupted(_script_seed()))
+@example(data=b"[]")            # AttributeError: 'list' object has no attribute 'get'
+@example(data=_script_seed().replace(b'"duration": 25.329', b'"duration": NaN'))
+def test_a_corrupted_synth_script(tmp_path, data):
+    """gstl synth --script's reader (rendering takes seconds, so the reader runs alone here;
+    the CLI runs on the examples that fail before rendering)."""
+    from gstl.video.synth import Script, script_from_json
+
+    tmp_path = _fresh(tmp_path)
+    path = _fuzzed(tmp_path, Path("script.json"), data)
+    try:
+        script = script_from_json(loads_json(read_user_text(path, "script"), path), str(path))
+    except GstlError as error:
+        assert str(path) in str(error) and "\n" not in str(error)
+        out = tmp_path / "out"
+        code, err = _run(["synth", "--script", path, "-o", out])
+        _check(code, err, [path], None, None)
+        assert code == 2 and not (out.exists() and any(out.iterdir()))
+    else:
+        assert isinstance(script, Script) and script_from_json(script.to_dict()) == script

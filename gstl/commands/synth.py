@@ -6,9 +6,8 @@ import argparse
 import json
 import logging
 import sys
-from pathlib import Path
 
-from gstl.errors import GstlError, atomic_output, check_output_dir
+from gstl.errors import GstlError, atomic_output, check_output_dir, loads_json, read_user_text
 
 log = logging.getLogger("gstl")
 
@@ -71,7 +70,7 @@ def _size(text: str) -> tuple[int, int]:
 
 def run(args: argparse.Namespace) -> int:
     from gstl.video.demos import N_DEMOS, demo_script, occlusion_script, unset_script
-    from gstl.video.synth import Script, default_camera, write_demo
+    from gstl.video.synth import default_camera, script_from_json, write_demo
 
     width, height = _size(args.size)
     if args.depth_step < 1 or width % args.depth_step or height % args.depth_step:
@@ -82,13 +81,10 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--noise {args.noise:g}: expected a factor in 0-20")
     camera = default_camera(width, height, args.pitch)
     if args.script:
-        try:
-            data = json.loads(Path(args.script).read_text())
-            scripts = [(Script.from_dict(data.get("script", data)), 7)]
-        except OSError as error:
-            raise GstlError(f"cannot read script ({error.strerror})", file=args.script) from None
-        except (json.JSONDecodeError, KeyError, TypeError, ValueError) as error:
-            raise GstlError(f"not a demo script ({error})", file=args.script) from None
+        data = loads_json(read_user_text(args.script, "demo script"), args.script)
+        if isinstance(data, dict) and isinstance(data.get("script"), dict):
+            data = data["script"]  # a rendered demo's sidecar holds its script
+        scripts = [(script_from_json(data, args.script), 7)]
     elif args.demo == "all":
         scripts = [(demo_script(n), n) for n in range(1, N_DEMOS + 1)] + [(unset_script(), 0)]
     elif args.demo == "unset":

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from gstl.errors import GstlError
 from gstl.video.camera import Camera
 
 #: Light from above, in front and to the right (world frame).
@@ -312,6 +313,98 @@ class Script:
         return cls(d["name"], tuple(ObjectSpec.from_dict(o) for o in d["objects"]),
                    tuple(Move.from_dict(m) for m in d.get("moves", [])), float(d["duration"]),
                    None if rest is None else tuple(rest), d.get("approach", ""))
+
+
+_SCRIPT_KEYS = {"name", "approach", "duration", "hand_rest", "objects", "moves"}
+_MOVE_TIMES = ("reach", "descend", "grip", "lift", "carry", "lower", "release", "rise", "back")
+
+
+def script_from_json(data: object, file: str | None = None) -> Script:
+    """A :class:`Script` from parsed JSON, every field checked against the schema that
+    :meth:`Script.to_dict` writes; a fault names its JSON path instead of a ``KeyError``."""
+    def fail(path: str, expected: str, value: object) -> GstlError:
+        shown = repr(value)
+        return GstlError(f"{path}: expected {expected}, found "
+                         f"{shown if len(shown) <= 60 else shown[:57] + '...'}", file=file)
+
+    def mapping(value: object, path: str, keys: set[str], required: set[str]) -> dict:
+        if not isinstance(value, dict):
+            raise fail(path, "an object", value)
+        for key in value:
+            if key not in keys:
+                raise fail(f"{path}.{key}", f"no such key (one of {', '.join(sorted(keys))})",
+                           value[key])
+        for key in sorted(required - set(value)):
+            raise GstlError(f"{path}: the key {key!r} is missing", file=file)
+        return value
+
+    def text(value: object, path: str) -> str:
+        if not isinstance(value, str) or not value:
+            raise fail(path, "a non-empty string", value)
+        return value
+
+    def number(value: object, path: str, low: float = 0.0, strict: bool = False) -> float:
+        if (isinstance(value, bool) or not isinstance(value, int | float)
+                or not math.isfinite(value) or value < low or (strict and value == low)):
+            raise fail(path, f"a finite number {'>' if strict else '≥'} {low:g}", value)
+        return float(value)
+
+    def vector(value: object, path: str, size: int, low: float = -math.inf,
+               strict: bool = False) -> list[float]:
+        if not isinstance(value, list) or len(value) != size:
+            raise fail(path, f"a list of {size} numbers", value)
+        return [number(v, f"{path}[{i}]", low, strict) for i, v in enumerate(value)]
+
+    top = mapping(data, "the script", _SCRIPT_KEYS, {"name", "duration", "objects"})
+    text(top["name"], "name")
+    if "approach" in top and not isinstance(top["approach"], str):
+        raise fail("approach", "a string", top["approach"])
+    number(top["duration"], "duration", strict=True)
+    if top.get("hand_rest") is not None:
+        vector(top["hand_rest"], "hand_rest", 3)
+    objects = top["objects"]
+    if not isinstance(objects, list) or not objects:
+        raise fail("objects", "a non-empty list", objects)
+    names: set[str] = set()
+    for i, obj in enumerate(objects):
+        path = f"objects[{i}]"
+        keys = {"name", "type", "shape", "size", "color", "position"}
+        mapping(obj, path, keys, keys)
+        name = text(obj["name"], f"{path}.name")
+        if name in names:
+            raise fail(f"{path}.name", "a name no other object has", name)
+        names.add(name)
+        text(obj["type"], f"{path}.type")
+        if obj["shape"] not in ("box", "cylinder"):
+            raise fail(f"{path}.shape", "'box' or 'cylinder'", obj["shape"])
+        vector(obj["size"], f"{path}.size", 3 if obj["shape"] == "box" else 2, 0.0, True)
+        color = obj["color"]
+        if not (isinstance(color, list) and len(color) == 3 and all(
+                isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= 255
+                for c in color)):
+            raise fail(f"{path}.color", "three integers in 0-255", color)
+        vector(obj["position"], f"{path}.position", 3)
+    moves = top.get("moves", [])
+    if not isinstance(moves, list):
+        raise fail("moves", "a list", moves)
+    fields = {"obj", "to", "onto", "start", "relation", "slide", *_MOVE_TIMES}
+    for i, move in enumerate(moves):
+        path = f"moves[{i}]"
+        mapping(move, path, fields, {"obj", "to", "onto", "start"})
+        if move["obj"] not in names:
+            raise fail(f"{path}.obj", "the name of an object", move["obj"])
+        if move["onto"] is not None and move["onto"] not in names:
+            raise fail(f"{path}.onto", "null or the name of an object", move["onto"])
+        vector(move["to"], f"{path}.to", 2)
+        number(move["start"], f"{path}.start")
+        for key in _MOVE_TIMES:
+            if key in move:
+                number(move[key], f"{path}.{key}")
+        if not isinstance(move.get("relation", ""), str):
+            raise fail(f"{path}.relation", "a string", move["relation"])
+        if not isinstance(move.get("slide", False), bool):
+            raise fail(f"{path}.slide", "true or false", move["slide"])
+    return Script.from_dict(top)
 
 
 def grasp_pose(spec: ObjectSpec, box: np.ndarray) -> np.ndarray:
