@@ -1137,13 +1137,18 @@ def write_problem(problem: Problem, path: str | os.PathLike[str],
 
 
 def load_durations(path: str | os.PathLike[str], *, trust: bool = False,
-                   ) -> dict[str, tuple[Number, Number]]:
-    """A durations file: ``duration(Action, Min, Max).`` or ``duration(Action, D).`` facts."""
+                   actions: Iterable[str] | None = None) -> dict[str, tuple[Number, Number]]:
+    """A durations file: ``duration(Action, Min, Max).`` or ``duration(Action, D).`` facts;
+    with ``actions`` (the domain's), a duration of any other action is refused at its line."""
     facts = read_facts([path], trust=trust, schema=DURATION_FACTS)
     places = _Places(facts.where, str(path))
+    known = None if actions is None else set(actions)
     out: dict[str, tuple[Number, Number]] = {}
     for atom in sorted(facts.atoms):
         name = _name(atom.arguments[0])
+        if known is not None and name not in known:
+            raise places.error(f"duration of unknown action {name} (the domain's actions: "
+                               f"{', '.join(sorted(known)[:12])})", atom)
         bounds = places.bounds(atom, name, atom.arguments[1], atom.arguments[-1], "duration")
         if out.get(name, bounds) != bounds:
             raise places.error(f"duration of {name} stated twice differently: {out[name]} and "

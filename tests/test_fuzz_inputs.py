@@ -202,6 +202,7 @@ def test_plan_a_corrupted_problem(tmp_path, data):
 
 @FUZZ
 @given(data=corrupted(DURATIONS.read_bytes()))
+@example(data=DURATIONS.read_bytes().replace(b"(a4,", b"(a5,"))  # named no file before
 def test_plan_with_corrupted_durations(tmp_path, data):
     tmp_path = _fresh(tmp_path)
     durations = _fuzzed(tmp_path, DURATIONS, data)

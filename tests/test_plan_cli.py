@@ -212,7 +212,8 @@ def test_bad_durations_file(root, capsys, tmp_path, fact, message):
     path = tmp_path / "d.lp"
     path.write_text(fact + "\n")
     assert main(_args(root, "--durations", str(path))) == 2
-    assert message in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert message in err and f"{path}, line 1" in err  # the unknown action named no file
 
 
 def test_no_plan(tmp_path, capsys):

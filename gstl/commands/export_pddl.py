@@ -74,7 +74,8 @@ def run(args: argparse.Namespace) -> int:
 
         if not args.durative:
             raise GstlError("--durations needs --durative (a STRIPS domain has no durations)")
-        theory = timed_theory(theory, problem, load_durations(args.durations, trust=args.trust))
+        theory = timed_theory(theory, problem, load_durations(args.durations, trust=args.trust,
+                                                              actions=theory.actions))
     name = args.name or Path(args.domain).resolve().parent.name or "gstl"
     domain_path, task_path = export_pddl(theory, problem, args.output, name=name,
                                         durative=args.durative, time_step=time_step)

@@ -121,7 +121,8 @@ def run(args: argparse.Namespace) -> int:
                                       if p])
         plan_format = target_format(args.plan_file, args.plan_format, timed=True)
     theory, problem = load(args.domain, args.problem, trust=args.trust)
-    durations = load_durations(args.durations, trust=args.trust) if args.durations else None
+    durations = load_durations(args.durations, trust=args.trust,
+                                                actions=theory.actions) if args.durations else None
     task = None
     if args.task:
         from gstl.logic import parse

@@ -415,8 +415,9 @@ def run(args: argparse.Namespace) -> int:
     from gstl.theory import load, load_durations
 
     theory, problem = load(args.domain, args.problem, trust=args.trust)
-    theory = timed_theory(theory, problem, load_durations(args.durations, trust=args.trust)
-                          if args.durations else None)
+    durations = (load_durations(args.durations, trust=args.trust, actions=theory.actions)
+                 if args.durations else None)
+    theory = timed_theory(theory, problem, durations)
     deadline = None if args.deadline is None else parse_number(args.deadline, "--deadline")
     task = None
     if args.task:
