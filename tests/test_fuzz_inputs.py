@@ -328,6 +328,7 @@ def test_mine_a_corrupted_realistic_take(tmp_path, data):
 
 @FUZZ
 @given(data=corrupted(TABLE.read_bytes()))
+@example(data=TABLE.read_bytes().replace(b"cup_1", b"c" * 140000, 1))  # _csv.Error before
 def test_check_and_scene_on_a_corrupted_table(tmp_path, data):
     tmp_path = _fresh(tmp_path)
     table = _fuzzed(tmp_path, TABLE, data)

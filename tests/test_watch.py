@@ -285,6 +285,9 @@ def test_stdin_stream_equals_the_file(demo: Path) -> None:
     (lambda rows: rows[:6] + rows[11:], "expected frame 2, found 3"),  # frame 2 left out
     (lambda rows: rows[:2] + ["1,cup_1,cup,0,1,0,1,0,nan,1"] + rows[2:], "non-finite"),
     (lambda rows: rows[:2] + ["1,bot_1,robot,0,1,0,1,0,1,1"] + rows[2:], "frame 1"),
+    # beyond csv's field limit: a _csv.Error traceback before
+    (lambda rows: rows[:2] + ["1," + "x" * 140000 + ",cup,0,1,0,1,0,1,1"] + rows[2:],
+     "line 3: not CSV: field larger than field limit"),
 ])
 def test_bad_stdin_exits_2(demo: Path, mutate, needle: str) -> None:
     rows = (demo / "frames" / "demo1.csv").read_text().splitlines()

@@ -71,13 +71,27 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
+def _stdin_rows(reader: Iterator[list[str]]) -> Iterator[list[str]]:
+    """The CSV rows of stdin, a byte that is not UTF-8 or a line csv cannot read (a NUL, an
+    unclosed quote) an error naming its line rather than a traceback mid-stream."""
+    try:
+        yield from reader
+    except UnicodeDecodeError as error:  # stdin is decoded a block at a time: no exact line
+        raise GstlError(f"not UTF-8 text (byte 0x{error.object[error.start]:02x}) after line "
+                        f"{reader.line_num}", file="<stdin>") from None  # type: ignore[attr-defined]
+    except csv.Error as error:
+        raise GstlError(f"not CSV: {error}", file="<stdin>",
+                        line=reader.line_num) from None  # type: ignore[attr-defined]
+
+
 def _stdin_frames() -> Iterator:
     """One-frame tables from CSV lines on stdin, as each frame's last row arrives."""
     from gstl.frames import COLUMNS, VISIBLE, from_rows
 
     reader = csv.reader(sys.stdin)
+    lines_in = _stdin_rows(reader)
     try:
-        header = [h.strip() for h in next(reader)]
+        header = [h.strip() for h in next(lines_in)]
     except StopIteration:
         raise GstlError("no header line on stdin", file="<stdin>") from None
     missing = [c for c in COLUMNS if c not in header]
@@ -96,7 +110,7 @@ def _stdin_frames() -> Iterator:
             line = lines[error.line - 1] if error.line else None
             raise GstlError(error.message, file="<stdin>", line=line) from None
 
-    for row in reader:
+    for row in lines_in:
         if not row or all(not c.strip() for c in row):
             continue
         if len(row) < len(header):
