@@ -1147,8 +1147,9 @@ def load_durations(path: str | os.PathLike[str], *, trust: bool = False,
     for atom in sorted(facts.atoms):
         name = _name(atom.arguments[0])
         if known is not None and name not in known:
-            raise places.error(f"duration of unknown action {name} (the domain's actions: "
-                               f"{', '.join(sorted(known)[:12])})", atom)
+            listed = (f"the domain's actions: {', '.join(sorted(known)[:12])}" if known
+                      else "the domain has no actions")
+            raise places.error(f"duration of unknown action {name} ({listed})", atom)
         bounds = places.bounds(atom, name, atom.arguments[1], atom.arguments[-1], "duration")
         if out.get(name, bounds) != bounds:
             raise places.error(f"duration of {name} stated twice differently: {out[name]} and "

@@ -333,7 +333,7 @@ def test_check_and_scene_on_a_corrupted_table(tmp_path, data):
     tmp_path = _fresh(tmp_path)
     table = _fuzzed(tmp_path, TABLE, data)
     code, err = _run(["check", "C_E^2 (cup & N_E^back plate)", "--frames", table])
-    _check(code, err, [table], None, None)
+    _check(code, err, [table], None, None, verdicts=(0, 1, 2))  # 1: the formula is false
     out = _output(tmp_path, "scene.lp")
     code, err = _run(["scene", table, "--frame", "0", "--as", "goal", "-o", out])
     _check(code, err, [table], out, _facts_parse)
@@ -350,7 +350,7 @@ def test_mine_and_check_with_a_corrupted_ontology(tmp_path, data):
     _check(code, err, [ontology, TABLE], out, _domain_parses)
     code, err = _run(["check", "C_E^2 (cup & N_E^back plate)", "--frames", TABLE,
                       "--ontology", ontology])
-    _check(code, err, [ontology, TABLE], None, None)
+    _check(code, err, [ontology, TABLE], None, None, verdicts=(0, 1, 2))
 
 
 # --------------------------------------------------------------------------- preprocess
