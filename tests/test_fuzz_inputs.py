@@ -422,16 +422,22 @@ def test_preprocess_corrupted_boxes(tmp_path, boxes, data):
 
 @FUZZ
 @given(data=st.data())
+@example(data=None)  # a vertical tab: "PDDL syntax error: 'str' object has no attribute 'value'"
 def test_import_a_corrupted_pddl_domain_or_task(tmp_path, data):
     tmp_path = _fresh(tmp_path)
-    which = data.draw(st.sampled_from(["domain.pddl", "task01.pddl"]))
-    fuzzed = _fuzzed(tmp_path, BRIEFCASE / which,
-                     data.draw(corrupted((BRIEFCASE / which).read_bytes())))
+    which = "domain.pddl" if data is None else data.draw(
+        st.sampled_from(["domain.pddl", "task01.pddl"]))
+    seed = (BRIEFCASE / which).read_bytes()
+    bytes_ = (seed.replace(b"(forall (?o - portable)\n", b"(forall (?o - portable)\x0b", 1)
+              if data is None else data.draw(corrupted(seed)))
+    fuzzed = _fuzzed(tmp_path, BRIEFCASE / which, bytes_)
     domain = fuzzed if which == "domain.pddl" else BRIEFCASE / "domain.pddl"
     task = fuzzed if which == "task01.pddl" else BRIEFCASE / "task01.pddl"
     out, problem = _output(tmp_path, "facts.lp"), _output(tmp_path, "problem.lp")
     code, err = _run(["import-pddl", domain, task, "-o", out, "--problem-out", problem])
     _check(code, err, [domain, task], out, None, verdicts=(0, 1, 2))
+    if data is None:
+        assert code == 2 and "line 13, column 41: control character U+000B" in err, err
     if code == 0:
         load(out, problem)
     else:

@@ -127,8 +127,21 @@ def _strip_comments(text: str) -> str:
     return "\n".join(line.split(";", 1)[0] for line in text.splitlines())
 
 
+#: a control character PDDL has no token for (whitespace aside); unified-planning's parser
+#: meets one with an AttributeError that would read as a syntax error about 'value'
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0e-\x1f\x7f]")
+
+
 def _read_text(path: Path) -> str:
-    return read_user_text(path, "PDDL file")
+    text = read_user_text(path, "PDDL file")
+    stray = _CONTROL.search(text)
+    if stray:
+        start = text.rfind("\n", 0, stray.start()) + 1
+        raise GstlError(f"control character U+{ord(stray.group()):04X} is not PDDL (names, "
+                        "parentheses and whitespace only)", file=path,
+                        line=text.count("\n", 0, stray.start()) + 1,
+                        column=stray.start() - start + 1)
+    return text
 
 
 _POSITION = re.compile(r"line:?\s*(?P<line>\d+),\s*col:?\s*(?P<col>\d+)")
