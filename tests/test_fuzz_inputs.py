@@ -60,11 +60,20 @@ def _pick(draw, matches: list[re.Match]) -> re.Match | None:
 
 @st.composite
 def corrupted(draw, seed: bytes) -> bytes:
-    """One corruption of ``seed`` (its lines, bytes, numbers or names)."""
+    """One to three corruptions of ``seed`` (its lines, bytes, numbers or names)."""
+    for _ in range(draw(st.integers(1, 3))):
+        seed = draw(_corrupted_once(seed))
+    return seed
+
+
+@st.composite
+def _corrupted_once(draw, seed: bytes) -> bytes:
     op = draw(st.sampled_from(["delete", "duplicate", "swap", "truncate", "flip", "number",
                                "name", "insert", "bom", "crlf", "nul", "arity"]))
+    if not seed:
+        return draw(st.sampled_from(REPLACEMENTS))
     lines = seed.split(b"\n")
-    at = draw(st.integers(0, max(len(seed) - 1, 0)))
+    at = draw(st.integers(0, len(seed) - 1))
     if op in ("delete", "duplicate", "swap"):
         k = draw(st.integers(0, len(lines) - 1))
         if op == "delete":
