@@ -39,7 +39,7 @@ REALISTIC = ROOT / "tests" / "data" / "realistic"
 DEMOS = ROOT / "data" / "table_setting"
 BRIEFCASE = ROOT / "tests" / "data" / "pddl" / "briefcase"
 
-FUZZ = settings(max_examples=25, deadline=None, derandomize=False,
+FUZZ = settings(max_examples=25, deadline=None,
                 suppress_health_check=[HealthCheck.function_scoped_fixture,
                                        HealthCheck.too_slow, HealthCheck.data_too_large])
 OLD = b"% the old output, kept when a run fails\n"
