@@ -43,7 +43,7 @@ from pathlib import Path
 
 import clingo
 
-from gstl.errors import GstlError, NoPlan, atomic_output, output_set
+from gstl.errors import GstlError, NoPlan, atomic_output, output_set, read_user_text
 from gstl.pddl.either import UnbalancedText, check_atoms, compile_either
 from gstl.planning.structure import pddl_texts
 from gstl.theory import (
@@ -127,13 +127,21 @@ def _strip_comments(text: str) -> str:
     return "\n".join(line.split(";", 1)[0] for line in text.splitlines())
 
 
+#: a control character PDDL has no token for (whitespace aside); unified-planning's parser
+#: meets one with an AttributeError that would read as a syntax error about 'value'
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0e-\x1f\x7f]")
+
+
 def _read_text(path: Path) -> str:
-    try:
-        return path.read_text()
-    except OSError as error:
-        raise GstlError(f"cannot read PDDL file ({error.strerror})", file=path) from None
-    except UnicodeDecodeError:
-        raise GstlError("PDDL file is not text (UTF-8)", file=path) from None
+    text = read_user_text(path, "PDDL file")
+    stray = _CONTROL.search(text)
+    if stray:
+        start = text.rfind("\n", 0, stray.start()) + 1
+        raise GstlError(f"control character U+{ord(stray.group()):04X} is not PDDL (names, "
+                        "parentheses and whitespace only)", file=path,
+                        line=text.count("\n", 0, stray.start()) + 1,
+                        column=stray.start() - start + 1)
+    return text
 
 
 _POSITION = re.compile(r"line:?\s*(?P<line>\d+),\s*col:?\s*(?P<col>\d+)")
