@@ -74,6 +74,25 @@ def test_toml_profile(tmp_path):
     assert profile.types == ("cup",) and profile.min_area == 5
 
 
+@pytest.mark.parametrize("line, words", [
+    ("epsilon = nan", "epsilon: expected a positive finite number"),
+    ("depth_jump = inf", "depth_jump: expected a positive finite number"),
+    ("camera = {width = 64, height = 48, fx = 50, fy = 50, cx = nan, cy = 24, "
+     "position = [0, 0, 1], rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}",
+     "camera.cx: expected a finite number"),
+    ("camera = {width = 64, height = 48, fx = 50, fy = 50, cx = 32, cy = 24, "
+     "position = [0, inf, 1], rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}",
+     "camera.position: expected [x, y, z]"),
+])
+def test_toml_profile_refuses_nan_and_inf(tmp_path, line, words):
+    """TOML, unlike the strict JSON reader, has nan and inf: the schema refuses them."""
+    path = tmp_path / "p.toml"
+    path.write_text(f'{line}\n[objects.cup]\nhsv = [[[0, 100, 50], [8, 255, 255]]]\n')
+    with pytest.raises(GstlError) as error:
+        read_profile(path)
+    assert str(path) in str(error.value) and words in str(error.value)
+
+
 def test_camera_projection_roundtrip():
     cam = Camera.look_at(640, 480, 60.0, (0.0, -0.3, 0.75), (0.0, 0.44, 0.0))
     points = np.array([[0.1, 0.4, 0.0], [-0.3, 0.6, 0.2]])

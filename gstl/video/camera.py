@@ -108,14 +108,15 @@ class Camera:
         def number(name: str, positive: bool = False) -> float:
             value = data[name]
             if isinstance(value, bool) or not isinstance(value, int | float) or (
-                    positive and value <= 0):
+                    not math.isfinite(value)) or (positive and value <= 0):
                 raise GstlError(f"{key}.{name}: expected a {'positive ' if positive else ''}"
-                                f"number, found {value!r}", file=file)
+                                f"finite number, found {value!r}", file=file)
             return float(value)
 
         position = data["position"]
         if (not isinstance(position, list) or len(position) != 3
-                or not all(isinstance(v, int | float) for v in position)):
+                or not all(isinstance(v, int | float) and not isinstance(v, bool)
+                           and math.isfinite(v) for v in position)):
             raise GstlError(f"{key}.position: expected [x, y, z] in metres", file=file)
         rotation = data["rotation"]
         try:

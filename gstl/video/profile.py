@@ -17,6 +17,7 @@ place every command reads (:data:`gstl.space.graph.DEFAULT_EPS`, ``DEFAULT_TOL``
 
 from __future__ import annotations
 
+import math
 import os
 import tomllib
 from dataclasses import dataclass
@@ -102,8 +103,10 @@ def profile_from_dict(data: Any, file: str | None = None, base: Path | None = No
         return value
 
     def number(key: str, value: Any) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float) or value <= 0:
-            raise fail(key, f"expected a positive number, found {value!r}")
+        # TOML has nan and inf (JSON is read strictly): neither is a threshold
+        if (isinstance(value, bool) or not isinstance(value, int | float)
+                or not math.isfinite(value) or value <= 0):
+            raise fail(key, f"expected a positive finite number, found {value!r}")
         return float(value)
 
     min_area = integer("min_area", data.get("min_area", 20), 1)
