@@ -206,6 +206,12 @@ def read_user_text(path: str | os.PathLike[str], what: str) -> str:
         raise GstlError(f"is a folder; expected a {what}", file=path) from None
     except OSError as error:
         raise GstlError(f"cannot read {what} ({error.strerror})", file=path) from None
+    return decode_user_bytes(data, path)
+
+
+def decode_user_bytes(data: bytes, path: str | os.PathLike[str]) -> str:
+    """``data`` as UTF-8 text without a leading BOM; a byte that is not UTF-8 is a
+    :class:`GstlError` naming the file and its line."""
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as error:

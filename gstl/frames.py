@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gstl.errors import GstlError, atomic_output
+from gstl.errors import GstlError, atomic_output, decode_user_bytes
 
 COLUMNS = ("frame", "object", "type", "x0", "x1", "y0", "y1", "z0", "z1")
 BOX_COLUMNS = COLUMNS[3:]
@@ -101,11 +101,7 @@ def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
             raw = handle.read()
     except OSError as error:
         raise GstlError(f"cannot read frame table ({error.strerror})", file=name) from None
-    try:
-        text = raw.decode("utf-8-sig")  # a BOM (Excel) is not a column
-    except UnicodeDecodeError as error:
-        raise GstlError(f"byte 0x{raw[error.start]:02x} is not UTF-8 text",
-                        file=name, line=raw[:error.start].count(b"\n") + 1) from None
+    text = decode_user_bytes(raw, name)  # a BOM (Excel) is not a column
     reader = csv.reader(io.StringIO(text, newline=""))
     try:
         return _read_rows(reader, name)

@@ -33,7 +33,7 @@ from pathlib import Path
 import clingo
 from clingo import ast
 
-from gstl.errors import GstlError, atomic_output
+from gstl.errors import GstlError, atomic_output, decode_user_bytes
 
 Number = int | Fraction
 
@@ -204,13 +204,7 @@ class Facts:
 
 def _decode(path: Path, data: bytes) -> str:
     """UTF-8 text without a BOM; clingo reads C strings, so a NUL byte would cut the file."""
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        line = data[:error.start].count(b"\n") + 1
-        raise GstlError(f"not UTF-8 text (byte 0x{data[error.start]:02x} cannot be decoded)",
-                        file=path, line=line) from None
-    text = text.removeprefix("\ufeff")
+    text = decode_user_bytes(data, path)
     if "\0" in text:
         raise GstlError("a NUL character in a fact file", file=path,
                         line=text.count("\n", 0, text.index("\0")) + 1)

@@ -158,8 +158,8 @@ def run(args: argparse.Namespace) -> int:
 
     theory, problem = load(args.domain, args.problem, trust=args.trust)
     plan = loads_json(read_user_text(args.plan, "plan"), args.plan)
-    durations = load_durations(args.durations, trust=args.trust,
-                                                actions=theory.actions) if args.durations else None
+    durations = (load_durations(args.durations, trust=args.trust, actions=theory.actions)
+                 if args.durations else None)
     frames, stored_fps = _frames(args)
     fps = args.fps if args.fps is not None else stored_fps
     if fps is None:
