@@ -114,3 +114,25 @@ def test_a_grasp_first_seen_as_carrying_starts_when_the_hand_came_to_rest():
     while held[start - 1]:
         start -= 1
     assert 365 <= start + 1 <= 385  # truth: contact from frame 372; the lift at 404
+
+
+def test_a_put_back_is_an_episode_not_an_action():
+    """The cup poured and put back on the board (m2): "cup_top_board" ends at the lift and
+    starts again at the put back, inside the hand run, so the template matches it as τ1 and as
+    τ3. That instance changed nothing and was kept as an action, move_cup_1 (pre and effect
+    cup_top_board); the real lift off the board later (m3) shares its precondition and hand
+    term, and Definition 4 dropped it: m3 was unexplained. A hand run whose states before and
+    after agree on what it moved is an episode, reported with no action."""
+    variation = Variation(noise=1.0, objects=(5, 7), sizes=0.2)
+    line = verdict(14016, variation, "m3")
+    assert line.endswith(": right"), line
+    take = generate_take(14016, variation=variation)
+    result = mine([take.measured], ONTOLOGY, fps=[30.0], names=[take.name])
+    assert not result.inconsistent
+    (back,) = [o for o in result.demos[0].put_back if o.hand == "hand_cup"]
+    assert back.pre == "cup_top_board" and back.frames["t4"] < 315  # m2, not m3
+    report = json.loads(json_text(result))["demos"][0]
+    (episode,) = [e for e in report["episodes"] if e["object"] == "cup_1" and e["first"] < 300]
+    assert episode["kind"] == "moved and put back" and episode["action"] is None
+    assert any(a["action"] is None and a["why"].startswith("put back")
+               for a in report["actions"])

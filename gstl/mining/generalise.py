@@ -209,6 +209,9 @@ class DemoMining:
     episodes: list[Episode] = field(default_factory=list)
     agents: list[str] = field(default_factory=list)  # the agent instances of the table
     noise_scale: float = 1.0  # the jitter-derived thresholds were this many times the defaults
+    #: hand runs whose template instance changed no relation of what they moved (put backs):
+    #: episodes, not actions (reported in --json with no action)
+    put_back: list[Occurrence] = field(default_factory=list)
 
     @property
     def terms(self) -> dict[str, MinedTerm]:
@@ -354,6 +357,8 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
     moved_of = {(a, r): m for a, r, m in per_agent}
     prims: list[Primitive] = []
     occurrences = []
+    put_back: list[Occurrence] = []
+    terms = {t.name: t for t in signals.terms}
     w = max(1, int(round(SETTLE * fps)))
     agent_names = sorted({a for a, _, _ in per_agent})
     type_of = dict(zip(table.objects, table.types, strict=True))
@@ -374,15 +379,23 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
                                                names[p.effect.arg] not in after,
                                                *preference(p, names, agents, sizes)))
             run = run_of[hand]
-            occurrences.append(Occurrence(
+            occ = Occurrence(
                 name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
                 before, after, fps, agent,
-                type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}))
+                type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj})
+            if not scope(occ, before ^ after, terms):
+                # a put back: the relations it broke came back within the hand run (the
+                # template matched the relation ending and starting again); an episode, no
+                # action
+                put_back.append(occ)
+                continue
+            occurrences.append(occ)
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))
     found_episodes = episodes(table, hands, settings.eps, fps)
     seen_agents = sorted({hands.objects[h] for h, _ in hands.pairs})
     return DemoMining(name, table.source, fps, signals, runs, prims, occurrences,
-                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents, scale)
+                      [(a, r) for a, r, _ in per_agent], found_episodes, seen_agents, scale,
+                      sorted(put_back, key=lambda o: (o.frames["t3"], o.hand, o.agent)))
 
 
 # --------------------------------------------------------------------------- across demonstrations

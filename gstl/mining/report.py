@@ -110,7 +110,10 @@ def to_json(result: MiningResult) -> dict:
                        for r in demo.runs if r.term.kind in ("pair", "empty", "hand")],
             "until": [str(p.formula) for p in demo.primitives],
             "actions": [{"key": list(o.key), "agent": o.agent, "action": result.action_of(o),
-                         **o.frames} for o in demo.occurrences],
+                         **o.frames} for o in demo.occurrences]
+            + [{"key": list(o.key), "agent": o.agent, "action": None,
+                "why": "put back: no relation of what it moved changed", **o.frames}
+               for o in demo.put_back],
             "episodes": [{"agent": e.agent, "object": e.object, "first": e.first,
                           "last": e.last, "kind": e.kind, "carried": list(e.carried),
                           "action": episode_action(result, demo, e)}
