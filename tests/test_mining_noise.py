@@ -158,6 +158,27 @@ def test_a_depth_glitch_is_read_as_unseen():
     assert JUMP[1] > JUMP[0] and JUMP[1] > JUMP[2]  # y, the depth, jitters most
 
 
+def test_a_glitch_while_the_object_is_carried_is_unseen_and_a_quick_move_is_no_glitch():
+    """The hand carries the cup 30 cm to the right (1 cm per frame) while the other hand
+    passes in front of it: its depth jumps 6 cm towards the camera for 10 frames. The cup's x
+    does not come back (it travels on), its depth does: those frames are a glitch (the old
+    rule asked every axis to land back and missed it, splitting the grasp). The spoon moved
+    8 cm away in one second and back is no glitch: its steps ramp over several frames."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "cup_1", 60, CUP, (0.70, 0.78, 0.40, 0.48, 0.0, 0.10))
+    take.boxes["cup_1"][130:140, 2:4] -= 0.06  # inside the carry, frames 120-159
+    there = (SPOON[0] + 0.08, SPOON[1] + 0.08, *SPOON[2:])
+    take.glide("spoon_1", 300, 305, SPOON, there)
+    take.hold("spoon_1", 306, 330, there)
+    take.glide("spoon_1", 331, 336, there, SPOON)
+    table = take.table(4)
+    glitch = glitch_frames(table, int(round(DEFAULT_BRIDGE * FPS)), {"hand"})
+    cup, spoon = table.objects.index("cup_1"), table.objects.index("spoon_1")
+    assert glitch[130:140, cup].all() and glitch[:, cup].sum() == 10
+    assert not glitch[:, spoon].any()
+
+
 def test_the_shipped_glitches_are_found():
     """On the shipped takes, most glitch frames of the truth are found and most found frames
     are glitches (small jumps, about 3 cm in y, are within the jitter's reach and missed)."""

@@ -9,10 +9,18 @@ handles (relations and contacts are held through unseen frames when they hold on
 
 Only scene objects are read (a hand moves on its own, fast). A glitch is a run of at
 most ``longest`` frames that the box enters with one frame-to-frame step larger than
-:data:`JUMP` on some axis and leaves with another, landing back within :data:`JUMP` (on every
-axis) of where it was before the run, every frame of the run lying more than half of
-:data:`JUMP` away from there (jitter that steps out and back is no offset held for several
-frames). :data:`JUMP` is four standard
+:data:`JUMP` along some axes and leaves with another along the same axes, landing back within
+:data:`JUMP` of where it was before the run along them, every frame of the run lying more than
+half of :data:`JUMP` away from there (jitter that steps out and back is no offset held for
+several frames). Both jumps are **single steps**, with no jump just before or after them: a
+quick move out and back, a lift and set-down, ramps over several frames. An object **carried**
+while the other hand passes in front of it travels on during the glitch: when the box does not
+land back along every axis, a step counts as a jump only as far as it departs from the steps
+beside it (the object's own travel), and the other axes may end anywhere. On 9 held-out sets of
+20 generated takes each (session h12g), of the true glitch frames 88 % were found at a
+precision of 93 % when every axis had to land back and no single step was asked (51 % of those
+during manipulations), 90 % at a precision of 100 % so (87 % during manipulations).
+:data:`JUMP` is four standard
 deviations of the frame-to-frame change of a still box (95th percentile 0.5 / 1.7 / 0.6 cm in
 x / y / z, as measured on 20 real takes; a Gaussian's 95th percentile is 1.96 σ): 1.0 / 3.5 /
 1.2 cm. Jitter passes that in one frame with probability below 1e-4 per axis, and twice, out
@@ -59,7 +67,8 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
     jump = jump_sizes(centre, [k for k, t in enumerate(table.types) if t not in skip])
     with np.errstate(invalid="ignore"):
         step = np.abs(np.diff(centre, axis=0)) / jump  # NaN where a box is unseen
-        big = (step > 1).any(axis=-1)  # (frames - 1, objects): a jump from t to t + 1
+        jumped = step > 1  # (frames - 1, objects, 3): a jump from t to t + 1, per axis
+        big = jumped.any(axis=-1)  # (frames - 1, objects): along some axis
     for k in np.flatnonzero(big.any(axis=0)):
         if table.types[k] in skip:
             continue
@@ -74,7 +83,17 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
                     break
                 back = np.abs(centre[e + 1, k] - centre[a, k]) / jump
                 away = np.abs(centre[a + 1:e + 1, k] - centre[a, k]) / jump
-                if (back < 1).all() and (away.max(axis=-1) > 0.5).all():
+                # the axes the box left by: a single jump there (a quick move out and back,
+                # a lift and set-down, ramp over several frames), a single jump back, landing
+                # within JUMP of where it left
+                out_, in_ = _single(jumped[:, k], a), _single(jumped[:, k], e)
+                if not (back < 1).all():
+                    # an object carried while a hand passes in front of it travels on along
+                    # the other axes: there a step is a jump only off the steps beside it
+                    out_ &= _off_trend(centre[:, k], a) > jump
+                    in_ &= _off_trend(centre[:, k], e) > jump
+                if out_.any() and in_[out_].all() and (back[out_] < 1).all() \
+                        and (away[:, out_].max(axis=-1) > 0.5).all():
                     landed = j
                     break
             if landed is None:
@@ -82,6 +101,26 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
                 continue
             out[a + 1:steps[landed] + 1, k] = True
             i = landed + 1
+    return out
+
+
+def _off_trend(centre: np.ndarray, t: int) -> np.ndarray:
+    """Per axis: how far the step t → t + 1 of the centres ``centre[t, 3]`` departs from the
+    mean of the steps just before and after it (a travelling object's own steps)."""
+    steps = np.diff(centre[max(t - 1, 0):t + 3], axis=0)
+    here = steps[1 if t > 0 else 0]
+    rest = np.delete(steps, 1 if t > 0 else 0, axis=0)
+    with np.errstate(invalid="ignore"):
+        return np.abs(here - rest.mean(axis=0)) if len(rest) else np.abs(here)
+
+
+def _single(jumped: np.ndarray, t: int) -> np.ndarray:
+    """Per axis: the step at t is a jump and the steps just before and after it are none."""
+    out = jumped[t].copy()
+    if t > 0:
+        out &= ~jumped[t - 1]
+    if t + 1 < len(jumped):
+        out &= ~jumped[t + 1]
     return out
 
 
