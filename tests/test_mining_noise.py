@@ -179,6 +179,25 @@ def test_a_glitch_while_the_object_is_carried_is_unseen_and_a_quick_move_is_no_g
     assert not glitch[:, spoon].any()
 
 
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 10_000), st.floats(0.0, 0.015), st.floats(0.08, 0.20),
+       st.integers(8, 13), st.integers(120, 140))
+def test_a_depth_glitch_is_found_whether_the_object_stands_or_travels(seed, speed, depth,
+                                                                      length, first):
+    """A cup standing still (speed 0) or carried along x at up to 1.5 cm per frame (above the
+    x jump size) has its depth jump ``depth`` (8-20 cm; a jump near the y jump size, 3.6 cm, is
+    within the jitter's reach) towards the camera for ``length`` frames: exactly those frames
+    are the glitch."""
+    take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    travel = np.clip(np.arange(len(take.boxes["cup_1"])) - 100, 0, 100) * speed
+    take.boxes["cup_1"][:, 0:2] += travel[:, None]
+    take.boxes["cup_1"][first:first + length, 2:4] -= depth
+    table = take.table(seed)
+    glitch = glitch_frames(table, int(round(DEFAULT_BRIDGE * FPS)), {"hand"})
+    cup = table.objects.index("cup_1")
+    assert glitch[first:first + length, cup].all() and glitch[:, cup].sum() == length
+
+
 def test_the_shipped_glitches_are_found():
     """On the shipped takes, most glitch frames of the truth are found and most found frames
     are glitches (small jumps, about 3 cm in y, are within the jitter's reach and missed)."""

@@ -388,6 +388,9 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
                 # template matched the relation ending and starting again); an episode, no
                 # action
                 put_back.append(occ)
+                log.info("%s: the hand run %d-%d of %s on %s changed no relation of what it "
+                         "moved (a put back): an episode, no action", name, h0, h1, agent,
+                         run.term.shape.obj)
                 continue
             occurrences.append(occ)
     occurrences.sort(key=lambda o: (o.frames["t3"], o.hand, o.agent))

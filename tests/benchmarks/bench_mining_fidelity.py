@@ -25,6 +25,8 @@ Held-out sets (kept out of the repository; each generated once, then read with `
     gstl corpus --takes 20 --seed 12001 -o /tmp/h/s12001 --noise 1.3 --objects 4-7 --sizes 0.25
     gstl corpus --takes 20 --seed 13001 -o /tmp/h/s13001 --noise 1.1 --objects 5-7 --sizes 0.2
     gstl corpus --takes 20 --seed 14001 -o /tmp/h/s14001 --noise 1.0 --objects 5-7 --sizes 0.2
+    gstl corpus --takes 20 --seed 15001 -o /tmp/h/s15001 --noise 0.9 --objects 5-7 --sizes 0.15
+    gstl corpus --takes 20 --seed 16001 -o /tmp/h/s16001 --noise 1.4 --objects 6-8 --sizes 0.3
     python tests/benchmarks/bench_mining_fidelity.py --corpus /tmp/h/s7001 --details
 
 "Decidable truth only" leaves out manipulations whose truth turns on a gap within noise of ε or
@@ -32,7 +34,14 @@ on an endpoint comparison within noise of δ (``eps_margin``, ``tol_margin`` in 
 scaled by the set's noise). Right actions, session h12f (support set-down on), before → after
 (same files, deterministic miner): 7001 19 → 19/23, 8001 16 → 17/21, 9001 28 → 28/28, 500 12 →
 12/14, 10001 25 → 25/28, 11001 16 → 16/20, 12001 18 → 20/22 (134 → 137/156); untouched 13001 20
-→ 21/24, new 14001 18 → 18/26; episodes unchanged on every set.
+→ 21/24, new 14001 18 → 18/26; episodes unchanged on every set. Session h12g (a put back is
+an episode, not an action; glitches of carried objects), before → after: 14001 18 → 19/26,
+the other 8 sets as they were (176 → 177/206); episode precision 10001 0.95 → 0.97, 12001
+0.95 → 0.96, 14001 0.96 → 0.98, recall 13001 0.98 → 1.00; new, untouched while working: 15001
+19 → 20/25 (episode precision 0.89 → 0.93), 16001 19 → 20/26 (0.95 → 0.96). Of the 206
+relation-changing manipulations of the first 9 sets, 4 share their typed change (object type,
+relations ended and started) with a manipulation of another take of their set: a consensus
+across takes has next to nothing to agree on here.
 
 What no box-median reading of one take can get right (drift, size drift, slides of the
 measurement): ``tests/benchmarks/noise_floor.py --corpus DIR --details OUT``.
