@@ -158,6 +158,46 @@ def test_a_depth_glitch_is_read_as_unseen():
     assert JUMP[1] > JUMP[0] and JUMP[1] > JUMP[2]  # y, the depth, jitters most
 
 
+def test_a_glitch_while_the_object_is_carried_is_unseen_and_a_quick_move_is_no_glitch():
+    """The hand carries the cup 30 cm to the right (1 cm per frame) while the other hand
+    passes in front of it: its depth jumps 6 cm towards the camera for 10 frames. The cup's x
+    does not come back (it travels on), its depth does: those frames are a glitch (the old
+    rule asked every axis to land back and missed it, splitting the grasp). The spoon moved
+    8 cm away in one second and back is no glitch: its steps ramp over several frames."""
+    take = Take({"cup_1": ("cup", CUP), "spoon_1": ("spoon", SPOON),
+                 "right_hand_1": ("hand", FAR)})
+    carry(take, "right_hand_1", "cup_1", 60, CUP, (0.70, 0.78, 0.40, 0.48, 0.0, 0.10))
+    take.boxes["cup_1"][130:140, 2:4] -= 0.06  # inside the carry, frames 120-159
+    there = (SPOON[0] + 0.08, SPOON[1] + 0.08, *SPOON[2:])
+    take.glide("spoon_1", 300, 305, SPOON, there)
+    take.hold("spoon_1", 306, 330, there)
+    take.glide("spoon_1", 331, 336, there, SPOON)
+    table = take.table(4)
+    glitch = glitch_frames(table, int(round(DEFAULT_BRIDGE * FPS)), {"hand"})
+    cup, spoon = table.objects.index("cup_1"), table.objects.index("spoon_1")
+    assert glitch[130:140, cup].all() and glitch[:, cup].sum() == 10
+    assert not glitch[:, spoon].any()
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 10_000), st.floats(0.0, 0.015), st.floats(0.08, 0.20),
+       st.integers(8, 13), st.integers(120, 140))
+def test_a_depth_glitch_is_found_whether_the_object_stands_or_travels(seed, speed, depth,
+                                                                      length, first):
+    """A cup standing still (speed 0) or carried along x at up to 1.5 cm per frame (above the
+    x jump size) has its depth jump ``depth`` (8-20 cm; a jump near the y jump size, 3.6 cm, is
+    within the jitter's reach) towards the camera for ``length`` frames: exactly those frames
+    are the glitch."""
+    take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    travel = np.clip(np.arange(len(take.boxes["cup_1"])) - 100, 0, 100) * speed
+    take.boxes["cup_1"][:, 0:2] += travel[:, None]
+    take.boxes["cup_1"][first:first + length, 2:4] -= depth
+    table = take.table(seed)
+    glitch = glitch_frames(table, int(round(DEFAULT_BRIDGE * FPS)), {"hand"})
+    cup = table.objects.index("cup_1")
+    assert glitch[first:first + length, cup].all() and glitch[:, cup].sum() == length
+
+
 def test_the_shipped_glitches_are_found():
     """On the shipped takes, most glitch frames of the truth are found and most found frames
     are glitches (small jumps, about 3 cm in y, are within the jitter's reach and missed)."""
