@@ -16,10 +16,11 @@ several frames). Both jumps are **single steps**, with no jump just before or af
 quick move out and back, a lift and set-down, ramps over several frames. An object **carried**
 while the other hand passes in front of it travels on during the glitch: when the box does not
 land back along every axis, a step counts as a jump only as far as it departs from the steps
-beside it (the object's own travel), and the other axes may end anywhere. On 9 held-out sets of
-20 generated takes each (session h12g), of the true glitch frames 88 % were found at a
-precision of 93 % when every axis had to land back and no single step was asked (51 % of those
-during manipulations), 90 % at a precision of 100 % so (87 % during manipulations).
+beside it (the object's own travel), and the other axes may end anywhere. On 9 held-out sets
+of 20 generated takes each (tests/benchmarks/bench_glitches.py), of the true glitch frames 88 %
+were found at a precision of 93 % when every axis had to land back and no single step was asked
+(51 % of those during manipulations), 90 % at a precision of 100 % so (87 % during
+manipulations).
 :data:`JUMP` is four standard
 deviations of the frame-to-frame change of a still box (95th percentile 0.5 / 1.7 / 0.6 cm in
 x / y / z, as measured on 20 real takes; a Gaussian's 95th percentile is 1.96 σ): 1.0 / 3.5 /
