@@ -32,7 +32,7 @@ import numpy as np
 
 from gstl.frames import FrameTable
 from gstl.mining.always import column_runs
-from gstl.mining.hands import HandSignals
+from gstl.mining.hands import HandSignals, _distance2
 
 KINDS = ("held", "moved and put back", "moved")
 #: Shortest episode (seconds); see the module docstring.
@@ -61,6 +61,9 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
     b = table.boxes
     centre = (b[..., 0::2] + b[..., 1::2]) / 2
     out: list[Episode] = []
+    # id(episode) -> per frame of it: the hand–object box gap, whether they share some height
+    gaps: dict[int, np.ndarray] = {}
+    levels: dict[int, np.ndarray] = {}
     carried = hands.carried
     for q, ((h, k), (starts, ends)) in enumerate(zip(hands.pairs, column_runs(hands.engaged),
                                                       strict=True)):
@@ -74,11 +77,17 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
                 shift = np.linalg.norm(centre[e, k] - centre[s, k])
                 kind = "moved and put back" if shift < eps else "moved"
             rider = carried is not None and 2 * int(carried[s:e + 1, q].sum()) > e - s + 1
-            out.append(Episode(table.objects[h], table.objects[k], table.types[k],
-                               int(s) + table.first_frame, int(e) + table.first_frame, kind,
-                               rider=rider))
+            episode = Episode(table.objects[h], table.objects[k], table.types[k],
+                              int(s) + table.first_frame, int(e) + table.first_frame, kind,
+                              rider=rider)
+            hand, obj = b[s:e + 1, h], b[s:e + 1, k]
+            with np.errstate(invalid="ignore"):
+                gaps[id(episode)] = np.sqrt(_distance2(hand.T, obj.T))
+                common = np.minimum(hand[:, 5], obj[:, 5]) - np.maximum(hand[:, 4], obj[:, 4])
+                levels[id(episode)] = np.where(np.isnan(common), np.nan, common > 0)
+            out.append(episode)
     out.sort(key=lambda x: (x.first, x.agent, x.object))
-    kept = [e for e in out if not _incidental(e, out)]
+    kept = [e for e in out if not _incidental(e, out, (levels, gaps))]
     kept_ids = {id(e) for e in kept}
     riders = [o for o in out if id(o) not in kept_ids and o.kind != "held"]
     return [replace(e, carried=tuple(sorted({
@@ -90,18 +99,64 @@ def _inside(inner: Episode, outer: Episode) -> bool:
     return 2 * shared > inner.last - inner.first + 1
 
 
-def _incidental(episode: Episode, all_episodes: list[Episode]) -> bool:
-    """Whether more than half of the episode lies inside longer episodes of the same hand (or,
-    for a rider, inside episodes of the same hand that are no riders: a rider's run is as long
-    as its carrier's at most)."""
+Signals = tuple[dict[int, np.ndarray], dict[int, np.ndarray]]
+
+
+def _median(signal: dict[int, np.ndarray], e: Episode, lo: int, hi: int, unseen: float
+            ) -> float:
+    """The median of an episode's per-frame signal over frames lo..hi (unseen frames left
+    out; ``unseen`` when none is seen)."""
+    part = signal[id(e)][lo - e.first:hi - e.first + 1]
+    part = part[~np.isnan(part)]
+    return float(np.median(part)) if len(part) else unseen
+
+
+def _grips(a: Episode, b: Episode, lo: int, hi: int, signals: Signals) -> bool:
+    """Whether the hand grips ``a``'s object rather than ``b``'s over frames lo..hi.
+
+    A grip is level with the object: the hand's box shares some height with it in most
+    frames. A hand above an object's box (or below it) touches only its top (bottom) face:
+    the board or plate under the cup it grips. When both are level, or neither, the object
+    the hand stands nearer to (median box gap) is the one it grips."""
+    levels, gaps = signals
+    level_a, level_b = (_median(levels, e, lo, hi, 0.0) > 0.5 for e in (a, b))
+    if level_a != level_b:
+        return level_a
+    return _median(gaps, a, lo, hi, np.inf) < _median(gaps, b, lo, hi, np.inf)
+
+
+def _dominates(other: Episode, episode: Episode, lo: int, hi: int, signals: Signals) -> bool:
+    """Whether ``other`` is what the hand handled in the frames lo..hi it shares with
+    ``episode`` (same hand).
+
+    A rider yields to what the hand holds itself. Two runs of the same standing (both riders or
+    neither) that are one grasp, each lying more than half inside the other (the glass held
+    and the plate under it that the gripping hand touches too, the cup carried and the board
+    it stands on, the plate carried and the jug on it), go to the object the hand grips over
+    the shared frames (:func:`_grips`): which run is a frame longer says nothing. Otherwise
+    the longer run wins (a brush of the cup beside the spoon the hand grips is shorter than
+    the grip)."""
+    if episode.rider and not other.rider:
+        return True
+    shared = hi - lo + 1
+    length, other_length = episode.last - episode.first + 1, other.last - other.first + 1
+    if episode.rider == other.rider and 2 * shared > length and 2 * shared > other_length:
+        if _grips(other, episode, lo, hi, signals):
+            return True
+        if _grips(episode, other, lo, hi, signals):
+            return False
+    return other_length > length
+
+
+def _incidental(episode: Episode, all_episodes: list[Episode], signals: Signals) -> bool:
+    """Whether more than half of the episode lies inside episodes of the same hand that
+    dominate it (:func:`_dominates`)."""
     length = episode.last - episode.first + 1
     covered = np.zeros(length, dtype=bool)
     for other in all_episodes:
         if other.agent != episode.agent or other is episode:
             continue
-        if other.last - other.first + 1 <= length and not (episode.rider and not other.rider):
-            continue
         lo, hi = max(other.first, episode.first), min(other.last, episode.last)
-        if lo <= hi:
+        if lo <= hi and _dominates(other, episode, lo, hi, signals):
             covered[lo - episode.first:hi - episode.first + 1] = True
     return 2 * int(covered.sum()) > length
