@@ -136,3 +136,29 @@ def test_a_put_back_is_an_episode_not_an_action():
     assert episode["kind"] == "moved and put back" and episode["action"] is None
     assert any(a["action"] is None and a["why"].startswith("put back")
                for a in report["actions"])
+
+
+@pytest.mark.parametrize("seed, variation, agent, obj, support", [
+    # the right hand holds the glass on the plate still (m2): the hand, level with the glass,
+    # touches the plate's top face too, and that run was 4 frames longer: the episode went to
+    # the plate, and the glass had none
+    (11005, Variation(noise=0.8, objects=(6, 7), sizes=0.1), "right_hand_1", "glass_1",
+     "plate_1"),
+    # the right hand carries the cup with the board under it (m1): two runs of the same frames,
+    # both kept, the board's a false episode; it is carried with the cup
+    (8014, Variation(noise=1.5, objects=(6, 8), sizes=0.2), "right_hand_1", "cup_1",
+     "board_1"),
+])
+def test_the_support_under_a_gripped_object_is_no_episode(seed, variation, agent, obj, support):
+    """Of two runs of one hand that are one grasp, the episode is the object the hand grips
+    (level with it), not the support under it that it touches at its top face."""
+    take = generate_take(seed, variation=variation)
+    result = mine([take.measured], ONTOLOGY, fps=[30.0], names=[take.name])
+    truth = take.truth_dict()
+    (m,) = [m for m in truth["manipulations"] if m["agent"] == agent and m["object"] == obj]
+    found = [e for e in result.demos[0].episodes if e.agent == agent
+             and e.first <= m["last"] and e.last >= m["first"]]
+    assert [e.object for e in found] == [obj], found
+    (episode,) = found
+    assert abs(episode.first - m["first"]) <= 10 and abs(episode.last - m["last"]) <= 10
+    assert set(episode.carried) == ({support} if m["carried"] else set())
