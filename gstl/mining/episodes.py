@@ -14,7 +14,11 @@ a longer run of the same hand (or, when the object was mostly carried through an
 run of the same hand on an object it touched) is no episode of its own: when the object stayed
 still, the contact was incidental (the hand gripping the spoon brushes the cup beside it), as in
 action mining; when it moved, it rode on what the hand held (the cup on the carried plate, a lid
-lifted with its jug) and the longer episode covers it.
+lifted with its jug) and the longer episode covers it. Two runs of one hand that are one grasp
+(each more than half inside the other) are not told apart by which is a frame longer: the
+gripping hand touches the plate or board under the glass it holds, over the same frames. The
+episode is the object the hand grips: level with it (the two boxes share some height), where
+the support is touched only at its top face, else the nearer one.
 
 A run shorter than ``min_episode`` (1 s) is no manipulation: real manipulations last 50–620
 frames (1.7–21 s at 30 fps), while a hand passing over an object, or a box whose depth jumps

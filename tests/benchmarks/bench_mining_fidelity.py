@@ -41,7 +41,13 @@ the other 8 sets as they were (176 → 177/206); episode precision 10001 0.95 �
 19 → 20/25 (episode precision 0.89 → 0.93), 16001 19 → 20/26 (0.95 → 0.96). Of the 206
 relation-changing manipulations of the first 9 sets, 4 share their typed change (object type,
 relations ended and started) with a manipulation of another take of their set: a consensus
-across takes has next to nothing to agree on here.
+across takes has next to nothing to agree on here. Session h12h (of two runs of one hand that
+are one grasp, the episode is the object the hand grips, not the support under it), episodes
+matched / found before → after (truth unchanged): 7001 49/50 → 49/49, 8001 52/56 → 52/52, 9001
+50/52 → 50/50, 500 47/48 → 48/48, 10001 62/64 → 62/63, 11001 47/51 → 49/49, 12001 53/55 →
+54/55, 13001 58/61 → 58/59, 14001 54/55 → 54/54 (recall 0.990 → 0.998, precision 0.959 →
+0.994 over the 477 manipulations); right actions unchanged (177/206); untouched 15001 50/54 →
+52/52, 16001 54/56 → 54/55; the shipped 8 takes 23/24 → 23/23.
 
 What no box-median reading of one take can get right (drift, size drift, slides of the
 measurement): ``tests/benchmarks/noise_floor.py --corpus DIR --details OUT``.
