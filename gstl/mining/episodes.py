@@ -36,7 +36,7 @@ import numpy as np
 
 from gstl.frames import FrameTable
 from gstl.mining.always import column_runs
-from gstl.mining.hands import HandSignals, _distance2
+from gstl.mining.hands import HandSignals, box_distance2
 
 KINDS = ("held", "moved and put back", "moved")
 #: Shortest episode (seconds); see the module docstring.
@@ -86,7 +86,7 @@ def episodes(table: FrameTable, hands: HandSignals, eps: float, fps: float = 30.
                               rider=rider)
             hand, obj = b[s:e + 1, h], b[s:e + 1, k]
             with np.errstate(invalid="ignore"):
-                gaps[id(episode)] = np.sqrt(_distance2(hand.T, obj.T))
+                gaps[id(episode)] = np.sqrt(box_distance2(hand.T, obj.T))
                 common = np.minimum(hand[:, 5], obj[:, 5]) - np.maximum(hand[:, 4], obj[:, 4])
                 levels[id(episode)] = np.where(np.isnan(common), np.nan, common > 0)
             out.append(episode)

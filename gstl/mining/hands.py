@@ -175,7 +175,7 @@ def through_unseen(state: np.ndarray, unseen: np.ndarray) -> np.ndarray:
     return np.where(unseen, state & ahead, state)
 
 
-def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def box_distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Squared minimal distance between boxes ``a[6, ...]`` and ``b[6, ...]`` (NaN if absent)."""
     total = np.zeros(a.shape[1:])
     for k in range(3):
@@ -269,7 +269,7 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
     reach2 = max(motion.reach, motion.contact + motion.contact_margin) ** 2
     H = [h for h, _ in pairs]
     K = [k for _, k in pairs]
-    d2 = _distance2(b[:, H], b[:, K])
+    d2 = box_distance2(b[:, H], b[:, K])
     with np.errstate(invalid="ignore"):
         on = d2 < near2
         # a zero margin reads contact frame by frame (no memory: no release margin, no hold
@@ -311,7 +311,7 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
         J = [j for _, j in obj_pairs]
         sub = b[:, :, rows]
         with np.errstate(invalid="ignore"):
-            dd = _distance2(sub[:, I], sub[:, J]).T  # (rows, obj pairs)
+            dd = box_distance2(sub[:, I], sub[:, J]).T  # (rows, obj pairs)
             rel = np.linalg.norm(velocity[rows][:, I] - velocity[rows][:, J], axis=-1)
             together_rows = ((dd <= far2) & (rel < motion.speed) & moving[rows][:, I]
                              & moving[rows][:, J])
@@ -321,7 +321,7 @@ def hand_signals(table: FrameTable, agents: Iterable[str], motion: Motion = Moti
             together[rows] = together_rows[:, live]
             live_pairs = [obj_pairs[c] for c in live]
             with np.errstate(invalid="ignore"):
-                d_ij = _distance2(b[:, [i for i, _ in live_pairs]],
+                d_ij = box_distance2(b[:, [i for i, _ in live_pairs]],
                                   b[:, [j for _, j in live_pairs]]).T
             within = ~(d_ij > reach2)  # an unseen box does not end the stretch
             q_of = {p: q for q, p in enumerate(pairs)}

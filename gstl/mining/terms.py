@@ -77,7 +77,7 @@ from gstl.logic.ast import (
     Parent,
     Quant,
 )
-from gstl.mining.hands import HandSignals, Motion, hand_signals, hysteresis
+from gstl.mining.hands import HandSignals, Motion, box_distance2, hand_signals, hysteresis
 from gstl.mining.stillness import joint_stretches, rest_on_supports, still_boxes, still_frames
 from gstl.ontology import Ontology
 from gstl.space.allen import Allen, relation
@@ -554,11 +554,11 @@ def spatial_terms(table: FrameTable, ontology: Ontology, *, eps: float = DEFAULT
         if pairs:
             d2 = np.empty((len(pairs), steps))
             for p, (i, j) in enumerate(pairs):  # row views: no copy of every pair's boxes
-                d2[p] = _distance2(boxes[:, i], boxes[:, j])
+                d2[p] = box_distance2(boxes[:, i], boxes[:, j])
             inside = {p: np.flatnonzero(m[rows]) for p, (m, _, _) in joint.items()}
             for p, t in inside.items():  # moving together: the joint stretch's boxes
                 if len(t):
-                    d2[p, t] = _distance2(joint[p][1][start + t].T, joint[p][2][start + t].T)
+                    d2[p, t] = box_distance2(joint[p][1][start + t].T, joint[p][2][start + t].T)
             reach = d2 < eps2 if margin == 0 else d2 <= far2
             # only pairs near at some frame, or in a relation as the chunk starts, can stand in
             # a relation in this chunk (most pairs are far apart)
@@ -683,15 +683,6 @@ def _admitted(a: np.ndarray, b: np.ndarray, tol: float) -> tuple[np.ndarray, np.
         code = code * m + codes[k][fwd]
         code_rev = code_rev * m + codes[k][rev]
     return admit[:, code], admit[:, code_rev]
-
-
-def _distance2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Squared minimal distance between boxes ``a[6, ...]`` and ``b[6, ...]`` (NaN if absent)."""
-    total = np.zeros(a.shape[1:])
-    for k in range(3):
-        gap = np.maximum(np.maximum(a[2 * k] - b[2 * k + 1], b[2 * k] - a[2 * k + 1]), 0.0)
-        total += gap * gap
-    return total
 
 
 def _check_names(terms: Sequence[MinedTerm], source: str | None) -> None:
