@@ -20,7 +20,9 @@
 %       reasons above, with A before B in step_order; or same_agent (one agent does one thing
 %       per step, so the capacity bound of level_off.lp and the agents' meaning stay as they are).
 %   action_mutex(A, B, t)   the relation, symmetric (what extraction.lp forbids in one step).
-%   needs_clash(A, B, t)    competing needs, for the pairs of supporters the graph examines.
+%   adds_at(A, T, t)        action A of level t adds T.
+%   supporter_pair(A, B, t) A and B (distinct) add the two terms of a candidate pair of mutex.lp.
+%   needs_clash(A, B, t)    competing needs, for those pairs of supporters only.
 %   compatible(T1, T2, t)   as in action_mutex.lp: two distinct supporters, neither mutex nor
 %       with clashing needs.
 %
@@ -79,14 +81,19 @@ action_mutex(B, A, t) :- action_mutex_because(A, B, t, _).
 
 % Two distinct actions supporting two terms, as in action_mutex.lp (with this file's relation),
 % and competing needs (a precondition of A mutex with one of B at t-1), joined only for the
-% pairs the graph asks about (needs_clash/3): extraction does not need it as a constraint, since
-% both preconditions would hold at t-1, a state its term mutexes already rule out; all pairs
-% of a level would be most of the grounding (transport task03, level 6: 200,000 atoms).
-needs_clash(A, B, t) :- action_at(A, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q),
-                        action_at(B, t), A != B.
-compatible(T1, T2, t) :- mutex_candidate(T1, T2, t),
-                         add(A, T1), action_at(A, t), add(B, T2), action_at(B, t), A != B,
-                         not action_mutex(A, B, t), not needs_clash(A, B, t).
+% pairs the graph asks about (supporter_pair/3: A and B add the two terms of a candidate pair
+% of mutex.lp; needs_clash/3 is read nowhere else): extraction does not need it as a
+% constraint, since both preconditions would hold at t-1, a state its term mutexes already rule
+% out; all pairs of a level would be most of the grounding (transport task03, level 6: 200,000
+% atoms; joined over every pair, gripper task09 levels 2-3 took 1.1 and 2.0 s, 0.23 and 0.10 s
+% over supporter pairs; satellite task08 levels 1-2 1.2 and 15 s, 0.04 and 1.6 s). adds_at/3
+% (the adders of a level) gives the grounder the supporters of a term directly.
+adds_at(A, T, t) :- action_at(A, t), add(A, T).
+supporter_pair(A, B, t) :- mutex_candidate(T1, T2, t), adds_at(A, T1, t), adds_at(B, T2, t),
+                           A != B.
+needs_clash(A, B, t) :- supporter_pair(A, B, t), pre(A, P), mutex_with_below(P, Q, t), pre(B, Q).
+compatible(T1, T2, t) :- mutex_candidate(T1, T2, t), adds_at(A, T1, t), adds_at(B, T2, t),
+                         A != B, not action_mutex(A, B, t), not needs_clash(A, B, t).
 
 #program base.
 

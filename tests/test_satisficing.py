@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from gstl.cli import main
 from gstl.errors import GstlError
 from gstl.planning.reference import minimal_horizon
-from gstl.planning.satisficing import Satisficer, eliminate, next_horizon
+from gstl.planning.satisficing import SCHEDULES, SLICE_TICKS, Satisficer, eliminate, next_horizon
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
@@ -23,10 +23,11 @@ SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
 
 
-def check(theory, problem, semantics, inertia=True, search_class=Satisficer):
+def check(theory, problem, semantics, inertia=True, search_class=Satisficer,
+          schedule="clock"):
     # tiny tasks: the search ends long before the (generous) limit, by proof or exhaustion
     search = search_class(theory, problem, time_limit=120, max_horizon=6, semantics=semantics,
-                          inertia=inertia)
+                          inertia=inertia, schedule=schedule)
     found = search.run()
     lengths = [p.length for p in found]
     assert lengths == sorted(set(lengths), reverse=True)      # strictly shorter each time
@@ -43,10 +44,10 @@ def check(theory, problem, semantics, inertia=True, search_class=Satisficer):
 
 
 @SETTINGS
-@given(tasks(), st.sampled_from(["exists", "forall"]), st.booleans())
-def test_plans_valid_shorter_and_optimal_when_proved(task, semantics, inertia):
+@given(tasks(), st.sampled_from(["exists", "forall"]), st.booleans(), st.sampled_from(SCHEDULES))
+def test_plans_valid_shorter_and_optimal_when_proved(task, semantics, inertia, schedule):
     # with and without inertia.lp's decision preference: it must never change which plans exist
-    check(*task, semantics, inertia)
+    check(*task, semantics, inertia, schedule=schedule)
 
 
 class _LightOnly(Satisficer):
@@ -133,6 +134,35 @@ def test_bad_limits_refused():
     for limit in (0, -1.0, float("nan")):
         with pytest.raises(GstlError, match="time limit"):
             Satisficer(theory, problem, time_limit=limit)
+    with pytest.raises(GstlError, match="schedule"):
+        Satisficer(theory, problem, schedule="seconds")
+
+
+@needs_bench
+def test_work_schedule_gives_the_same_plans_on_a_slower_machine(tmp_path):
+    # the "work" schedule counts ticks (atoms, conflicts), never seconds: a clock running ten
+    # times faster (every measured duration ten times longer: a machine ten times slower, with
+    # the limit scaled alike) must give the same plans and the same work, over several slices
+    import time
+
+    from gstl.pddl.importer import import_pddl, write_facts
+    from gstl.theory import load
+
+    facts = tmp_path / "task.lp"
+    write_facts(import_pddl(BENCH / "satellite" / "domain.pddl",
+                            BENCH / "satellite" / "task01.pddl"), facts)
+    theory, problem = load(facts)
+    runs = []
+    for speed in (1, 10):
+        search = Satisficer(theory, problem, time_limit=120 * speed, schedule="work",
+                            clock=lambda speed=speed: speed * time.monotonic())
+        found = search.run()
+        runs.append(([(p.actions, p.horizon, p.solver_length) for p in found], search.stopped,
+                     search.work))
+    assert runs[0] == runs[1]
+    assert runs[0][1] == "optimal" and runs[0][0]
+    # both programs ran, the light one for more than its first slice
+    assert len(runs[0][2]) == 2 and runs[0][2][0] > SLICE_TICKS
 
 
 # ---- CLI

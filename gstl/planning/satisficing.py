@@ -19,25 +19,25 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   The horizons grow geometrically from the first one where the goals appear (h, round(h*√2),
   ...: 5, 7, 10, 14, 20, ...). Each round solves every open horizon, smallest first, for at
   most ``conflicts`` conflicts, and a round that opens no horizon doubles the limit. The next
-  horizon opens only once the solver has spent, since the last one opened, as long as grounding
-  that one took (so neither grounding nor search starves the other: on sokoban, levels cost
-  more than the search at the right horizon). An unsatisfiable horizon closes every horizon up
-  to it. Relevance is off
-  (``any_plan``) and interchangeable objects are ordered (``break_symmetry``): both keep every
-  plan length possible.
-* **Two programs, time-sliced.** Plans are searched both on the planning graph without term
+  horizon opens only once the solver has done, since the last one opened, as much work as
+  grounding that one took (so neither grounding nor search starves the other: on sokoban,
+  levels cost more than the search at the right horizon). An unsatisfiable horizon closes
+  every horizon up to it. Relevance is off (``any_plan``) and interchangeable objects are
+  ordered (``break_symmetry``): both keep every plan length possible.
+* **Two programs, sliced by work.** Plans are searched both on the planning graph without term
   mutexes (``mutex.lp`` left out: fewer mutexes are sound, since extraction tracks the state
-  exactly), whose levels are far cheaper to ground (transport task03: first plan 2 s instead of
-  15 s), and on the whole graph, whose mutexes the search needs where the task is tight
-  (sokoban: the light program finds nothing in 30 s); they alternate in slices of 1, 2, 4, ...
-  seconds each, every slice resuming where the last one stopped. The light program's
-  exists-steps are in Rintanen's chain encoding (``exists_chain.lp``): no pair of actions is
-  grounded (transport task04, level 7: 0.2 s instead of 7 s; satellite task07 solved in 2-5 s,
-  not in 60). Both go on after the first plan (satellite task07: 29, 28, 27 actions from the
-  light one while the whole graph was still grounding; ``light_after=False`` stops it); the
+  exactly), whose levels are far cheaper to ground (transport task03: first plan 2 s instead of 15
+  s), and on the whole graph, whose mutexes the search needs where the task is tight (sokoban: the
+  light program finds nothing in 30 s); they alternate in slices of 1, 2, 4, ... times
+  ``SLICE_TICKS`` of work each, every slice resuming where the last one stopped. The light
+  program's exists-steps are in Rintanen's chain encoding (``exists_chain.lp``): no pair of
+  actions is grounded (transport task04, level 7: 0.2 s instead of 7 s; satellite task07 solved in
+  2-5 s, not in 60). Both go on after the first plan (satellite task07: 29, 28, 27 actions from
+  the light one while the whole graph was still grounding; ``light_after=False`` stops it); the
   bound and the horizons refuted are shared (both hold whatever the program). A level is begun
-  only when it would fit in the slice if it grew as the last one did (transport's whole graph:
-  1, 8, 48 s a level), and a slice whose horizon cannot be grounded in it ends there.
+  only when it would fit in the slice if it grew as the last one did (transport's whole graph grew
+  1, 8, 48 s a level before exists_step.lp joined competing needs only for the pairs it asks
+  about), and a slice whose horizon cannot be grounded in it ends there.
 * **Decisions.** The light program decides with clasp's domain heuristic and
   ``encodings/inertia.lp``: a term true after step t is first assumed true before it (Rintanen's
   backward persistence; transport task04, horizons 10/12/16: 2759/1795/1788 conflicts instead of
@@ -45,7 +45,8 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   of 77). ``inertia=False`` switches it off.
 * **The whole graph starts when its base fits.** Its base grounds the exists-step conflicts of
   every pair of actions at once (transport task07: 12-28 s); it is set up at the first slice
-  it is predicted to fit in (``_base_ratio``), so the light program never waits for it.
+  it is predicted to fit in (``_base_ratio``, in ticks), so the light program never waits for
+  it.
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
   goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
   refuting that horizon proves the last plan optimal).
@@ -55,8 +56,16 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
 * **Every plan is re-checked** by ``gstl.planning.validation.simulate_steps`` (the validator's
   state simulation, independent of the encodings) before it is reported.
 
-The solves count conflicts, but when a horizon opens depends on measured grounding and solving
-times, so which plans come (and when) may vary with the machine's speed; every one is valid.
+**The work, not the clock** (``schedule="work"``, the default). Which program runs, when a
+horizon opens and when the whole graph starts depend on ticks (the constants below): the ground
+atoms of each level (``len(symbolic_atoms)``), each weighted for the whole graph while it grows,
+and for each solve its conflicts times clasp's variables up to the horizon, plus the atoms clasp
+takes in. A slice ends between solves, never inside one. So the same task and settings give the
+same plans, in the same order, on any machine and under any load; only ``time_limit`` reads the
+clock, as a cut-off (when the plans come, and how many within the limit, still depend on the
+machine). The ticks only approximate seconds (per atom, levels of the whole graph cost 3-10 us
+over the shared domains). ``schedule="clock"`` is the old scheme: the same rules on measured
+seconds (slices of ``SLICE`` seconds, solves cut at the slice's end), load-dependent.
 """
 
 from __future__ import annotations
@@ -83,8 +92,27 @@ from gstl.theory import DomainTheory, Problem
 FIRST_CONFLICTS = 1000
 #: Horizons grow by this factor (Madagascar's geometric schedule).
 GROWTH = math.sqrt(2)
-#: Seconds of the first time slice of each program; each round doubles it.
+#: The schedule counts work, not seconds (so the same task and settings give the same plans on
+#: any machine, up to the time limit): one unit ("tick") is grounding one atom of a level of
+#: the program without term mutexes, about 5 us here. Measured (seconds per atom / conflict,
+#: transport04, sokoban02, gripper09, satellite08; the light program's levels 5-12 us an atom,
+#: its base 4 us) the other costs in ticks are below.
+#: An atom of a level of the whole graph while it still grows: its term mutexes join pairs of
+#: supporters for each candidate pair of terms, far more work than the atoms it outputs (45-90
+#: us an atom on transport, gripper, satellite; sokoban 20 us).
+WHOLE_ATOM_TICKS = 2
+#: One clasp conflict, per thousand of clasp's variables in the levels up to the horizon solved
+#: (20-50 ns a conflict and variable: sokoban02 at horizons 20-120, transport04 at 10, the whole
+#: graph of sokoban02 at 36; levels cut above the horizon cost little).
+CONFLICT_TICKS = 6
+#: Ticks of the first slice of each program (about 1 s of the light program's work here); each
+#: round doubles it.
+SLICE_TICKS = 200_000
+#: Seconds of the first time slice of each program in the "clock" schedule; each round doubles.
 SLICE = 1.0
+#: What the schedule counts: "clock" (measured seconds: the plans found depend on the
+#: machine's speed and load) or "work" (ticks: deterministic, but see WHOLE_ATOM_TICKS).
+SCHEDULES = ("clock", "work")
 #: Grounding one pair of actions in exists_step.lp's base, against reading and grounding one
 #: fact of the task: the prediction of the whole graph's base (Satisficer._base_ratio), measured
 #: (predicted / grounded seconds: transport04 1.2/0.7, transport07 13/12, sokoban05 1.6/0.9,
@@ -191,10 +219,12 @@ class Satisficer:
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
                  heuristic: bool = False, inertia: bool = True, light_after: bool = True,
-                 clock: Callable[[], float] = time.monotonic,
+                 clock: Callable[[], float] = time.monotonic, schedule: str = "work",
                  _proposer: Proposer | None = None) -> None:
         if not time_limit > 0:  # nan too
             raise GstlError(f"the time limit must be more than 0 seconds, found {time_limit}")
+        if schedule not in SCHEDULES:
+            raise GstlError(f"the schedule is one of {', '.join(SCHEDULES)}, found {schedule!r}")
         if first_conflicts < 1:
             raise GstlError(f"the conflict limit must be at least 1, found {first_conflicts}")
         #: the program to solve (``Proposer(satisficing=True)`` passes itself: set up once)
@@ -214,10 +244,20 @@ class Satisficer:
         #: the program without term mutexes goes on after the first plan (with the bound)
         self.light_after = light_after
         self.clock = clock
+        #: what the slices and the horizons' opening count (SCHEDULES): "work" is
+        #: deterministic (the same plans on any machine, up to the time limit)
+        self.schedule = schedule
         #: set after a search: why it stopped ("time limit", "optimal", "no plan", "max horizon")
         self.stopped: str | None = None
         #: True once the search has refuted every plan shorter than its last one
         self.proved_optimal = False
+        self._runs: list[_Run | None] = []
+
+    @property
+    def work(self) -> list[float]:
+        """Ticks of work of each program set up so far (light, then whole graph): the "work"
+        schedule's measure, the same on any machine."""
+        return [run.ticks for run in self._runs if run is not None]
 
     def run(self) -> list[SatisficingPlan]:
         return list(self.plans())
@@ -232,34 +272,40 @@ class Satisficer:
         start = self.clock()
         self._deadline = start + self.time_limit
         state = _State()
-        # Two programs, time-sliced (slices of 1 s, 2 s, 4 s, ... each, alternately): the graph
-        # without term mutexes (cheap levels) and the whole graph (its mutexes prune the search
-        # and refute horizons, so the bound bites). The first plan from either; after it the
-        # light one stops (first_only) and the whole graph looks for shorter plans.
+        # Two programs, sliced by work (slices of SLICE_TICKS, doubled each round, each): the
+        # graph without term mutexes (cheap levels) and the whole graph (its mutexes prune the
+        # search and refute horizons, so the bound bites). The first plan from either; after it
+        # the light one stops (first_only) or goes on (light_after) with the bound.
         # The whole graph's program is set up at its first slice, and only once its base
         # (the exists-step conflicts of every pair of actions, grounded at once and beyond
         # interruption) is predicted to fit in that slice (base_cost: transport task07's took
-        # 28 s before the light program could start).
+        # 28 s before the light program could start). Only the time limit reads the clock.
         light = self._program(mutexes=False)
+        timed = self.schedule == "clock"
         runs: list[_Run | None] = [
-            _Run(light, self._deadline, self.clock, self.heuristic, self.inertia), None]
+            _Run(light, self._deadline, self.clock, self.heuristic, self.inertia, timed=timed),
+            None]
+        self._runs = runs
         stages: list[Iterator[SatisficingPlan | None] | None] = [
             self._stage(runs[0], state, start, first_only=not self.light_after), None]
-        base_cost = runs[0].base_seconds * self._base_ratio()
+        ratio = self._base_ratio()
+        base_cost = runs[0].base_cost * ratio
+        base_seconds = runs[0].base_seconds * ratio      # for the time limit
         alive = [True, True]
-        length = SLICE
+        length = SLICE if timed else float(SLICE_TICKS)
         while self.clock() < self._deadline and any(alive):
             for k in (0, 1):
                 if not alive[k]:
                     continue
                 if runs[k] is None:
-                    if alive[0] and self.clock() + base_cost >= min(self._deadline,
-                                                                     self.clock() + length):
+                    if alive[0] and (base_cost > length
+                                     or self.clock() + base_seconds >= self._deadline):
                         continue     # its base would not fit in this slice: the next, longer
                     runs[k] = _Run(self._program(mutexes=True), self._deadline, self.clock,
-                                   self.heuristic)
+                                   self.heuristic, atom_ticks=WHOLE_ATOM_TICKS, timed=timed)
+                    runs[k].ticks = base_cost
                     stages[k] = self._stage(runs[k], state, start, first_only=False)
-                runs[k].deadline = min(self._deadline, self.clock() + length)
+                runs[k].slice_end = runs[k].work + length
                 for item in stages[k]:
                     if item is None:          # paused at the end of its slice
                         break
@@ -314,8 +360,9 @@ class Satisficer:
                first_only: bool) -> Iterator[SatisficingPlan | None]:
         """Solve horizons on one grounding (the module docstring) until the time limit, a
         proof, or (``first_only``) the first plan. Yields each plan, and None when its slice
-        (``run.deadline``) is over: it resumes where it was. ``state`` is shared with the other
-        program: the bound and the horizons refuted hold whatever the program (it is sound)."""
+        (``run.slice_end``, in the run's work) is over: it resumes where it was. ``state`` is
+        shared with the other program: the bound and the horizons refuted hold whatever the
+        program (it is sound)."""
         while True:
             lower = run.first_ready()
             if lower is not None:
@@ -329,12 +376,12 @@ class Satisficer:
         active: list[int] = []
         upcoming = closed + 1
         conflicts = self.first_conflicts
-        grounding = solving = 0.0    # seconds: the last horizon's grounding, solving since
+        grounding = solving = 0.0    # work: the last horizon's grounding, solving since
         while True:
             if self.clock() >= self._deadline:
                 self.stopped = "time limit"
                 return
-            if self.clock() >= run.deadline:
+            if run.work >= run.slice_end:
                 yield None
                 continue
             closed = max(closed, state.closed)
@@ -356,9 +403,9 @@ class Satisficer:
                 upcoming = limit        # the largest horizon holds every smaller one
             if closed < upcoming <= limit and (not active or solving >= grounding):
                 active.append(upcoming)
-                began = self.clock()
+                began = run.work
                 run.ground_to(upcoming)
-                grounding, solving = self.clock() - began, 0.0
+                grounding, solving = run.work - began, 0.0
                 upcoming = next_horizon(upcoming)
                 opened = True
             if not active:
@@ -367,9 +414,9 @@ class Satisficer:
                 return
             paused = False
             for h in sorted(active):
-                began = self.clock()
+                began = run.work
                 outcome, plan = run.solve(h, conflicts)
-                solving += self.clock() - began
+                solving += run.work - began
                 if outcome == "later":
                     yield None                   # the rest of the slice could not ground it
                     paused = True
@@ -418,14 +465,31 @@ class _Run:
     order (the module docstring)."""
 
     def __init__(self, proposer: Proposer, deadline: float, clock: Callable[[], float],
-                 heuristic: bool = False, inertia: bool = False) -> None:
+                 heuristic: bool = False, inertia: bool = False, atom_ticks: float = 1,
+                 timed: bool = False) -> None:
         self.p = proposer
+        #: the time limit (clock seconds)
         self.deadline, self.clock = deadline, clock
+        #: the work is measured in seconds (schedule "clock") rather than ticks ("work")
+        self.timed = timed
+        #: ticks of work done (module constants): the "work" schedule's measure
+        self.ticks = 0.0
+        #: the end of the current slice, in the measure of ``work`` (Satisficer.plans sets it)
+        self.slice_end = math.inf
+        #: ticks per atom of a level while the graph grows (1 after it levels off)
+        self.atom_ticks = atom_ticks
         self.search = _Search(proposer)
         began = clock()
         self.ctl = self.search._control()
-        #: seconds to set up the control and ground its base
+        #: seconds to set up the control and ground its base (for the time limit only)
         self.base_seconds = clock() - began
+        self.atoms = len(self.ctl.symbolic_atoms)
+        #: the atoms after each level (index: the level); the base's are facts to clasp
+        self.level_atoms = [self.atoms]
+        #: the base's work: one tick an atom, or its seconds (the prediction of the whole
+        #: graph's: times _base_ratio)
+        self.base_cost = self.base_seconds if timed else float(self.atoms)
+        self.loaded = self.atoms    # atoms handed to clasp (by a solve) so far
         self.search.ctl = self.ctl
         path = encodings_dir() / "satisficing.lp"
         self.ctl.load(str(path))
@@ -438,8 +502,9 @@ class _Run:
             self.goal_support = GoalSupport(proposer.theory, proposer.problem)
             self.ctl.register_propagator(self.goal_support)
         self.grounded = 0
-        self.level_seconds = 0.0    # how long the last level took to ground
-        self.before_seconds = 0.0   # and the one before
+        self.level_cost = 0.0       # the work of the last level (ticks or seconds)
+        self.before_cost = 0.0      # and of the one before
+        self.level_seconds = 0.0    # how long the last level took (for the time limit)
         self.why = "no plan"        # why first_ready found no horizon
         self.bound: int | None = None
         self.bound_parts = 0
@@ -451,21 +516,37 @@ class _Run:
 
     def _level(self) -> None:
         began = self.clock()
+        grown = self.grounded == 0 or not self.search._fact("level_off", self.grounded)
         self.grounded += 1
         self.search._level(self.ctl, self.grounded)
         self.search.horizon = self.grounded
         if self.goal_support is not None:
             self.goal_support.stale = True
-        self.before_seconds, self.level_seconds = self.level_seconds, self.clock() - began
+        atoms = len(self.ctl.symbolic_atoms)
+        # a level after the graph levelled off copies the last one: no new pairs to join
+        ticks = (atoms - self.atoms) * (self.atom_ticks if grown else 1)
+        self.atoms = atoms
+        self.level_atoms.append(atoms)
+        self.ticks += ticks
+        self.level_seconds = self.clock() - began
+        self.before_cost, self.level_cost = (self.level_cost,
+                                             self.level_seconds if self.timed else ticks)
+
+    @property
+    def work(self) -> float:
+        """The schedule's measure: the clock (schedule "clock") or the ticks ("work")."""
+        return self.clock() if self.timed else self.ticks
 
     def _room(self) -> bool:
-        """Is there time for one more level? Grounding cannot be interrupted, and levels only
-        grow, so one is begun only when it would fit before the deadline if it grew as the last
-        one did (its time times the last ratio, at least 1: transport's levels with term
-        mutexes take 1, 8, 48 s)."""
-        growth = (self.level_seconds / self.before_seconds if self.before_seconds > 0.05
-                  else 1.0)
-        return self.clock() + self.level_seconds * max(1.0, growth) < self.deadline
+        """Is there room for one more level in the slice? Grounding cannot be interrupted, and
+        levels only grow, so one is begun only when it would fit in the slice if it grew as the
+        last one did (its ticks times the last ratio, at least 1: transport's levels with term
+        mutexes take 1, 8, 48 s). The time limit likewise, in seconds (the only clock read)."""
+        small = 0.05 if self.timed else 0.0      # seconds too short to measure a growth
+        growth = max(1.0, self.level_cost / self.before_cost if self.before_cost > small
+                     else 1.0)
+        return (self.work + self.level_cost * growth < self.slice_end
+                and self.clock() + self.level_seconds * growth < self.deadline)
 
     def first_ready(self) -> int | None:
         """The first horizon where the goals appear (and the counting bound allows them); None
@@ -504,10 +585,14 @@ class _Run:
 
     def solve(self, h: int, conflicts: int) -> tuple[str, tuple[str, ...]]:
         """Solve horizon ``h`` for at most ``conflicts`` conflicts: "sat" with the linearised
-        plan, "unsat", "unknown" (the limit), "timeout", or "later" (its levels do not fit in the
-        slice)."""
+        plan, "unsat", "unknown" (the limit), "timeout" (the time limit, or the slice of the
+        "clock" schedule), or "later" (its levels do not fit in the slice). In the "work"
+        schedule only the time limit interrupts a solve: a slice ends between solves, so the
+        work done, and what is found, does not depend on the machine's speed."""
         self.ground_to(h)
-        remaining = self.deadline - self.clock()
+        # schedule "clock": a solve also ends with its slice (it is resumed by the next one)
+        remaining = (min(self.deadline, self.slice_end) if self.timed
+                     else self.deadline) - self.clock()
         if remaining <= 0:
             return "timeout", ()
         if h > self.grounded:
@@ -530,11 +615,26 @@ class _Run:
                 handle.get()
                 return "timeout", ()
             result = handle.get()
+        self._charge(h)
         if found:
             return "sat", self._sequence(found[0], h)
         if result.unsatisfiable:
             return "unsat", ()
         return "unknown", ()
+
+    def _charge(self, h: int) -> None:
+        """The work of the last solve: its conflicts, each on the variables of the levels up to
+        ``h`` (clasp's, shared out among the levels by their atoms), and the atoms clasp took
+        in since the last solve."""
+        stats = self.ctl.statistics
+        conflicts = stats["solving"]["solvers"]["conflicts"]
+        variables = stats["problem"]["generator"]["vars"]
+        base = self.level_atoms[0]
+        share = ((self.level_atoms[h] - base) / (self.atoms - base) if self.atoms > base
+                 else 1.0)
+        self.ticks += (CONFLICT_TICKS * conflicts * variables * share / 1000
+                       + self.atoms - self.loaded)
+        self.loaded = self.atoms
 
     def _sequence(self, atoms: frozenset[clingo.Symbol], h: int) -> tuple[str, ...]:
         steps: list[list[str]] = [[] for _ in range(h)]
@@ -548,5 +648,6 @@ class _Run:
         return tuple(a for step in steps for a in sorted(step, key=lambda n: (order[n], n)))
 
 
-__all__ = ["FIRST_CONFLICTS", "GROWTH", "PAIR_COST", "SatisficingPlan", "Satisficer", "eliminate",
+__all__ = ["CONFLICT_TICKS", "FIRST_CONFLICTS", "GROWTH", "PAIR_COST", "SCHEDULES", "SLICE",
+           "SLICE_TICKS", "WHOLE_ATOM_TICKS", "SatisficingPlan", "Satisficer", "eliminate",
            "next_horizon"]

@@ -21,7 +21,8 @@ seconds:
 - ``gstl-seq``: gstl sequential (optimal) mode of this checkout;
 - ``gstl-par``: gstl parallel mode (GRAPHPLAN steps; printed steps:actions);
 - ``gstl-sat``: gstl ``--satisficing`` (anytime; ``n/a`` until the proposer offers it, see
-  ``satisficing_plan``); its time is the first plan's, its length the best within the limit.
+  ``satisficing_plan``); its time is the first plan's, its length the best within the limit;
+- ``gstl-sat-main`` (extra): the same from ``--baseline``, old against new satisficing in one run.
 
 gstl planners read the facts of ``gstl import-pddl`` (the import is timed apart, once per task);
 every plan they return is checked against the PDDL by unified-planning's validator, in this
@@ -58,7 +59,7 @@ BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ("blocks", "gripper", "logistics", "miconic", "rovers", "satellite", "sokoban",
            "transport", "zenotravel", "psr-small")
 PLANNERS = ("fd-opt", "fd-lama", "pp-bfs", "gstl-main", "gstl-seq", "gstl-par", "gstl-sat")
-EXTRA = ("pp-gbf", "gstl-seq-t2")
+EXTRA = ("pp-gbf", "gstl-seq-t2", "gstl-sat-main")
 #: sequential-optimal planners: their lengths must agree
 OPTIMAL = ("fd-opt", "pp-bfs", "gstl-main", "gstl-seq", "gstl-seq-t2")
 
@@ -110,7 +111,7 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
 
         start = time.perf_counter()
         theory, problem = load(facts)
-        if planner == "gstl-sat":
+        if planner.startswith("gstl-sat"):
             try:
                 # the worker is killed at the limit, so the anytime search gets what is left of
                 # it after reading the task (a plan found after 3 s was lost when reading and
@@ -174,11 +175,12 @@ def run(planner: str, domain: Path, task: Path, facts: Path, limit: float,
         max_horizon: int, code: dict[str, str], actions: dict[str, str]) -> dict:
     """One planner in a subprocess, killed at the limit (gstl-main on the baseline's code); a
     gstl plan is then checked here against the PDDL (``actions``: fact name -> PDDL text)."""
-    if planner == "gstl-sat" and not code["sat"]:
+    if planner in ("gstl-sat", "gstl-sat-main") and not code[planner.removeprefix("gstl-")]:
         return {"status": "n/a"}
+    baseline = planner in ("gstl-main", "gstl-sat-main")
     result = run_worker(__file__, [planner, str(domain), str(task), str(facts),
                                    str(max_horizon), str(limit)], limit,
-                        pythonpath=code["main"] if planner == "gstl-main" else code["seq"])
+                        pythonpath=code["main"] if baseline else code["seq"])
     if result.get("status") == "ok" and result["time"] > limit:
         return {"status": "timeout"}
     if result.get("status") == "ok" and "plan" in result:
@@ -287,7 +289,8 @@ def main() -> int:
     for domain in args.domains:
         if not task_files(args.root / domain):
             parser.error(f"{args.root / domain}: no PDDL tasks there")
-    code = {"main": args.baseline, "seq": args.code, "sat": has_satisficing(args.code)}
+    code = {"main": args.baseline, "seq": args.code, "sat": has_satisficing(args.code),
+            "sat-main": "gstl-sat-main" in args.planners and has_satisficing(args.baseline)}
     rows = []
     print(header(args.planners), flush=True)
     with tempfile.TemporaryDirectory() as tmp:
@@ -372,13 +375,16 @@ def optimal_length(row: dict) -> int | None:
 def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
     ratios = [(a, b) for a, b in (("gstl-seq", "fd-opt"), ("gstl-main", "fd-opt"),
                                   ("gstl-seq", "gstl-main"), ("gstl-par", "fd-opt"),
-                                  ("gstl-sat", "fd-lama"))
+                                  ("gstl-sat", "fd-lama"), ("gstl-sat", "gstl-sat-main"))
               if a in planners and b in planners]
+    sats = ["gstl-sat"] + (["gstl-sat-main"] if "gstl-sat-main" in planners else [])
     out = ["coverage (solved/tasks); time ratios: geometric mean over the tasks both solve (n); "
-           "sat/opt: gstl-sat plan length over the optimal one (mean, worst)",
+           "sat/opt: gstl-sat plan length over the optimal one (mean, worst; sat-main/opt the "
+           "baseline's)",
            f"{'domain':<11}" + "".join(f"{p:>10}" for p in planners)
            + "".join(f"{a.removeprefix('gstl-') + '/' + b.removeprefix('gstl-'):>14}"
-                     for a, b in ratios) + f"{'sat/opt':>12}  goals"]
+                     for a, b in ratios)
+           + "".join(f"{s.removeprefix('gstl-') + '/opt':>12}" for s in sats) + "  goals"]
     for domain in domains:
         mine = [r for r in rows if r["domain"] == domain]
         if not mine:
@@ -389,11 +395,14 @@ def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
             value = geo_ratio(mine, a, b)
             geo[a, b] = value[0] if value else None
             cells.append(f"{value[0]:>9.2f} ({value[1]:>2})" if value else f"{'-':>14}")
-        lengths = [r["results"]["gstl-sat"]["length"] / optimal_length(r) for r in mine
-                   if "gstl-sat" in planners and r["results"]["gstl-sat"]["status"] == "ok"
-                   and optimal_length(r)]
-        cells.append(f"{sum(lengths) / len(lengths):>6.2f} {max(lengths):>5.2f}" if lengths
-                     else f"{'-':>12}")
+        lengths: list[float] = []
+        for sat in sats:
+            found = [r["results"][sat]["length"] / optimal_length(r) for r in mine
+                     if sat in planners and r["results"][sat]["status"] == "ok"
+                     and optimal_length(r)]
+            lengths = lengths or found
+            cells.append(f"{sum(found) / len(found):>6.2f} {max(found):>5.2f}" if found
+                         else f"{'-':>12}")
         goals = []
         if all(r["results"].get(p, {}).get("status") == "noimport"
                for r in mine for p in planners if p.startswith("gstl")):
