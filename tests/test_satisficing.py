@@ -5,6 +5,7 @@ action elimination; the CLI flags."""
 from __future__ import annotations
 
 import json
+import time
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -13,7 +14,15 @@ from hypothesis import strategies as st
 from gstl.cli import main
 from gstl.errors import GstlError
 from gstl.planning.reference import minimal_horizon
-from gstl.planning.satisficing import SCHEDULES, SLICE_TICKS, Satisficer, eliminate, next_horizon
+from gstl.planning.satisficing import (
+    SCHEDULES,
+    SLICE_TICKS,
+    Satisficer,
+    _Run,
+    _State,
+    eliminate,
+    next_horizon,
+)
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
@@ -104,6 +113,46 @@ def test_plans_with_conditional_effects(task):
     check(*task, "exists")
 
 
+class _OtherRefutes(_State):
+    """The shared state as the other program leaves it: after the stage's first look, every
+    horizon up to 2 is refuted (true for the task below)."""
+
+    def __init__(self) -> None:
+        self.reads, self.refuted = 0, -1
+        super().__init__()
+
+    @property
+    def closed(self) -> int:
+        self.reads += 1
+        return self.refuted if self.reads == 1 else max(self.refuted, 2)
+
+    @closed.setter
+    def closed(self, value: int) -> None:
+        self.refuted = max(getattr(self, "refuted", -1), value)
+
+
+def test_horizons_the_other_program_refuted_do_not_end_the_search():
+    # the goals appear at level 2 of the graph, but both consume p, which only "make" gives:
+    # make, use1, make, use2 (at least 3 steps). The stage starts at horizon 2 while the other
+    # program has refuted it: the next horizon it opens must be beyond (it stopped at once,
+    # "max horizon", with no plan)
+    acts = {"make": Action("make", frozenset(), frozenset({"p"}), frozenset()),
+            "use1": Action("use1", frozenset({"p"}), frozenset({"g1"}), frozenset({"p"})),
+            "use2": Action("use2", frozenset({"p"}), frozenset({"g2"}), frozenset({"p"}))}
+    theory = DomainTheory({t: None for t in ("p", "g1", "g2")}, acts)
+    problem = Problem(frozenset(), frozenset({"g1", "g2"}))
+    assert minimal_horizon(theory, problem, max_horizon=6, sequential=True) == 4
+    search = Satisficer(theory, problem, time_limit=60, max_horizon=12)
+    search._deadline = time.monotonic() + 60
+    run = _Run(search._program(mutexes=False), search._deadline, time.monotonic)
+    assert run.first_ready() == 2
+    state = _OtherRefutes()
+    found = [p for p in search._stage(run, state, time.monotonic(), first_only=True)
+             if p is not None]
+    assert state.reads > 1 and found and found[0].length == 4
+    assert simulate_sequence(theory, problem, found[0].actions).valid
+
+
 def test_elimination_drops_idle_actions_and_their_followers():
     actions = {
         "make_p": Action("make_p", frozenset(), frozenset({"p"}), frozenset()),
@@ -143,8 +192,6 @@ def test_work_schedule_gives_the_same_plans_on_a_slower_machine(tmp_path):
     # the "work" schedule counts ticks (atoms, conflicts), never seconds: a clock running ten
     # times faster (every measured duration ten times longer: a machine ten times slower, with
     # the limit scaled alike) must give the same plans and the same work, over several slices
-    import time
-
     from gstl.pddl.importer import import_pddl, write_facts
     from gstl.theory import load
 

@@ -386,6 +386,9 @@ class Satisficer:
                 continue
             closed = max(closed, state.closed)
             active = [k for k in active if k > closed]
+            # the other program may have refuted horizons past this one's next: open beyond them
+            # (else no horizon is left to open and the search would stop, "max horizon")
+            upcoming = max(upcoming, closed + 1)
             if state.bound is not None and (bound is None or state.bound < bound):
                 if first_only:
                     return                       # the other program found the first plan
