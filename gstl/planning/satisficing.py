@@ -56,16 +56,17 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
 * **Every plan is re-checked** by ``gstl.planning.validation.simulate_steps`` (the validator's
   state simulation, independent of the encodings) before it is reported.
 
-**The work, not the clock** (``schedule="work"``, the default). Which program runs, when a
-horizon opens and when the whole graph starts depend on ticks (the constants below): the ground
-atoms of each level (``len(symbolic_atoms)``), each weighted for the whole graph while it grows,
-and for each solve its conflicts times clasp's variables up to the horizon, plus the atoms clasp
-takes in. A slice ends between solves, never inside one. So the same task and settings give the
-same plans, in the same order, on any machine and under any load; only ``time_limit`` reads the
-clock, as a cut-off (when the plans come, and how many within the limit, still depend on the
-machine). The ticks only approximate seconds (per atom, levels of the whole graph cost 3-10 us
-over the shared domains). ``schedule="clock"`` is the old scheme: the same rules on measured
-seconds (slices of ``SLICE`` seconds, solves cut at the slice's end), load-dependent.
+**The work, not the clock** (``schedule="work"``, the default). Which program runs, when a horizon
+opens and when the whole graph starts depend on ticks (the constants below): the ground atoms of
+each level (``len(symbolic_atoms)``), each weighted for the whole graph while it grows, and for
+each solve its conflicts times clasp's variables up to the horizon, plus the atoms clasp takes in.
+A slice ends between solves, never inside one. So the same task and settings give the same plans,
+in the same order, on any machine and under any load (with one thread: clasp's parallel portfolio
+is not deterministic); only ``time_limit`` reads the clock, as a cut-off (when the plans come, and
+how many within the limit, still depend on the machine). The ticks only approximate seconds (per
+atom, levels of the whole graph cost 3-10 us over the shared domains). ``schedule="clock"`` is the
+old scheme: the same rules on measured seconds (slices of ``SLICE`` seconds, solves cut at the
+slice's end), load-dependent.
 """
 
 from __future__ import annotations
@@ -210,7 +211,9 @@ class Satisficer:
             print(plan.length, plan.seconds)
 
     ``semantics`` is "exists" (default) or "forall" (GRAPHPLAN's steps, more horizons);
-    ``max_horizon`` caps the steps of the solver's plans (not the plan length).
+    ``max_horizon`` caps the steps of the solver's plans (not the plan length); ``schedule``
+    is "work" (default: deterministic) or "clock" (measured seconds, as before); ``clock`` is
+    read for the time limit (and, with "clock", for the schedule).
     """
 
     def __init__(self, theory: DomainTheory | str | os.PathLike[str],
