@@ -381,10 +381,10 @@ def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
     out = ["coverage (solved/tasks); time ratios: geometric mean over the tasks both solve (n); "
            "sat/opt: gstl-sat plan length over the optimal one (mean, worst; sat-main/opt the "
            "baseline's)",
-           f"{'domain':<11}" + "".join(f"{p:>10}" for p in planners)
+           f"{'domain':<11}" + "".join(f"{p:>{max(10, len(p) + 1)}}" for p in planners)
            + "".join(f"{a.removeprefix('gstl-') + '/' + b.removeprefix('gstl-'):>14}"
                      for a, b in ratios)
-           + "".join(f"{s.removeprefix('gstl-') + '/opt':>12}" for s in sats) + "  goals"]
+           + "".join(f"{s.removeprefix('gstl-') + '/opt':>13}" for s in sats) + "  goals"]
     for domain in domains:
         mine = [r for r in rows if r["domain"] == domain]
         if not mine:
@@ -401,8 +401,8 @@ def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
                      if sat in planners and r["results"][sat]["status"] == "ok"
                      and optimal_length(r)]
             lengths = lengths or found
-            cells.append(f"{sum(found) / len(found):>6.2f} {max(found):>5.2f}" if found
-                         else f"{'-':>12}")
+            cells.append(f"{sum(found) / len(found):>7.2f} {max(found):>5.2f}" if found
+                         else f"{'-':>13}")
         goals = []
         if all(r["results"].get(p, {}).get("status") == "noimport"
                for r in mine for p in planners if p.startswith("gstl")):
@@ -424,7 +424,8 @@ def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
             else:
                 ok = solved["gstl-sat"] >= solved["fd-lama"] and all(x <= 1.5 for x in lengths)
                 goals.append("sat ok" if ok else "sat SHORT")
-        out.append(f"{domain:<11}" + "".join(f"{solved[p]:>7}/{len(mine):<2}" for p in planners)
+        out.append(f"{domain:<11}" + "".join(f"{solved[p]:>{max(7, len(p) - 2)}}/{len(mine):<2}"
+                                             for p in planners)
                    + "".join(cells) + "  " + ", ".join(goals))
     return "\n".join(out)
 
