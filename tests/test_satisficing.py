@@ -5,6 +5,7 @@ action elimination; the CLI flags."""
 from __future__ import annotations
 
 import json
+import time
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -13,7 +14,15 @@ from hypothesis import strategies as st
 from gstl.cli import main
 from gstl.errors import GstlError
 from gstl.planning.reference import minimal_horizon
-from gstl.planning.satisficing import Satisficer, eliminate, next_horizon
+from gstl.planning.satisficing import (
+    SCHEDULES,
+    SLICE_TICKS,
+    Satisficer,
+    _Run,
+    _State,
+    eliminate,
+    next_horizon,
+)
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
@@ -23,10 +32,11 @@ SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
 
 
-def check(theory, problem, semantics, inertia=True, search_class=Satisficer):
+def check(theory, problem, semantics, inertia=True, search_class=Satisficer,
+          schedule="clock"):
     # tiny tasks: the search ends long before the (generous) limit, by proof or exhaustion
     search = search_class(theory, problem, time_limit=120, max_horizon=6, semantics=semantics,
-                          inertia=inertia)
+                          inertia=inertia, schedule=schedule)
     found = search.run()
     lengths = [p.length for p in found]
     assert lengths == sorted(set(lengths), reverse=True)      # strictly shorter each time
@@ -43,10 +53,10 @@ def check(theory, problem, semantics, inertia=True, search_class=Satisficer):
 
 
 @SETTINGS
-@given(tasks(), st.sampled_from(["exists", "forall"]), st.booleans())
-def test_plans_valid_shorter_and_optimal_when_proved(task, semantics, inertia):
+@given(tasks(), st.sampled_from(["exists", "forall"]), st.booleans(), st.sampled_from(SCHEDULES))
+def test_plans_valid_shorter_and_optimal_when_proved(task, semantics, inertia, schedule):
     # with and without inertia.lp's decision preference: it must never change which plans exist
-    check(*task, semantics, inertia)
+    check(*task, semantics, inertia, schedule=schedule)
 
 
 class _LightOnly(Satisficer):
@@ -103,6 +113,46 @@ def test_plans_with_conditional_effects(task):
     check(*task, "exists")
 
 
+class _OtherRefutes(_State):
+    """The shared state as the other program leaves it: after the stage's first look, every
+    horizon up to 2 is refuted (true for the task below)."""
+
+    def __init__(self) -> None:
+        self.reads, self.refuted = 0, -1
+        super().__init__()
+
+    @property
+    def closed(self) -> int:
+        self.reads += 1
+        return self.refuted if self.reads == 1 else max(self.refuted, 2)
+
+    @closed.setter
+    def closed(self, value: int) -> None:
+        self.refuted = max(getattr(self, "refuted", -1), value)
+
+
+def test_horizons_the_other_program_refuted_do_not_end_the_search():
+    # the goals appear at level 2 of the graph, but both consume p, which only "make" gives:
+    # make, use1, make, use2 (at least 3 steps). The stage starts at horizon 2 while the other
+    # program has refuted it: the next horizon it opens must be beyond (it stopped at once,
+    # "max horizon", with no plan)
+    acts = {"make": Action("make", frozenset(), frozenset({"p"}), frozenset()),
+            "use1": Action("use1", frozenset({"p"}), frozenset({"g1"}), frozenset({"p"})),
+            "use2": Action("use2", frozenset({"p"}), frozenset({"g2"}), frozenset({"p"}))}
+    theory = DomainTheory({t: None for t in ("p", "g1", "g2")}, acts)
+    problem = Problem(frozenset(), frozenset({"g1", "g2"}))
+    assert minimal_horizon(theory, problem, max_horizon=6, sequential=True) == 4
+    search = Satisficer(theory, problem, time_limit=60, max_horizon=12)
+    search._deadline = time.monotonic() + 60
+    run = _Run(search._program(mutexes=False), search._deadline, time.monotonic)
+    assert run.first_ready() == 2
+    state = _OtherRefutes()
+    found = [p for p in search._stage(run, state, time.monotonic(), first_only=True)
+             if p is not None]
+    assert state.reads > 1 and found and found[0].length == 4
+    assert simulate_sequence(theory, problem, found[0].actions).valid
+
+
 def test_elimination_drops_idle_actions_and_their_followers():
     actions = {
         "make_p": Action("make_p", frozenset(), frozenset({"p"}), frozenset()),
@@ -133,6 +183,33 @@ def test_bad_limits_refused():
     for limit in (0, -1.0, float("nan")):
         with pytest.raises(GstlError, match="time limit"):
             Satisficer(theory, problem, time_limit=limit)
+    with pytest.raises(GstlError, match="schedule"):
+        Satisficer(theory, problem, schedule="seconds")
+
+
+@needs_bench
+def test_work_schedule_gives_the_same_plans_on_a_slower_machine(tmp_path):
+    # the "work" schedule counts ticks (atoms, conflicts), never seconds: a clock running ten
+    # times faster (every measured duration ten times longer: a machine ten times slower, with
+    # the limit scaled alike) must give the same plans and the same work, over several slices
+    from gstl.pddl.importer import import_pddl, write_facts
+    from gstl.theory import load
+
+    facts = tmp_path / "task.lp"
+    write_facts(import_pddl(BENCH / "satellite" / "domain.pddl",
+                            BENCH / "satellite" / "task01.pddl"), facts)
+    theory, problem = load(facts)
+    runs = []
+    for speed in (1, 10):
+        search = Satisficer(theory, problem, time_limit=120 * speed, schedule="work",
+                            clock=lambda speed=speed: speed * time.monotonic())
+        found = search.run()
+        runs.append(([(p.actions, p.horizon, p.solver_length) for p in found], search.stopped,
+                     search.work))
+    assert runs[0] == runs[1]
+    assert runs[0][1] == "optimal" and runs[0][0]
+    # both programs ran, the light one for more than its first slice
+    assert len(runs[0][2]) == 2 and runs[0][2][0] > SLICE_TICKS
 
 
 # ---- CLI
