@@ -33,7 +33,7 @@ SETTINGS = settings(max_examples=30, deadline=None,
 
 
 def check(theory, problem, semantics, inertia=True, search_class=Satisficer,
-          schedule="clock"):
+          schedule="work"):
     # tiny tasks: the search ends long before the (generous) limit, by proof or exhaustion
     search = search_class(theory, problem, time_limit=120, max_horizon=6, semantics=semantics,
                           inertia=inertia, schedule=schedule)
