@@ -54,6 +54,10 @@
 % of every longer horizon. Only the satisficing search (gstl/planning/satisficing.py) sets it,
 % to solve horizons out of order (geometrically, as Madagascar does); every other use keeps it
 % false, so each plan stays one answer set and padded plans never come back.
+% relaxed_steps (a fact of relaxed_step.lp only): that file replaces the state rules below (holds/2
+% from added/2 and the frame axiom) and the "preconditions hold at t-1" constraint by its chains
+% of relaxed exists-steps; the fact switches them off here, so they are gated by the file that
+% replaces them (a #const set by the driver could be set without it, or it loaded without it).
 % needed/2 is a choice constrained from the level above rather than derived from it: clingo's
 % incremental grounding needs every atom of level t to be defined in step(t), and the level
 % above is grounded later (or never, when t is the horizon).
@@ -72,15 +76,15 @@ holds(T, 0) :- init(T).
 acting(t) :- do(_, t).
 :- not acting(t), not empty_steps.
 :- do(A, t), do(B, t), A < B, action_mutex(A, B, t).
-:- do(A, t), pre(A, T), not holds(T, t-1).
+:- do(A, t), pre(A, T), not holds(T, t-1), not relaxed_steps.
 
 fires(E, t) :- do(A, t), cond_effect(E, A, _, _), held_below(C, t) : condition(E, C).
 added(T, t) :- do(A, t), add(A, T).
 added(T, t) :- fires(E, t), cond_effect(E, _, T, add).
 deleted(T, t) :- do(A, t), deletes(A, T).
 deleted(T, t) :- fires(E, t), cond_effect(E, _, T, del).
-holds(T, t) :- added(T, t).
-holds(T, t) :- holds(T, t-1), term_at(T, t), not deleted(T, t).
+holds(T, t) :- added(T, t), not relaxed_steps.
+holds(T, t) :- holds(T, t-1), term_at(T, t), not deleted(T, t), not relaxed_steps.
 
 :- holds(T1, t), holds(T2, t), term_mutex(T1, T2, t).
 

@@ -45,10 +45,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--all", action="store_true",
                         help="every candidate at the minimal horizon")
     parser.add_argument("--sequential", action="store_true", help="one action per step")
-    parser.add_argument("--semantics", choices=("forall", "exists"), default=None,
+    parser.add_argument("--semantics", choices=("forall", "exists", "relaxed"), default=None,
                         help="parallel steps: forall (GRAPHPLAN's mutexes, the default) or "
                              "exists (a fixed order inside a step; the linearisation is "
-                             "printed; the default with --satisficing)")
+                             "printed); --satisficing only: relaxed (exists-steps whose "
+                             "actions may use what the earlier ones of the step add, in the "
+                             "program without term mutexes)")
     parser.add_argument("--satisficing", action="store_true",
                         help="anytime, not optimal: a first plan fast, then shorter ones "
                              "until --time-limit; every plan printed with its time")
@@ -162,12 +164,13 @@ def run(args: argparse.Namespace) -> int:
 def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | None) -> int:
     """The anytime search: one line per plan as it is found (JSON lines with --json), then the
     shortest plan and why the search stopped; NOT OPTIMAL unless the search proved it."""
-    from gstl.planning.satisficing import Satisficer
+    from gstl.planning.satisficing import DEFAULT_SEMANTICS, Satisficer
     from gstl.planning.validation import pddl_source
 
     limit = 60.0 if args.time_limit is None else args.time_limit
     search = Satisficer(theory, problem, time_limit=limit,
-                        max_horizon=args.max_horizon, semantics=args.semantics or "exists",
+                        max_horizon=args.max_horizon,
+                        semantics=args.semantics or DEFAULT_SEMANTICS,
                         threads=args.threads, trust=args.trust, extra_encodings=args.encoding)
     found = []
     for number, plan in enumerate(search.plans(), start=1):

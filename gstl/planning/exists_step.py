@@ -64,6 +64,55 @@ def step_order(theory: DomainTheory) -> dict[str, int]:
     return {name: k for k, name in enumerate(order)}
 
 
+def graph_levels(theory: DomainTheory, init: Iterable[str]) -> dict[str, int]:
+    """Each action's first level in the planning graph from ``init`` without mutexes (its
+    preconditions all reached: h^max counted in steps, 1 for an action applicable in ``init``);
+    actions never reached are left out."""
+    known = set(init)
+    levels: dict[str, int] = {}
+    waiting = sorted(theory.actions.values(), key=lambda a: a.name)
+    level = 0
+    while waiting:
+        level += 1
+        ready = [a for a in waiting if a.pre <= known]
+        if not ready:
+            break
+        for a in ready:
+            levels[a.name] = level
+        for a in ready:
+            known |= a.may_add
+        waiting = [a for a in waiting if a.name not in levels]
+    return levels
+
+
+def relaxed_order(theory: DomainTheory, init: Iterable[str],
+                  order: Mapping[str, int]) -> dict[str, int]:
+    """The fixed order of relaxed exists-steps (``encodings/relaxed_step.lp``): enablers first,
+    by a domain-independent rule, each action's first level in the planning graph from the
+    initial state (``graph_levels``; never reached: last), ties by ``order`` (``step_order``),
+    then by name. An action whose precondition some action of a lower level adds can then
+    follow it inside one step (a walk away from where it starts, a truck's drive then its
+    load), which ``step_order`` (conflicts first, enablers last) forbids."""
+    levels = graph_levels(theory, init)
+    never = len(theory.actions) + 1
+    ranked = sorted(theory.actions, key=lambda n: (levels.get(n, never), order[n], n))
+    return {name: k for k, name in enumerate(ranked)}
+
+
+def relaxed_step_runs(theory: DomainTheory, state: State, step: Iterable[str],
+                      order: Mapping[str, int]) -> State | None:
+    """The reference meaning of one relaxed exists-step (for tests): the actions run one by
+    one in ``order``, each from the state the ones before it left; the state after, or None
+    when an action's preconditions do not hold just before it."""
+    current = state
+    for name in sorted(step, key=lambda n: (order[n], n)):
+        action = theory.actions[name]
+        if not action.pre <= current:
+            return None
+        current = apply_step(theory, current, [name])
+    return current
+
+
 def _components(graph: Mapping[object, list[object]], roots: Sequence[object]) -> list[list]:
     """Tarjan's strongly connected components, iteratively, sinks first; the search starts from
     ``roots`` in their order and follows edges in the order they were added."""
@@ -166,5 +215,5 @@ def step_runs(theory: DomainTheory, state: State, step: Iterable[str],
     return current == apply_step(theory, state, names)
 
 
-__all__ = ["ExistsStepCandidate", "conflict", "linearise", "order_facts", "step_order",
-           "step_runs"]
+__all__ = ["ExistsStepCandidate", "conflict", "graph_levels", "linearise", "order_facts",
+           "relaxed_order", "relaxed_step_runs", "step_order", "step_runs"]

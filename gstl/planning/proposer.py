@@ -209,8 +209,20 @@ class Proposer:
         #: the anytime satisficing search (gstl.planning.satisficing): candidates() yields its
         #: plans, each shorter than the one before, not optimal
         self.satisficing, self.time_limit = satisficing, time_limit
+        #: the satisficing search's steps (gstl.planning.satisficing.SATISFICING_SEMANTICS):
+        #: "relaxed" is exists-steps here and relaxed ones in its program without term mutexes
+        self.satisficing_semantics: str | None = None
+        if satisficing:
+            from gstl.planning.satisficing import DEFAULT_SEMANTICS
+
+            self.satisficing_semantics = semantics or DEFAULT_SEMANTICS
+            if semantics in (None, "relaxed"):
+                semantics = "exists"
+        elif semantics == "relaxed":
+            raise GstlError("relaxed exists-steps are for the satisficing search "
+                            "(satisficing=True)")
         if semantics is None:
-            semantics = "exists" if satisficing else "forall"
+            semantics = "forall"
         if semantics not in SEMANTICS:
             raise GstlError(f"semantics must be one of {', '.join(SEMANTICS)}, not {semantics!r}")
         if sequential and semantics != "forall":
@@ -316,7 +328,8 @@ class Proposer:
 
         search = Satisficer(self.theory, self.problem, max_horizon=self.max_horizon,
                             time_limit=60.0 if self.time_limit is None else self.time_limit,
-                            semantics=self.semantics, threads=self.threads,
+                            semantics=self.satisficing_semantics or self.semantics,
+                            threads=self.threads,
                             extra_encodings=self.extra_encodings, _proposer=self)
         for plan in search.plans():
             yield Candidate(tuple(frozenset([a]) for a in plan.actions), plan.length)

@@ -82,6 +82,7 @@ from dataclasses import dataclass
 import clingo
 
 from gstl.errors import GstlError
+from gstl.planning.exists_step import relaxed_order
 from gstl.planning.heuristics import GoalSupport
 from gstl.planning.proposer import Proposer, _name, _Search, _symbol_text
 from gstl.planning.simulator import State, apply_step
@@ -114,6 +115,11 @@ SLICE = 1.0
 #: What the schedule counts: "clock" (measured seconds: the plans found depend on the
 #: machine's speed and load) or "work" (ticks: deterministic, but see WHOLE_ATOM_TICKS).
 SCHEDULES = ("clock", "work")
+#: The steps of the satisficing search (Satisficer's ``semantics``): "relaxed" is exists-steps
+#: for the whole graph and relaxed exists-steps (encodings/relaxed_step.lp) for the light one.
+SATISFICING_SEMANTICS = ("exists", "forall", "relaxed")
+#: The default of SATISFICING_SEMANTICS (Satisficer, Proposer(satisficing=True), the CLI).
+DEFAULT_SEMANTICS = "relaxed"
 #: Grounding one pair of actions in exists_step.lp's base, against reading and grounding one
 #: fact of the task: the prediction of the whole graph's base (Satisficer._base_ratio), measured
 #: (predicted / grounded seconds: transport04 1.2/0.7, transport07 13/12, sokoban05 1.6/0.9,
@@ -148,10 +154,11 @@ def next_horizon(h: int) -> int:
     return max(h + 1, round(h * GROWTH))
 
 
-def chain_facts(theory: DomainTheory, order: dict[str, int]) -> str:
+def chain_facts(theory: DomainTheory, order: dict[str, int], ends: bool = False) -> str:
     """``chain_next(T, X, Y)`` for ``encodings/exists_chain.lp``: for each term, the actions
     that need, may add or may delete it, in ``order`` (the exists-step order), each with the
-    next one."""
+    next one; with ``ends`` also ``chain_first(T, X)`` and ``chain_last(T, X)``
+    (``encodings/relaxed_step.lp``)."""
     touching: dict[str, list[str]] = {}
     for action in theory.actions.values():
         for term in action.pre | action.may_add | action.may_delete:
@@ -162,6 +169,9 @@ def chain_facts(theory: DomainTheory, order: dict[str, int]) -> str:
         q = _symbol_text(term)
         lines += [f"chain_next({q}, {_symbol_text(x)}, {_symbol_text(y)})."
                   for x, y in itertools.pairwise(chain)]
+        if ends:
+            lines += [f"chain_first({q}, {_symbol_text(chain[0])}).",
+                      f"chain_last({q}, {_symbol_text(chain[-1])})."]
     return "\n".join(lines) + ("\n" if lines else "")
 
 
@@ -218,7 +228,7 @@ class Satisficer:
 
     def __init__(self, theory: DomainTheory | str | os.PathLike[str],
                  problem: Problem | str | os.PathLike[str], *, time_limit: float = 60.0,
-                 max_horizon: int = 200, semantics: str = "exists", threads: int = 1,
+                 max_horizon: int = 200, semantics: str = DEFAULT_SEMANTICS, threads: int = 1,
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
                  heuristic: bool = False, inertia: bool = True, light_after: bool = True,
@@ -230,11 +240,21 @@ class Satisficer:
             raise GstlError(f"the schedule is one of {', '.join(SCHEDULES)}, found {schedule!r}")
         if first_conflicts < 1:
             raise GstlError(f"the conflict limit must be at least 1, found {first_conflicts}")
+        if semantics not in SATISFICING_SEMANTICS:
+            raise GstlError(f"the satisficing semantics is one of "
+                            f"{', '.join(SATISFICING_SEMANTICS)}, found {semantics!r}")
+        #: the light program's steps: "relaxed" (relaxed_step.lp) where no action has
+        #: conditional effects; the whole graph and the rest keep exists-steps
+        self.semantics = semantics
         #: the program to solve (``Proposer(satisficing=True)`` passes itself: set up once)
         self.proposer = _proposer or Proposer(theory, problem, max_horizon=max_horizon,
                                               extra_encodings=extra_encodings, trust=trust,
-                                              threads=threads, semantics=semantics)
+                                              threads=threads,
+                                              semantics="exists" if semantics == "relaxed"
+                                              else semantics)
         self.theory, self.problem = self.proposer.theory, self.proposer.problem
+        self.relaxed = (semantics == "relaxed" and self.proposer.step_order is not None
+                        and not any(a.conditional for a in self.theory.actions.values()))
         self.time_limit = time_limit
         self.max_horizon = max_horizon
         self.first_conflicts = first_conflicts
@@ -351,6 +371,14 @@ class Satisficer:
         (transport task03, the same mutexes)."""
         program = copy.copy(self.proposer)
         encodings = [e for e in self.proposer.encodings if mutexes or e.stem != "mutex"]
+        if self.relaxed and not mutexes:
+            program.step_order = relaxed_order(self.theory, self.problem.init,
+                                               self.proposer.step_order)
+            program.encodings = tuple(e.with_stem("relaxed_step") if e.stem == "exists_step"
+                                      else e for e in encodings)
+            program._facts = self.proposer._facts + chain_facts(self.theory,
+                                                                program.step_order, ends=True)
+            return program
         if self.proposer.step_order is not None and self.chain and not mutexes:
             encodings = [e.with_stem("exists_chain") if e.stem == "exists_step" else e
                          for e in encodings]
@@ -375,7 +403,8 @@ class Satisficer:
                 return
             yield None
         bound: int | None = None
-        closed = max(state.closed, lower - 1)   # every horizon up to here refuted (bound)
+        key = run.closed_key     # the horizons refuted hold for programs of one semantics
+        closed = max(getattr(state, key), lower - 1)   # every horizon up to here refuted
         active: list[int] = []
         upcoming = closed + 1
         conflicts = self.first_conflicts
@@ -387,7 +416,7 @@ class Satisficer:
             if run.work >= run.slice_end:
                 yield None
                 continue
-            closed = max(closed, state.closed)
+            closed = max(closed, getattr(state, key))
             active = [k for k in active if k > closed]
             # the other program may have refuted horizons past this one's next: open beyond them
             # (else no horizon is left to open and the search would stop, "max horizon")
@@ -431,7 +460,8 @@ class Satisficer:
                     paused = True
                     break
                 if outcome == "unsat":
-                    closed = state.closed = max(closed, h)
+                    closed = max(closed, h)
+                    setattr(state, key, closed)
                     active = [k for k in active if k > h]
                     continue
                 if outcome == "sat":
@@ -448,21 +478,32 @@ class Satisficer:
                 continue
 
     def _report(self, sequence: tuple[str, ...], horizon: int, start: float) -> SatisficingPlan:
+        # the solver's plan as the sequence it stands for (its linearisation: exact for every
+        # semantics, relaxed steps included), then the shortened one
+        self._recheck(sequence, "the solver's plan")
         shorter = eliminate(self.theory, self.problem, sequence)
-        _, failures = simulate_steps(self.theory, self.problem, [[a] for a in shorter])
-        if failures:
-            raise RuntimeError("internal error: a satisficing plan failed its re-check: "
-                               + "; ".join(f.text() for f in failures[:3]))
+        self._recheck(shorter, "the shortened plan")
         return SatisficingPlan(shorter, self.clock() - start, horizon, len(sequence))
+
+    def _recheck(self, sequence: Sequence[str], what: str) -> None:
+        """The validator's state simulation, one action after the other (independent of the
+        encodings): any failure is a bug, never a plan to report."""
+        _, failures = simulate_steps(self.theory, self.problem, [[a] for a in sequence])
+        if failures:
+            raise RuntimeError(f"internal error: {what} failed its re-check: "
+                               + "; ".join(f.text() for f in failures[:3]))
 
 
 @dataclass
 class _State:
     """What one stage hands the next: the action bound, the horizons refuted, the last plan's
-    horizon."""
+    horizon. The bound holds whatever the program; the horizons refuted only for programs of
+    the same steps (``closed``: exists- or forall-steps, with or without term mutexes;
+    ``closed_relaxed``: relaxed exists-steps, whose other order admits other steps)."""
 
     bound: int | None = None
     closed: int = -1
+    closed_relaxed: int = -1
     horizon: int | None = None
 
 
@@ -474,6 +515,9 @@ class _Run:
                  heuristic: bool = False, inertia: bool = False, atom_ticks: float = 1,
                  timed: bool = False) -> None:
         self.p = proposer
+        #: where the horizons this program refutes are kept (_State): relaxed steps apart
+        self.closed_key = ("closed_relaxed" if any(e.stem == "relaxed_step"
+                                                   for e in proposer.encodings) else "closed")
         #: the time limit (clock seconds)
         self.deadline, self.clock = deadline, clock
         #: the work is measured in seconds (schedule "clock") rather than ticks ("work")
@@ -648,12 +692,15 @@ class _Run:
             k = sym.arguments[1].number
             if k <= h:
                 steps[k - 1].append(_name(sym.arguments[0]))
+        #: the last plan's steps as the solver chose them (for tests and inspection)
+        self.steps = [sorted(step) for step in steps]
         order = self.p.step_order
         if order is None:       # forall-steps: any order of a step runs
             return tuple(a for step in steps for a in sorted(step))
         return tuple(a for step in steps for a in sorted(step, key=lambda n: (order[n], n)))
 
 
-__all__ = ["CONFLICT_TICKS", "FIRST_CONFLICTS", "GROWTH", "PAIR_COST", "SCHEDULES", "SLICE",
+__all__ = ["CONFLICT_TICKS", "DEFAULT_SEMANTICS", "FIRST_CONFLICTS", "GROWTH", "PAIR_COST",
+           "SATISFICING_SEMANTICS", "SCHEDULES", "SLICE",
            "SLICE_TICKS", "WHOLE_ATOM_TICKS", "SatisficingPlan", "Satisficer", "eliminate",
            "next_horizon"]
