@@ -5,15 +5,20 @@ the actions before it in the step left, gstl.planning.exists_step.relaxed_step_r
 
 from __future__ import annotations
 
+import json
 import time
 from itertools import combinations
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 
+from gstl.cli import main
+from gstl.errors import GstlError
 from gstl.planning.exists_step import graph_levels, relaxed_order, relaxed_step_runs
+from gstl.planning.proposer import Proposer
 from gstl.planning.satisficing import Satisficer, _Run
 from gstl.planning.simulator import simulate_sequence
-from gstl.theory import Action, DomainTheory, Problem
+from gstl.theory import Action, DomainTheory, Problem, load
 from tests.helpers.tasks import tasks
 from tests.test_satisficing import check
 
@@ -133,3 +138,18 @@ def test_conditional_effects_keep_exists_steps(task):
     assert ("exists_chain" in stems) is conditional
     assert ("relaxed_step" in stems) is not conditional
     check(theory, problem, "relaxed")
+
+
+def test_cli_relaxed_semantics(table_setting, capsys):
+    files = [str(table_setting / "domain.lp"), str(table_setting / "problem.lp")]
+    assert main(["propose", *files, "--satisficing", "--semantics", "relaxed",
+                 "--time-limit", "30", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert summary["proved_optimal"] and summary["best"] == 3
+    assert main(["propose", *files, "--semantics", "relaxed"]) == 2   # satisficing only
+    theory, problem = load(*files)
+    with pytest.raises(GstlError, match="satisficing"):
+        Proposer(theory, problem, semantics="relaxed")
+    found = list(Proposer(theory, problem, satisficing=True, semantics="relaxed",
+                          time_limit=30).candidates())
+    assert found and len(found[-1].actions()) == 3

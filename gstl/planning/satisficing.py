@@ -84,6 +84,7 @@ import clingo
 from gstl.errors import GstlError
 from gstl.planning.exists_step import relaxed_order
 from gstl.planning.heuristics import GoalSupport
+from gstl.planning.invariants import at_most_one_groups, invariant_facts
 from gstl.planning.proposer import Proposer, _name, _Search, _symbol_text
 from gstl.planning.simulator import State, apply_step
 from gstl.planning.validation import simulate_steps
@@ -118,6 +119,8 @@ SCHEDULES = ("clock", "work")
 #: The steps of the satisficing search (Satisficer's ``semantics``): "relaxed" is exists-steps
 #: for the whole graph and relaxed exists-steps (encodings/relaxed_step.lp) for the light one.
 SATISFICING_SEMANTICS = ("exists", "forall", "relaxed")
+#: The light program states at-most-one invariants (gstl/planning/invariants.py).
+INVARIANTS = True
 #: The default of SATISFICING_SEMANTICS (Satisficer, Proposer(satisficing=True), the CLI).
 DEFAULT_SEMANTICS = "relaxed"
 #: Grounding one pair of actions in exists_step.lp's base, against reading and grounding one
@@ -232,6 +235,7 @@ class Satisficer:
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
                  heuristic: bool = False, inertia: bool = True, light_after: bool = True,
+                 invariants: bool = INVARIANTS,
                  clock: Callable[[], float] = time.monotonic, schedule: str = "work",
                  _proposer: Proposer | None = None) -> None:
         if not time_limit > 0:  # nan too
@@ -264,6 +268,8 @@ class Satisficer:
         self.heuristic = heuristic
         #: clasp's domain heuristic with encodings/inertia.lp (true terms persist backwards)
         self.inertia = inertia
+        #: the program without term mutexes states the at-most-one invariants (invariants.lp)
+        self.invariants = invariants
         #: the program without term mutexes goes on after the first plan (with the bound)
         self.light_after = light_after
         self.clock = clock
@@ -371,19 +377,23 @@ class Satisficer:
         (transport task03, the same mutexes)."""
         program = copy.copy(self.proposer)
         encodings = [e for e in self.proposer.encodings if mutexes or e.stem != "mutex"]
+        facts = self.proposer._facts
+        if not mutexes and self.invariants:
+            groups = at_most_one_groups(self.theory, self.problem)
+            if groups:
+                encodings.append(encodings_dir() / "invariants.lp")
+                facts += invariant_facts(groups, _symbol_text)
         if self.relaxed and not mutexes:
             program.step_order = relaxed_order(self.theory, self.problem.init,
                                                self.proposer.step_order)
-            program.encodings = tuple(e.with_stem("relaxed_step") if e.stem == "exists_step"
-                                      else e for e in encodings)
-            program._facts = self.proposer._facts + chain_facts(self.theory,
-                                                                program.step_order, ends=True)
-            return program
-        if self.proposer.step_order is not None and self.chain and not mutexes:
+            encodings = [e.with_stem("relaxed_step") if e.stem == "exists_step" else e
+                         for e in encodings]
+            facts += chain_facts(self.theory, program.step_order, ends=True)
+        elif self.proposer.step_order is not None and self.chain and not mutexes:
             encodings = [e.with_stem("exists_chain") if e.stem == "exists_step" else e
                          for e in encodings]
-            program._facts = self.proposer._facts + chain_facts(self.theory,
-                                                                self.proposer.step_order)
+            facts += chain_facts(self.theory, self.proposer.step_order)
+        program._facts = facts
         program.encodings = tuple(encodings)
         return program
 
