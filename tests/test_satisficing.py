@@ -53,7 +53,8 @@ def check(theory, problem, semantics, inertia=True, search_class=Satisficer,
 
 
 @SETTINGS
-@given(tasks(), st.sampled_from(["exists", "forall"]), st.booleans(), st.sampled_from(SCHEDULES))
+@given(tasks(), st.sampled_from(["relaxed", "exists", "forall"]), st.booleans(),
+       st.sampled_from(SCHEDULES))
 def test_plans_valid_shorter_and_optimal_when_proved(task, semantics, inertia, schedule):
     # with and without inertia.lp's decision preference: it must never change which plans exist
     check(*task, semantics, inertia, schedule=schedule)
@@ -121,17 +122,20 @@ class _OtherRefutes(_State):
         self.reads, self.refuted = 0, -1
         super().__init__()
 
-    @property
-    def closed(self) -> int:
+    def _read(self) -> int:
         self.reads += 1
         return self.refuted if self.reads == 1 else max(self.refuted, 2)
 
-    @closed.setter
-    def closed(self, value: int) -> None:
+    def _write(self, value: int) -> None:
         self.refuted = max(getattr(self, "refuted", -1), value)
 
+    # the horizons of exists-steps and of relaxed ones are kept apart: the stage reads one
+    closed = property(_read, _write)
+    closed_relaxed = property(_read, _write)
 
-def test_horizons_the_other_program_refuted_do_not_end_the_search():
+
+@pytest.mark.parametrize("semantics", ["exists", "relaxed"])
+def test_horizons_the_other_program_refuted_do_not_end_the_search(semantics):
     # the goals appear at level 2 of the graph, but both consume p, which only "make" gives:
     # make, use1, make, use2 (at least 3 steps). The stage starts at horizon 2 while the other
     # program has refuted it: the next horizon it opens must be beyond (it stopped at once,
@@ -142,7 +146,7 @@ def test_horizons_the_other_program_refuted_do_not_end_the_search():
     theory = DomainTheory({t: None for t in ("p", "g1", "g2")}, acts)
     problem = Problem(frozenset(), frozenset({"g1", "g2"}))
     assert minimal_horizon(theory, problem, max_horizon=6, sequential=True) == 4
-    search = Satisficer(theory, problem, time_limit=60, max_horizon=12)
+    search = Satisficer(theory, problem, time_limit=60, max_horizon=12, semantics=semantics)
     search._deadline = time.monotonic() + 60
     run = _Run(search._program(mutexes=False), search._deadline, time.monotonic)
     assert run.first_ready() == 2

@@ -33,7 +33,7 @@ def first_horizon(run: _Run) -> tuple[int | None, tuple[str, ...]]:
 
 
 def check_chain(theory, problem):
-    search = Satisficer(theory, problem, time_limit=60, max_horizon=HORIZON)
+    search = Satisficer(theory, problem, time_limit=60, max_horizon=HORIZON, semantics="exists")
     light = search._program(mutexes=False)
     assert "exists_chain" in [e.stem for e in light.encodings]
     assert "exists_step" not in [e.stem for e in light.encodings]

@@ -174,7 +174,9 @@ class Proposer:
     baseline of the benchmark); the default is multi-shot.
     ``satisficing=True`` (``time_limit`` seconds, default 60): ``candidates()`` yields the plans
     of the anytime search (``gstl.planning.satisficing.Satisficer``), each shorter than the one
-    before and validated, as one-action steps; NOT optimal. Its default semantics is "exists".
+    before and validated, as one-action steps; NOT optimal. Its semantics defaults to
+    ``satisficing.DEFAULT_SEMANTICS`` ("relaxed": exists-steps, relaxed ones in the program
+    without term mutexes).
     ``semantics="exists"`` (parallel mode only) lets a step hold actions that interfere in one
     order but not in a fixed order of all actions (``encodings/exists_step.lp``): far fewer
     steps; each candidate is then an ``ExistsStepCandidate`` whose ``actions()`` is the

@@ -38,6 +38,23 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   only when it would fit in the slice if it grew as the last one did (transport's whole graph grew
   1, 8, 48 s a level before exists_step.lp joined competing needs only for the pairs it asks
   about), and a slice whose horizon cannot be grounded in it ends there.
+* **Relaxed exists-steps** (``semantics="relaxed"``, Wehrle and Rintanen 2007) in the light
+  program only (``encodings/relaxed_step.lp`` instead of ``exists_chain.lp``): a step's actions
+  run in a fixed order and each needs its preconditions in the state the ones before it in the
+  step left, so a walk or a drive-then-load is one step. The order
+  (``exists_step.relaxed_order``) is domain-independent: each action's first level in the
+  planning graph from the initial state, ties by ``step_order``. The levels stay the standard
+  graph's (a restriction only); the term mutexes do not hold for such steps, so the whole graph
+  keeps exists-steps, and the horizons one refutes are not the other's (``_State``); the bound
+  holds for both (a plan of n actions has at most n steps in any semantics). Tasks with
+  conditional effects keep ``exists_chain.lp``. The plan is its linearisation in that order,
+  re-checked as a sequence (below).
+* **Invariants.** The light program states the task's at-most-one invariants
+  (``gstl/planning/invariants.py``, ``encodings/invariants.lp``: sets of one PDDL predicate's
+  terms no reachable state holds two of, proved by induction over the actions, so sound for
+  every kind of step), as Madagascar does; they prune as the whole graph's mutexes do (sokoban
+  task02, light program, relaxed: horizons 18 and 20 refuted in 1.4 and 1.6 s and 24 solved in
+  8.6 s, against unknown after 100,000 conflicts without).
 * **Decisions.** The light program decides with clasp's domain heuristic and
   ``encodings/inertia.lp``: a term true after step t is first assumed true before it (Rintanen's
   backward persistence; transport task04, horizons 10/12/16: 2759/1795/1788 conflicts instead of
@@ -54,7 +71,8 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   by dropping an action together with the later actions that can no longer run, as long as the
   goals still hold at the end, until no action can go.
 * **Every plan is re-checked** by ``gstl.planning.validation.simulate_steps`` (the validator's
-  state simulation, independent of the encodings) before it is reported.
+  state simulation, independent of the encodings), one action after the other: the solver's
+  linearisation, then the shortened plan, before it is reported.
 
 **The work, not the clock** (``schedule="work"``, the default). Which program runs, when a horizon
 opens and when the whole graph starts depend on ticks (the constants below): the ground atoms of
@@ -223,7 +241,9 @@ class Satisficer:
         for plan in s.plans():
             print(plan.length, plan.seconds)
 
-    ``semantics`` is "exists" (default) or "forall" (GRAPHPLAN's steps, more horizons);
+    ``semantics`` is "relaxed" (relaxed exists-steps in the light program, exists-steps in the
+    whole graph), "exists" or "forall" (GRAPHPLAN's steps, more horizons); the default is
+    ``DEFAULT_SEMANTICS``; ``invariants`` states the at-most-one invariants in the light program;
     ``max_horizon`` caps the steps of the solver's plans (not the plan length); ``schedule``
     is "work" (default: deterministic) or "clock" (measured seconds, as before); ``clock`` is
     read for the time limit (and, with "clock", for the schedule).
