@@ -21,8 +21,8 @@ linearisation (the default, forall, is GRAPHPLAN's: any order of a step runs, as
 of `gstl plan` needs).
 
 --satisficing: an anytime search, NOT OPTIMAL: a first valid plan fast, then shorter ones until
---time-limit (exists-steps, relaxed ones in the program without term mutexes unless --semantics
-exists or forall, horizons skipped ahead geometrically, then an action bound, see
+--time-limit (exists-steps, or with --semantics relaxed relaxed ones in the program without term
+mutexes; horizons skipped ahead geometrically, then an action bound, see
 gstl/planning/satisficing.py). Each plan is printed when found, with its time, after the
 validator's simulation has checked it; the last one is the shortest found.
 

@@ -175,7 +175,7 @@ class Proposer:
     ``satisficing=True`` (``time_limit`` seconds, default 60): ``candidates()`` yields the plans
     of the anytime search (``gstl.planning.satisficing.Satisficer``), each shorter than the one
     before and validated, as one-action steps; NOT optimal. Its semantics defaults to
-    ``satisficing.DEFAULT_SEMANTICS`` ("relaxed": exists-steps, relaxed ones in the program
+    ``satisficing.DEFAULT_SEMANTICS`` ("exists"; "relaxed": relaxed exists-steps in its program
     without term mutexes).
     ``semantics="exists"`` (parallel mode only) lets a step hold actions that interfere in one
     order but not in a fixed order of all actions (``encodings/exists_step.lp``): far fewer
@@ -221,8 +221,8 @@ class Proposer:
             if semantics in (None, "relaxed"):
                 semantics = "exists"
         elif semantics == "relaxed":
-            raise GstlError("relaxed exists-steps are for the satisficing search "
-                            "(satisficing=True)")
+            raise GstlError("semantics 'relaxed' (relaxed exists-steps) is for the satisficing "
+                            "search (satisficing=True)")
         if semantics is None:
             semantics = "forall"
         if semantics not in SEMANTICS:

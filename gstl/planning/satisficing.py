@@ -48,7 +48,7 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   keeps exists-steps, and the horizons one refutes are not the other's (``_State``); the bound
   holds for both (a plan of n actions has at most n steps in any semantics). Tasks with
   conditional effects keep ``exists_chain.lp``. The plan is its linearisation in that order,
-  re-checked as a sequence (below).
+  re-checked as a sequence (below). An option, not the default (``DEFAULT_SEMANTICS``).
 * **Invariants.** The light program states the task's at-most-one invariants
   (``gstl/planning/invariants.py``, ``encodings/invariants.lp``: sets of one PDDL predicate's
   terms no reachable state holds two of, proved by induction over the actions, so sound for
@@ -140,7 +140,11 @@ SATISFICING_SEMANTICS = ("exists", "forall", "relaxed")
 #: The light program states at-most-one invariants (gstl/planning/invariants.py).
 INVARIANTS = True
 #: The default of SATISFICING_SEMANTICS (Satisficer, Proposer(satisficing=True), the CLI).
-DEFAULT_SEMANTICS = "relaxed"
+#: Not "relaxed": its first plans come sooner (bench_pddl, same run: transport 7/10 against 6/10,
+#: first plans 0.60x; gripper06-10 0.1-0.3x) but the plans it then shortens stay long (miconic
+#: task09, 20 s: 43 actions against 31, task10 40 against 33; the bound is hard to meet when a
+#: step may hold a whole trip of the lift), and a domain may not get worse.
+DEFAULT_SEMANTICS = "exists"
 #: Grounding one pair of actions in exists_step.lp's base, against reading and grounding one
 #: fact of the task: the prediction of the whole graph's base (Satisficer._base_ratio), measured
 #: (predicted / grounded seconds: transport04 1.2/0.7, transport07 13/12, sokoban05 1.6/0.9,
@@ -241,9 +245,9 @@ class Satisficer:
         for plan in s.plans():
             print(plan.length, plan.seconds)
 
-    ``semantics`` is "relaxed" (relaxed exists-steps in the light program, exists-steps in the
-    whole graph), "exists" or "forall" (GRAPHPLAN's steps, more horizons); the default is
-    ``DEFAULT_SEMANTICS``; ``invariants`` states the at-most-one invariants in the light program;
+    ``semantics`` is "exists" (``DEFAULT_SEMANTICS``), "relaxed" (relaxed exists-steps in the
+    light program, exists-steps in the whole graph) or "forall" (GRAPHPLAN's steps, more
+    horizons); ``invariants`` states the at-most-one invariants in the light program;
     ``max_horizon`` caps the steps of the solver's plans (not the plan length); ``schedule``
     is "work" (default: deterministic) or "clock" (measured seconds, as before); ``clock`` is
     read for the time limit (and, with "clock", for the schedule).
