@@ -4,11 +4,13 @@ from the PDDL texts of an imported task."""
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gstl.planning.invariants import at_most_one_groups, is_at_most_one
-from gstl.planning.simulator import apply_step
+from gstl.planning.satisficing import Satisficer
+from gstl.planning.simulator import apply_step, simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.tasks import TERMS, tasks
 
@@ -36,9 +38,8 @@ def test_accepted_sets_hold_in_every_reachable_state(task, group):
         assert all(len(state & group) <= 1 for state in reachable(theory, problem))
 
 
-def test_groups_from_pddl_texts():
-    # a robot on a line of three cells: (at c) for every cell is one group; (seen c) is not
-    # (nothing removes it)
+def line_task() -> tuple[DomainTheory, Problem]:
+    """A robot on a line of three cells, with the PDDL texts gstl import-pddl would keep."""
     cells = ["c0", "c1", "c2"]
     acts = {}
     for a, b in zip(cells, cells[1:], strict=False):
@@ -49,7 +50,24 @@ def test_groups_from_pddl_texts():
     terms = [f"{p}_{c}" for p in ("at", "seen") for c in cells]
     extra = tuple(f'pddl_atom({t}, "({t.split("_")[0]} {t.split("_")[1]})").' for t in terms)
     theory = DomainTheory({t: None for t in terms}, acts, extra=extra)
-    problem = Problem(frozenset({"at_c0", "seen_c0"}), frozenset({"at_c2"}))
+    return theory, Problem(frozenset({"at_c0", "seen_c0"}), frozenset({"at_c2"}))
+
+
+@pytest.mark.parametrize("semantics", ["exists", "relaxed"])
+def test_the_light_program_with_invariants(semantics):
+    theory, problem = line_task()
+    search = Satisficer(theory, problem, time_limit=60, max_horizon=6, semantics=semantics,
+                        invariants=True)
+    assert "invariants" in [e.stem for e in search._program(mutexes=False).encodings]
+    found = search.run()
+    assert found and search.stopped == "optimal" and found[-1].length == 2
+    assert all(simulate_sequence(theory, problem, p.actions).valid for p in found)
+
+
+def test_groups_from_pddl_texts():
+    # (at c) for every cell is one group; (seen c) is not (nothing removes it)
+    theory, problem = line_task()
+    cells = ["c0", "c1", "c2"]
     assert at_most_one_groups(theory, problem) == [frozenset(f"at_{c}" for c in cells)]
     # two robots' places are not one group
     assert at_most_one_groups(theory, Problem(frozenset({"at_c0", "at_c1"}),

@@ -142,11 +142,12 @@ def test_conditional_effects_keep_exists_steps(task):
 
 def test_cli_relaxed_semantics(table_setting, capsys):
     files = [str(table_setting / "domain.lp"), str(table_setting / "problem.lp")]
-    assert main(["propose", *files, "--satisficing", "--semantics", "relaxed",
+    assert main(["propose", *files, "--satisficing", "--semantics", "relaxed", "--invariants",
                  "--time-limit", "30", "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert summary["proved_optimal"] and summary["best"] == 3
     assert main(["propose", *files, "--semantics", "relaxed"]) == 2   # satisficing only
+    assert main(["propose", *files, "--invariants"]) == 2
     theory, problem = load(*files)
     with pytest.raises(GstlError, match="satisficing"):
         Proposer(theory, problem, semantics="relaxed")

@@ -55,6 +55,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--satisficing", action="store_true",
                         help="anytime, not optimal: a first plan fast, then shorter ones "
                              "until --time-limit; every plan printed with its time")
+    parser.add_argument("--invariants", action="store_true",
+                        help="--satisficing only: the program without term mutexes states the "
+                             "task's at-most-one invariants (gstl/planning/invariants.py)")
     parser.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
                         help="--satisficing only: stop after SECONDS (default 60)")
     parser.add_argument("--threads", type=int, default=1, metavar="N",
@@ -94,6 +97,8 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
     if args.time_limit is not None and not args.satisficing:
         raise GstlError("--time-limit needs --satisficing")
+    if args.invariants and not args.satisficing:
+        raise GstlError("--invariants needs --satisficing")
     if args.satisficing:
         for flag, given in (("--all", args.all), ("--sequential", args.sequential),
                             ("--plot-graph", args.plot_graph)):
@@ -172,6 +177,7 @@ def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | N
     search = Satisficer(theory, problem, time_limit=limit,
                         max_horizon=args.max_horizon,
                         semantics=args.semantics or DEFAULT_SEMANTICS,
+                        invariants=args.invariants,
                         threads=args.threads, trust=args.trust, extra_encodings=args.encoding)
     found = []
     for number, plan in enumerate(search.plans(), start=1):

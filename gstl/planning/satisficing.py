@@ -49,7 +49,8 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   holds for both (a plan of n actions has at most n steps in any semantics). Tasks with
   conditional effects keep ``exists_chain.lp``. The plan is its linearisation in that order,
   re-checked as a sequence (below). An option, not the default (``DEFAULT_SEMANTICS``).
-* **Invariants.** The light program states the task's at-most-one invariants
+* **Invariants** (``invariants=True``, off by default: ``INVARIANTS``). The light program
+  states the task's at-most-one invariants
   (``gstl/planning/invariants.py``, ``encodings/invariants.lp``: sets of one PDDL predicate's
   terms no reachable state holds two of, proved by induction over the actions, so sound for
   every kind of step), as Madagascar does; they prune as the whole graph's mutexes do (sokoban
@@ -137,8 +138,12 @@ SCHEDULES = ("clock", "work")
 #: The steps of the satisficing search (Satisficer's ``semantics``): "relaxed" is exists-steps
 #: for the whole graph and relaxed exists-steps (encodings/relaxed_step.lp) for the light one.
 SATISFICING_SEMANTICS = ("exists", "forall", "relaxed")
-#: The light program states at-most-one invariants (gstl/planning/invariants.py).
-INVARIANTS = True
+#: The light program states at-most-one invariants (gstl/planning/invariants.py). Off by
+#: default: with exists-steps, sokoban got worse (bench_pddl, 30 s, same run: 3/10 against
+#: main's 5/10; task01 first plan 6.6 s against 15.7 s, but task05 and task06 lost), though the
+#: light program alone gains (sokoban task02, relaxed: horizons 18/20 refuted in 1.4/1.6 s,
+#: 24 solved in 8.6 s, against unknown after 100,000 conflicts each without).
+INVARIANTS = False
 #: The default of SATISFICING_SEMANTICS (Satisficer, Proposer(satisficing=True), the CLI).
 #: Not "relaxed": its first plans come sooner (bench_pddl, same run: transport 7/10 against 6/10,
 #: first plans 0.60x; gripper06-10 0.1-0.3x) but the plans it then shortens stay long (miconic
