@@ -21,7 +21,8 @@ linearisation (the default, forall, is GRAPHPLAN's: any order of a step runs, as
 of `gstl plan` needs).
 
 --satisficing: an anytime search, NOT OPTIMAL: a first valid plan fast, then shorter ones until
---time-limit (exists-steps, horizons skipped ahead geometrically, then an action bound, see
+--time-limit (exists-steps, or with --semantics relaxed relaxed ones in the program without term
+mutexes; horizons skipped ahead geometrically, then an action bound, see
 gstl/planning/satisficing.py). Each plan is printed when found, with its time, after the
 validator's simulation has checked it; the last one is the shortest found.
 
@@ -45,13 +46,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--all", action="store_true",
                         help="every candidate at the minimal horizon")
     parser.add_argument("--sequential", action="store_true", help="one action per step")
-    parser.add_argument("--semantics", choices=("forall", "exists"), default=None,
+    parser.add_argument("--semantics", choices=("forall", "exists", "relaxed"), default=None,
                         help="parallel steps: forall (GRAPHPLAN's mutexes, the default) or "
                              "exists (a fixed order inside a step; the linearisation is "
-                             "printed; the default with --satisficing)")
+                             "printed); --satisficing only: relaxed (exists-steps whose "
+                             "actions may use what the earlier ones of the step add, in the "
+                             "program without term mutexes)")
     parser.add_argument("--satisficing", action="store_true",
                         help="anytime, not optimal: a first plan fast, then shorter ones "
                              "until --time-limit; every plan printed with its time")
+    parser.add_argument("--invariants", action="store_true",
+                        help="--satisficing only: the program without term mutexes states the "
+                             "task's at-most-one invariants (gstl/planning/invariants.py)")
     parser.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
                         help="--satisficing only: stop after SECONDS (default 60)")
     parser.add_argument("--threads", type=int, default=1, metavar="N",
@@ -91,6 +97,8 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
     if args.time_limit is not None and not args.satisficing:
         raise GstlError("--time-limit needs --satisficing")
+    if args.invariants and not args.satisficing:
+        raise GstlError("--invariants needs --satisficing")
     if args.satisficing:
         for flag, given in (("--all", args.all), ("--sequential", args.sequential),
                             ("--plot-graph", args.plot_graph)):
@@ -162,12 +170,14 @@ def run(args: argparse.Namespace) -> int:
 def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | None) -> int:
     """The anytime search: one line per plan as it is found (JSON lines with --json), then the
     shortest plan and why the search stopped; NOT OPTIMAL unless the search proved it."""
-    from gstl.planning.satisficing import Satisficer
+    from gstl.planning.satisficing import DEFAULT_SEMANTICS, Satisficer
     from gstl.planning.validation import pddl_source
 
     limit = 60.0 if args.time_limit is None else args.time_limit
     search = Satisficer(theory, problem, time_limit=limit,
-                        max_horizon=args.max_horizon, semantics=args.semantics or "exists",
+                        max_horizon=args.max_horizon,
+                        semantics=args.semantics or DEFAULT_SEMANTICS,
+                        invariants=args.invariants,
                         threads=args.threads, trust=args.trust, extra_encodings=args.encoding)
     found = []
     for number, plan in enumerate(search.plans(), start=1):

@@ -174,7 +174,9 @@ class Proposer:
     baseline of the benchmark); the default is multi-shot.
     ``satisficing=True`` (``time_limit`` seconds, default 60): ``candidates()`` yields the plans
     of the anytime search (``gstl.planning.satisficing.Satisficer``), each shorter than the one
-    before and validated, as one-action steps; NOT optimal. Its default semantics is "exists".
+    before and validated, as one-action steps; NOT optimal. Its semantics defaults to
+    ``satisficing.DEFAULT_SEMANTICS`` ("exists"; "relaxed": relaxed exists-steps in its program
+    without term mutexes).
     ``semantics="exists"`` (parallel mode only) lets a step hold actions that interfere in one
     order but not in a fixed order of all actions (``encodings/exists_step.lp``): far fewer
     steps; each candidate is then an ``ExistsStepCandidate`` whose ``actions()`` is the
@@ -209,8 +211,20 @@ class Proposer:
         #: the anytime satisficing search (gstl.planning.satisficing): candidates() yields its
         #: plans, each shorter than the one before, not optimal
         self.satisficing, self.time_limit = satisficing, time_limit
+        #: the satisficing search's steps (gstl.planning.satisficing.SATISFICING_SEMANTICS):
+        #: "relaxed" is exists-steps here and relaxed ones in its program without term mutexes
+        self.satisficing_semantics: str | None = None
+        if satisficing:
+            from gstl.planning.satisficing import DEFAULT_SEMANTICS
+
+            self.satisficing_semantics = semantics or DEFAULT_SEMANTICS
+            if semantics in (None, "relaxed"):
+                semantics = "exists"
+        elif semantics == "relaxed":
+            raise GstlError("semantics 'relaxed' (relaxed exists-steps) is for the satisficing "
+                            "search (satisficing=True)")
         if semantics is None:
-            semantics = "exists" if satisficing else "forall"
+            semantics = "forall"
         if semantics not in SEMANTICS:
             raise GstlError(f"semantics must be one of {', '.join(SEMANTICS)}, not {semantics!r}")
         if sequential and semantics != "forall":
@@ -316,7 +330,8 @@ class Proposer:
 
         search = Satisficer(self.theory, self.problem, max_horizon=self.max_horizon,
                             time_limit=60.0 if self.time_limit is None else self.time_limit,
-                            semantics=self.semantics, threads=self.threads,
+                            semantics=self.satisficing_semantics or self.semantics,
+                            threads=self.threads,
                             extra_encodings=self.extra_encodings, _proposer=self)
         for plan in search.plans():
             yield Candidate(tuple(frozenset([a]) for a in plan.actions), plan.length)

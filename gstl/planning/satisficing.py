@@ -38,6 +38,24 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   only when it would fit in the slice if it grew as the last one did (transport's whole graph grew
   1, 8, 48 s a level before exists_step.lp joined competing needs only for the pairs it asks
   about), and a slice whose horizon cannot be grounded in it ends there.
+* **Relaxed exists-steps** (``semantics="relaxed"``, Wehrle and Rintanen 2007) in the light
+  program only (``encodings/relaxed_step.lp`` instead of ``exists_chain.lp``): a step's actions
+  run in a fixed order and each needs its preconditions in the state the ones before it in the
+  step left, so a walk or a drive-then-load is one step. The order
+  (``exists_step.relaxed_order``) is domain-independent: each action's first level in the
+  planning graph from the initial state, ties by ``step_order``. The levels stay the standard
+  graph's (a restriction only); the term mutexes do not hold for such steps, so the whole graph
+  keeps exists-steps, and the horizons one refutes are not the other's (``_State``); the bound
+  holds for both (a plan of n actions has at most n steps in any semantics). Tasks with
+  conditional effects keep ``exists_chain.lp``. The plan is its linearisation in that order,
+  re-checked as a sequence (below). An option, not the default (``DEFAULT_SEMANTICS``).
+* **Invariants** (``invariants=True``, off by default: ``INVARIANTS``). The light program
+  states the task's at-most-one invariants
+  (``gstl/planning/invariants.py``, ``encodings/invariants.lp``: sets of one PDDL predicate's
+  terms no reachable state holds two of, proved by induction over the actions, so sound for
+  every kind of step), as Madagascar does; they prune as the whole graph's mutexes do (sokoban
+  task02, light program, relaxed: horizons 18 and 20 refuted in 1.4 and 1.6 s and 24 solved in
+  8.6 s, against unknown after 100,000 conflicts without).
 * **Decisions.** The light program decides with clasp's domain heuristic and
   ``encodings/inertia.lp``: a term true after step t is first assumed true before it (Rintanen's
   backward persistence; transport task04, horizons 10/12/16: 2759/1795/1788 conflicts instead of
@@ -54,7 +72,8 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   by dropping an action together with the later actions that can no longer run, as long as the
   goals still hold at the end, until no action can go.
 * **Every plan is re-checked** by ``gstl.planning.validation.simulate_steps`` (the validator's
-  state simulation, independent of the encodings) before it is reported.
+  state simulation, independent of the encodings), one action after the other: the solver's
+  linearisation, then the shortened plan, before it is reported.
 
 **The work, not the clock** (``schedule="work"``, the default). Which program runs, when a horizon
 opens and when the whole graph starts depend on ticks (the constants below): the ground atoms of
@@ -82,7 +101,9 @@ from dataclasses import dataclass
 import clingo
 
 from gstl.errors import GstlError
+from gstl.planning.exists_step import relaxed_order
 from gstl.planning.heuristics import GoalSupport
+from gstl.planning.invariants import at_most_one_groups, invariant_facts
 from gstl.planning.proposer import Proposer, _name, _Search, _symbol_text
 from gstl.planning.simulator import State, apply_step
 from gstl.planning.validation import simulate_steps
@@ -114,6 +135,21 @@ SLICE = 1.0
 #: What the schedule counts: "clock" (measured seconds: the plans found depend on the
 #: machine's speed and load) or "work" (ticks: deterministic, but see WHOLE_ATOM_TICKS).
 SCHEDULES = ("clock", "work")
+#: The steps of the satisficing search (Satisficer's ``semantics``): "relaxed" is exists-steps
+#: for the whole graph and relaxed exists-steps (encodings/relaxed_step.lp) for the light one.
+SATISFICING_SEMANTICS = ("exists", "forall", "relaxed")
+#: The light program states at-most-one invariants (gstl/planning/invariants.py). Off by
+#: default: with exists-steps, sokoban got worse (bench_pddl, 30 s, same run: 3/10 against
+#: main's 5/10; task01 first plan 6.6 s against 15.7 s, but task05 and task06 lost), though the
+#: light program alone gains (sokoban task02, relaxed: horizons 18/20 refuted in 1.4/1.6 s,
+#: 24 solved in 8.6 s, against unknown after 100,000 conflicts each without).
+INVARIANTS = False
+#: The default of SATISFICING_SEMANTICS (Satisficer, Proposer(satisficing=True), the CLI).
+#: Not "relaxed": its first plans come sooner (bench_pddl, same run: transport 7/10 against 6/10,
+#: first plans 0.60x; gripper06-10 0.1-0.3x) but the plans it then shortens stay long (miconic
+#: task09, 20 s: 43 actions against 31, task10 40 against 33; the bound is hard to meet when a
+#: step may hold a whole trip of the lift), and a domain may not get worse.
+DEFAULT_SEMANTICS = "exists"
 #: Grounding one pair of actions in exists_step.lp's base, against reading and grounding one
 #: fact of the task: the prediction of the whole graph's base (Satisficer._base_ratio), measured
 #: (predicted / grounded seconds: transport04 1.2/0.7, transport07 13/12, sokoban05 1.6/0.9,
@@ -148,10 +184,11 @@ def next_horizon(h: int) -> int:
     return max(h + 1, round(h * GROWTH))
 
 
-def chain_facts(theory: DomainTheory, order: dict[str, int]) -> str:
+def chain_facts(theory: DomainTheory, order: dict[str, int], ends: bool = False) -> str:
     """``chain_next(T, X, Y)`` for ``encodings/exists_chain.lp``: for each term, the actions
     that need, may add or may delete it, in ``order`` (the exists-step order), each with the
-    next one."""
+    next one; with ``ends`` also ``chain_first(T, X)`` and ``chain_last(T, X)``
+    (``encodings/relaxed_step.lp``)."""
     touching: dict[str, list[str]] = {}
     for action in theory.actions.values():
         for term in action.pre | action.may_add | action.may_delete:
@@ -162,6 +199,9 @@ def chain_facts(theory: DomainTheory, order: dict[str, int]) -> str:
         q = _symbol_text(term)
         lines += [f"chain_next({q}, {_symbol_text(x)}, {_symbol_text(y)})."
                   for x, y in itertools.pairwise(chain)]
+        if ends:
+            lines += [f"chain_first({q}, {_symbol_text(chain[0])}).",
+                      f"chain_last({q}, {_symbol_text(chain[-1])})."]
     return "\n".join(lines) + ("\n" if lines else "")
 
 
@@ -210,7 +250,9 @@ class Satisficer:
         for plan in s.plans():
             print(plan.length, plan.seconds)
 
-    ``semantics`` is "exists" (default) or "forall" (GRAPHPLAN's steps, more horizons);
+    ``semantics`` is "exists" (``DEFAULT_SEMANTICS``), "relaxed" (relaxed exists-steps in the
+    light program, exists-steps in the whole graph) or "forall" (GRAPHPLAN's steps, more
+    horizons); ``invariants`` states the at-most-one invariants in the light program;
     ``max_horizon`` caps the steps of the solver's plans (not the plan length); ``schedule``
     is "work" (default: deterministic) or "clock" (measured seconds, as before); ``clock`` is
     read for the time limit (and, with "clock", for the schedule).
@@ -218,10 +260,11 @@ class Satisficer:
 
     def __init__(self, theory: DomainTheory | str | os.PathLike[str],
                  problem: Problem | str | os.PathLike[str], *, time_limit: float = 60.0,
-                 max_horizon: int = 200, semantics: str = "exists", threads: int = 1,
+                 max_horizon: int = 200, semantics: str = DEFAULT_SEMANTICS, threads: int = 1,
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
                  heuristic: bool = False, inertia: bool = True, light_after: bool = True,
+                 invariants: bool = INVARIANTS,
                  clock: Callable[[], float] = time.monotonic, schedule: str = "work",
                  _proposer: Proposer | None = None) -> None:
         if not time_limit > 0:  # nan too
@@ -230,11 +273,21 @@ class Satisficer:
             raise GstlError(f"the schedule is one of {', '.join(SCHEDULES)}, found {schedule!r}")
         if first_conflicts < 1:
             raise GstlError(f"the conflict limit must be at least 1, found {first_conflicts}")
+        if semantics not in SATISFICING_SEMANTICS:
+            raise GstlError(f"the satisficing semantics is one of "
+                            f"{', '.join(SATISFICING_SEMANTICS)}, found {semantics!r}")
+        #: the light program's steps: "relaxed" (relaxed_step.lp) where no action has
+        #: conditional effects; the whole graph and the rest keep exists-steps
+        self.semantics = semantics
         #: the program to solve (``Proposer(satisficing=True)`` passes itself: set up once)
         self.proposer = _proposer or Proposer(theory, problem, max_horizon=max_horizon,
                                               extra_encodings=extra_encodings, trust=trust,
-                                              threads=threads, semantics=semantics)
+                                              threads=threads,
+                                              semantics="exists" if semantics == "relaxed"
+                                              else semantics)
         self.theory, self.problem = self.proposer.theory, self.proposer.problem
+        self.relaxed = (semantics == "relaxed" and self.proposer.step_order is not None
+                        and not any(a.conditional for a in self.theory.actions.values()))
         self.time_limit = time_limit
         self.max_horizon = max_horizon
         self.first_conflicts = first_conflicts
@@ -244,6 +297,8 @@ class Satisficer:
         self.heuristic = heuristic
         #: clasp's domain heuristic with encodings/inertia.lp (true terms persist backwards)
         self.inertia = inertia
+        #: the program without term mutexes states the at-most-one invariants (invariants.lp)
+        self.invariants = invariants
         #: the program without term mutexes goes on after the first plan (with the bound)
         self.light_after = light_after
         self.clock = clock
@@ -351,11 +406,23 @@ class Satisficer:
         (transport task03, the same mutexes)."""
         program = copy.copy(self.proposer)
         encodings = [e for e in self.proposer.encodings if mutexes or e.stem != "mutex"]
-        if self.proposer.step_order is not None and self.chain and not mutexes:
+        facts = self.proposer._facts
+        if not mutexes and self.invariants:
+            groups = at_most_one_groups(self.theory, self.problem)
+            if groups:
+                encodings.append(encodings_dir() / "invariants.lp")
+                facts += invariant_facts(groups, _symbol_text)
+        if self.relaxed and not mutexes:
+            program.step_order = relaxed_order(self.theory, self.problem.init,
+                                               self.proposer.step_order)
+            encodings = [e.with_stem("relaxed_step") if e.stem == "exists_step" else e
+                         for e in encodings]
+            facts += chain_facts(self.theory, program.step_order, ends=True)
+        elif self.proposer.step_order is not None and self.chain and not mutexes:
             encodings = [e.with_stem("exists_chain") if e.stem == "exists_step" else e
                          for e in encodings]
-            program._facts = self.proposer._facts + chain_facts(self.theory,
-                                                                self.proposer.step_order)
+            facts += chain_facts(self.theory, self.proposer.step_order)
+        program._facts = facts
         program.encodings = tuple(encodings)
         return program
 
@@ -375,7 +442,8 @@ class Satisficer:
                 return
             yield None
         bound: int | None = None
-        closed = max(state.closed, lower - 1)   # every horizon up to here refuted (bound)
+        key = run.closed_key     # the horizons refuted hold for programs of one semantics
+        closed = max(getattr(state, key), lower - 1)   # every horizon up to here refuted
         active: list[int] = []
         upcoming = closed + 1
         conflicts = self.first_conflicts
@@ -387,7 +455,7 @@ class Satisficer:
             if run.work >= run.slice_end:
                 yield None
                 continue
-            closed = max(closed, state.closed)
+            closed = max(closed, getattr(state, key))
             active = [k for k in active if k > closed]
             # the other program may have refuted horizons past this one's next: open beyond them
             # (else no horizon is left to open and the search would stop, "max horizon")
@@ -431,7 +499,8 @@ class Satisficer:
                     paused = True
                     break
                 if outcome == "unsat":
-                    closed = state.closed = max(closed, h)
+                    closed = max(closed, h)
+                    setattr(state, key, closed)
                     active = [k for k in active if k > h]
                     continue
                 if outcome == "sat":
@@ -448,21 +517,32 @@ class Satisficer:
                 continue
 
     def _report(self, sequence: tuple[str, ...], horizon: int, start: float) -> SatisficingPlan:
+        # the solver's plan as the sequence it stands for (its linearisation: exact for every
+        # semantics, relaxed steps included), then the shortened one
+        self._recheck(sequence, "the solver's plan")
         shorter = eliminate(self.theory, self.problem, sequence)
-        _, failures = simulate_steps(self.theory, self.problem, [[a] for a in shorter])
-        if failures:
-            raise RuntimeError("internal error: a satisficing plan failed its re-check: "
-                               + "; ".join(f.text() for f in failures[:3]))
+        self._recheck(shorter, "the shortened plan")
         return SatisficingPlan(shorter, self.clock() - start, horizon, len(sequence))
+
+    def _recheck(self, sequence: Sequence[str], what: str) -> None:
+        """The validator's state simulation, one action after the other (independent of the
+        encodings): any failure is a bug, never a plan to report."""
+        _, failures = simulate_steps(self.theory, self.problem, [[a] for a in sequence])
+        if failures:
+            raise RuntimeError(f"internal error: {what} failed its re-check: "
+                               + "; ".join(f.text() for f in failures[:3]))
 
 
 @dataclass
 class _State:
     """What one stage hands the next: the action bound, the horizons refuted, the last plan's
-    horizon."""
+    horizon. The bound holds whatever the program; the horizons refuted only for programs of
+    the same steps (``closed``: exists- or forall-steps, with or without term mutexes;
+    ``closed_relaxed``: relaxed exists-steps, whose other order admits other steps)."""
 
     bound: int | None = None
     closed: int = -1
+    closed_relaxed: int = -1
     horizon: int | None = None
 
 
@@ -474,6 +554,9 @@ class _Run:
                  heuristic: bool = False, inertia: bool = False, atom_ticks: float = 1,
                  timed: bool = False) -> None:
         self.p = proposer
+        #: where the horizons this program refutes are kept (_State): relaxed steps apart
+        self.closed_key = ("closed_relaxed" if any(e.stem == "relaxed_step"
+                                                   for e in proposer.encodings) else "closed")
         #: the time limit (clock seconds)
         self.deadline, self.clock = deadline, clock
         #: the work is measured in seconds (schedule "clock") rather than ticks ("work")
@@ -648,12 +731,15 @@ class _Run:
             k = sym.arguments[1].number
             if k <= h:
                 steps[k - 1].append(_name(sym.arguments[0]))
+        #: the last plan's steps as the solver chose them (for tests and inspection)
+        self.steps = [sorted(step) for step in steps]
         order = self.p.step_order
         if order is None:       # forall-steps: any order of a step runs
             return tuple(a for step in steps for a in sorted(step))
         return tuple(a for step in steps for a in sorted(step, key=lambda n: (order[n], n)))
 
 
-__all__ = ["CONFLICT_TICKS", "FIRST_CONFLICTS", "GROWTH", "PAIR_COST", "SCHEDULES", "SLICE",
+__all__ = ["CONFLICT_TICKS", "DEFAULT_SEMANTICS", "FIRST_CONFLICTS", "GROWTH", "PAIR_COST",
+           "SATISFICING_SEMANTICS", "SCHEDULES", "SLICE",
            "SLICE_TICKS", "WHOLE_ATOM_TICKS", "SatisficingPlan", "Satisficer", "eliminate",
            "next_horizon"]
