@@ -77,10 +77,11 @@ def domain_file(folder: Path, task: Path) -> Path:
     return own if own != task and own.is_file() else folder / "domain.pddl"
 
 
-def satisficing_plan(theory, problem, limit: float, max_horizon: int):
+def satisficing_plan(theory, problem, limit: float, max_horizon: int, on_plan=None):
     """The anytime satisficing mode (issue 16, h16b): ``(seconds to the first plan, best plan
-    within the limit)``. Raises NotAvailable while the proposer has no ``satisficing`` option;
-    adapt this one function to its interface when it lands."""
+    within the limit)``; ``on_plan(first, best)`` after each better plan. Raises NotAvailable
+    while the proposer has no ``satisficing`` option; adapt this one function to its interface
+    when it lands."""
     import inspect
 
     from gstl.planning.proposer import Proposer
@@ -97,9 +98,16 @@ def satisficing_plan(theory, problem, limit: float, max_horizon: int):
         first = first or time.perf_counter() - start
         if best is None or len(cand.actions()) < len(best.actions()):
             best = cand
+            if on_plan is not None:
+                on_plan(first, best)
         if time.perf_counter() - start > limit:
             break
     return first, best
+
+
+def _result(elapsed: float, cand) -> dict:
+    return {"status": "ok", "time": elapsed, "length": len(cand.actions()),
+            "steps": cand.horizon, "plan": [sorted(step) for step in cand.steps]}
 
 
 def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
@@ -117,8 +125,15 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
                 # it after reading the task (a plan found after 3 s was lost when reading and
                 # the full 0.9 * limit overran the limit on a loaded machine)
                 read = time.perf_counter() - start
+
+                def found(first: float, best) -> None:
+                    # each better plan as it comes: a worker killed at the limit (a level
+                    # grounding past it) keeps what it found (transport05: a plan at 0.9 s was
+                    # lost as "timeout"); run_worker reads the last line
+                    print(json.dumps(_result(first + read, best)), flush=True)
+
                 elapsed, cand = satisficing_plan(theory, problem, max(0.9 * limit - read, 1.0),
-                                                 max_horizon)
+                                                 max_horizon, on_plan=found)
                 if elapsed is not None:      # from reading the task, as for the other modes
                     elapsed += read
             except NotAvailable:
@@ -130,8 +145,7 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
             elapsed = time.perf_counter() - start
         if cand is None:
             return {"status": "noplan", "time": elapsed}
-        return {"status": "ok", "time": elapsed, "length": len(cand.actions()),
-                "steps": cand.horizon, "plan": [sorted(step) for step in cand.steps]}
+        return _result(elapsed, cand)
     if planner.startswith("fd"):
         from unified_planning.shortcuts import OneshotPlanner, get_environment
 
