@@ -22,7 +22,9 @@ seconds:
 - ``gstl-par``: gstl parallel mode (GRAPHPLAN steps; printed steps:actions);
 - ``gstl-sat``: gstl ``--satisficing`` (anytime; ``n/a`` until the proposer offers it, see
   ``satisficing_plan``); its time is the first plan's, its length the best within the limit;
-- ``gstl-sat-main`` (extra): the same from ``--baseline``, old against new satisficing in one run.
+- ``gstl-sat-main`` (extra): the same from ``--baseline``, old against new satisficing in one run;
+- ``gstl-sat-relaxed`` (extra): ``gstl-sat`` with ``--semantics relaxed`` (relaxed exists-steps in
+  the program without term mutexes), against the default in one run.
 
 gstl planners read the facts of ``gstl import-pddl`` (the import is timed apart, once per task);
 every plan they return is checked against the PDDL by unified-planning's validator, in this
@@ -59,7 +61,7 @@ BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ("blocks", "gripper", "logistics", "miconic", "rovers", "satellite", "sokoban",
            "transport", "zenotravel", "psr-small")
 PLANNERS = ("fd-opt", "fd-lama", "pp-bfs", "gstl-main", "gstl-seq", "gstl-par", "gstl-sat")
-EXTRA = ("pp-gbf", "gstl-seq-t2", "gstl-sat-main")
+EXTRA = ("pp-gbf", "gstl-seq-t2", "gstl-sat-main", "gstl-sat-relaxed")
 #: sequential-optimal planners: their lengths must agree
 OPTIMAL = ("fd-opt", "pp-bfs", "gstl-main", "gstl-seq", "gstl-seq-t2")
 
@@ -77,7 +79,8 @@ def domain_file(folder: Path, task: Path) -> Path:
     return own if own != task and own.is_file() else folder / "domain.pddl"
 
 
-def satisficing_plan(theory, problem, limit: float, max_horizon: int, on_plan=None):
+def satisficing_plan(theory, problem, limit: float, max_horizon: int, on_plan=None,
+                     semantics: str | None = None):
     """The anytime satisficing mode (issue 16, h16b): ``(seconds to the first plan, best plan
     within the limit)``; ``on_plan(first, best)`` after each better plan. Raises NotAvailable
     while the proposer has no ``satisficing`` option; adapt this one function to its interface
@@ -90,7 +93,7 @@ def satisficing_plan(theory, problem, limit: float, max_horizon: int, on_plan=No
         raise NotAvailable
     start = time.perf_counter()
     proposer = Proposer(theory, problem, max_horizon=max_horizon, satisficing=True,
-                        time_limit=limit)
+                        time_limit=limit, semantics=semantics)
     # the search's clock starts at candidates(): the setup above is part of the limit too
     proposer.time_limit = max(limit - (time.perf_counter() - start), 1.0)
     first, best = None, None
@@ -133,7 +136,9 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
                     print(json.dumps(_result(first + read, best)), flush=True)
 
                 elapsed, cand = satisficing_plan(theory, problem, max(0.9 * limit - read, 1.0),
-                                                 max_horizon, on_plan=found)
+                                                 max_horizon, on_plan=found,
+                                                 semantics="relaxed" if planner.endswith(
+                                                     "-relaxed") else None)
                 if elapsed is not None:      # from reading the task, as for the other modes
                     elapsed += read
             except NotAvailable:
@@ -189,7 +194,8 @@ def run(planner: str, domain: Path, task: Path, facts: Path, limit: float,
         max_horizon: int, code: dict[str, str], actions: dict[str, str]) -> dict:
     """One planner in a subprocess, killed at the limit (gstl-main on the baseline's code); a
     gstl plan is then checked here against the PDDL (``actions``: fact name -> PDDL text)."""
-    if planner in ("gstl-sat", "gstl-sat-main") and not code[planner.removeprefix("gstl-")]:
+    if planner.startswith("gstl-sat") and not code["sat-main" if planner == "gstl-sat-main"
+                                                   else "sat"]:
         return {"status": "n/a"}
     baseline = planner in ("gstl-main", "gstl-sat-main")
     result = run_worker(__file__, [planner, str(domain), str(task), str(facts),
@@ -386,18 +392,26 @@ def optimal_length(row: dict) -> int | None:
     return None
 
 
+def _ratio_label(a: str, b: str) -> str:
+    return a.removeprefix("gstl-") + "/" + b.removeprefix("gstl-")
+
+
+def _ratio_width(a: str, b: str) -> int:
+    return max(14, len(_ratio_label(a, b)) + 1)
+
+
 def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
     ratios = [(a, b) for a, b in (("gstl-seq", "fd-opt"), ("gstl-main", "fd-opt"),
                                   ("gstl-seq", "gstl-main"), ("gstl-par", "fd-opt"),
-                                  ("gstl-sat", "fd-lama"), ("gstl-sat", "gstl-sat-main"))
+                                  ("gstl-sat", "fd-lama"), ("gstl-sat", "gstl-sat-main"),
+                                  ("gstl-sat-relaxed", "gstl-sat"))
               if a in planners and b in planners]
     sats = ["gstl-sat"] + (["gstl-sat-main"] if "gstl-sat-main" in planners else [])
     out = ["coverage (solved/tasks); time ratios: geometric mean over the tasks both solve (n); "
            "sat/opt: gstl-sat plan length over the optimal one (mean, worst; sat-main/opt the "
            "baseline's)",
            f"{'domain':<11}" + "".join(f"{p:>{max(10, len(p) + 1)}}" for p in planners)
-           + "".join(f"{a.removeprefix('gstl-') + '/' + b.removeprefix('gstl-'):>14}"
-                     for a, b in ratios)
+           + "".join(f"{_ratio_label(a, b):>{_ratio_width(a, b)}}" for a, b in ratios)
            + "".join(f"{s.removeprefix('gstl-') + '/opt':>13}" for s in sats) + "  goals"]
     for domain in domains:
         mine = [r for r in rows if r["domain"] == domain]
@@ -408,7 +422,8 @@ def summary(rows: list[dict], planners: list[str], domains: list[str]) -> str:
         for a, b in ratios:
             value = geo_ratio(mine, a, b)
             geo[a, b] = value[0] if value else None
-            cells.append(f"{value[0]:>9.2f} ({value[1]:>2})" if value else f"{'-':>14}")
+            cell = f"{value[0]:.2f} ({value[1]:>2})" if value else "-"
+            cells.append(f"{cell:>{_ratio_width(a, b)}}")
         lengths: list[float] = []
         for sat in sats:
             found = [r["results"][sat]["length"] / optimal_length(r) for r in mine
