@@ -26,30 +26,11 @@ from gstl.planning.satisficing import (
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
+from tests.helpers.satisficing_checks import check
 from tests.helpers.tasks import tasks
 
 SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
-
-
-def check(theory, problem, semantics, inertia=True, search_class=Satisficer,
-          schedule="work"):
-    # tiny tasks: the search ends long before the (generous) limit, by proof or exhaustion
-    search = search_class(theory, problem, time_limit=120, max_horizon=6, semantics=semantics,
-                          inertia=inertia, schedule=schedule)
-    found = search.run()
-    lengths = [p.length for p in found]
-    assert lengths == sorted(set(lengths), reverse=True)      # strictly shorter each time
-    for plan in found:
-        assert simulate_sequence(theory, problem, plan.actions).valid, plan
-    optimum = minimal_horizon(theory, problem, max_horizon=6, sequential=True)
-    if search.proved_optimal:
-        assert found and found[-1].length == optimum
-    if optimum is not None and optimum <= 6:
-        assert found, "a plan of at most 6 actions fits in 6 steps"
-        assert search.stopped == "optimal"
-    if not found:
-        assert optimum is None or optimum > 6
 
 
 @SETTINGS

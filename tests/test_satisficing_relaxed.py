@@ -19,8 +19,8 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.satisficing import Satisficer, _Run
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem, load
+from tests.helpers.satisficing_checks import check
 from tests.helpers.tasks import tasks
-from tests.test_satisficing import check
 
 SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
@@ -123,7 +123,7 @@ def test_relaxed_horizon_matches_the_reference(task):
 @given(tasks())
 def test_relaxed_search_plans_valid_and_found(task):
     # every plan valid and shorter than the last; a task solvable in 6 actions is solved and
-    # proved optimal (test_satisficing.check)
+    # proved optimal (tests/helpers/satisficing_checks.check)
     check(*task, "relaxed")
 
 
