@@ -14,22 +14,12 @@ from gstl.planning.reference import exists_steps, minimal_horizon
 from gstl.planning.satisficing import Satisficer, _Run, chain_facts
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.satisficing_checks import first_horizon
 from tests.helpers.tasks import tasks
 
 SETTINGS = settings(max_examples=30, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
 HORIZON = 4
-
-
-def first_horizon(run: _Run) -> tuple[int | None, tuple[str, ...]]:
-    """The smallest horizon the program solves (empty steps allowed: a plan of h steps is one
-    of every larger horizon), with its plan."""
-    for h in range(0, HORIZON + 1):
-        outcome, plan = run.solve(h, 10**9)
-        assert outcome in ("sat", "unsat"), outcome
-        if outcome == "sat":
-            return h, plan
-    return None, ()
 
 
 def check_chain(theory, problem):
@@ -38,7 +28,7 @@ def check_chain(theory, problem):
     assert "exists_chain" in [e.stem for e in light.encodings]
     assert "exists_step" not in [e.stem for e in light.encodings]
     run = _Run(light, time.monotonic() + 600, time.monotonic)
-    h, plan = first_horizon(run)
+    h, plan = first_horizon(run, HORIZON)
     order = search.proposer.step_order
     expected = minimal_horizon(theory, problem, HORIZON,
                                steps=lambda state: exists_steps(theory, state, order))

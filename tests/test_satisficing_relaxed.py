@@ -19,7 +19,7 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.satisficing import Satisficer, _Run
 from gstl.planning.simulator import simulate_sequence
 from gstl.theory import Action, DomainTheory, Problem, load
-from tests.helpers.satisficing_checks import check
+from tests.helpers.satisficing_checks import check, first_horizon
 from tests.helpers.tasks import tasks
 
 SETTINGS = settings(max_examples=30, deadline=None,
@@ -58,15 +58,6 @@ def light_run(theory: DomainTheory, problem: Problem, semantics: str = "relaxed"
     search = Satisficer(theory, problem, time_limit=60, max_horizon=HORIZON + 6,
                         semantics=semantics)
     return _Run(search._program(mutexes=False), time.monotonic() + 600, time.monotonic)
-
-
-def first_horizon(run: _Run, top: int) -> tuple[int | None, tuple[str, ...]]:
-    for h in range(0, top + 1):
-        outcome, plan = run.solve(h, 10**9)
-        assert outcome in ("sat", "unsat"), outcome
-        if outcome == "sat":
-            return h, plan
-    return None, ()
 
 
 def corridor() -> tuple[DomainTheory, Problem]:

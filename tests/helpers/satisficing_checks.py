@@ -27,3 +27,14 @@ def check(theory, problem, semantics, inertia=True, search_class=Satisficer,
         assert search.stopped == "optimal"
     if not found:
         assert optimum is None or optimum > 6
+
+
+def first_horizon(run, top: int) -> tuple[int | None, tuple[str, ...]]:
+    """The smallest horizon up to ``top`` one program of the search (a ``_Run``) solves, with
+    its plan (empty steps allowed: a plan of h steps is one of every larger horizon)."""
+    for h in range(0, top + 1):
+        outcome, plan = run.solve(h, 10**9)
+        assert outcome in ("sat", "unsat"), outcome
+        if outcome == "sat":
+            return h, plan
+    return None, ()
