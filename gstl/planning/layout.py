@@ -36,12 +36,21 @@ def endpoint_order(rel: Allen) -> tuple[int, int, int, int]:
     raise AssertionError(f"no sample intervals for {rel}")
 
 
-#: Time z3 may take for one placement (milliseconds); past it the placement is undecided.
-TIMEOUT_MS = 5000
+#: z3's resource units one placement pass may use; past them it is undecided. A count, not a
+#: time: each pass runs in a fresh z3 context, so the same placement gets the same answer in any
+#: process, on any machine and under any load (for one z3 version: the count is z3's). In the
+#: shared z3 context, with a 5 s timeout, a placement answered in 0.1 s in a fresh process was
+#: undecided after 225 others (nlsat's order follows the context's history). The largest pass of
+#: the verifier, demo and metric tests uses about 220,000 units; nlsat spends 0.6-4 million a
+#: second on hard ones.
+RLIMIT = 5_000_000
+#: A wall-clock guard (milliseconds) only for single nlsat steps the resource count does not see;
+#: a placement that reaches it is undecided like one past RLIMIT.
+GUARD_MS = 60_000
 
 
 class Undecided(Exception):
-    """z3 gave no answer in time: neither boxes nor a core."""
+    """z3 gave no answer within its limit: neither boxes nor a core."""
 
 
 @dataclass(frozen=True)
@@ -93,26 +102,26 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
 
     for mode in ("inner", "outer", "exact"):
         exact = mode == "exact"
-        solver = z3.SolverFor("QF_NRA" if exact else "QF_LRA")
-        solver.set("timeout", TIMEOUT_MS)
-        lo = [[z3.Real(f"lo_{u}_{k}") for k in range(3)] for u in range(n)]
-        hi = [[z3.Real(f"hi_{u}_{k}") for k in range(3)] for u in range(n)]
+        ctx = z3.Context()  # a fresh one: no earlier query steers nlsat (see RLIMIT)
+        solver = _limited(z3.SolverFor("QF_NRA" if exact else "QF_LRA", ctx=ctx))
+        lo = [[z3.Real(f"lo_{u}_{k}", ctx) for k in range(3)] for u in range(n)]
+        hi = [[z3.Real(f"hi_{u}_{k}", ctx) for k in range(3)] for u in range(n)]
         for u in range(n):
             for k in range(3):
                 solver.add(lo[u][k] < hi[u][k])
         track: dict[str, Fact] = {}
 
-        def tracked(fact: Fact, condition, solver=solver, track=track) -> None:
+        def tracked(fact: Fact, condition, solver=solver, track=track, ctx=ctx) -> None:
             name = "_".join(map(str, fact))
             track[name] = fact
-            solver.assert_and_track(condition, z3.Bool(name))
+            solver.assert_and_track(condition, z3.Bool(name, ctx))
 
         for (u, v, k), r in sorted(rel.items()):
             ends = ((lo[u][k], lo[v][k]), (lo[u][k], hi[v][k]), (hi[u][k], lo[v][k]),
                     (hi[u][k], hi[v][k]))
             order = [a < b if s < 0 else (a == b if s == 0 else a > b)
                      for (a, b), s in zip(ends, endpoint_order(r), strict=True)]
-            tracked(("rel", u, v, k), z3.And(order))
+            tracked(("rel", u, v, k), z3.And(*order, ctx))
         for u, v in pairs:
             gaps = []
             for k in range(3):
@@ -120,15 +129,18 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
                     gaps.append(lo[v][k] - hi[u][k])
                 elif rel[u, v, k] is Allen.AFTER:
                     gaps.append(lo[u][k] - hi[v][k])
+            near = (u, v) in adj
+            # weaker than the ε rule (each gap ≤ distance ≤ sum of gaps): no boxes, no scene
+            outer = (z3.And(*[g < 1 for g in gaps], ctx) if near
+                     else z3.Sum(gaps) >= 1 if gaps else z3.BoolVal(False, ctx))
             if exact:
-                d2 = z3.Sum([g * g for g in gaps]) if gaps else z3.RealVal(0)
-                condition = d2 < 1 if (u, v) in adj else d2 >= 1
+                d2 = z3.Sum([g * g for g in gaps]) if gaps else z3.RealVal(0, ctx)
+                condition = d2 < 1 if near else d2 >= 1
             elif mode == "inner":  # stronger than the ε rule: boxes found are boxes
-                condition = (z3.And([g <= z3.RealVal("1/2") for g in gaps]) if (u, v) in adj
-                             else z3.Or([g >= 1 for g in gaps]))
-            else:  # weaker (each gap ≤ distance ≤ sum of gaps): no boxes, no scene
-                condition = (z3.And([g < 1 for g in gaps]) if (u, v) in adj
-                             else z3.Sum(gaps) >= 1 if gaps else z3.BoolVal(False))
+                condition = (z3.And(*[g <= z3.RealVal("1/2", ctx) for g in gaps], ctx)
+                             if near else z3.Or(*[g >= 1 for g in gaps], ctx))
+            else:
+                condition = outer
             tracked(("adj", u, v), condition)
         answer = solver.check()
         if answer == z3.sat and mode != "outer":
@@ -147,6 +159,12 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
 
     boxes = [tuple(value(b[u][k]) for k in range(3) for b in (lo, hi)) for u in range(n)]
     return _checked(_separated(boxes, adj, pairs), rel, adj, pairs)
+
+
+def _limited(solver):
+    solver.set("rlimit", RLIMIT)
+    solver.set("timeout", GUARD_MS)
+    return solver
 
 
 def _separated(boxes: list[tuple[Fraction, ...]], adj: frozenset, pairs: list

@@ -41,9 +41,10 @@ within ε of w but not of v). So every model is placed as real boxes by z3 (nonl
 arithmetic, complete): neighbours exactly the pairs at Euclidean distance below ε. A model with
 no boxes yields z3's core, a set of facts no scene has together; its negation is added as a
 clause and the SAT solver goes on. Scenes scale, so the answer does not depend on ε. Two
-linear passes answer most placements; the exact one has :data:`~gstl.planning.layout.TIMEOUT_MS`:
-a model it cannot decide is set aside for that question only, and a "no" that needed such a
-set-aside is a :class:`GstlError` (undecided), never a guess.
+linear passes answer most placements; the exact one may use :data:`~gstl.planning.layout.RLIMIT`
+of z3's resource units (a count, not a time: the same answer on any machine): a model it cannot
+decide is set aside for that question only, and a "no" that needed such a set-aside is a
+:class:`GstlError` (undecided), never a guess.
 
 **Why the answers hold.** Every real scene of the closure (boxes, neighbours by distance < ε)
 satisfies all clauses with its own relations and neighbours — the learnt ones too — so UNSAT
@@ -78,7 +79,7 @@ from gstl.logic.ast import (
 )
 from gstl.ontology import Ontology
 from gstl.planning.closure import closure_for, default_ontology, theory_ontology
-from gstl.planning.layout import TIMEOUT_MS, Scene, Undecided, place
+from gstl.planning.layout import RLIMIT, Scene, Undecided, place
 from gstl.planning.schedule import Schedule
 from gstl.planning.witness import falsified
 from gstl.space.allen import ALL, Allen, composition_table
@@ -394,9 +395,9 @@ class SpatialChecker:
     def _solve(self, assumptions: list[int]) -> Scene | None:
         """A model whose relations and neighbours real boxes have: a model that has none
         (:func:`gstl.planning.layout.place`) gets the facts of z3's core excluded, a clause
-        true of every scene, and the solver goes on. A model z3 cannot decide in time is set
-        aside for this question only (a guarded clause); if the answer is then "no" and the
-        core needs a guard, the question is undecided: a GstlError, never a guess."""
+        true of every scene, and the solver goes on. A model z3 cannot decide within its limit
+        is set aside for this question only (a guarded clause); if the answer is then "no" and
+        the core needs a guard, the question is undecided: a GstlError, never a guess."""
         guards: list[int] = []
         while self.solver.solve(assumptions=assumptions + guards):
             true = {x for x in self.solver.get_model() if x > 0}
@@ -426,7 +427,7 @@ class SpatialChecker:
         if guards and (core is None or set(core) & set(guards)):
             terms = ", ".join(sorted(n for n, x in self.literal.items() if x in assumptions))
             raise GstlError(f"spatial check undecided: z3 could neither place boxes nor show "
-                            f"that none exist within {TIMEOUT_MS} ms for {len(guards)} "
+                            f"that none exist within {RLIMIT:,} resource units for {len(guards)} "
                             f"model(s) of the layout of {terms}", file=self.source)
         return None
 
