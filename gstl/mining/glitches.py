@@ -33,6 +33,7 @@ deviations (:func:`jump_sizes`).
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterable
 from dataclasses import replace
 
@@ -82,7 +83,13 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
                 e = steps[j]  # ... and jumps again at e → e + 1
                 if e - a > longest:
                     break
-                back = np.abs(centre[e + 1, k] - centre[a, k]) / jump
+                # where it lands against where it left: a few frames each side, so that one
+                # frame's jitter (y: 1.7 cm at the 95th percentile) does not count as a move
+                with np.errstate(invalid="ignore"), warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)  # all unseen: NaN
+                    left = np.nanmedian(centre[max(a - 2, 0):a + 1, k], axis=0)
+                    landed_at = np.nanmedian(centre[e + 1:e + 4, k], axis=0)
+                back = np.abs(landed_at - left) / jump
                 away = np.abs(centre[a + 1:e + 1, k] - centre[a, k]) / jump
                 # the axes the box left by: a single jump there (a quick move out and back,
                 # a lift and set-down, ramp over several frames), a single jump back, landing
