@@ -20,7 +20,7 @@ from gstl.pddl.exporter import export_pddl
 from gstl.pddl.importer import import_pddl, pddl_actions, write_facts
 from gstl.pddl.validate import validate_sequence, validate_steps
 from gstl.theory import Action, ConditionalEffect, DomainTheory, Problem, load
-from tests.helpers.pddl import BENCH, DATA, fd_optimal, needs_bench, needs_pddl
+from tests.helpers.pddl import BENCH, DATA, fd_optimal, needs_bench, needs_pddl, own_directory
 
 pytestmark = needs_pddl
 
@@ -268,8 +268,9 @@ def fd_blind(domain: Path, task: Path) -> list[str]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         problem = PDDLReader().parse_problem(str(domain), str(task))
-    with OneshotPlanner(name="fast-downward",
-                        params={"fast_downward_search_config": "astar(blind())"}) as planner:
+    with own_directory(), OneshotPlanner(
+            name="fast-downward", params={"fast_downward_search_config": "astar(blind())"}
+    ) as planner:
         result = planner.solve(problem)
     return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
             for a in result.plan.actions]
@@ -462,7 +463,7 @@ def test_uniform_action_costs_plan_for_the_fewest_actions(cost, tmp_path, capsys
         warnings.simplefilter("ignore")
         problem = PDDLReader().parse_problem(str(domain), str(task))  # the metric kept
         assert problem.quality_metrics
-        with OneshotPlanner(name="fast-downward-opt") as planner:
+        with own_directory(), OneshotPlanner(name="fast-downward-opt") as planner:
             optimal = planner.solve(problem).plan
     assert len(optimal.actions) == len(plan)  # FD minimised cost = cost x length
     assert validate_sequence(domain, task, [grounded.actions[a] for a in plan]).valid

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -22,10 +24,19 @@ def fd_optimal(domain: Path, task: Path) -> list[str]:
     from unified_planning.shortcuts import OneshotPlanner
 
     problem = PDDLReader().parse_problem(str(domain), str(task))
-    with OneshotPlanner(name="fast-downward-opt") as planner:
+    with own_directory(), OneshotPlanner(name="fast-downward-opt") as planner:
         result = planner.solve(problem)
     return [f"({' '.join([a.action.name, *(str(p) for p in a.actual_parameters)])})"
             for a in result.plan.actions]
+
+
+@contextlib.contextmanager
+def own_directory():
+    """A fresh working directory for one Fast Downward run: its translator writes output.sas to
+    the working directory, so two test workers planning at once read each other's task (a
+    gripper plan, with its pick, came back for another task)."""
+    with tempfile.TemporaryDirectory() as folder, contextlib.chdir(folder):
+        yield
 
 
 #: Tests that run unified-planning or Fast Downward; `pip install '.[test]'` brings them.
