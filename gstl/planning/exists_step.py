@@ -22,6 +22,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
+from gstl.planning.bounds import hmax_costs, relaxation
 from gstl.planning.proposer import Candidate
 from gstl.planning.simulator import State, apply_step, conditions, ordered_conflict
 from gstl.theory import Action, DomainTheory
@@ -65,24 +66,12 @@ def step_order(theory: DomainTheory) -> dict[str, int]:
 
 
 def graph_levels(theory: DomainTheory, init: Iterable[str]) -> dict[str, int]:
-    """Each action's first level in the planning graph from ``init`` without mutexes (its
-    preconditions all reached: h^max counted in steps, 1 for an action applicable in ``init``);
-    actions never reached are left out."""
-    known = set(init)
-    levels: dict[str, int] = {}
-    waiting = sorted(theory.actions.values(), key=lambda a: a.name)
-    level = 0
-    while waiting:
-        level += 1
-        ready = [a for a in waiting if a.pre <= known]
-        if not ready:
-            break
-        for a in ready:
-            levels[a.name] = level
-        for a in ready:
-            known |= a.may_add
-        waiting = [a for a in waiting if a.name not in levels]
-    return levels
+    """Each action's first level in the planning graph from ``init`` without mutexes: one more
+    than the h^max (unit costs, ``gstl.planning.bounds``) of its costliest precondition, 1 for
+    an action applicable in ``init``; actions never reached are left out."""
+    cost = hmax_costs(relaxation(theory), init)
+    return {a.name: 1 + max((cost[t] for t in a.pre), default=0)
+            for a in theory.actions.values() if all(t in cost for t in a.pre)}
 
 
 def relaxed_order(theory: DomainTheory, init: Iterable[str],

@@ -103,7 +103,9 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
     for mode in ("inner", "outer", "exact"):
         exact = mode == "exact"
         ctx = z3.Context()  # a fresh one: no earlier query steers nlsat (see RLIMIT)
-        solver = _limited(z3.SolverFor("QF_NRA" if exact else "QF_LRA", ctx=ctx))
+        solver = z3.SolverFor("QF_NRA" if exact else "QF_LRA", ctx=ctx)
+        solver.set("rlimit", RLIMIT)
+        solver.set("timeout", GUARD_MS)
         lo = [[z3.Real(f"lo_{u}_{k}", ctx) for k in range(3)] for u in range(n)]
         hi = [[z3.Real(f"hi_{u}_{k}", ctx) for k in range(3)] for u in range(n)]
         for u in range(n):
@@ -130,17 +132,15 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
                 elif rel[u, v, k] is Allen.AFTER:
                     gaps.append(lo[u][k] - hi[v][k])
             near = (u, v) in adj
-            # weaker than the ε rule (each gap ≤ distance ≤ sum of gaps): no boxes, no scene
-            outer = (z3.And(*[g < 1 for g in gaps], ctx) if near
-                     else z3.Sum(gaps) >= 1 if gaps else z3.BoolVal(False, ctx))
             if exact:
                 d2 = z3.Sum([g * g for g in gaps]) if gaps else z3.RealVal(0, ctx)
                 condition = d2 < 1 if near else d2 >= 1
             elif mode == "inner":  # stronger than the ε rule: boxes found are boxes
                 condition = (z3.And(*[g <= z3.RealVal("1/2", ctx) for g in gaps], ctx)
                              if near else z3.Or(*[g >= 1 for g in gaps], ctx))
-            else:
-                condition = outer
+            else:  # weaker (each gap ≤ distance ≤ sum of gaps): no boxes, no scene
+                condition = (z3.And(*[g < 1 for g in gaps], ctx) if near
+                             else z3.Sum(gaps) >= 1 if gaps else z3.BoolVal(False, ctx))
             tracked(("adj", u, v), condition)
         answer = solver.check()
         if answer == z3.sat and mode != "outer":
@@ -159,12 +159,6 @@ def _place(n: int, rel: dict, adj: frozenset, pairs: list) -> Scene | list[Fact]
 
     boxes = [tuple(value(b[u][k]) for k in range(3) for b in (lo, hi)) for u in range(n)]
     return _checked(_separated(boxes, adj, pairs), rel, adj, pairs)
-
-
-def _limited(solver):
-    solver.set("rlimit", RLIMIT)
-    solver.set("timeout", GUARD_MS)
-    return solver
 
 
 def _separated(boxes: list[tuple[Fraction, ...]], adj: frozenset, pairs: list
