@@ -138,6 +138,7 @@ def test_cli_relaxed_semantics(table_setting, capsys):
     summary = json.loads(capsys.readouterr().out.splitlines()[-1])
     assert summary["proved_optimal"] and summary["best"] == 3
     assert main(["propose", *files, "--semantics", "relaxed"]) == 2   # satisficing only
+    assert "--semantics relaxed" in capsys.readouterr().err      # the flag, not Python's name
     assert main(["propose", *files, "--invariants"]) == 2
     theory, problem = load(*files)
     with pytest.raises(GstlError, match="satisficing"):

@@ -99,6 +99,8 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError("--time-limit needs --satisficing")
     if args.invariants and not args.satisficing:
         raise GstlError("--invariants needs --satisficing")
+    if args.semantics == "relaxed" and not args.satisficing:
+        raise GstlError("--semantics relaxed (relaxed exists-steps) needs --satisficing")
     if args.satisficing:
         for flag, given in (("--all", args.all), ("--sequential", args.sequential),
                             ("--plot-graph", args.plot_graph)):
