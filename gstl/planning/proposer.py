@@ -211,6 +211,8 @@ class Proposer:
         #: the anytime satisficing search (gstl.planning.satisficing): candidates() yields its
         #: plans, each shorter than the one before, not optimal
         self.satisficing, self.time_limit = satisficing, time_limit
+        #: the last satisficing search run by candidates() (gstl.planning.satisficing)
+        self.satisficer = None
         #: the satisficing search's steps (gstl.planning.satisficing.SATISFICING_SEMANTICS):
         #: "relaxed" is exists-steps here and relaxed ones in its program without term mutexes
         self.satisficing_semantics: str | None = None
@@ -333,6 +335,7 @@ class Proposer:
                             semantics=self.satisficing_semantics or self.semantics,
                             threads=self.threads,
                             extra_encodings=self.extra_encodings, _proposer=self)
+        self.satisficer = search   # its ``stopped``: "time limit" is no proof, "no plan" is
         for plan in search.plans():
             yield Candidate(tuple(frozenset([a]) for a in plan.actions), plan.length)
 

@@ -7,6 +7,7 @@
     # in parts, on a frozen copy of the code, then one table:
     ... bench_pddl.py --tasks 1-5 --code /tmp/copy --json a.json; ... --tasks 6-10 --json b.json
     ... bench_pddl.py --report a.json b.json
+    # in parts by planners (fd-opt ... gstl-par, then gstl-sat): --report joins a task's rows
 
 For each shared domain (``/work/shared/benchmarks/pddl``; psr-small has one domain file per task)
 and its first ``--tasks`` tasks, every planner runs in its own subprocess, killed at ``--limit``
@@ -73,6 +74,20 @@ class NotAvailable(Exception):
 # --------------------------------------------------------------------------- workers
 
 
+def join_rows(parts) -> list[dict]:
+    """The rows of several --json files as one: parts split by tasks follow each other, and
+    parts split by planners (the same task run by other planners) join into one row."""
+    rows: dict[tuple[str, str], dict] = {}
+    for part in parts:
+        for row in part:
+            key = (row["domain"], row["task"])
+            if key in rows:
+                rows[key]["results"].update(row["results"])
+            else:
+                rows[key] = {**row, "results": dict(row["results"])}
+    return list(rows.values())
+
+
 def domain_file(folder: Path, task: Path) -> Path:
     """psr-small pairs domainNN.pddl with taskNN.pddl; the others share domain.pddl."""
     own = folder / task.name.replace("task", "domain")
@@ -105,6 +120,9 @@ def satisficing_plan(theory, problem, limit: float, max_horizon: int, on_plan=No
                 on_plan(first, best)
         if time.perf_counter() - start > limit:
             break
+    if best is None and getattr(getattr(proposer, "satisficer", None), "stopped",
+                                "time limit") == "time limit":
+        raise TimeoutError    # no plan within the limit: not a proof that none exists
     return first, best
 
 
@@ -143,6 +161,8 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
                     elapsed += read
             except NotAvailable:
                 return {"status": "n/a"}
+            except TimeoutError:
+                return {"status": "timeout"}
         else:
             cand = Proposer(theory, problem, max_horizon=max_horizon,
                             sequential=planner != "gstl-par",
@@ -293,7 +313,7 @@ def main() -> int:
                         help="only print the tables of earlier runs' --json files (joined)")
     args = parser.parse_args()
     if args.report:
-        rows = [row for path in args.report for row in json.loads(Path(path).read_text())]
+        rows = join_rows(json.loads(Path(path).read_text()) for path in args.report)
         planners = [p for p in PLANNERS + EXTRA if any(p in r["results"] for r in rows)]
         domains = list(dict.fromkeys(r["domain"] for r in rows))
         print(header(planners))
