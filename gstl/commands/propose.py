@@ -95,12 +95,11 @@ def run(args: argparse.Namespace) -> int:
         args.max_horizon = 200 if args.satisficing else 20
     if args.max_horizon < 0:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
-    if args.time_limit is not None and not args.satisficing:
-        raise GstlError("--time-limit needs --satisficing")
-    if args.invariants and not args.satisficing:
-        raise GstlError("--invariants needs --satisficing")
-    if args.semantics == "relaxed" and not args.satisficing:
-        raise GstlError("--semantics relaxed (relaxed exists-steps) needs --satisficing")
+    for flag, given in (("--time-limit", args.time_limit is not None),
+                        ("--invariants", args.invariants),
+                        ("--semantics relaxed", args.semantics == "relaxed")):
+        if given and not args.satisficing:
+            raise GstlError(f"{flag} needs --satisficing")
     if args.satisficing:
         for flag, given in (("--all", args.all), ("--sequential", args.sequential),
                             ("--plot-graph", args.plot_graph)):

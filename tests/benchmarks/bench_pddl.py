@@ -71,6 +71,11 @@ class NotAvailable(Exception):
     """The gstl code under test has no such mode yet."""
 
 
+class NoPlanWithinLimit(Exception):
+    """The satisficing search stopped at its time limit without a plan: no proof that none
+    exists (reported as a timeout, not as "noplan")."""
+
+
 # --------------------------------------------------------------------------- workers
 
 
@@ -122,7 +127,7 @@ def satisficing_plan(theory, problem, limit: float, max_horizon: int, on_plan=No
             break
     if best is None and getattr(getattr(proposer, "satisficer", None), "stopped",
                                 "time limit") == "time limit":
-        raise TimeoutError    # no plan within the limit: not a proof that none exists
+        raise NoPlanWithinLimit
     return first, best
 
 
@@ -161,7 +166,7 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
                     elapsed += read
             except NotAvailable:
                 return {"status": "n/a"}
-            except TimeoutError:
+            except NoPlanWithinLimit:
                 return {"status": "timeout"}
         else:
             cand = Proposer(theory, problem, max_horizon=max_horizon,
