@@ -138,6 +138,28 @@ def test_horizons_the_other_program_refuted_do_not_end_the_search(semantics):
     assert simulate_sequence(theory, problem, found[0].actions).valid
 
 
+def test_a_level_is_not_begun_when_its_seconds_would_pass_the_time_limit():
+    # grounding cannot be interrupted, so a level is begun only when it would end before the
+    # time limit had it grown as the last one did. The whole graph's seconds grow faster than
+    # its atoms (transport task07: 0.7, 7.2, then 50 s a level): the seconds' growth counts
+    # too, not only the ticks'. The clock here is a number the test sets, not a measurement.
+    acts = {"a": Action("a", frozenset(), frozenset({"p"}), frozenset())}
+    theory = DomainTheory({"p": None}, acts)
+    problem = Problem(frozenset(), frozenset({"p"}))
+    now = [0.0]
+    search = Satisficer(theory, problem, time_limit=60, clock=lambda: now[0])
+    run = _Run(search._program(mutexes=False), 60.0, lambda: now[0])
+    run.slice_end = float("inf")
+    run.before_cost = run.level_cost = 100.0       # the atoms did not grow
+    run.before_seconds, run.level_seconds = 0.7, 7.2
+    now[0] = 57.0          # 7.2 s more would fit in the 3 s left, 10x that would not
+    assert not run._room()
+    now[0] = 0.0           # 74 s predicted: not in 60 s either
+    assert not run._room()
+    run.before_seconds = 7.2                       # no growth: 7.2 s fits in 60
+    assert run._room()
+
+
 def test_elimination_drops_idle_actions_and_their_followers():
     actions = {
         "make_p": Action("make_p", frozenset(), frozenset({"p"}), frozenset()),

@@ -594,6 +594,7 @@ class _Run:
         self.level_cost = 0.0       # the work of the last level (ticks or seconds)
         self.before_cost = 0.0      # and of the one before
         self.level_seconds = 0.0    # how long the last level took (for the time limit)
+        self.before_seconds = 0.0   # and the one before
         self.why = "no plan"        # why first_ready found no horizon
         self.bound: int | None = None
         self.bound_parts = 0
@@ -617,7 +618,7 @@ class _Run:
         self.atoms = atoms
         self.level_atoms.append(atoms)
         self.ticks += ticks
-        self.level_seconds = self.clock() - began
+        self.before_seconds, self.level_seconds = self.level_seconds, self.clock() - began
         self.before_cost, self.level_cost = (self.level_cost,
                                              self.level_seconds if self.timed else ticks)
 
@@ -630,12 +631,18 @@ class _Run:
         """Is there room for one more level in the slice? Grounding cannot be interrupted, and
         levels only grow, so one is begun only when it would fit in the slice if it grew as the
         last one did (its ticks times the last ratio, at least 1: transport's levels with term
-        mutexes take 1, 8, 48 s). The time limit likewise, in seconds (the only clock read)."""
-        small = 0.05 if self.timed else 0.0      # seconds too short to measure a growth
-        growth = max(1.0, self.level_cost / self.before_cost if self.before_cost > small
-                     else 1.0)
-        return (self.work + self.level_cost * growth < self.slice_end
-                and self.clock() + self.level_seconds * growth < self.deadline)
+        mutexes take 1, 8, 48 s). The time limit likewise, in seconds (the only clock read),
+        with the larger of the two growths: the whole graph's seconds grow faster than its
+        atoms (transport task07, levels 3-5: 0.7, 7.2, 50 s, so a level begun at 57 s of a
+        90 s limit ended at 107 s)."""
+        def growth(last: float, before: float, small: float) -> float:
+            return max(1.0, last / before if before > small else 1.0)
+
+        small = 0.05                  # seconds too short to measure a growth
+        work = growth(self.level_cost, self.before_cost, small if self.timed else 0.0)
+        seconds = max(work, growth(self.level_seconds, self.before_seconds, small))
+        return (self.work + self.level_cost * work < self.slice_end
+                and self.clock() + self.level_seconds * seconds < self.deadline)
 
     def first_ready(self) -> int | None:
         """The first horizon where the goals appear (and the counting bound allows them); None
