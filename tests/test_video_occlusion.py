@@ -288,6 +288,9 @@ def test_visible_on_some_rows_only_is_refused():
      "--hold -1"),
     (["synth", "--demo", "occlusion", "--pitch", "95", "-o", "out"], "--pitch 95"),
     (["synth", "--demo", "occlusion", "--noise", "-1", "-o", "out"], "--noise -1"),
+    # a pitch in range that puts the camera below the carry: was a ValueError traceback
+    (["synth", "--demo", "occlusion", "--pitch", "10", "-o", "out"], "larger --pitch"),
+    (["synth", "--demo", "occlusion-full", "--pitch", "5", "-o", "out"], "larger --pitch"),
 ])
 def test_bad_options_are_one_line(tmp_path, capsys, monkeypatch, args, words):
     monkeypatch.chdir(tmp_path)

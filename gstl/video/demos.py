@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gstl.errors import GstlError
 from gstl.video.camera import Camera
 from gstl.video.synth import TRAVEL_Z, Move, ObjectSpec, Script
 
@@ -134,8 +135,9 @@ def occlusion_script(camera: Camera, colors: dict[str, tuple[int, int, int]] | N
     eye = np.asarray(camera.position, float)
     height = TRAVEL_Z  # the spoon hangs from the hand's bottom: its top is there
     s = (eye[2] - height) / (eye[2] - centre[2])
-    if not 0 < s < 1:
-        raise ValueError("the camera is not above the hand's travel height")
+    if not 0 < s < 1:  # a user's camera (--pitch), so a user error, not an internal one
+        raise GstlError(f"the camera ({eye[2]:.2f} m high) is not above the hand's travel "
+                        f"height ({height:.2f} m): the occlusion demo needs a larger --pitch")
     x, y = eye[:2] + s * (centre[:2] - eye[:2])
 
     def spec(name: str, kind: tuple, px: float, py: float) -> ObjectSpec:
