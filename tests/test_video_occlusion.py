@@ -298,3 +298,32 @@ def test_bad_options_are_one_line(tmp_path, capsys, monkeypatch, args, words):
     err = capsys.readouterr().err
     assert words in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "o.csv").exists() and not (tmp_path / "out").exists()
+
+
+# --- the camera a video was taken with ----------------------------------------------------------
+
+def test_a_profile_camera_that_is_not_the_videos_own_is_refused(tmp_path, capsys):
+    """The bundled profile names the bundled camera; a render from another pitch records its
+    own camera in its sidecar. Lifting with the profile's camera put every box 10-17 cm off,
+    silently; now it is one line naming both and nothing is written, and --camera decides."""
+    assert main(["-q", "synth", "--demo", "occlusion", "--size", "160x120", "--frames", "3",
+                 "--pitch", "30", "-o", str(tmp_path / "p30")]) == 0
+    video, out = tmp_path / "p30" / "occlusion.mp4", tmp_path / "frames.csv"
+    capsys.readouterr()
+    assert main(["preprocess", str(video), "--profile", str(PROFILE), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "occlusion.json" in err and "--camera" in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()
+    assert main(["-q", "preprocess", str(video), "--profile", str(PROFILE), "--camera",
+                 str(tmp_path / "p30" / "camera.json"), "-o", str(out)]) == 0
+    assert out.exists()
+
+
+def test_the_profile_camera_at_another_resolution_is_the_same_camera(tmp_path):
+    """The bundled pose rendered smaller: the sidecar's intrinsics are the profile's scaled."""
+    assert main(["-q", "synth", "--demo", "occlusion", "--size", "160x120", "--frames", "3",
+                 "-o", str(tmp_path / "d")]) == 0
+    out = tmp_path / "frames.csv"
+    assert main(["-q", "preprocess", str(tmp_path / "d" / "occlusion.mp4"), "--profile",
+                 str(PROFILE), "-o", str(out)]) == 0
+    assert out.exists()

@@ -28,7 +28,8 @@ fraction seen (0 for a held box). --lift nearest is the original lifting (no 'vi
 VIDEO is a video file or a folder of images. Depth (16-bit, millimetres; .npz, .npy or a folder
 of PNGs) comes from --depth, else from <stem>_depth.npz beside the video. Without depth,
 front/back cannot be computed; --no-depth-2d then works in x and z only (y = 0). The camera comes
-from --camera, else the profile's 'camera', else the sidecar <stem>.json. --boxes lifts 2D boxes
+from --camera, else the profile's 'camera', else the sidecar <stem>.json; a profile's camera
+that is not the one the sidecar records is refused (pass --camera). --boxes lifts 2D boxes
 (or masks) of another detector instead of running the HSV detector.
 
 Example:

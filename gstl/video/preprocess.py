@@ -61,15 +61,28 @@ def find_depth(video: str | os.PathLike[str]) -> Path | None:
 def resolve_camera(video: str | os.PathLike[str], profile: Profile,
                    camera: Camera | None, width: int, height: int) -> Camera | None:
     """The explicit camera, else the profile's, else the one in the video's sidecar JSON; its
-    intrinsics rescaled when the video has another resolution of the same aspect."""
+    intrinsics rescaled when the video has another resolution of the same aspect.
+
+    A profile's camera that another pose or lens than the video's own sidecar records is
+    refused, not used: a profile is shared by videos, the sidecar is this video's, and lifting
+    with the wrong pose moves every box by centimetres without any error (a render at another
+    --pitch with the bundled profile: boxes 10-17 cm off)."""
+    from_profile = camera is None and profile.camera is not None
     if camera is None:
         camera = profile.camera
+    side = sidecar(video)
     if camera is None:
-        side = sidecar(video)
         if side.exists():
             from gstl.video.camera import read_camera
 
             camera = read_camera(side)
+    elif from_profile and side.exists():
+        own = _sidecar_camera(side)
+        if own is not None and not _same_camera(camera, own):
+            raise GstlError(
+                f"the profile's camera ({profile.source or 'profile'}) is not the camera in "
+                f"the video's sidecar {side.name} (another pose or lens); pass --camera with "
+                "the one the video was taken with", file=str(video))
     if camera is None:
         return None
     if (camera.width, camera.height) != (width, height):
@@ -80,6 +93,31 @@ def resolve_camera(video: str | os.PathLike[str], profile: Profile,
         camera = Camera(width, height, camera.fx, camera.fy, camera.cx, camera.cy,
                         camera.position, camera.rotation, camera.depth_scale)
     return camera
+
+
+def _sidecar_camera(side: Path) -> Camera | None:
+    """The camera a sidecar records, or None when it records none (not every JSON beside a
+    video is gstl's)."""
+    try:
+        data = json.loads(side.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    if not isinstance(data, dict) or not isinstance(data.get("camera"), dict):
+        return None
+    try:
+        return Camera.from_dict(data["camera"], str(side))
+    except GstlError:
+        return None
+
+
+def _same_camera(a: Camera, b: Camera) -> bool:
+    """One camera, up to the resolution (intrinsics scale with it) and printing rounding
+    (1e-6: a value written with six decimals)."""
+    if a.width != b.width:
+        a = a.scaled(b.width / a.width)
+    ours = (a.height, a.fx, a.fy, a.cx, a.cy, *a.position, *np.ravel(a.rotation))
+    theirs = (b.height, b.fx, b.fy, b.cx, b.cy, *b.position, *np.ravel(b.rotation))
+    return bool(np.allclose(ours, theirs, rtol=1e-6, atol=1e-6))
 
 
 class Amodal:
