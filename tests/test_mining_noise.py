@@ -353,3 +353,37 @@ def test_an_infinite_setting_is_refused(option, capsys):
     assert main(args) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "finite" in err and "Traceback" not in err
+
+
+# --------------------------------------------------------------------------- units
+
+
+@pytest.mark.parametrize("factor", [1000.0, 100.0])
+@pytest.mark.parametrize("command", ["mine", "scene"])
+def test_a_table_in_millimetres_or_centimetres_is_refused(tmp_path, capsys, factor, command):
+    """A shipped take written in mm (cm) was mined into 6 (5) episodes where it has 2, with
+    exit 0: its noise scale (1,040) widened the margins but not ε. Now: one line, exit 2."""
+    from gstl.cli import main
+    from gstl.frames import write_frame_table
+
+    table = read_frame_table(SHIPPED / "take_1.csv")
+    scaled = FrameTable(table.first_frame, table.objects, table.types, table.boxes * factor)
+    path, out = tmp_path / "take_mm.csv", tmp_path / "out.lp"
+    write_frame_table(scaled, path)
+    args = ([command, str(path), "--ontology", str(SHIPPED / "ontology.txt"), "-o", str(out)]
+            + (["--frame", "1", "--as", "init"] if command == "scene" else []))
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "metres" in err and "take_mm.csv" in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+def test_the_noisiest_corpus_setting_is_still_measured():
+    """The bound is ε, above every held-out setting: at ``gstl corpus --noise 5`` (the largest
+    it makes) the scene jitters by at most 4.4 cm in y and is mined."""
+    from gstl.mining.terms import agent_types
+    from gstl.video.corpus import Variation, generate_take
+
+    take = generate_take(2000001, variation=Variation(5.0, (2, 2)))
+    settings, scale = Settings().for_table(take.measured, agent_types(CORPUS_ONTOLOGY))
+    assert scale > 4

@@ -76,7 +76,7 @@ from gstl.mining.hands import (
     HandSignals,
     Motion,
 )
-from gstl.mining.noise import SCALED, noise_scale
+from gstl.mining.noise import SCALED, check_measurable, noise_scale
 from gstl.mining.terms import (
     DEFAULT_BRIDGE,
     DEFAULT_EPS,
@@ -139,7 +139,9 @@ class Settings:
                                 if n not in self.fixed})
 
     def for_table(self, table: FrameTable, agents: frozenset[str]) -> tuple[Settings, float]:
-        """The settings a table is mined with, and its noise scale."""
+        """The settings a table is mined with, and its noise scale; a table too noisy for ε
+        (:func:`~gstl.mining.noise.check_measurable`) is refused."""
+        check_measurable(table, agents, self.eps)
         scale = noise_scale(table, agents) if self.noise is None else self.noise
         return self.scaled(scale), scale
 

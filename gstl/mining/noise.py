@@ -30,6 +30,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from gstl.errors import GstlError
 from gstl.frames import FrameTable
 
 #: Frame-to-frame 95th percentile of a still box centre (metres, x / y / z), measured.
@@ -70,3 +71,25 @@ def noise_scale(table: FrameTable, agents: Iterable[str] = ()) -> float:
     if own is None:
         return 1.0
     return float(max(1.0, np.max(own / np.asarray(STEP_STD))))
+
+
+def check_measurable(table: FrameTable, agents: Iterable[str], eps: float) -> None:
+    """Refuse a table whose still objects jitter by more than ε from frame to frame.
+
+    At that noise no relation within ε can be told from noise, and the take's noise scale only
+    widens the margins it scales, not ε, δ or the contact distance: a table in millimetres
+    (noise scale 1,040) or centimetres (104) was mined, silently, into episodes that are not
+    there. The bound is ε itself, not a tuned figure: the held-out corpora's noisiest setting
+    (``gstl corpus --noise 5``) jitters by 4.1-4.4 cm in y, the real recordings by 0.9 cm."""
+    skip = frozenset(agents)
+    scene = [k for k, t in enumerate(table.types) if t not in skip]
+    b = table.boxes
+    own = step_std((b[..., 0::2] + b[..., 1::2]) / 2, scene)
+    if own is None or not np.max(own) > eps:
+        return
+    axis = int(np.argmax(own))
+    raise GstlError(
+        f"the scene objects' boxes jitter by {own[axis]:.3g} from frame to frame in "
+        f"{'xyz'[axis]} (robust std), more than eps = {eps:g}: no relation within eps can be "
+        "measured; a frame table is in metres (millimetres or centimetres?)",
+        file=table.source)
