@@ -524,6 +524,12 @@ def test_bad_corpus_settings_are_one_line_and_exit_2(option, tmp_path, capsys):
     assert not (tmp_path / "c").exists() or not any((tmp_path / "c").iterdir())
 
 
+def test_the_refused_size_spread_is_outside_the_range_the_message_states(tmp_path, capsys):
+    """--sizes 0.5 was refused with 'must lie in 0..0.5', which states 0.5 allowed."""
+    assert main(["corpus", "--takes", "1", "-o", str(tmp_path / "c"), "--sizes", "0.5"]) == 2
+    assert "[0, 0.5)" in capsys.readouterr().err
+
+
 def test_the_carried_object_may_name_the_action():
     """A carry-by manipulation (the hand holds the cup, the plate under it moves): an action
     about the plate is right, and wrong when only the touched object counts."""

@@ -49,7 +49,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--objects", default="5-7", metavar="LO-HI",
                         help="scene objects per take (default 5-7)")
     parser.add_argument("--sizes", type=float, default=0.0, metavar="S",
-                        help="spread object sizes by a factor in [1-S, 1+S] (default 0)")
+                        help="spread object sizes by a factor in [1-S, 1+S], S < 0.5 (default 0)")
     parser.add_argument("--json", action="store_true",
                         help="print one JSON object: each take's files and counts")
     parser.set_defaults(func=run)

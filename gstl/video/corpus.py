@@ -76,7 +76,8 @@ class Variation:
         if not 2 <= lo <= hi <= len(CATALOGUE):
             raise GstlError(f"the object range must lie in 2..{len(CATALOGUE)}, found {lo}-{hi}")
         if not 0 <= self.sizes < 0.5:
-            raise GstlError(f"the size spread must lie in 0..0.5, found {self.sizes}")
+            raise GstlError(f"the size spread must lie in [0, 0.5) (0.5 would let a size reach "
+                           f"zero), found {self.sizes}")
 
     @property
     def is_default(self) -> bool:

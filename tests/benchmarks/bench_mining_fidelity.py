@@ -242,7 +242,9 @@ def main() -> None:
                            check=True, cwd=ROOT, env=ENV)
             run(Path(tmp), args.details, options)
     else:
-        run(args.corpus or SHIPPED, args.details, options)
+        # resolved here: the miner runs in the checkout (cwd=ROOT), so a relative --corpus
+        # failed every take with 'cannot read ontology' and scored them as not found
+        run((args.corpus or SHIPPED).resolve(), args.details, options)
 
 
 if __name__ == "__main__":
