@@ -118,6 +118,31 @@ def test_depth_layouts_stream_the_same_frames(depth, tmp_path, layout):
     assert np.array_equal(np.stack(list(source)), depth)  # iterates again
 
 
+@pytest.mark.parametrize("layout", ["png8", "png8-one-frame", "npy-float-metres", "npz-int32"])
+def test_depth_that_is_not_16_bit_is_refused(depth, tmp_path, layout):
+    """Depth is cast to uint16: an 8-bit PNG folder (a visualisation export) was read as
+    millimetres, every box 65-92 cm off with exit 0; floats in metres became 0 and 1."""
+    import cv2
+
+    if layout.startswith("png8"):
+        path = tmp_path / "d"
+        path.mkdir()
+        for k, image in enumerate(depth, 1):
+            eight = layout == "png8" or k == 3
+            cv2.imwrite(str(path / f"depth_{k}.png"),
+                        (image // 8).clip(0, 255).astype(np.uint8) if eight else image)
+    elif layout == "npy-float-metres":
+        path = tmp_path / "d.npy"
+        np.save(path, depth.astype(np.float32) / 1000)
+    else:
+        path = tmp_path / "d.npz"
+        np.savez(path, depth=depth.astype(np.int32))
+    with pytest.raises(GstlError, match="16-bit") as error:
+        list(DepthSource(path))
+    if layout == "png8-one-frame":
+        assert error.value.frame == 3 and "depth_3.png" in str(error.value)
+
+
 def test_damaged_depth_names_file_and_frame(depth, tmp_path, capsys):
     path = tmp_path / "d.npz"
     np.savez_compressed(path, depth=depth)

@@ -160,6 +160,16 @@ class _Member:
 _STREAM_ERRORS = (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error)
 
 
+def _check_depth_dtype(dtype: np.dtype, name: str, frame: int | None = None) -> None:
+    """Depth is 16-bit unsigned in the camera's units; anything else was cast to it silently
+    (an 8-bit PNG read as millimetres put every box 65-92 cm off; floats in metres became 0
+    and 1)."""
+    if dtype != np.uint16:
+        raise GstlError(f"depth is {dtype} ({dtype.itemsize * 8}-bit); expected 16-bit "
+                        "unsigned integers in the camera's depth units (millimetres unless its "
+                        "depth_scale says otherwise)", file=name, frame=frame)
+
+
 class DepthSource:
     """A depth stack (see the module docstring); iteration yields uint16 (height, width)."""
 
@@ -196,6 +206,9 @@ class DepthSource:
             raise
         except _STREAM_ERRORS as error:
             raise GstlError(f"cannot read depth stack ({error})", file=self.name) from None
+        for dtype in ([self._stack.dtype] if self._stack is not None else
+                      [m.dtype for m in self._members.values()]):
+            _check_depth_dtype(dtype, self.name)
         if self._stack is not None or "depth" in self._members:
             shape = self._stack.shape if self._stack is not None else \
                 self._members["depth"].shape
@@ -218,6 +231,7 @@ class DepthSource:
         if image.ndim != 2:
             raise GstlError("depth image must have one channel (16-bit grey)", file=str(file),
                             frame=frame)
+        _check_depth_dtype(image.dtype, str(file), frame)
         return image
 
     def __len__(self) -> int:
