@@ -144,53 +144,85 @@ def lm_cut_landmarks(theory: DomainTheory, problem: Problem,
     is reached before the goal zone would put that precondition in the zone), its minimum cost
     is 1, and its actions cost 0 afterwards, so no later cut holds them. None when a goal is
     unreachable in the relaxation."""
-    units = [Unit(u.name, u.pre or frozenset([_INIT]), u.add) for u in relaxation(theory)]
-    units.append(Unit(_GOAL, frozenset(problem.goal) or frozenset([_INIT]),
-                      frozenset([_GOAL])))
-    task = _Indexed(units, frozenset(problem.init) | {_INIT}, reverse)
-    cost = [1] * len(units)
-    cost[-1] = 0
-    goal = task.id[_GOAL]
-    cuts: list[frozenset[str]] = []
-    while True:
-        value, chosen = task.hmax(cost)
-        if value[goal] == float("inf"):
-            return None
-        if value[goal] == 0:
-            return tuple(cuts)
-        # goal zone: terms from which <goal> is reached by zero-cost justification edges
-        zone = [False] * len(value)
-        zone[goal] = True
-        stack = [goal]
-        while stack:
-            t = stack.pop()
-            for i in task.adders[t]:
-                c = chosen[i]
-                if c >= 0 and cost[i] == 0 and not zone[c]:
-                    zone[c] = True
-                    stack.append(c)
-        # the terms reached from init without entering the goal zone; the cut: units whose
-        # chosen precondition is reached so and that add a term of the goal zone
-        before = [False] * len(value)
-        for t in task.init:
-            before[t] = True
-        stack = list(task.init)
-        cut: set[int] = set()
-        while stack:
-            t = stack.pop()
-            for i in task.users[t]:
-                if chosen[i] != t:
-                    continue
-                for added in task.add[i]:
-                    if zone[added]:
-                        cut.add(i)
-                    elif not before[added]:
-                        before[added] = True
-                        stack.append(added)
-        assert all(cost[i] == 1 for i in cut), "unit costs: a cut holds actions of cost 1 only"
-        cuts.append(frozenset(units[i].name for i in cut))
-        for i in cut:
-            cost[i] = 0
+    cutter = LMCut(theory, problem, reverse)
+    cuts = cutter.cuts(cutter.ids(problem.init))
+    return None if cuts is None else tuple(frozenset(cutter.units[i].name for i in cut)
+                                           for cut in cuts)
+
+
+class LMCut:
+    """LM-cut of any state of one task, the relaxation indexed once (the initial state's term
+    names fix the tie order, so its cuts are those ``lm_cut_landmarks`` always gave). ``work``
+    counts the units and terms of every h^max round: a measure of the effort that does not
+    depend on the machine (``gstl.planning.search_bound`` budgets by it)."""
+
+    def __init__(self, theory: DomainTheory, problem: Problem, reverse: bool = False) -> None:
+        units = [Unit(u.name, u.pre or frozenset([_INIT]), u.add) for u in relaxation(theory)]
+        units.append(Unit(_GOAL, frozenset(problem.goal) or frozenset([_INIT]),
+                          frozenset([_GOAL])))
+        self.units = units
+        self.task = _Indexed(units, frozenset(problem.init) | {_INIT}, reverse)
+        self.goal = self.task.id[_GOAL]
+        self.start = self.task.id[_INIT]
+        self.work = 0
+
+    def ids(self, state: Iterable[str]) -> list[int]:
+        """A state's term ids (terms no action needs or adds and not in the initial state
+        have none: nothing can read them)."""
+        return [self.task.id[t] for t in state if t in self.task.id]
+
+    def value(self, state: Iterable[int]) -> int | None:
+        """LM-cut of the state of these term ids; None: the goals are unreachable from it."""
+        cuts = self.cuts(state)
+        return None if cuts is None else len(cuts)
+
+    def cuts(self, state: Iterable[int]) -> list[set[int]] | None:
+        task = self.task
+        task.init = sorted(set(state) | {self.start})
+        cost = [1] * len(self.units)
+        cost[-1] = 0
+        goal = self.goal
+        cuts: list[set[int]] = []
+        while True:
+            value, chosen = task.hmax(cost)
+            self.work += len(self.units) + len(value)
+            if value[goal] == float("inf"):
+                return None
+            if value[goal] == 0:
+                return cuts
+            # goal zone: terms from which <goal> is reached by zero-cost justification edges
+            zone = [False] * len(value)
+            zone[goal] = True
+            stack = [goal]
+            while stack:
+                t = stack.pop()
+                for i in task.adders[t]:
+                    c = chosen[i]
+                    if c >= 0 and cost[i] == 0 and not zone[c]:
+                        zone[c] = True
+                        stack.append(c)
+            # the terms reached from the state without entering the goal zone; the cut: units
+            # whose chosen precondition is reached so and that add a term of the goal zone
+            before = [False] * len(value)
+            for t in task.init:
+                before[t] = True
+            stack = list(task.init)
+            cut: set[int] = set()
+            while stack:
+                t = stack.pop()
+                for i in task.users[t]:
+                    if chosen[i] != t:
+                        continue
+                    for added in task.add[i]:
+                        if zone[added]:
+                            cut.add(i)
+                        elif not before[added]:
+                            before[added] = True
+                            stack.append(added)
+            assert all(cost[i] == 1 for i in cut), "unit costs: a cut holds actions of cost 1"
+            cuts.append(cut)
+            for i in cut:
+                cost[i] = 0
 
 
 def lower_bound(theory: DomainTheory, problem: Problem) -> int | None:

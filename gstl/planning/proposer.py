@@ -74,6 +74,15 @@ FREEZE = False
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
                  "feedback")
 SEMANTICS = ("forall", "exists")
+#: Sequential mode: the A* bound (gstl/planning/search_bound.py) gets this share of the work of
+#: each solve of a horizon the solver has not decided, before the next solve with twice the
+#: conflicts (so neither starves: the solver finds plans the bound cannot, the search refutes
+#: horizons clasp cannot; 1 = equal work). None switches the search off.
+SEARCH_SHARE = 1.0
+#: One unit of the A* search's work (gstl/planning/search_bound.py) in the satisficing
+#: schedule's ticks (about 5 us each): measured 0.27-0.32 us a unit on zenotravel task07,
+#: transport task07, sokoban task04 and satellite task07.
+SEARCH_UNIT_TICKS = 0.06
 
 
 @dataclass(frozen=True)
@@ -192,7 +201,8 @@ class Proposer:
                  symmetry: bool = True, threads: int = 1, semantics: str | None = None,
                  satisficing: bool = False, time_limit: float | None = None,
                  _budget: int | None = None, _conflicts: int | None = None,
-                 _action_landmarks: bool = ACTION_LANDMARKS, _freeze: bool = FREEZE) -> None:
+                 _action_landmarks: bool = ACTION_LANDMARKS, _freeze: bool = FREEZE,
+                 _search_share: float | None = SEARCH_SHARE) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -281,6 +291,11 @@ class Proposer:
                 self._lower = max([low] + [len(f) for f in distinct])
                 if _action_landmarks:
                     self._facts += cut_facts([sorted(f, key=sorted) for f in distinct])
+        #: sequential mode: the A* bound's share of the work (SEARCH_SHARE), and the search,
+        #: set up at the first horizon the solver leaves undecided (its bound holds whatever
+        #: the feedback: feedback and extra encodings only rule plans out)
+        self._search_share = _search_share if sequential and _budget is None else None
+        self._bound_search = None
         #: exists-step semantics: each action's place in the fixed order of a step
         self.step_order: dict[str, int] | None = None
         if semantics == "exists":
@@ -396,6 +411,8 @@ class _Search:
         self.found = False          # a candidate was found at some horizon of this pass
         self.witness: frozenset[clingo.Symbol] | None = None  # do/2 of refuted()'s valid plan
         self.tried_parallel = False  # sequential mode: _parallel_plan is tried once per pass
+        self.conflicts = SEQUENTIAL_CONFLICTS  # sequential mode: the next limited solve's
+        self.search_spent = False    # the A* bound's plan was not this program's: no more use
 
     # ---- grounding
 
@@ -530,7 +547,9 @@ class _Search:
         the horizon is skipped without the slower relevant search (``any_plan`` switches
         relevance off, see ``extraction.lp``; ``break_symmetry`` orders interchangeable objects,
         see ``symmetry.lp``, and is used only while no feedback names actions). In sequential
-        mode a search that runs long first makes way for a parallel plan (``_parallel_plan``)."""
+        mode a search that runs long first makes way for a parallel plan (``_parallel_plan``),
+        then alternates with the A* bound (``_search_bound``): solves of twice the conflicts
+        each time, and between them as much work for the search, until one decides."""
         assert self.ctl is not None
         if self.found:
             return False
@@ -541,22 +560,88 @@ class _Search:
         for switch in switches:
             self.ctl.assign_external(switch, True)
         hybrid = self.p.sequential and self.p._budget is None and not self.tried_parallel
-        if hybrid:
-            self.ctl.configuration.solve.solve_limit = str(SEQUENTIAL_CONFLICTS)
-        result, model = self._solve_once()
-        if hybrid:
-            self.ctl.configuration.solve.solve_limit = "umax,umax"
-            if result.unknown:
+        searching = self.p._search_share is not None and not self.search_spent
+        model = self._search_bound(0.0) if searching else None
+        refuted = model is None and searching and self.horizon < self.p._lower
+        if not refuted and model is None:
+            if hybrid or searching:
+                self.ctl.configuration.solve.solve_limit = str(self.conflicts)
+            result, model = self._solve_once()
+            ticks = self._solve_ticks()
+            if result.unknown and hybrid:
                 self.tried_parallel = True
                 model = self._parallel_plan(switches[1:])
-                if model is None:
-                    result, model = self._solve_once()
-        refuted = model is None
-        if model is not None and (len(switches) > 1 or hybrid):
+            while model is None and result.unknown:
+                searching = searching and not self.search_spent
+                if searching:
+                    model = self._search_bound(ticks)
+                    if model is not None or self.horizon < self.p._lower:
+                        break
+                    self.conflicts *= 2
+                    self.ctl.configuration.solve.solve_limit = str(self.conflicts)
+                else:
+                    self.ctl.configuration.solve.solve_limit = "umax,umax"
+                result, model = self._solve_once()
+                ticks = self._solve_ticks()
+            self.ctl.configuration.solve.solve_limit = "umax,umax"
+            refuted = model is None
+        if model is not None and (len(switches) > 1 or hybrid or searching):
             self.witness = model
         for switch in switches:
             self.ctl.assign_external(switch, False)
         return refuted
+
+    def _solve_ticks(self) -> float:
+        """The last solve's work in the satisficing schedule's ticks: its conflicts on clasp's
+        variables (``satisficing.CONFLICT_TICKS``)."""
+        from gstl.planning.satisficing import CONFLICT_TICKS
+
+        assert self.ctl is not None
+        stats = self.ctl.statistics
+        return (CONFLICT_TICKS * stats["solving"]["solvers"]["conflicts"]
+                * stats["problem"]["generator"]["vars"] / 1000)
+
+    def _search_bound(self, ticks: float) -> frozenset[clingo.Symbol] | None:
+        """Sequential mode: the A* bound (``gstl/planning/search_bound.py``) gets its share of
+        ``ticks`` of work (at least one expansion; none for 0) and raises the proposer's lower
+        bound, so that this horizon and the ones below it are skipped once it exceeds them.
+        When the search has an optimal plan of this horizon's length, the plan confirmed here,
+        under this program's rules and feedback, is returned as the witness; not confirmed
+        (feedback or extra rules forbid it), the search can tell nothing more
+        (``search_spent``) and the solver goes on alone."""
+        from gstl.planning.search_bound import BoundSearch
+
+        p = self.p
+        assert p._search_share is not None
+        if p._bound_search is None:
+            p._bound_search = BoundSearch(p.theory, p.problem)
+        search = p._bound_search
+        if ticks > 0:
+            search.run(max(1.0, p._search_share * ticks / SEARCH_UNIT_TICKS))
+        if search.bound > p._lower:
+            p._lower = search.bound
+        if search.plan is None or len(search.plan) != self.horizon:
+            return None
+        confirmed = self._confirm(search.plan, [clingo.Function("break_symmetry")]
+                                  if p.symmetry and not self._feedback_count() else [])
+        if confirmed is None:
+            self.search_spent = True
+        return confirmed
+
+    def _confirm(self, plan: Sequence[str],
+                 symmetry: list[clingo.Symbol]) -> frozenset[clingo.Symbol] | None:
+        """The do/2 atoms of this sequential plan, if this program has it (with symmetry
+        breaking off: a plan found elsewhere need not be in symmetric order)."""
+        assert self.ctl is not None
+        atoms = [clingo.Function("do", [clingo.parse_term(_symbol_text(a)), clingo.Number(k)])
+                 for k, a in enumerate(plan, start=1)]
+        for switch in symmetry:
+            self.ctl.assign_external(switch, False)
+        with self.ctl.solve(yield_=True, assumptions=[(a, True) for a in atoms]) as handle:
+            confirmed = handle.model() is not None
+        for switch in symmetry:
+            self.ctl.assign_external(switch, True)
+        return frozenset(atoms) if confirmed else None
 
     def _solve_once(self) -> tuple[clingo.SolveResult, frozenset[clingo.Symbol] | None]:
         """One solve; the do/2 atoms of its first model, if any."""
@@ -607,15 +692,7 @@ class _Search:
             before = atoms
         if cand is None or len(cand.actions()) != h:
             return None
-        atoms = [clingo.Function("do", [clingo.parse_term(_symbol_text(a)), clingo.Number(k)])
-                 for k, a in enumerate(cand.actions(), start=1)]
-        for switch in symmetry:   # a linearised parallel plan need not be in symmetric order
-            self.ctl.assign_external(switch, False)
-        with self.ctl.solve(yield_=True, assumptions=[(a, True) for a in atoms]) as handle:
-            confirmed = handle.model() is not None
-        for switch in symmetry:
-            self.ctl.assign_external(switch, True)
-        return frozenset(atoms) if confirmed else None
+        return self._confirm(cand.actions(), symmetry)
 
     def _from_witness(self) -> Candidate | None:
         """The relevant part of the valid plan that ``refuted()`` found (with symmetry broken, in
