@@ -71,41 +71,47 @@ class _Indexed:
                 self.users[t].append(i)
             for t in self.add[i]:
                 self.adders[t].append(i)
+        self.missing = [len(p) for p in self.pre]            # preconditions per unit
+        self.free = [i for i, p in enumerate(self.pre) if not p]   # units without any
 
     def hmax(self, cost: list[int]) -> tuple[list[float], list[int]]:
         """h^max of every term (inf: unreachable) and, per unit, a costliest precondition (the
-        one Dijkstra settles last; -1 for an unreachable unit or one without preconditions)."""
+        one Dijkstra settles last; -1 for an unreachable unit or one without preconditions).
+        Written flat (no inner function): LM-cut calls it for every state the A* bound
+        evaluates (gstl/planning/search_bound.py)."""
         inf = float("inf")
         value: list[float] = [inf] * len(self.users)
         chosen = [-1] * len(self.units)
-        missing = [len(p) for p in self.pre]
+        missing = self.missing[:]
+        add, users = self.add, self.users
+        push, pop = heapq.heappush, heapq.heappop
         heap: list[tuple[float, int]] = []
         for t in self.init:
             value[t] = 0
             heap.append((0, t))
         heapq.heapify(heap)
-
-        def fire(i: int, base: float) -> None:
-            c = base + cost[i]
-            for t in self.add[i]:
+        for i in self.free:
+            c = cost[i]
+            for t in add[i]:
                 if c < value[t]:
                     value[t] = c
-                    heapq.heappush(heap, (c, t))
-
-        for i, pre in enumerate(self.pre):
-            if not pre:
-                fire(i, 0)
+                    push(heap, (c, t))
         settled = [False] * len(self.users)
         while heap:
-            c, t = heapq.heappop(heap)
+            c, t = pop(heap)
             if settled[t] or c != value[t]:
                 continue
             settled[t] = True
-            for i in self.users[t]:
-                missing[i] -= 1
-                if missing[i] == 0:   # t is its costliest precondition (settled last)
+            for i in users[t]:
+                left = missing[i] - 1
+                missing[i] = left
+                if left == 0:   # t is its costliest precondition (settled last)
                     chosen[i] = t
-                    fire(i, c)
+                    reached = c + cost[i]
+                    for a in add[i]:
+                        if reached < value[a]:
+                            value[a] = reached
+                            push(heap, (reached, a))
         return value, chosen
 
 

@@ -33,6 +33,7 @@ from gstl.planning.bounds import h_max, lm_cut_landmarks
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
+from gstl.planning.work import SEARCH_UNIT_TICKS, conflict_ticks
 from gstl.resources import encodings_dir
 from gstl.theory import (
     DomainTheory,
@@ -79,10 +80,6 @@ SEMANTICS = ("forall", "exists")
 #: conflicts (so neither starves: the solver finds plans the bound cannot, the search refutes
 #: horizons clasp cannot; 1 = equal work). None switches the search off.
 SEARCH_SHARE = 1.0
-#: One unit of the A* search's work (gstl/planning/search_bound.py) in the satisficing
-#: schedule's ticks (about 5 us each): measured 0.27-0.32 us a unit on zenotravel task07,
-#: transport task07, sokoban task04 and satellite task07.
-SEARCH_UNIT_TICKS = 0.06
 
 
 @dataclass(frozen=True)
@@ -561,8 +558,10 @@ class _Search:
             self.ctl.assign_external(switch, True)
         hybrid = self.p.sequential and self.p._budget is None and not self.tried_parallel
         searching = self.p._search_share is not None and not self.search_spent
-        model = self._search_bound(0.0) if searching else None
-        refuted = model is None and searching and self.horizon < self.p._lower
+        # a search begun at an earlier horizon may already decide this one
+        begun = searching and self.p._bound_search is not None
+        model = self._search_bound(0.0) if begun else None
+        refuted = model is None and begun and self.horizon < self.p._lower
         if not refuted and model is None:
             if hybrid or searching:
                 self.ctl.configuration.solve.solve_limit = str(self.conflicts)
@@ -592,14 +591,12 @@ class _Search:
         return refuted
 
     def _solve_ticks(self) -> float:
-        """The last solve's work in the satisficing schedule's ticks: its conflicts on clasp's
-        variables (``satisficing.CONFLICT_TICKS``)."""
-        from gstl.planning.satisficing import CONFLICT_TICKS
-
+        """The last solve's work in ticks (``gstl.planning.work``): its conflicts on clasp's
+        variables."""
         assert self.ctl is not None
         stats = self.ctl.statistics
-        return (CONFLICT_TICKS * stats["solving"]["solvers"]["conflicts"]
-                * stats["problem"]["generator"]["vars"] / 1000)
+        return conflict_ticks(stats["solving"]["solvers"]["conflicts"],
+                              stats["problem"]["generator"]["vars"])
 
     def _search_bound(self, ticks: float) -> frozenset[clingo.Symbol] | None:
         """Sequential mode: the A* bound (``gstl/planning/search_bound.py``) gets its share of

@@ -107,6 +107,7 @@ from gstl.planning.invariants import at_most_one_groups, invariant_facts
 from gstl.planning.proposer import Proposer, _name, _Search, _symbol_text
 from gstl.planning.simulator import State, apply_step
 from gstl.planning.validation import simulate_steps
+from gstl.planning.work import CONFLICT_TICKS, conflict_ticks
 from gstl.resources import encodings_dir
 from gstl.theory import DomainTheory, Problem
 
@@ -123,10 +124,7 @@ GROWTH = math.sqrt(2)
 #: supporters for each candidate pair of terms, far more work than the atoms it outputs (45-90
 #: us an atom on transport, gripper, satellite; sokoban 20 us).
 WHOLE_ATOM_TICKS = 2
-#: One clasp conflict, per thousand of clasp's variables in the levels up to the horizon solved
-#: (20-50 ns a conflict and variable: sokoban02 at horizons 20-120, transport04 at 10, the whole
-#: graph of sokoban02 at 36; levels cut above the horizon cost little).
-CONFLICT_TICKS = 6
+#: One clasp conflict costs gstl.planning.work.CONFLICT_TICKS per thousand variables.
 #: Ticks of the first slice of each program (about 1 s of the light program's work here); each
 #: round doubles it.
 SLICE_TICKS = 200_000
@@ -728,7 +726,7 @@ class _Run:
         base = self.level_atoms[0]
         share = ((self.level_atoms[h] - base) / (self.atoms - base) if self.atoms > base
                  else 1.0)
-        self.ticks += (CONFLICT_TICKS * conflicts * variables * share / 1000
+        self.ticks += (conflict_ticks(conflicts, variables) * share
                        + self.atoms - self.loaded)
         self.loaded = self.atoms
 

@@ -1,0 +1,18 @@
+"""Units of work that the searches' schedules count instead of seconds (so that the same task
+gives the same search on any machine, under any load). One tick is grounding one atom of a
+level of the satisficing search's program without term mutexes, about 5 us here; the other
+costs are measured against it."""
+
+#: One clasp conflict, per thousand of clasp's variables in the levels up to the horizon solved
+#: (20-50 ns a conflict and variable: sokoban02 at horizons 20-120, transport04 at 10, the whole
+#: graph of sokoban02 at 36; levels cut above the horizon cost little).
+CONFLICT_TICKS = 6
+#: One unit of the A* bound's work (gstl/planning/search_bound.py: LM-cut's h^max rounds and
+#: the applicability scans): 0.27-0.32 us a unit on zenotravel task07, transport task07,
+#: sokoban task04 and satellite task07.
+SEARCH_UNIT_TICKS = 0.06
+
+
+def conflict_ticks(conflicts: float, variables: float) -> float:
+    """The work of ``conflicts`` clasp conflicts on ``variables`` variables."""
+    return CONFLICT_TICKS * conflicts * variables / 1000
