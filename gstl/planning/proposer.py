@@ -33,7 +33,7 @@ from gstl.planning.bounds import h_max, lm_cut_landmarks
 from gstl.planning.landmarks import landmarks as find_landmarks
 from gstl.planning.structure import term_predicates
 from gstl.planning.symmetry import ObjectSymmetry, object_symmetry
-from gstl.planning.work import SEARCH_UNIT_TICKS, conflict_ticks
+from gstl.planning.work import SEARCH_UNIT_TICKS, SEQUENTIAL_CONFLICT_TICKS, conflict_ticks
 from gstl.resources import encodings_dir
 from gstl.theory import (
     DomainTheory,
@@ -596,7 +596,7 @@ class _Search:
         assert self.ctl is not None
         stats = self.ctl.statistics
         return conflict_ticks(stats["solving"]["solvers"]["conflicts"],
-                              stats["problem"]["generator"]["vars"])
+                              stats["problem"]["generator"]["vars"], SEQUENTIAL_CONFLICT_TICKS)
 
     def _search_bound(self, ticks: float) -> frozenset[clingo.Symbol] | None:
         """Sequential mode: the A* bound (``gstl/planning/search_bound.py``) gets its share of

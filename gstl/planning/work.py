@@ -7,12 +7,17 @@ costs are measured against it."""
 #: (20-50 ns a conflict and variable: sokoban02 at horizons 20-120, transport04 at 10, the whole
 #: graph of sokoban02 at 36; levels cut above the horizon cost little).
 CONFLICT_TICKS = 6
+#: The same in sequential mode's program (one action per step, the whole graph's mutexes), much
+#: cheaper a conflict and variable: 3-20 ns, median about 6 (clasp's solves of satellite task06,
+#: rovers task05, transport task04, gripper task04, zenotravel task07, 500 conflicts or more).
+SEQUENTIAL_CONFLICT_TICKS = 1.2
 #: One unit of the A* bound's work (gstl/planning/search_bound.py: LM-cut's h^max rounds and
 #: the applicability scans): 0.27-0.32 us a unit on zenotravel task07, transport task07,
 #: sokoban task04 and satellite task07.
 SEARCH_UNIT_TICKS = 0.06
 
 
-def conflict_ticks(conflicts: float, variables: float) -> float:
-    """The work of ``conflicts`` clasp conflicts on ``variables`` variables."""
-    return CONFLICT_TICKS * conflicts * variables / 1000
+def conflict_ticks(conflicts: float, variables: float, per: float = CONFLICT_TICKS) -> float:
+    """The work of ``conflicts`` clasp conflicts on ``variables`` variables, ``per`` ticks
+    each per thousand variables."""
+    return per * conflicts * variables / 1000
