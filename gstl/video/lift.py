@@ -240,6 +240,17 @@ class MaskLifter:
         """The current frame's depth (metres, 0 = none) at detection resolution."""
         return self._d
 
+    def median_height(self, mask: np.ndarray, x: int, y: int) -> float | None:
+        """The median height (world z, metres) of the mask's points with depth, None without
+        any: where most of the mask lies, one table-edge pixel in a speck of floor or not."""
+        h, w = mask.shape
+        d = self._d[y:y + h, x:x + w]
+        valid = mask & (d > 0)
+        if not valid.any():
+            return None
+        z = self._rays[2, y:y + h, x:x + w][valid] * d[valid] + self._origin[2, 0, 0]
+        return float(np.median(z))
+
 
 def lift_box(u0: int, v0: int, u1: int, v1: int, depth: np.ndarray, camera: Camera,
              percentiles: tuple[float, float], table_tolerance: float,

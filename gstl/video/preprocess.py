@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import logging
 import math
 import os
 from collections.abc import Iterator
@@ -22,7 +23,7 @@ import numpy as np
 from gstl.errors import GstlError, read_user_text
 from gstl.frames import FrameTable, from_rows
 from gstl.video.camera import Camera
-from gstl.video.detect import Segmenter, Tracker
+from gstl.video.detect import Component, Segmenter, Tracker
 from gstl.video.io import ColorSource, DepthSource, VideoWriter, check_aligned, prefetch
 from gstl.video.lift import MaskLifter, lift_box, lift_mask, lift_mask_2d
 from gstl.video.overlay import draw_overlay
@@ -30,6 +31,7 @@ from gstl.video.profile import Profile
 
 BOX_COLUMNS = ("frame", "object", "type", "u0", "v0", "u1", "v1")
 LIFTS = ("surface", "nearest")
+log = logging.getLogger("gstl")
 
 
 @dataclass
@@ -379,6 +381,7 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
     amodal = Amodal(profile.delta)
     surface = lift == "surface" and lifter is not None
     occlusion = Occlusion(hold, tolerance=profile.delta, size=size, recent=profile.max_gap)
+    below: list[int] = []  # frames with a detection wholly below the table surface
     from tqdm import tqdm
 
     bar = tqdm(total=len(color), unit="frame", disable=not progress, desc=Path(video).name,
@@ -389,10 +392,15 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
         for k, (image, depth_image) in enumerate(frames, 1):
             frame_boxes = []
             n_rows = len(rows)
-            instances = tracker.update(k, segment(image))
-            lifted = {}
+            components = segment(image)
             if lifter is not None:
                 lifter.frame(depth_image)
+                kept = [c for c in components if not _below_table(lifter, c, profile.delta)]
+                if len(kept) < len(components):
+                    below.append(k)
+                components = kept
+            instances = tracker.update(k, components)
+            lifted = {}
             visible: dict[str, float] = {}
             held: list[tuple] = []
             if surface:
@@ -448,7 +456,22 @@ def preprocess_video(video: str | os.PathLike[str], depth: str | os.PathLike[str
         frames.close()
     if writer:
         writer.__exit__(None, None, None)
+    if below:
+        log.info("%s: a detection in %d frame(s) (first %d) lies below the table surface "
+                 "(the floor past the table's edge, of a profile colour): not an object, "
+                 "not tracked", Path(video).name, len(below), below[0])
     return Result(from_rows(rows, source=str(video)), boxes2d)
+
+
+def _below_table(lifter: MaskLifter, component: Component, tolerance: float) -> bool:
+    """Whether most of the component's points (its median) lie more than ``tolerance`` below
+    the table surface (z = 0 by the frame table's definition): background past the table's
+    edge, not an object or hand on or above the table. Pitch 70 renders of the bundled demos:
+    the dark floor 0.7 m past the table's far edge (y = 1.6-1.7 m, z = -0.76 m) passes the
+    skin ranges in specks of 15-62 pixels (of 320x240), each of which the tracker took for
+    another hand (hand_2 ... hand_9); one of them had one pixel on the table's edge."""
+    z = lifter.median_height(component.mask, component.x, component.y)
+    return z is not None and z < -tolerance
 
 
 def read_boxes(path: str | os.PathLike[str]) -> dict[int, list[tuple]]:
