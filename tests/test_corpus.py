@@ -352,6 +352,10 @@ def test_episode_matching_rule():
                            Span("left_hand_1", "cup_1", 151, 199)], truth)
     assert (split.recall, split.precision) == (1, 0.5)
     assert match([Span(None, "cup_1", 100, 199)], truth) == [(0, 0)]  # agent not reported
+    # nothing found is no precision at all, and no truth no recall: n/a, not 1.00
+    nothing = episode_score([], truth)
+    assert (nothing.recall, nothing.precision) == (0, None)
+    assert episode_score([Span("left_hand_1", "cup_1", 1, 9)], []).recall is None
 
 
 @settings(max_examples=200, deadline=None)

@@ -178,9 +178,9 @@ def run(folder: Path, details: bool, options: tuple[str, ...] = ()) -> None:
     print(f"{'':32}{'gstl mine':>12}{'naive rule':>12}")
     rec = mined.recall if episodes_available else None
     pre = mined.precision if episodes_available else None
-    print(f"{'episodes recall':32}{fmt(rec) if rec is not None else 'not avail.':>12}"
+    print(f"{'episodes recall':32}{fmt(rec) if episodes_available else 'not avail.':>12}"
           f"{fmt(naive.recall):>12}")
-    print(f"{'episodes precision':32}{fmt(pre) if pre is not None else 'not avail.':>12}"
+    print(f"{'episodes precision':32}{fmt(pre) if episodes_available else 'not avail.':>12}"
           f"{fmt(naive.precision):>12}")
     print(f"{'episodes found / truth':32}{f'{mined.found}/{mined.truth}':>12}"
           f"{f'{naive.found}/{naive.truth}':>12}")
@@ -205,11 +205,12 @@ def run(folder: Path, details: bool, options: tuple[str, ...] = ()) -> None:
           "relation-changing manipulations -> right actions >= {right_actions:.0%}".format(
               **GOALS))
     met = []
-    if rec is None:
+    if not episodes_available:
         met.append("episodes: not available (the report has no demos[].episodes)")
-    else:
-        ok = rec >= GOALS["episode_recall"] and pre >= GOALS["episode_precision"]
-        met.append(f"episodes: recall {rec:.2f}, precision {pre:.2f} -> "
+    else:  # n/a (0/0) meets no goal
+        ok = (rec is not None and pre is not None and rec >= GOALS["episode_recall"]
+              and pre >= GOALS["episode_precision"])
+        met.append(f"episodes: recall {fmt(rec)}, precision {fmt(pre)} -> "
                    f"{'met' if ok else 'not met'}")
     ok = share is not None and share >= GOALS["right_actions"]
     met.append(f"right actions: {fmt(share)} -> {'met' if ok else 'not met'}")

@@ -110,12 +110,14 @@ class Score:
     truth: int
 
     @property
-    def recall(self) -> float:
-        return self.matched / self.truth if self.truth else 1.0
+    def recall(self) -> float | None:
+        """None with no truth: 0/0 is no evidence of a perfect score."""
+        return self.matched / self.truth if self.truth else None
 
     @property
-    def precision(self) -> float:
-        return self.matched / self.found if self.found else 1.0
+    def precision(self) -> float | None:
+        """None when nothing was found (0/0)."""
+        return self.matched / self.found if self.found else None
 
     def __add__(self, other: Score) -> Score:
         return Score(self.matched + other.matched, self.found + other.found,
