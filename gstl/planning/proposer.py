@@ -172,7 +172,10 @@ class Proposer:
     ``trust`` lets them ``#include`` files inside their own folder, nothing more).
     ``extra_encodings`` are rule files loaded as they are (domain rules such as
     ``asp/table_setting/plate_first.lp``).
-    ``sequential=True`` allows one action per step (``encodings/sequential.lp``).
+    ``sequential=True`` allows one action per step (``encodings/sequential.lp``): the
+    minimal horizon is the optimal plan length, every shorter one refuted by the solver or
+    below an admissible bound (h^max and LM-cut of the initial state, and the A* bound of
+    ``gstl/planning/search_bound.py`` on the horizons the solver leaves undecided).
     ``symmetry=False`` never breaks object symmetry (``encodings/symmetry.lp``; it is off anyway
     with extra encodings). ``threads=N`` runs N clasp solvers in competition (each with its own
     configuration): faster on the hard horizons, but which candidate comes first may then vary

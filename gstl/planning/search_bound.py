@@ -17,6 +17,8 @@ the driver does it here, in slices of work between the solver's (``_Search.refut
   counts (the plan gstl returns is always the solver's, re-checked by the validator).
 * **An empty open list** proves that no plan exists at all.
 * States the relaxation cannot take to the goals (LM-cut None) are dead ends, dropped.
+* Pathmax: a child's h is at least its parent's minus one (h*(parent) <= 1 + h*(child)), so
+  the bound still holds and f never falls along a path.
 
 Successors are exact, conditional effects included (``Action.effects_in``: adding wins over
 deleting, as in the simulator). The work is counted, not timed (LM-cut's rounds, the
@@ -113,7 +115,7 @@ class BoundSearch:
             self._drop_stale()
             if not self.open:
                 return
-            _, _, _, g, state = heapq.heappop(self.open)
+            f, _, _, g, state = heapq.heappop(self.open)
             if self.goal <= state:
                 self.plan = self._path(state)
                 return
@@ -128,7 +130,8 @@ class BoundSearch:
                 self.parent[child] = (state, name)
                 h = self.lmcut.value(child)
                 if h is not None:
-                    self._push(child, g + 1, h)
+                    # pathmax: h*(child) >= h*(state) - 1 >= f - g - 1, so f never falls
+                    self._push(child, g + 1, max(h, f - g - 1))
 
     def _path(self, state: frozenset[int]) -> tuple[str, ...]:
         names = []
