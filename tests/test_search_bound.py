@@ -63,13 +63,32 @@ def test_sequential_mode_with_the_search_bound_keeps_the_optimum(task, share):
     best = optimal_length(theory, problem)
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(proposer, "SEQUENTIAL_CONFLICTS", 1)
-        p = Proposer(theory, problem, max_horizon=12, sequential=True, _search_share=share)
+        p = Proposer(theory, problem, max_horizon=12, sequential=True, search_bound=True,
+                     _search_share=share)
         found = p.first()
     if best is None or best > 12:
         assert found is None
     else:
         assert found is not None and len(found.actions()) == best
         assert simulate_sequence(theory, problem, found.actions()).valid
+
+
+def test_the_search_bound_is_opt_in_and_sequential_only(tmp_path, capsys):
+    from gstl.cli import main
+    from gstl.errors import GstlError
+    from gstl.theory import Action, DomainTheory, Problem
+
+    theory = DomainTheory({"p": None}, {"a": Action("a", frozenset(), frozenset({"p"}),
+                                                    frozenset())})
+    problem = Problem(frozenset(), frozenset({"p"}))
+    assert Proposer(theory, problem, sequential=True)._search_share is None
+    with pytest.raises(GstlError, match="sequential"):
+        Proposer(theory, problem, search_bound=True)
+    facts = tmp_path / "task.lp"
+    facts.write_text("term(p). action(a). add(a, p). goal(p).\n")
+    assert main(["propose", str(facts), "--search-bound"]) == 2
+    assert "--search-bound needs --sequential" in capsys.readouterr().err
+    assert main(["propose", str(facts), "--sequential", "--search-bound"]) == 0
 
 
 @needs_pddl
@@ -84,7 +103,8 @@ def test_the_search_decides_horizons_on_an_ipc_task():
     theory, problem = grounded.theory, grounded.problem
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(proposer, "SEQUENTIAL_CONFLICTS", 1)
-        p = Proposer(theory, problem, max_horizon=20, sequential=True, _search_share=1e6)
+        p = Proposer(theory, problem, max_horizon=20, sequential=True, search_bound=True,
+                     _search_share=1e6)
         found = p.first()
     search = p._bound_search
     assert search is not None and search.plan is not None and p._lower == 11

@@ -46,6 +46,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--all", action="store_true",
                         help="every candidate at the minimal horizon")
     parser.add_argument("--sequential", action="store_true", help="one action per step")
+    parser.add_argument("--search-bound", action="store_true",
+                        help="--sequential only: horizons the solver leaves undecided alternate "
+                             "with an A* search with LM-cut whose bound skips them "
+                             "(gstl/planning/search_bound.py); faster where LM-cut is "
+                             "informative (zenotravel), up to 4x slower where not (gripper)")
     parser.add_argument("--semantics", choices=("forall", "exists", "relaxed"), default=None,
                         help="parallel steps: forall (GRAPHPLAN's mutexes, the default) or "
                              "exists (a fixed order inside a step; the linearisation is "
@@ -105,6 +110,8 @@ def run(args: argparse.Namespace) -> int:
                             ("--plot-graph", args.plot_graph)):
             if given:
                 raise GstlError(f"--satisficing cannot be combined with {flag}")
+    if args.search_bound and not args.sequential:
+        raise GstlError("--search-bound needs --sequential")
     if args.sequential and args.semantics == "exists":
         raise GstlError("--semantics exists is for parallel plans; --sequential has one "
                         "action per step")
@@ -122,7 +129,7 @@ def run(args: argparse.Namespace) -> int:
     proposer = Proposer(theory, problem, max_horizon=args.max_horizon,
                         extra_encodings=args.encoding, sequential=args.sequential,
                         trust=args.trust, threads=args.threads,
-                        semantics=args.semantics or "forall")
+                        semantics=args.semantics or "forall", search_bound=args.search_bound)
     if args.all:
         found = proposer.all_minimal()
     else:

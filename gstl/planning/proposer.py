@@ -75,10 +75,18 @@ FREEZE = False
 EXISTS_PHASES = ("levels", "mutex", "exists_step", "level_off", "extraction", "symmetry",
                  "feedback")
 SEMANTICS = ("forall", "exists")
-#: Sequential mode: the A* bound (gstl/planning/search_bound.py) gets this share of the work of
-#: each solve of a horizon the solver has not decided, before the next solve with twice the
-#: conflicts (so neither starves: the solver finds plans the bound cannot, the search refutes
-#: horizons clasp cannot; 1 = equal work). None switches the search off.
+#: Sequential mode, opt-in (``search_bound=True``, ``gstl propose --search-bound``): the A*
+#: bound (gstl/planning/search_bound.py) gets SEARCH_SHARE of the work of each solve of a
+#: horizon the solver has not decided, before the next solve with twice the conflicts (so
+#: neither starves: the solver finds plans the bound cannot, the search refutes horizons clasp
+#: cannot; 1 = equal work). Off by default, by measurement (bench_pddl --tasks 10 --limit 60,
+#: the same run against main, loaded): zenotravel 8/10 against 6/10 (task07 timeout -> 14.4 s,
+#: task08 31.7 s in an earlier run -> 6.7 s), satellite, rovers, transport, sokoban 1-3 the
+#: same coverage; but where the search decides nothing its share is lost: satellite task06
+#: 16.7 -> 26.1 s, transport task03 31.5 -> 45.3 s, gripper task04 2.5 -> 4.7 s and task05
+#: 11.3 -> 43.4 s; a domain may not get worse. (Stopping the search at a horizon after a slice
+#: that left its bound as it was lost zenotravel task07 again.)
+SEARCH_BOUND = False
 SEARCH_SHARE = 1.0
 
 
@@ -174,8 +182,9 @@ class Proposer:
     ``asp/table_setting/plate_first.lp``).
     ``sequential=True`` allows one action per step (``encodings/sequential.lp``): the
     minimal horizon is the optimal plan length, every shorter one refuted by the solver or
-    below an admissible bound (h^max and LM-cut of the initial state, and the A* bound of
-    ``gstl/planning/search_bound.py`` on the horizons the solver leaves undecided).
+    below an admissible bound (h^max and LM-cut of the initial state; with
+    ``search_bound=True`` also the A* bound of ``gstl/planning/search_bound.py`` on the
+    horizons the solver leaves undecided, SEARCH_BOUND).
     ``symmetry=False`` never breaks object symmetry (``encodings/symmetry.lp``; it is off anyway
     with extra encodings). ``threads=N`` runs N clasp solvers in competition (each with its own
     configuration): faster on the hard horizons, but which candidate comes first may then vary
@@ -202,7 +211,8 @@ class Proposer:
                  satisficing: bool = False, time_limit: float | None = None,
                  _budget: int | None = None, _conflicts: int | None = None,
                  _action_landmarks: bool = ACTION_LANDMARKS, _freeze: bool = FREEZE,
-                 _search_share: float | None = SEARCH_SHARE) -> None:
+                 search_bound: bool = SEARCH_BOUND, _search_share: float = SEARCH_SHARE
+                 ) -> None:
         if not isinstance(theory, DomainTheory) or not isinstance(problem, Problem):
             if isinstance(theory, DomainTheory) or isinstance(problem, Problem):
                 raise TypeError("pass theory and problem both as objects or both as paths")
@@ -294,7 +304,9 @@ class Proposer:
         #: sequential mode: the A* bound's share of the work (SEARCH_SHARE), and the search,
         #: set up at the first horizon the solver leaves undecided (its bound holds whatever
         #: the feedback: feedback and extra encodings only rule plans out)
-        self._search_share = _search_share if sequential and _budget is None else None
+        if search_bound and not sequential:
+            raise GstlError("the A* bound (search_bound) is for sequential mode")
+        self._search_share = (_search_share if search_bound and _budget is None else None)
         self._bound_search = None
         #: exists-step semantics: each action's place in the fixed order of a step
         self.step_order: dict[str, int] | None = None

@@ -23,6 +23,7 @@ seconds:
 - ``gstl-par``: gstl parallel mode (GRAPHPLAN steps; printed steps:actions);
 - ``gstl-sat``: gstl ``--satisficing`` (anytime; ``n/a`` until the proposer offers it, see
   ``satisficing_plan``); its time is the first plan's, its length the best within the limit;
+- ``gstl-seq-search`` (extra): ``gstl-seq`` with the A* bound (``--search-bound``);
 - ``gstl-sat-main`` (extra): the same from ``--baseline``, old against new satisficing in one run;
 - ``gstl-sat-relaxed`` (extra): ``gstl-sat`` with ``--semantics relaxed`` (relaxed exists-steps in
   the program without term mutexes), against the default in one run.
@@ -62,9 +63,9 @@ BENCH = Path("/work/shared/benchmarks/pddl")
 DOMAINS = ("blocks", "gripper", "logistics", "miconic", "rovers", "satellite", "sokoban",
            "transport", "zenotravel", "psr-small")
 PLANNERS = ("fd-opt", "fd-lama", "pp-bfs", "gstl-main", "gstl-seq", "gstl-par", "gstl-sat")
-EXTRA = ("pp-gbf", "gstl-seq-t2", "gstl-sat-main", "gstl-sat-relaxed")
+EXTRA = ("pp-gbf", "gstl-seq-t2", "gstl-seq-search", "gstl-sat-main", "gstl-sat-relaxed")
 #: sequential-optimal planners: their lengths must agree
-OPTIMAL = ("fd-opt", "pp-bfs", "gstl-main", "gstl-seq", "gstl-seq-t2")
+OPTIMAL = ("fd-opt", "pp-bfs", "gstl-main", "gstl-seq", "gstl-seq-t2", "gstl-seq-search")
 
 
 class NotAvailable(Exception):
@@ -171,7 +172,10 @@ def work(planner: str, domain: str, task: str, facts: str, max_horizon: int,
         else:
             cand = Proposer(theory, problem, max_horizon=max_horizon,
                             sequential=planner != "gstl-par",
-                            threads=2 if planner.endswith("-t2") else 1).first()
+                            threads=2 if planner.endswith("-t2") else 1,
+                            # (a baseline older than the A* bound has no such argument)
+                            **({"search_bound": True} if planner.endswith("-search")
+                               else {})).first()
             elapsed = time.perf_counter() - start
         if cand is None:
             return {"status": "noplan", "time": elapsed}
