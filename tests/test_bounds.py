@@ -17,34 +17,10 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.reference import minimal_horizon
 from gstl.planning.simulator import simulate
 from gstl.theory import Action, DomainTheory, Problem
-from tests.helpers.tasks import tasks
+from tests.helpers.tasks import optimal_length, strips_tasks, tasks
 
 SETTINGS = settings(max_examples=80, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
-TERMS = tuple("abcdefg")
-
-
-@st.composite
-def strips_tasks(draw):
-    """Up to 7 terms and 9 actions: larger than tests/helpers/tasks so that LM-cut finds
-    several cuts and their costs interact."""
-    terms = TERMS[: draw(st.integers(3, len(TERMS)))]
-    some = st.frozensets(st.sampled_from(terms), max_size=3)
-    actions = {}
-    for i in range(draw(st.integers(1, 9))):
-        add = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=2))
-        actions[f"a{i}"] = Action(f"a{i}", draw(some), add, draw(some))
-    init = draw(st.frozensets(st.sampled_from(terms), max_size=3))
-    goal = draw(st.frozensets(st.sampled_from(terms), min_size=1, max_size=4))
-    return DomainTheory({t: None for t in terms}, actions), Problem(init, goal)
-
-
-def optimal_length(theory: DomainTheory, problem: Problem) -> int | None:
-    """Breadth-first over every state (at most 2^7): exhaustive, None when no plan exists."""
-    return minimal_horizon(theory, problem, max_horizon=2 ** len(theory.terms),
-                           sequential=True)
-
-
 def h_plus(theory: DomainTheory, problem: Problem) -> int | None:
     """The optimal relaxed plan by brute force: the fewest units whose relaxed application
     (in some order) reaches the goals."""

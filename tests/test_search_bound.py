@@ -16,8 +16,7 @@ from gstl.planning.proposer import Proposer
 from gstl.planning.search_bound import BoundSearch
 from gstl.planning.simulator import simulate_sequence
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
-from tests.helpers.tasks import tasks
-from tests.test_bounds import optimal_length, strips_tasks
+from tests.helpers.tasks import optimal_length, strips_tasks, tasks
 
 SETTINGS = settings(max_examples=120, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
