@@ -563,7 +563,7 @@ class _Search:
         searching = self.p._search_share is not None and not self.search_spent
         # a search begun at an earlier horizon may already decide this one
         begun = searching and self.p._bound_search is not None
-        model = self._search_bound(0.0) if begun else None
+        model = self._search_bound(None) if begun else None
         refuted = model is None and begun and self.horizon < self.p._lower
         if not refuted and model is None:
             if hybrid or searching:
@@ -601,9 +601,10 @@ class _Search:
         return conflict_ticks(stats["solving"]["solvers"]["conflicts"],
                               stats["problem"]["generator"]["vars"], SEQUENTIAL_CONFLICT_TICKS)
 
-    def _search_bound(self, ticks: float) -> frozenset[clingo.Symbol] | None:
+    def _search_bound(self, ticks: float | None) -> frozenset[clingo.Symbol] | None:
         """Sequential mode: the A* bound (``gstl/planning/search_bound.py``) gets its share of
-        ``ticks`` of work (at least one expansion; none for 0) and raises the proposer's lower
+        ``ticks`` of work (at least one expansion, even for a solve that counted no conflicts,
+        so that the alternation always ends; none for None) and raises the proposer's lower
         bound, so that this horizon and the ones below it are skipped once it exceeds them.
         When the search has an optimal plan of this horizon's length, the plan confirmed here,
         under this program's rules and feedback, is returned as the witness; not confirmed
@@ -616,7 +617,7 @@ class _Search:
         if p._bound_search is None:
             p._bound_search = BoundSearch(p.theory, p.problem)
         search = p._bound_search
-        if ticks > 0:
+        if ticks is not None:
             search.run(max(1.0, p._search_share * ticks / SEARCH_UNIT_TICKS))
         if search.bound > p._lower:
             p._lower = search.bound
@@ -631,14 +632,19 @@ class _Search:
     def _confirm(self, plan: Sequence[str],
                  symmetry: list[clingo.Symbol]) -> frozenset[clingo.Symbol] | None:
         """The do/2 atoms of this sequential plan, if this program has it (with symmetry
-        breaking off: a plan found elsewhere need not be in symmetric order)."""
+        breaking off: a plan found elsewhere need not be in symmetric order). Solved without
+        the conflict limit of the solve it interrupts: under it, an undecided check would
+        count as a refusal (the witness lost, the search given up for the pass)."""
         assert self.ctl is not None
         atoms = [clingo.Function("do", [clingo.parse_term(_symbol_text(a)), clingo.Number(k)])
                  for k, a in enumerate(plan, start=1)]
         for switch in symmetry:
             self.ctl.assign_external(switch, False)
+        solve = self.ctl.configuration.solve
+        limit, solve.solve_limit = solve.solve_limit, "umax,umax"
         with self.ctl.solve(yield_=True, assumptions=[(a, True) for a in atoms]) as handle:
             confirmed = handle.model() is not None
+        solve.solve_limit = limit
         for switch in symmetry:
             self.ctl.assign_external(switch, True)
         return frozenset(atoms) if confirmed else None
