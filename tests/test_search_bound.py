@@ -194,6 +194,8 @@ def test_forced_search_all_minimal_and_explain_match_the_reference(task, how, th
         p = Proposer(theory, problem, max_horizon=6, sequential=True, search_bound=True,
                      _search_share=share, threads=threads)
         first = p.first()
+        # no feedback, no extra rules: the solver's program has every plan the search finds
+        assert not p._last.search_spent
         found = p.all_minimal()
         again = p.first()
         reasons = p.explain()

@@ -633,6 +633,8 @@ class _Search:
             search.run(max(1.0, p._search_share * ticks / SEARCH_UNIT_TICKS))
         if search.bound > p._lower:
             p._lower = search.bound
+        if search.plan is not None and len(search.plan) < self.horizon:
+            self.search_spent = True   # its plan was refused at its own horizon: no more use
         if search.plan is None or len(search.plan) != self.horizon:
             return None
         confirmed = self._confirm(search.plan, [clingo.Function("break_symmetry")]
