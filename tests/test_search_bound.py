@@ -7,6 +7,9 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
+import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -301,3 +304,28 @@ def test_the_search_plan_is_confirmed_whatever_the_solve_limit(table_setting):
     assert p._bound_search is not None and p._bound_search.plan is not None
     assert not p._last.search_spent
     assert found is not None and len(found.actions()) == optimal_length(theory, problem)
+
+
+@needs_pddl
+@needs_bench
+def test_the_plan_and_the_work_do_not_depend_on_the_hash_seed():
+    # sets of strings iterate in another order under another PYTHONHASHSEED: the search's
+    # expansions, its work and the plan must not follow them (gripper task01, the search and
+    # the solver alternating from one conflict)
+    script = """if True:
+        from gstl.planning import proposer
+        from gstl.planning.proposer import Proposer
+        from gstl.pddl.importer import import_pddl
+        from tests.helpers.pddl import BENCH
+        proposer.SEQUENTIAL_CONFLICTS = 1
+        g = import_pddl(BENCH / "gripper" / "domain.pddl", BENCH / "gripper" / "task01.pddl")
+        p = Proposer(g.theory, g.problem, max_horizon=20, sequential=True, _search_share=1.0)
+        print(p.first().actions(), p._bound_search.expanded, p._bound_search.work)
+    """
+    root = Path(__file__).resolve().parent.parent
+    outputs = {subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                              check=True, cwd=root,
+                              env={**os.environ, "PYTHONHASHSEED": seed,
+                                   "PYTHONPATH": str(root)}).stdout
+               for seed in ("1", "2")}
+    assert len(outputs) == 1 and " 0 " not in outputs.pop()
