@@ -319,7 +319,7 @@ def test_the_plan_and_the_work_do_not_depend_on_the_hash_seed():
         from tests.helpers.pddl import BENCH
         proposer.SEQUENTIAL_CONFLICTS = 1
         g = import_pddl(BENCH / "gripper" / "domain.pddl", BENCH / "gripper" / "task01.pddl")
-        p = Proposer(g.theory, g.problem, max_horizon=20, sequential=True, _search_share=1.0)
+        p = Proposer(g.theory, g.problem, max_horizon=20, sequential=True, search_bound=True)
         print(p.first().actions(), p._bound_search.expanded, p._bound_search.work)
     """
     root = Path(__file__).resolve().parent.parent
