@@ -575,7 +575,7 @@ class _Search:
         searching = self.p._search_share is not None and not self.search_spent
         # a search begun at an earlier horizon may already decide this one
         begun = searching and self.p._bound_search is not None
-        model = self._search_bound(None) if begun else None
+        model = self._search_bound(None, switches[1:]) if begun else None
         refuted = model is None and begun and self.horizon < self.p._lower
         if not refuted and model is None:
             if hybrid or searching:
@@ -588,7 +588,7 @@ class _Search:
             while model is None and result.unknown:
                 searching = searching and not self.search_spent
                 if searching:
-                    model = self._search_bound(ticks)
+                    model = self._search_bound(ticks, switches[1:])
                     if model is not None or self.horizon < self.p._lower:
                         break
                     self.conflicts *= 2
@@ -613,7 +613,8 @@ class _Search:
         return conflict_ticks(stats["solving"]["solvers"]["conflicts"],
                               stats["problem"]["generator"]["vars"], SEQUENTIAL_CONFLICT_TICKS)
 
-    def _search_bound(self, ticks: float | None) -> frozenset[clingo.Symbol] | None:
+    def _search_bound(self, ticks: float | None,
+                      symmetry: list[clingo.Symbol]) -> frozenset[clingo.Symbol] | None:
         """Sequential mode: the A* bound (``gstl/planning/search_bound.py``) gets its share of
         ``ticks`` of work (at least one expansion, even for a solve that counted no conflicts,
         so that the alternation always ends; none for None) and raises the proposer's lower
@@ -621,7 +622,8 @@ class _Search:
         When the search has an optimal plan of this horizon's length, the plan confirmed here,
         under this program's rules and feedback, is returned as the witness; not confirmed
         (feedback or extra rules forbid it), the search can tell nothing more
-        (``search_spent``) and the solver goes on alone."""
+        (``search_spent``) and the solver goes on alone. ``symmetry``: the switches that
+        ``refuted`` set, off while confirming."""
         from gstl.planning.search_bound import BoundSearch
 
         p = self.p
@@ -637,8 +639,7 @@ class _Search:
             self.search_spent = True   # its plan was refused at its own horizon: no more use
         if search.plan is None or len(search.plan) != self.horizon:
             return None
-        confirmed = self._confirm(search.plan, [clingo.Function("break_symmetry")]
-                                  if p.symmetry and not self._feedback_count() else [])
+        confirmed = self._confirm(search.plan, symmetry)
         if confirmed is None:
             self.search_spent = True
         return confirmed
