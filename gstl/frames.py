@@ -8,6 +8,15 @@ An optional tenth column ``visible`` (in [0, 1]) is the fraction of the object t
 that frame: ``gstl preprocess`` writes it; below 1 the box was completed from the object's last
 confidently seen box where something hid it, and 0 means fully hidden, the box held from before.
 Tables without the column load as fully visible; readers of boxes may ignore it.
+
+**Frames with no row.** A frame number between the first and the last that no row names is a
+frame in which nothing was seen (``gaps="unseen"``, the default): real loggers drop frames, and
+``gstl preprocess`` itself writes no row for a frame without a detection. Its boxes are NaN, as
+for any object not seen, so the frame numbers (and with them every duration) stay as recorded.
+A table that misses more frame numbers than it has is refused all the same: its first column
+is then not a frame count (timestamps in ms, a frame step of 2, a sample of a take; half is
+where a dropped frame stops being the exception).
+``gaps="refuse"`` refuses any missing frame.
 """
 
 from __future__ import annotations
@@ -27,6 +36,9 @@ from gstl.errors import GstlError, atomic_output, decode_user_bytes
 COLUMNS = ("frame", "object", "type", "x0", "x1", "y0", "y1", "z0", "z1")
 BOX_COLUMNS = COLUMNS[3:]
 VISIBLE = "visible"  # the optional column
+#: How a frame number with no row is read (module docstring): "unseen" or "refuse".
+FRAME_GAPS = ("unseen", "refuse")
+DEFAULT_FRAME_GAPS = "unseen"
 
 
 @dataclass(frozen=True, eq=False)
@@ -80,6 +92,21 @@ class FrameTable:
                           self.boxes[start:stop], self.source,
                           None if self.visible is None else self.visible[start:stop])
 
+    def empty_frames(self) -> list[tuple[int, int]]:
+        """Runs ``(first, last)`` of frame numbers in which no object is seen (in a table read
+        from a file: the frames no row names)."""
+        empty = ~self.present.any(axis=1)
+        runs, start = [], None
+        for t, e in enumerate(empty):
+            if e and start is None:
+                start = t
+            elif not e and start is not None:
+                runs.append((self.first_frame + start, self.first_frame + t - 1))
+                start = None
+        if start is not None:
+            runs.append((self.first_frame + start, self.first_frame + self.n_frames - 1))
+        return runs
+
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, FrameTable) and self.first_frame == other.first_frame
                 and self.objects == other.objects and self.types == other.types
@@ -87,14 +114,19 @@ class FrameTable:
                 and np.array_equal(self.visibility, other.visibility, equal_nan=True))
 
 
-def from_rows(rows: Sequence[tuple], source: str | None = None) -> FrameTable:
+def from_rows(rows: Sequence[tuple], source: str | None = None,
+              gaps: str = DEFAULT_FRAME_GAPS) -> FrameTable:
     """Build a table from ``(frame, object, type, x0, x1, y0, y1, z0, z1)`` tuples (validated),
     each with an optional visible fraction last (all rows or none)."""
-    return _build(((i + 1, row) for i, row in enumerate(rows)), source, line_offset=0)
+    return _build(((i + 1, row) for i, row in enumerate(rows)), source, line_offset=0,
+                  gaps=gaps)
 
 
-def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
-    """Read and validate a frame-table CSV; every problem names the file and line."""
+def read_frame_table(path: str | os.PathLike[str], gaps: str = DEFAULT_FRAME_GAPS
+                     ) -> FrameTable:
+    """Read and validate a frame-table CSV; every problem names the file and line. ``gaps``:
+    how a frame number with no row is read (module docstring)."""
+    _check_gaps(gaps)
     name = str(path)
     try:
         with open(path, "rb") as handle:
@@ -104,12 +136,17 @@ def read_frame_table(path: str | os.PathLike[str]) -> FrameTable:
     text = decode_user_bytes(raw, name)  # a BOM (Excel) is not a column
     reader = csv.reader(io.StringIO(text, newline=""))
     try:
-        return _read_rows(reader, name)
+        return _read_rows(reader, name, gaps)
     except csv.Error as error:  # a NUL byte, an unclosed quote, a field beyond csv's limit
         raise GstlError(f"not CSV: {error}", file=name, line=reader.line_num) from None
 
 
-def _read_rows(reader: Iterator[list[str]], name: str) -> FrameTable:
+def _check_gaps(gaps: str) -> None:
+    if gaps not in FRAME_GAPS:
+        raise GstlError(f"frame gaps are read as one of {', '.join(FRAME_GAPS)}, found {gaps!r}")
+
+
+def _read_rows(reader: Iterator[list[str]], name: str, gaps: str) -> FrameTable:
     """The header and rows of a frame table, every problem with its line."""
     try:
         header = next(reader)
@@ -132,11 +169,12 @@ def _read_rows(reader: Iterator[list[str]], name: str) -> FrameTable:
             raise GstlError(f"expected {len(header)} fields, found {len(row)}",
                             file=name, line=reader.line_num)
         records.append((reader.line_num, tuple(row[i].strip() for i in index)))
-    return _build(records, name, line_offset=0)
+    return _build(records, name, line_offset=0, gaps=gaps)
 
 
 def _build(records: Iterable[tuple[int, tuple]], source: str | None,
-           line_offset: int) -> FrameTable:
+           line_offset: int, gaps: str = DEFAULT_FRAME_GAPS) -> FrameTable:
+    _check_gaps(gaps)
     frames: list[int] = []
     objs: list[str] = []
     boxes: list[list[float]] = []
@@ -144,6 +182,7 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
     types: dict[str, str] = {}
     seen: set[tuple[int, str]] = set()
     last = None
+    missing = 0  # frame numbers no row names (gaps="unseen")
     for line, row in records:
         where = {"file": source, "line": line + line_offset}
         try:
@@ -177,7 +216,9 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
         if last is not None and frame < last:
             raise GstlError(f"frames out of order: frame {frame} after frame {last}", **where)
         if last is not None and frame > last + 1:
-            raise GstlError(f"gap in frames: frame {frame} follows frame {last}", **where)
+            if gaps == "refuse":
+                raise GstlError(f"gap in frames: frame {frame} follows frame {last}", **where)
+            missing += frame - last - 1
         last = frame
         if (frame, obj) in seen:
             raise GstlError(f"duplicate row for object {obj} in frame {frame}", **where)
@@ -191,6 +232,10 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
         boxes.append(box)
     if not frames:
         raise GstlError("empty frame table (no rows)", file=source)
+    if missing > frames[-1] - frames[0] + 1 - missing:
+        raise GstlError(f"{missing} of the frame numbers {frames[0]}..{frames[-1]} have no row, "
+                        f"more than have one: expected consecutive frame numbers (with frames "
+                        f"dropped here and there), not timestamps or a sample", file=source)
     objects = tuple(sorted(types))
     first = frames[0]
     dense = np.full((frames[-1] - first + 1, len(objects), 6), np.nan)
@@ -203,6 +248,26 @@ def _build(records: Iterable[tuple[int, tuple]], source: str | None,
         seen_fraction[at] = np.asarray(visible)
     return FrameTable(first, objects, tuple(types[o] for o in objects), dense, source,
                       seen_fraction)
+
+
+def add_frame_gap_option(parser) -> None:
+    """The ``--frame-gaps`` option of every command that reads a frame table."""
+    parser.add_argument("--frame-gaps", choices=FRAME_GAPS, default=DEFAULT_FRAME_GAPS,
+                        help="a frame number with no row: a frame where nothing was seen "
+                             "(unseen, the default: loggers drop frames) or an error (refuse)")
+
+
+def note_empty_frames(table: FrameTable, log) -> None:
+    """One warning line naming the frames of ``table`` in which nothing was seen."""
+    runs = table.empty_frames()
+    if not runs:
+        return
+    n = sum(b - a + 1 for a, b in runs)
+    shown = ", ".join(str(a) if a == b else f"{a}-{b}" for a, b in runs[:8])
+    more = f" and {len(runs) - 8} more run(s)" if len(runs) > 8 else ""
+    log.warning("%s: %d frame(s) with no row, read as frames where nothing was seen: %s%s "
+                "(--frame-gaps refuse refuses them)", table.source or "frame table", n, shown,
+                more)
 
 
 def write_frame_table(table: FrameTable, path: str | os.PathLike[str], digits: int = 4) -> None:

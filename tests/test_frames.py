@@ -43,7 +43,6 @@ def test_round_trip(tmp_path):
         ("1,cup_1,cup,0,abc,0,1,0,1\n", HEADER, "not numeric", 2),
         ("1,cup_1,cup,0,1,0,1,0,1\n1,cup_1,cup,0,1,0,1,0,1\n", HEADER, "duplicate", 3),
         ("2,cup_1,cup,0,1,0,1,0,1\n1,cup_1,cup,0,1,0,1,0,1\n", HEADER, "out of order", 3),
-        ("1,cup_1,cup,0,1,0,1,0,1\n3,cup_1,cup,0,1,0,1,0,1\n", HEADER, "gap", 3),
         ("1,cup_1,cup,1,0,0,1,0,1\n", HEADER, "x0 > x1", 2),
         ("1,cup_1,cup,0,1,0,1,0,1\n2,cup_1,fork,0,1,0,1,0,1\n", HEADER, "changes type", 3),
         ("x,cup_1,cup,0,1,0,1,0,1\n", HEADER, "not an integer", 2),

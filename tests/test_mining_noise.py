@@ -198,6 +198,25 @@ def test_a_depth_glitch_is_found_whether_the_object_stands_or_travels(seed, spee
     assert glitch[first:first + length, cup].all() and glitch[:, cup].sum() == length
 
 
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 10_000), st.integers(10, 13), st.sets(st.integers(1, 8), min_size=1,
+                                                          max_size=3))
+def test_a_depth_glitch_with_unseen_frames_inside_is_found(seed, length, unseen):
+    """Frames inside a glitch where the cup is not seen at all (a lost detection, a frame the
+    logger dropped) say nothing about where its box was: the glitch is still found, and its
+    frames are the glitch's (before, one unseen frame hid it and split the grasp)."""
+    take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
+    take.boxes["cup_1"][130:130 + length, 2:4] -= 0.06
+    table = take.table(seed)
+    boxes = table.boxes.copy()
+    cup = table.objects.index("cup_1")
+    for u in unseen:
+        boxes[130 + u, :] = np.nan  # the whole frame: every object unseen
+    table = FrameTable(1, table.objects, table.types, boxes)
+    glitch = glitch_frames(table, int(round(DEFAULT_BRIDGE * FPS)), {"hand"})
+    assert glitch[130:130 + length, cup].all() and glitch[:, cup].sum() == length
+
+
 def test_the_shipped_glitches_are_found():
     """On the shipped takes, most glitch frames of the truth are found and most found frames
     are glitches (small jumps, about 3 cm in y, are within the jitter's reach and missed)."""

@@ -4,17 +4,20 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
 from pathlib import Path
 
 from gstl.errors import GstlError
-from gstl.frames import read_frame_table
+from gstl.frames import add_frame_gap_option, note_empty_frames, read_frame_table
 from gstl.logic import parse
 from gstl.monitor import Monitor, intervals
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.robustness import Robustness
 from gstl.space.graph import DEFAULT_EPS, DEFAULT_TOL, build_signal
+
+log = logging.getLogger("gstl.check")
 
 DESCRIPTION = f"""\
 Monitor a GSTL formula on a frame table (Definition 3, evaluated at the root of the
@@ -45,6 +48,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--at", type=int, metavar="FRAME",
                         help="frame number whose truth sets the exit status (default: first)")
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_frame_gap_option(parser)
     parser.add_argument("--robustness", action="store_true",
                         help="also print the signed margin in metres at --at (how far boxes "
                              "must move to flip the verdict; gstl.robustness)")
@@ -55,13 +59,17 @@ def run(args: argparse.Namespace) -> int:
     formula = parse(args.formula, source="formula")
     ontology_path = args.ontology or data_dir() / "ontology.txt"
     ontology = read_ontology(ontology_path)
-    table = read_frame_table(args.frames)
+    table = read_frame_table(args.frames, args.frame_gaps)
+    note_empty_frames(table, log)
     signal = build_signal(table, ontology, eps=args.eps, tol=args.tol)
     first, last = table.first_frame, table.first_frame + table.n_frames - 1
     at = first if args.at is None else args.at
     if not first <= at <= last:
         raise GstlError(f"--at {at} is outside the table's frames {first}..{last}",
                         file=args.frames)
+    if not table.present[at - first].any():
+        raise GstlError(f"--at {at} names a frame with no row: nothing was seen there",
+                        file=args.frames, frame=at)
     truth = Monitor(signal).holds(formula)
     runs = [(first + a, first + b) for a, b in intervals(truth)]
     verdict = bool(truth[at - first])

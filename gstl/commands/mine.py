@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from gstl.errors import GstlError, check_output, output_set
-from gstl.frames import read_frame_table
+from gstl.frames import add_frame_gap_option, note_empty_frames, read_frame_table
 from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.generalise import DEFAULT_FPS, Settings, demo_names, mine, read_fps, replay
 from gstl.mining.hands import (
@@ -89,6 +89,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="keep actions seen in at least N demonstrations (default 1)")
     add_term_options(parser)
     parser.add_argument("--fps", type=float, help="frames per second of every table")
+    add_frame_gap_option(parser)
     parser.add_argument("--jobs", type=int, default=1,
                         help="demonstrations mined in parallel (default 1)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
@@ -188,7 +189,9 @@ def run(args: argparse.Namespace) -> int:
     for path in (args.output, args.gstl, args.plot_timeline):
         if path is not None:
             check_output(path, inputs)
-    tables = [read_frame_table(path) for path in args.frames]
+    tables = [read_frame_table(path, args.frame_gaps) for path in args.frames]
+    for table in tables:
+        note_empty_frames(table, log)
     fps = []
     for path in args.frames:
         rate = args.fps if args.fps is not None else read_fps(path)

@@ -4,18 +4,21 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from pathlib import Path
 
 from gstl.commands.mine import add_term_options, settings_from
 from gstl.errors import GstlError, atomic_output, check_output
-from gstl.frames import read_frame_table
+from gstl.frames import add_frame_gap_option, note_empty_frames, read_frame_table
 from gstl.mining.always import DEFAULT_MAX_GAP, DEFAULT_MIN_RUN
 from gstl.mining.generalise import DEFAULT_FPS, read_fps
 from gstl.mining.scene import scene_agents, scene_facts, scene_terms, term_signals
 from gstl.ontology import read_ontology
 from gstl.resources import data_dir
 from gstl.theory import load
+
+log = logging.getLogger("gstl.scene")
 
 DESCRIPTION = f"""\
 Turn one frame of a frame table into init(T) or goal(T) facts, with the term/1 and gstl/2 facts
@@ -55,6 +58,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="parthood file (default: the bundled data/ontology.txt)")
     parser.add_argument("--fps", type=float, help="frames per second (default: FRAMES.json, "
                         "else 30)")
+    add_frame_gap_option(parser)
     add_term_options(parser)
     parser.set_defaults(func=run)
 
@@ -80,9 +84,13 @@ def run(args: argparse.Namespace) -> int:
     inputs = [p for p in (args.frames, args.domain, args.ontology) if p]
     if args.output:
         check_output(args.output, inputs)
-    table = read_frame_table(args.frames)
+    table = read_frame_table(args.frames, args.frame_gaps)
+    note_empty_frames(table, log)
     last = table.first_frame + table.n_frames - 1
     frame = _frame(args.frame, table.first_frame, last, args.frames)
+    if not table.present[frame - table.first_frame].any():
+        raise GstlError(f"frame {frame} has no row: nothing was seen there to describe",
+                        file=args.frames, frame=frame)
     if args.deadline is not None and (args.role != "goal" or args.deadline < 0):
         raise GstlError("--deadline needs --as goal and a non-negative number")
     known = None

@@ -147,7 +147,9 @@ def _frames(args: argparse.Namespace) -> tuple[Iterator, float | None]:
         if path.suffix.lower() != ".csv":
             raise GstlError("a video needs --profile; otherwise FRAMES must be a .csv frame "
                             "table", file=path)
-        table = read_frame_table(path)
+        # a dropped frame would reach the watcher as a frame with nothing in it, which it
+        # would read as a deviation: the monitor refuses gaps (mine, scene and check do not)
+        table = read_frame_table(path, gaps="refuse")
     return (table.slice(i, i + 1) for i in range(table.n_frames)), fps
 
 

@@ -29,6 +29,10 @@ and back to where it was, practically never; a hand moving an object does not ju
 within less than the shortest manipulation (50 frames), so ``longest`` is the dropout bridge of
 the mining settings. A take that jitters more than the figures gets four of its own standard
 deviations (:func:`jump_sizes`).
+
+Frames where the box is unseen inside a run (a lost detection, a frame the logger dropped) say
+nothing about where it was: the frames seen decide whether the run is held away, and a step to
+or from an unseen frame is no step beside a jump.
 """
 
 from __future__ import annotations
@@ -100,8 +104,10 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
                     # the other axes: there a step is a jump only off the steps beside it
                     out_ &= _off_trend(centre[:, k], a) > jump
                     in_ &= _off_trend(centre[:, k], e) > jump
+                # frames unseen inside the run (a lost detection, a dropped frame) say
+                # nothing about where the box was: the frames seen decide
                 if out_.any() and in_[out_].all() and (back[out_] < 1).all() \
-                        and (away[:, out_].max(axis=-1) > 0.5).all():
+                        and _held_away(away[:, out_]):
                     landed = j
                     break
             if landed is None:
@@ -112,12 +118,20 @@ def glitch_frames(table: FrameTable, longest: int, agents: Iterable[str] = ()) -
     return out
 
 
+def _held_away(away: np.ndarray) -> bool:
+    """Every frame of the run that is seen lies more than half a jump away (``away[frame,
+    axis]`` in jumps), and one is."""
+    seen = ~np.isnan(away).any(axis=-1)
+    return bool(seen.any() and (away[seen].max(axis=-1) > 0.5).all())
+
+
 def _off_trend(centre: np.ndarray, t: int) -> np.ndarray:
     """Per axis: how far the step t → t + 1 of the centres ``centre[t, 3]`` departs from the
     mean of the steps just before and after it (a travelling object's own steps)."""
     steps = np.diff(centre[max(t - 1, 0):t + 3], axis=0)
     here = steps[1 if t > 0 else 0]
     rest = np.delete(steps, 1 if t > 0 else 0, axis=0)
+    rest = rest[~np.isnan(rest).any(axis=-1)]  # a step to or from an unseen frame: unknown
     with np.errstate(invalid="ignore"):
         return np.abs(here - rest.mean(axis=0)) if len(rest) else np.abs(here)
 
