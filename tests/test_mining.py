@@ -257,7 +257,10 @@ BAD_ROWS = {
     "unknown type": ("1,bowl_1,bowl,0,1,0,1,0,1\n", "unknown object type 'bowl'", "line 2"),
     "duplicate": ("1,cup_1,cup,0,1,0,1,0,1\n1,cup_1,cup,0,1,0,1,0,1\n", "duplicate", "line 3"),
     "order": ("2,cup_1,cup,0,1,0,1,0,1\n1,cup_1,cup,0,1,0,1,0,1\n", "out of order", "line 3"),
-    "gap": ("1,cup_1,cup,0,1,0,1,0,1\n3,cup_1,cup,0,1,0,1,0,1\n", "gap", "line 3"),
+    # a dropped frame is a frame where nothing was seen (tests/test_frame_gaps.py); more
+    # missing frame numbers than present ones is no frame count
+    "gaps": ("1,cup_1,cup,0,1,0,1,0,1\n5,cup_1,cup,0,1,0,1,0,1\n", "3 of the frame numbers 1..5",
+             "bad.csv"),
     "empty": ("", "empty frame table", "bad.csv"),
 }
 

@@ -168,6 +168,9 @@ class Occurrence:
     agent: str = "hand"  # the agent instance (an object of the frame table)
     agent_type: str = "hand"
     moved: frozenset[str] = frozenset()  # object types moved by (or with) the hand
+    #: the other (precondition, effect) pairs of this hand run that only the names set apart
+    #: from the one kept (:data:`TEMPLATE_RULE`)
+    tied: tuple[tuple[str, str], ...] = ()
 
     @property
     def key(self) -> tuple[str, str, str]:
@@ -263,6 +266,14 @@ def _canonical(shape: Shape, sizes: Mapping[str, float]) -> bool:
         return True
     return (sizes.get(shape.subject, 0.0), shape.subject) <= (sizes.get(shape.obj, 0.0),
                                                                shape.obj)
+
+
+#: How one template instance of a hand run is kept (the key below, smallest first); the
+#: instances equal but for the last step are reported as tied (``Occurrence.tied``).
+TEMPLATE_RULE = ("precondition settled just before the hand run, effect settled just after it, "
+                 "precondition and effect about one subject, figure/ground order (a subject "
+                 "not larger than its reference), relations between two objects before "
+                 "relations to empty, the moved object as subject, then the names")
 
 
 def preference(p: Primitive, names: Mapping[Formula, str], agents: Iterable[str],
@@ -377,14 +388,18 @@ def mine_demo(table: FrameTable, ontology: Ontology, *, name: str, fps: float,
             h0, h1 = int(hand.interval.lo.value()), int(hand.interval.hi.value())
             before = settled(signals, h0 - w, h0 - 1)
             after = settled(signals, h1 + 1, h1 + w)
-            best = min(options, key=lambda p: (names[p.pre.arg] not in before,
-                                               names[p.effect.arg] not in after,
-                                               *preference(p, names, agents, sizes)))
+            ranks = [(names[p.pre.arg] not in before, names[p.effect.arg] not in after,
+                      *preference(p, names, agents, sizes)) for p in options]
+            top = min(range(len(options)), key=ranks.__getitem__)
+            best = options[top]
+            tied = tuple(sorted({(names[p.pre.arg], names[p.effect.arg])
+                                 for p, r in zip(options, ranks, strict=True)
+                                 if p is not best and r[:-2] == ranks[top][:-2]}))
             run = run_of[hand]
             occ = Occurrence(
                 name, best, names[best.pre.arg], names[hand.arg], names[best.effect.arg],
                 before, after, fps, agent,
-                type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj})
+                type_of[agent], moved_of[(agent, run)] | {run.term.shape.obj}, tied)
             if not scope(occ, before ^ after, terms):
                 # a put back: the relations it broke came back within the hand run (the
                 # template matched the relation ending and starting again); an episode, no

@@ -6,11 +6,19 @@ import json
 from fractions import Fraction
 
 from gstl.mining import paper
-from gstl.mining.generalise import PARAMETERS, MiningResult, replay
+from gstl.mining.generalise import PARAMETERS, TEMPLATE_RULE, MiningResult, replay
 
 
 def _num(value) -> float | int:
     return float(value) if isinstance(value, Fraction) else value
+
+
+def _tied(occurrence) -> dict:
+    """``tied``: the (precondition, effect) pairs of the hand run that the template rule ranks
+    as high as the one kept, and the rule (``TEMPLATE_RULE``); nothing when there are none."""
+    if not occurrence.tied:
+        return {}
+    return {"tied": [list(t) for t in occurrence.tied], "rule": TEMPLATE_RULE}
 
 
 def header(result: MiningResult) -> str:
@@ -49,6 +57,14 @@ def header(result: MiningResult) -> str:
             lines.append(f"note: {a.name}: condition of {term} is {chosen}; "
                          f"{', '.join(others)} would do as well (rule: a relation between two "
                          "objects first, figure/ground order, then the name)")
+    for demo in result.demos:
+        for o in (*demo.occurrences, *demo.put_back):
+            if o.tied:
+                f = o.frames
+                others = "; ".join(f"{p} -> {e}" for p, e in o.tied)
+                lines.append(f"tie: {demo.name}, hand run {f['t3']}-{f['t4']} of {o.agent}: "
+                             f"kept {o.pre} -> {o.effect}; as good: {others} (rule: "
+                             f"{TEMPLATE_RULE})")
     for x, y, gone in result.inconsistent:
         lines.append(f"inconsistent (Definition 4): {x}, {y} -> dropped {gone}")
     for a in result.dropped:
@@ -110,9 +126,10 @@ def to_json(result: MiningResult) -> dict:
                        for r in demo.runs if r.term.kind in ("pair", "empty", "hand")],
             "until": [str(p.formula) for p in demo.primitives],
             "actions": [{"key": list(o.key), "agent": o.agent, "action": result.action_of(o),
-                         **o.frames} for o in demo.occurrences]
+                         **o.frames, **_tied(o)} for o in demo.occurrences]
             + [{"key": list(o.key), "agent": o.agent, "action": None,
-                "why": "put back: no relation of what it moved changed", **o.frames}
+                "why": "put back: no relation of what it moved changed", **o.frames,
+                **_tied(o)}
                for o in demo.put_back],
             "episodes": [{"agent": e.agent, "object": e.object, "first": e.first,
                           "last": e.last, "kind": e.kind, "carried": list(e.carried),
