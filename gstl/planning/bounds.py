@@ -30,7 +30,7 @@ With unit costs every quantity is an integer. Terms the goals need that R never 
 from __future__ import annotations
 
 import heapq
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from gstl.theory import DomainTheory, Problem
@@ -170,6 +170,7 @@ class LMCut:
         self.task = _Indexed(units, frozenset(problem.init) | {_INIT}, reverse)
         self.goal = self.task.id[_GOAL]
         self.start = self.task.id[_INIT]
+        self._groups = _Groups(self.task)
         self.work = 0
 
     def ids(self, state: Iterable[str]) -> list[int]:
@@ -183,16 +184,22 @@ class LMCut:
         return None if cuts is None else len(cuts)
 
     def cuts(self, state: Iterable[int]) -> list[set[int]] | None:
-        task = self.task
-        task.init = sorted(set(state) | {self.start})
-        cost = [1] * len(self.units)
-        cost[-1] = 0
+        """The cuts of LM-cut in the state of these term ids (None: the goals are unreachable
+        from it), each a set of unit ids, exactly those of the full recomputation described
+        at ``_Explorer``."""
+        groups = self._groups
+        explorer = _Explorer(groups, sorted(set(state) | {self.start}))
+        cost = explorer.cost
         goal = self.goal
+        value, chosen = explorer.value, explorer.chosen
+        adders, group_of = self.task.adders, groups.group_of
+        per_round = len(self.units) + len(value)
         cuts: list[set[int]] = []
+        level, cut = 0, set()
         while True:
-            value, chosen = task.hmax(cost)
-            self.work += len(self.units) + len(value)
-            if value[goal] == float("inf"):
+            explorer.explore(level, {group_of[i] for i in cut})
+            self.work += per_round
+            if value[goal] == _UNREACHED:
                 return None
             if value[goal] == 0:
                 return cuts
@@ -200,35 +207,200 @@ class LMCut:
             zone = [False] * len(value)
             zone[goal] = True
             stack = [goal]
+            zoned = [goal]
             while stack:
                 t = stack.pop()
-                for i in task.adders[t]:
-                    c = chosen[i]
+                for i in adders[t]:
+                    c = chosen[group_of[i]]
                     if c >= 0 and cost[i] == 0 and not zone[c]:
                         zone[c] = True
                         stack.append(c)
-            # the terms reached from the state without entering the goal zone; the cut: units
-            # whose chosen precondition is reached so and that add a term of the goal zone
-            before = [False] * len(value)
-            for t in task.init:
-                before[t] = True
-            stack = list(task.init)
+                        zoned.append(c)
+            # the cut: units that add a term of the goal zone and whose chosen precondition is
+            # reached from the state without entering the goal zone ("before" it)
+            before = [0] * len(value)          # 1 before, -1 not, 0 not known yet
+            for t in explorer.init:
+                before[t] = 1
             cut: set[int] = set()
-            while stack:
-                t = stack.pop()
-                for i in task.users[t]:
-                    if chosen[i] != t:
-                        continue
-                    for added in task.add[i]:
-                        if zone[added]:
-                            cut.add(i)
-                        elif not before[added]:
-                            before[added] = True
-                            stack.append(added)
-            assert all(cost[i] == 1 for i in cut), "unit costs: a cut holds actions of cost 1"
+            for z in zoned:
+                for i in adders[z]:
+                    c = chosen[group_of[i]]
+                    if c >= 0 and (before[c] > 0 or (before[c] == 0 and not zone[c]
+                                                     and _before(c, before, zone, adders,
+                                                                 chosen, group_of))):
+                        cut.add(i)
             cuts.append(cut)
+            level = len(value)
             for i in cut:
+                assert cost[i] == 1, "unit costs: a cut holds actions of cost 1"
                 cost[i] = 0
+                if value[chosen[group_of[i]]] < level:
+                    level = value[chosen[group_of[i]]]
+            explorer.recost({group_of[i] for i in cut})
+
+
+def _before(term: int, before: list[int], zone: list[bool], adders: list[list[int]],
+            chosen: list[int], group_of: list[int]) -> bool:
+    """Whether the state reaches ``term`` (not in the goal zone, not known either way) by
+    justification edges (a unit's chosen precondition to what it adds) that stay outside the
+    zone: a search backwards from it, which records what it learns in ``before`` (the terms
+    of a path found, or every term searched when none is)."""
+    via = {term: -1}
+    stack = [term]
+    while stack:
+        t = stack.pop()
+        for i in adders[t]:
+            c = chosen[group_of[i]]
+            if c < 0 or c in via:
+                continue
+            known = before[c]
+            if known > 0:                 # a path: every term on it is before the zone
+                while t >= 0:
+                    before[t] = 1
+                    t = via[t]
+                return True
+            if known == 0 and not zone[c]:
+                via[c] = t
+                stack.append(c)
+    for t in via:
+        before[t] = -1
+    return False
+
+
+_UNREACHED = 1 << 62     # h^max of a term not reached (an int, unlike inf: cheaper to compare)
+
+
+class _Groups:
+    """The units of LM-cut's relaxation grouped by their preconditions: the units of a group
+    are reached at once, with the same chosen precondition, so h^max counts a group's
+    preconditions once and adds the union of its units' adds (sokoban, gripper, transport:
+    about one unit a group; satellite task06 489 units in 102 groups, zenotravel task07 497
+    in 153)."""
+
+    def __init__(self, task: _Indexed) -> None:
+        index: dict[tuple[int, ...], int] = {}
+        self.group_of = [index.setdefault(tuple(pre), len(index)) for pre in task.pre]
+        self.members: list[list[int]] = [[] for _ in index]
+        for i, g in enumerate(self.group_of):
+            self.members[g].append(i)
+        self.users: list[list[int]] = [[] for _ in task.users]   # group ids by precondition
+        for pre, g in index.items():
+            for t in pre:
+                self.users[t].append(g)
+        self.missing = [len(pre) for pre in index]
+        #: per group: the terms its units add
+        self.add = [sorted({t for i in units for t in task.add[i]}) for units in self.members]
+        self.unit_add = task.add
+
+
+class _Explorer:
+    """h^max of LM-cut's rounds in one state, each round resumed where the last one's cut
+    changed something, with the very choices of a full recomputation (so the cuts are the
+    same as recomputing from scratch, ``tests/helpers/reference_lmcut.py``).
+
+    The full recomputation is Dijkstra on a heap of (cost, term) pairs; a unit's chosen
+    precondition is the one settled last. Costs are 0 or 1, so it settles level by level
+    (h^max 0, 1, ...), and within a level in the order of a heap of term ids: this does the
+    same with one heap per level. A cut turns units of cost 1 into cost 0, each firing at the
+    level of its chosen precondition, so every level below the lowest such one settles as
+    before, and so does every unit those levels fire: the next round starts from the saved
+    state at the start of that level (the remaining preconditions of every group, the terms
+    reached at that level's cost) instead of from the state."""
+
+    def __init__(self, groups: _Groups, init: list[int]) -> None:
+        self.groups = groups
+        self.init = init
+        terms, units = len(groups.users), len(groups.group_of)
+        self.cost = [1] * units
+        self.cost[-1] = 0                    # the goal unit
+        self.value = [_UNREACHED] * terms
+        self.chosen = [-1] * len(groups.members)           # per group
+        self.order: list[int] = []           # terms in the order settled
+        self.starts = [0]                    # per level: where in ``order`` it begins
+        self.saved = [(groups.missing, init)]  # per level: preconditions left, terms reached
+        # per group: the terms its units of cost 1 add, and those its units of cost 0 add
+        self.add1: list[Sequence[int]] = list(groups.add)
+        self.add0: list[Sequence[int]] = [()] * len(groups.members)
+        self.recost([groups.group_of[-1]])
+
+    def recost(self, changed: Iterable[int]) -> None:
+        """The two add lists of these groups again, after their units' costs changed."""
+        cost, members, unit_add = self.cost, self.groups.members, self.groups.unit_add
+        for g in changed:
+            if len(members[g]) == 1:
+                i = members[g][0]
+                self.add1[g], self.add0[g] = ((unit_add[i], ()) if cost[i] else
+                                              ((), unit_add[i]))
+                continue
+            one = {t for i in members[g] if cost[i] for t in unit_add[i]}
+            zero = {t for i in members[g] if not cost[i] for t in unit_add[i]}
+            self.add1[g], self.add0[g] = sorted(one - zero), sorted(zero)
+
+    def explore(self, level: int, changed: Iterable[int] = ()) -> None:
+        """Settle every level from ``level`` up with the current costs: ``level`` 0 the whole
+        h^max, or the lowest level at which a group of ``changed`` (those whose units' costs
+        changed since the last call) fired in the last call. Stops early where the last
+        call's saved state at the start of a level comes again: the same preconditions left
+        for every group and the same terms reached at the level's cost, with every group of
+        ``changed`` fired. From there the last call went on as this one would (the same
+        groups left, at the same costs), only at a higher level: its choices stand and its
+        values drop by the difference."""
+        value, chosen = self.value, self.chosen
+        users, add1, add0 = self.groups.users, self.add1, self.add0
+        old_order, old_starts, old_saved = self.order, self.starts, self.saved
+        first = old_starts[level]
+        old_value = value[:]
+        for t in old_order[first:]:
+            value[t] = _UNREACHED
+        order, starts, saved = old_order[:first], old_starts[:level + 1], old_saved[:level + 1]
+        later = {n: w for w, n in enumerate(old_starts) if w > level}  # level by terms settled
+        changed = list(changed)
+        missing, current = saved[level]
+        missing, current = missing[:], current[:]    # a sorted list is a heap
+        for t in current:
+            value[t] = level
+        push, pop = heapq.heappush, heapq.heappop
+        following: list[int] = []
+        while True:
+            while current:
+                t = pop(current)
+                if value[t] != level:
+                    continue                   # reached at a lower cost since: settled then
+                order.append(t)
+                for g in users[t]:
+                    left = missing[g] - 1
+                    missing[g] = left
+                    if left == 0:              # t is its costliest precondition (settled last)
+                        chosen[g] = t
+                        reached = level + 1
+                        for a in add1[g]:
+                            if reached < value[a]:
+                                value[a] = reached
+                                following.append(a)
+                        for a in add0[g]:
+                            if level < value[a]:
+                                value[a] = level
+                                push(current, a)
+            level += 1
+            current = sorted(t for t in following if value[t] == level)
+            if not current:
+                break
+            following = []
+            again = later.get(len(order))
+            if (again is not None and again >= level and old_saved[again][1] == current
+                    and old_saved[again][0] == missing
+                    and all(missing[g] == 0 for g in changed)):
+                drop = again - level
+                rest = old_order[len(order):]
+                for t in rest:
+                    value[t] = old_value[t] - drop
+                order += rest
+                starts += old_starts[again:]
+                saved += old_saved[again:]
+                break
+            starts.append(len(order))
+            saved.append((missing[:], current[:]))
+        self.order, self.starts, self.saved = order, starts, saved
 
 
 def lower_bound(theory: DomainTheory, problem: Problem) -> int | None:
