@@ -13,8 +13,11 @@ CONFLICT_TICKS = 6
 SEQUENTIAL_CONFLICT_TICKS = 1.2
 #: One unit of the A* bound's work (gstl/planning/search_bound.py: LM-cut's h^max rounds and
 #: the applicability scans): 0.27-0.32 us a unit on zenotravel task07, transport task07,
-#: sokoban task04 and satellite task07.
-SEARCH_UNIT_TICKS = 0.06
+#: sokoban task04 and satellite task07 (0.06 ticks). The units stayed, LM-cut got faster
+#: (bounds.py ``_Explorer``): in one run of tests/benchmarks/profile_search_bound.py --limit 20
+#: on those four tasks, loaded machine, a unit took 0.55, 0.91, 0.61 and 0.38 times as long as
+#: before (0.250/0.454, 0.423/0.467, 0.334/0.549, 0.167/0.440 us), median 0.58: 0.06 * 0.58.
+SEARCH_UNIT_TICKS = 0.035
 
 
 def conflict_ticks(conflicts: float, variables: float, per: float = CONFLICT_TICKS) -> float:
