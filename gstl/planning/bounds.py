@@ -382,7 +382,8 @@ class _Explorer:
                                 value[a] = level
                                 push(current, a)
             level += 1
-            current = sorted(t for t in following if value[t] == level)
+            current = [t for t in following if value[t] == level]
+            current.sort()
             if not current:
                 break
             following = []

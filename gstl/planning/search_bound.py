@@ -59,6 +59,9 @@ class BoundSearch:
         self._unreachable_goal = len(self.goal) < len(problem.goal)
         start = frozenset(ids[t] for t in problem.init)
         self.g: dict[frozenset[int], int] = {start: 0}
+        #: LM-cut of every state evaluated (None: a dead end), for states reached again with a
+        #: smaller g (gripper task04: 10 % of the evaluations, rovers and zenotravel 1-2 %)
+        self.h: dict[frozenset[int], int | None] = {}
         self.parent: dict[frozenset[int], tuple[frozenset[int], str]] = {}
         self.open: list[tuple[int, int, int, int, frozenset[int]]] = []
         self._count = 0
@@ -67,6 +70,7 @@ class BoundSearch:
         #: states expanded so far
         self.expanded = 0
         h = None if self._unreachable_goal else self.lmcut.value(start)
+        self.h[start] = h
         if h is not None:
             self._push(start, 0, h)
 
@@ -128,7 +132,10 @@ class BoundSearch:
                     continue
                 self.g[child] = g + 1
                 self.parent[child] = (state, name)
-                h = self.lmcut.value(child)
+                if child in self.h:
+                    h = self.h[child]
+                else:
+                    h = self.h[child] = self.lmcut.value(child)
                 if h is not None:
                     # pathmax: h*(child) >= h*(state) - 1 >= f - g - 1, so f never falls
                     self._push(child, g + 1, max(h, f - g - 1))
