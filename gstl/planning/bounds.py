@@ -160,7 +160,10 @@ class LMCut:
     """LM-cut of any state of one task, the relaxation indexed once (the initial state's term
     names fix the tie order, so its cuts are those ``lm_cut_landmarks`` always gave). ``work``
     counts the units and terms of every h^max round: a measure of the effort that does not
-    depend on the machine (``gstl.planning.search_bound`` budgets by it)."""
+    depend on the machine (``gstl.planning.search_bound`` budgets by it). A round resumed or
+    cut short (``_Explorer``) still counts in full, so the count is the full recomputation's
+    (``tests/helpers/reference_lmcut.py``) and the search's schedule with it; what changed is
+    the time a unit takes (``gstl.planning.work.SEARCH_UNIT_TICKS``)."""
 
     def __init__(self, theory: DomainTheory, problem: Problem, reverse: bool = False) -> None:
         units = [Unit(u.name, u.pre or frozenset([_INIT]), u.add) for u in relaxation(theory)]
