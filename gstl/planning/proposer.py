@@ -85,7 +85,13 @@ SEMANTICS = ("forall", "exists")
 #: same coverage; but where the search decides nothing its share is lost: satellite task06
 #: 16.7 -> 26.1 s, transport task03 31.5 -> 45.3 s, gripper task04 2.5 -> 4.7 s and task05
 #: 11.3 -> 43.4 s; a domain may not get worse. (Stopping the search at a horizon after a slice
-#: that left its bound as it was lost zenotravel task07 again.)
+#: that left its bound as it was lost zenotravel task07 again.) Still off with LM-cut 1.1-2.9x
+#: faster an expansion (issue 16, bounds.py ``_Explorer``; SEARCH_UNIT_TICKS 0.035): bench_pddl
+#: --limit 60 against main in one run, heavily loaded (load 4-6 on 2 cores), coverage
+#: gstl-main / gstl-seq / gstl-seq-search: zenotravel 6/6/8, satellite 6/6/6, rovers 4/4/4,
+#: transport 2/2/2, sokoban 3/3/3, gripper 5/5/4 (task05 27.3 s / 35.1 s / timeout); geo-mean
+#: time search/seq zenotravel 1.10, satellite 1.09 (task06 38.4 -> 46.4 s), rovers 0.89,
+#: transport 0.89, sokoban 0.90, gripper 1.15: gripper got worse.
 SEARCH_BOUND = False
 SEARCH_SHARE = 1.0
 
