@@ -63,6 +63,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--invariants", action="store_true",
                         help="--satisficing only: the program without term mutexes states the "
                              "task's at-most-one invariants (gstl/planning/invariants.py)")
+    parser.add_argument("--no-greedy", action="store_true",
+                        help="--satisficing only: no greedy best-first search (h^FF, "
+                             "gstl/planning/greedy.py) beside the solver's programs")
     parser.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
                         help="--satisficing only: stop after SECONDS (default 60)")
     parser.add_argument("--threads", type=int, default=1, metavar="N",
@@ -102,6 +105,7 @@ def run(args: argparse.Namespace) -> int:
         raise GstlError(f"--max-horizon must be 0 or more, found {args.max_horizon}")
     for flag, given in (("--time-limit", args.time_limit is not None),
                         ("--invariants", args.invariants),
+                        ("--no-greedy", args.no_greedy),
                         ("--semantics relaxed", args.semantics == "relaxed")):
         if given and not args.satisficing:
             raise GstlError(f"{flag} needs --satisficing")
@@ -185,7 +189,7 @@ def _satisficing(args: argparse.Namespace, theory, problem, plan_format: str | N
     search = Satisficer(theory, problem, time_limit=limit,
                         max_horizon=args.max_horizon,
                         semantics=args.semantics or DEFAULT_SEMANTICS,
-                        invariants=args.invariants,
+                        invariants=args.invariants, greedy=not args.no_greedy,
                         threads=args.threads, trust=args.trust, extra_encodings=args.encoding)
     found = []
     for number, plan in enumerate(search.plans(), start=1):

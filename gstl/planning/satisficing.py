@@ -102,6 +102,7 @@ import clingo
 
 from gstl.errors import GstlError
 from gstl.planning.exists_step import relaxed_order
+from gstl.planning.greedy import GreedySearch
 from gstl.planning.heuristics import GoalSupport
 from gstl.planning.invariants import at_most_one_groups, invariant_facts
 from gstl.planning.proposer import Proposer, _name, _Search, _symbol_text
@@ -153,6 +154,17 @@ DEFAULT_SEMANTICS = "exists"
 #: (predicted / grounded seconds: transport04 1.2/0.7, transport07 13/12, sokoban05 1.6/0.9,
 #: satellite08 0.5/0.3, rovers08 0.1/0.1; an over-estimate only starts it one slice later).
 PAIR_COST = 0.25
+#: One unit of the greedy search's work (gstl/planning/greedy.py: h^add's edges and arrays, the
+#: successor tests) in ticks: 0.10-0.22 us a unit, median about 0.15 (the tasks it took more
+#: than 0.1 s on: sokoban task04-10, transport task06-10, gripper task10, satellite task08-10,
+#: rovers task09-10), against about 5 us a tick.
+GREEDY_UNIT_TICKS = 0.03
+#: The same in seconds, for the "clock" schedule.
+GREEDY_UNIT_SECONDS = 0.15e-6
+#: The greedy search (greedy.GreedySearch) runs as a third member of the portfolio, first in
+#: every round, until its first plan. On by default: see the measurements in the commit and
+#: the report of h17g (bench_pddl, all shared domains, against main in one run).
+GREEDY = True
 
 
 @dataclass(frozen=True)
@@ -166,6 +178,9 @@ class SatisficingPlan:
     seconds: float
     horizon: int
     solver_length: int
+    #: who found it: "solver" (a clingo program) or "greedy" (greedy.GreedySearch, whose
+    #: sequential plan has as many steps as actions)
+    source: str = "solver"
 
     @property
     def length(self) -> int:
@@ -174,7 +189,7 @@ class SatisficingPlan:
     def to_json(self) -> dict:
         return {"length": self.length, "seconds": round(self.seconds, 3),
                 "horizon": self.horizon, "solver_length": self.solver_length,
-                "actions": list(self.actions)}
+                "source": self.source, "actions": list(self.actions)}
 
 
 def next_horizon(h: int) -> int:
@@ -262,7 +277,7 @@ class Satisficer:
                  trust: bool = False, extra_encodings: Sequence[str | os.PathLike[str]] = (),
                  first_conflicts: int = FIRST_CONFLICTS, chain: bool = True,
                  heuristic: bool = False, inertia: bool = True, light_after: bool = True,
-                 invariants: bool = INVARIANTS,
+                 invariants: bool = INVARIANTS, greedy: bool = GREEDY,
                  clock: Callable[[], float] = time.monotonic, schedule: str = "work",
                  _proposer: Proposer | None = None) -> None:
         if not time_limit > 0:  # nan too
@@ -299,6 +314,11 @@ class Satisficer:
         self.invariants = invariants
         #: the program without term mutexes goes on after the first plan (with the bound)
         self.light_after = light_after
+        #: greedy best-first search in the driver (greedy.GreedySearch) as a third member:
+        #: only where the program is the task's theory alone (``greedy_sound``)
+        self.greedy = greedy and self.greedy_sound()
+        #: the greedy search of the last ``plans()`` (None: off)
+        self.greedy_search: GreedySearch | None = None
         self.clock = clock
         #: what the slices and the horizons' opening count (SCHEDULES): "work" is
         #: deterministic (the same plans on any machine, up to the time limit)
@@ -308,6 +328,18 @@ class Satisficer:
         #: True once the search has refuted every plan shorter than its last one
         self.proved_optimal = False
         self._runs: list[_Run | None] = []
+
+    def greedy_sound(self) -> bool:
+        """Does every plan of the task's theory satisfy the proposer's program? The greedy
+        search models the STRIPS theory with conditional effects only; extra encodings
+        (``--encoding``, the task's whole-plan conditions of ``task.lp``), encodings of another
+        folder, and feedback may rule plans out, and then the search stays off (its plans
+        could break them; it would also prove "no plan" wrongly). Agents only forbid parallel
+        steps, and symmetry breaking only orders the solver's plans: neither bans a
+        sequential plan."""
+        p = self.proposer
+        return (not p.extra_encodings and not p._forbidden and not p._nogoods
+                and all(e.parent == encodings_dir() for e in p.encodings))
 
     @property
     def work(self) -> list[float]:
@@ -349,7 +381,23 @@ class Satisficer:
         base_seconds = runs[0].base_seconds * ratio      # for the time limit
         alive = [True, True]
         length = SLICE if timed else float(SLICE_TICKS)
+        greedy = self.greedy_search = (GreedySearch(self.theory, self.problem) if self.greedy
+                                       else None)
         while self.clock() < self._deadline and any(alive):
+            if greedy is not None and greedy.plan is None:
+                # the third member: its slice first in each round, until its first plan
+                began = self.clock()
+                end = min(self._deadline, began + length) if timed else self._deadline
+                greedy.run(math.inf if timed else length / GREEDY_UNIT_TICKS,
+                           stop=lambda end=end: self.clock() >= end)
+                if greedy.exhausted:
+                    self.stopped = "no plan"        # complete: no plan exists at all
+                    return
+                if greedy.plan is not None:
+                    found = self._report(greedy.plan, len(greedy.plan), start, "greedy")
+                    if state.bound is None or found.length <= state.bound:
+                        state.bound = found.length - 1
+                        yield found
             for k in (0, 1):
                 if not alive[k]:
                     continue
@@ -514,13 +562,14 @@ class Satisficer:
             if paused:
                 continue
 
-    def _report(self, sequence: tuple[str, ...], horizon: int, start: float) -> SatisficingPlan:
+    def _report(self, sequence: tuple[str, ...], horizon: int, start: float,
+                source: str = "solver") -> SatisficingPlan:
         # the solver's plan as the sequence it stands for (its linearisation: exact for every
         # semantics, relaxed steps included), then the shortened one
         self._recheck(sequence, "the solver's plan")
         shorter = eliminate(self.theory, self.problem, sequence)
         self._recheck(shorter, "the shortened plan")
-        return SatisficingPlan(shorter, self.clock() - start, horizon, len(sequence))
+        return SatisficingPlan(shorter, self.clock() - start, horizon, len(sequence), source)
 
     def _recheck(self, sequence: Sequence[str], what: str) -> None:
         """The validator's state simulation, one action after the other (independent of the
@@ -744,7 +793,8 @@ class _Run:
         return tuple(a for step in steps for a in sorted(step, key=lambda n: (order[n], n)))
 
 
-__all__ = ["CONFLICT_TICKS", "DEFAULT_SEMANTICS", "FIRST_CONFLICTS", "GROWTH", "PAIR_COST",
+__all__ = ["CONFLICT_TICKS", "DEFAULT_SEMANTICS", "FIRST_CONFLICTS", "GREEDY",
+           "GREEDY_UNIT_SECONDS", "GREEDY_UNIT_TICKS", "GROWTH", "PAIR_COST",
            "SATISFICING_SEMANTICS", "SCHEDULES", "SLICE",
            "SLICE_TICKS", "WHOLE_ATOM_TICKS", "SatisficingPlan", "Satisficer", "eliminate",
            "next_horizon"]
