@@ -65,6 +65,17 @@ How (Rintanen's Madagascar scheme, on the proposer's encodings):
   every pair of actions at once (transport task07: 12-28 s); it is set up at the first slice
   it is predicted to fit in (``_base_ratio``, in ticks), so the light program never waits for
   it.
+* **Greedy best-first search, a third member** (``greedy=True``, ``GREEDY``;
+  ``gstl/planning/greedy.py``: h^FF, preferred operators, deferred evaluation, as LAMA's first
+  iteration). A SAT planner must ground and refute horizons up to a plan's; sokoban's and
+  transport's plans are long and their graphs large, so both programs exhaust the limit there,
+  while the greedy search alone solved the first ten tasks of every shared domain (11 s at most,
+  sokoban task08). It runs first in every round, for as many ticks as each program
+  (``GREEDY_UNIT_TICKS`` a unit of its work), until its first plan, which is re-checked and
+  shortened like the solver's and sets the bound the programs then shorten it from. Its search
+  is complete, so running out of states proves that no plan exists. It models the theory only
+  (STRIPS with conditional effects): where the program has more (extra encodings, the task's
+  whole-plan conditions, other encodings, feedback) it stays off (``greedy_sound``).
 * **Then shorter.** After a plan of n actions, ``bound`` asks for at most n-1 and the search
   goes on, from the plan's horizon up to n-1 (a plan of n-1 actions has at most n-1 steps, so
   refuting that horizon proves the last plan optimal).
