@@ -87,6 +87,9 @@ class GreedySearch:
         self._relaxation()
         self.goal = sum(1 << ids[t] for t in set(problem.goal))
         self._goal_ids = _bits(self.goal)
+        self._is_goal = [False] * self.term_count
+        for t in self._goal_ids:
+            self._is_goal[t] = True
         start = sum(1 << ids[t] for t in set(problem.init))
         #: the plan (action names) once found
         self.plan: tuple[str, ...] | None = None
@@ -150,6 +153,7 @@ class GreedySearch:
             if not pre:
                 self._unit_free.append(u)
         self._missing = [len(pre) for _, pre, _ in units]
+        self._adds = [add for _, _, add in units]
 
     # ---- the heuristic
 
@@ -161,39 +165,47 @@ class GreedySearch:
         support = [-1] * self.term_count
         missing = self._missing[:]
         total = [0] * len(self._units)
-        units, users = self._units, self._users
-        heap: list[tuple[float, int]] = []
-        for t in _bits(state):
+        adds, users, is_goal = self._adds, self._users, self._is_goal
+        # h^add's costs are integers: a bucket per cost, each settled in term order (what a
+        # heap of (cost, term) pops, without its cost); a term's cost only falls before its
+        # bucket comes, and a unit reached from bucket c adds to c + 1 or later
+        buckets: list[list[int]] = [_bits(state), []]
+        for t in buckets[0]:
             value[t] = 0
-            heap.append((0, t))
         for u in self._unit_free:
-            for a in units[u][2]:
+            for a in adds[u]:
                 if 1 < value[a]:
                     value[a], support[a] = 1, u
-                    heap.append((1, a))
-        heapq.heapify(heap)
-        push, pop = heapq.heappush, heapq.heappop
+                    buckets[1].append(a)
         left = len(self._goal_ids)
-        goal_ids = set(self._goal_ids)
         work = 0
-        while heap and left:
-            c, t = pop(heap)
-            if c != value[t]:
-                continue
-            if t in goal_ids:
-                goal_ids.discard(t)
-                left -= 1
-            waiting = users[t]
-            work += len(waiting)
-            for u in waiting:
-                total[u] += c
-                missing[u] -= 1
-                if missing[u] == 0:
-                    reached = total[u] + 1
-                    for a in units[u][2]:
-                        if reached < value[a]:
-                            value[a], support[a] = reached, u
-                            push(heap, (reached, a))
+        c = 0
+        while c < len(buckets) and left:
+            bucket = buckets[c]
+            bucket.sort()
+            for t in bucket:
+                if not left:
+                    break
+                if value[t] != c:
+                    continue            # reached more cheaply since
+                if is_goal[t]:
+                    left -= 1
+                waiting = users[t]
+                work += len(waiting)
+                for u in waiting:
+                    m = missing[u] - 1
+                    missing[u] = m
+                    reached = total[u] + c
+                    total[u] = reached
+                    if not m:
+                        reached += 1
+                        for a in adds[u]:
+                            if reached < value[a]:
+                                value[a], support[a] = reached, u
+                                while len(buckets) <= reached:
+                                    buckets.append([])
+                                buckets[reached].append(a)
+            c += 1
         self.work += work + len(self._units)        # the edges walked, the arrays set up
         if left:
             return None, set()
@@ -205,7 +217,7 @@ class GreedySearch:
         while stack:
             t = stack.pop()
             u = support[t]
-            action, pre, _ = units[u]
+            action, pre, _ = self._units[u]
             chosen.add(action)
             if all(value[p] == 0 for p in pre):
                 preferred.add(action)
