@@ -173,8 +173,11 @@ GREEDY_UNIT_TICKS = 0.03
 #: The same in seconds, for the "clock" schedule.
 GREEDY_UNIT_SECONDS = 0.15e-6
 #: The greedy search (greedy.GreedySearch) runs as a third member of the portfolio, first in
-#: every round, until its first plan. On by default: see the measurements in the commit and
-#: the report of h17g (bench_pddl, all shared domains, against main in one run).
+#: every round, until its first plan. On by default: bench_pddl, first 10 tasks, against main
+#: in the same run (machine at load 4-5): coverage sokoban 8/10 against 2/10 and transport
+#: 10/10 against 6/10 (60 s), 10/10 for both on the other eight domains (15 s); first plan
+#: 0.02-0.98x main's (geometric means per domain); best length over the optimal no worse per
+#: domain (satellite mean 1.03 against 1.05; one task longer, satellite07 23 against 21).
 GREEDY = True
 
 
