@@ -7,10 +7,6 @@ rules than the theory."""
 from __future__ import annotations
 
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -22,6 +18,7 @@ from gstl.planning.satisficing import Satisficer
 from gstl.planning.simulator import apply_step
 from gstl.planning.validation import simulate_steps
 from gstl.theory import Action, DomainTheory, Problem
+from tests.helpers.hash_seed import outputs_under_hash_seeds
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
 from tests.helpers.tasks import optimal_length, strips_tasks, tasks
 
@@ -167,12 +164,7 @@ def test_the_plan_and_the_work_do_not_depend_on_the_hash_seed():
         s.run(float("inf"))
         print(s.plan, s.expanded, s.evaluated, s.work)
     """
-    root = Path(__file__).resolve().parent.parent
-    outputs = {subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                              check=True, cwd=root,
-                              env={**os.environ, "PYTHONHASHSEED": seed,
-                                   "PYTHONPATH": str(root)}).stdout
-               for seed in ("1", "2")}
+    outputs = outputs_under_hash_seeds(script)
     assert len(outputs) == 1 and "None" not in outputs.pop()
 
 

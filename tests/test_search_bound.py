@@ -7,9 +7,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import os
-import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
@@ -23,6 +20,7 @@ from gstl.planning.reference import executable_steps, minimal_plans, prune
 from gstl.planning.search_bound import BoundSearch
 from gstl.planning.simulator import apply_step, simulate_sequence
 from gstl.theory import DomainTheory, Problem
+from tests.helpers.hash_seed import outputs_under_hash_seeds
 from tests.helpers.pddl import BENCH, needs_bench, needs_pddl
 from tests.helpers.tasks import optimal_length, strips_tasks, tasks
 
@@ -322,10 +320,5 @@ def test_the_plan_and_the_work_do_not_depend_on_the_hash_seed():
         p = Proposer(g.theory, g.problem, max_horizon=20, sequential=True, search_bound=True)
         print(p.first().actions(), p._bound_search.expanded, p._bound_search.work)
     """
-    root = Path(__file__).resolve().parent.parent
-    outputs = {subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                              check=True, cwd=root,
-                              env={**os.environ, "PYTHONHASHSEED": seed,
-                                   "PYTHONPATH": str(root)}).stdout
-               for seed in ("1", "2")}
+    outputs = outputs_under_hash_seeds(script)
     assert len(outputs) == 1 and " 0 " not in outputs.pop()

@@ -1,52 +1,13 @@
 """The LM-cut of gstl 163b938 (before issue 16's speed-ups), kept verbatim as the reference the
 fast ``gstl.planning.bounds.LMCut`` must match cut for cut: a full h^max Dijkstra (heap of
-(cost, term) pairs) for every round."""
+(cost, term) pairs) for every round: ``_Indexed.hmax``, which the fast one no longer calls."""
 
 from __future__ import annotations
 
-import heapq
 from collections.abc import Iterable
 
 from gstl.planning.bounds import _GOAL, _INIT, Unit, _Indexed, relaxation
 from gstl.theory import DomainTheory, Problem
-
-
-def hmax(task: _Indexed, cost: list[int]) -> tuple[list[float], list[int]]:
-    """h^max of every term and, per unit, the precondition Dijkstra settles last."""
-    inf = float("inf")
-    value: list[float] = [inf] * len(task.users)
-    chosen = [-1] * len(task.units)
-    missing = task.missing[:]
-    add, users = task.add, task.users
-    push, pop = heapq.heappush, heapq.heappop
-    heap: list[tuple[float, int]] = []
-    for t in task.init:
-        value[t] = 0
-        heap.append((0, t))
-    heapq.heapify(heap)
-    for i in task.free:
-        c = cost[i]
-        for t in add[i]:
-            if c < value[t]:
-                value[t] = c
-                push(heap, (c, t))
-    settled = [False] * len(task.users)
-    while heap:
-        c, t = pop(heap)
-        if settled[t] or c != value[t]:
-            continue
-        settled[t] = True
-        for i in users[t]:
-            left = missing[i] - 1
-            missing[i] = left
-            if left == 0:
-                chosen[i] = t
-                reached = c + cost[i]
-                for a in add[i]:
-                    if reached < value[a]:
-                        value[a] = reached
-                        push(heap, (reached, a))
-    return value, chosen
 
 
 class ReferenceLMCut:
@@ -77,7 +38,7 @@ class ReferenceLMCut:
         goal = self.goal
         cuts: list[set[int]] = []
         while True:
-            value, chosen = hmax(task, cost)
+            value, chosen = task.hmax(cost)  # the Dijkstra h^max the old LMCut ran
             self.work += len(self.units) + len(value)
             if value[goal] == float("inf"):
                 return None
