@@ -200,13 +200,15 @@ def test_a_depth_glitch_is_found_whether_the_object_stands_or_travels(seed, spee
 
 @settings(max_examples=12, deadline=None)
 @given(st.integers(0, 10_000), st.integers(10, 13), st.sets(st.integers(1, 8), min_size=1,
-                                                          max_size=3))
-def test_a_depth_glitch_with_unseen_frames_inside_is_found(seed, length, unseen):
+                                                          max_size=3), st.floats(0.08, 0.20))
+def test_a_depth_glitch_with_unseen_frames_inside_is_found(seed, length, unseen, depth):
     """Frames inside a glitch where the cup is not seen at all (a lost detection, a frame the
     logger dropped) say nothing about where its box was: the glitch is still found, and its
-    frames are the glitch's (before, one unseen frame hid it and split the grasp)."""
+    frames are the glitch's (before, one unseen frame hid it and split the grasp). The jump is
+    8-20 cm, as in the test above: a 6 cm one can ramp over two frames with the jitter, and
+    a ramp is no glitch."""
     take = Take({"cup_1": ("cup", CUP), "right_hand_1": ("hand", FAR)})
-    take.boxes["cup_1"][130:130 + length, 2:4] -= 0.06
+    take.boxes["cup_1"][130:130 + length, 2:4] -= depth
     table = take.table(seed)
     boxes = table.boxes.copy()
     cup = table.objects.index("cup_1")
