@@ -95,17 +95,10 @@ class FrameTable:
     def empty_frames(self) -> list[tuple[int, int]]:
         """Runs ``(first, last)`` of frame numbers in which no object is seen (in a table read
         from a file: the frames no row names)."""
-        empty = ~self.present.any(axis=1)
-        runs, start = [], None
-        for t, e in enumerate(empty):
-            if e and start is None:
-                start = t
-            elif not e and start is not None:
-                runs.append((self.first_frame + start, self.first_frame + t - 1))
-                start = None
-        if start is not None:
-            runs.append((self.first_frame + start, self.first_frame + self.n_frames - 1))
-        return runs
+        from gstl.monitor import intervals  # the monitor reads tables: imported when used
+
+        f = self.first_frame
+        return [(f + a, f + b) for a, b in intervals(~self.present.any(axis=1))]
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, FrameTable) and self.first_frame == other.first_frame
@@ -126,7 +119,6 @@ def read_frame_table(path: str | os.PathLike[str], gaps: str = DEFAULT_FRAME_GAP
                      ) -> FrameTable:
     """Read and validate a frame-table CSV; every problem names the file and line. ``gaps``:
     how a frame number with no row is read (module docstring)."""
-    _check_gaps(gaps)
     name = str(path)
     try:
         with open(path, "rb") as handle:

@@ -278,7 +278,8 @@ TEMPLATE_RULE = ("precondition settled just before the hand run, effect settled 
 
 def preference(p: Primitive, names: Mapping[Formula, str], agents: Iterable[str],
                sizes: Mapping[str, float]) -> tuple:
-    """Sort key among the template instances of one hand run (smallest is kept)."""
+    """Sort key among the template instances of one hand run (smallest is kept); its last two
+    entries are the names, the rule's last step (ties: ``Occurrence.tied``)."""
     s1, s3 = scene_shape(p.pre.arg, agents), scene_shape(p.effect.arg, agents)
     assert s1 is not None and s3 is not None
     nu1 = p.hand_object

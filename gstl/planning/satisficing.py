@@ -398,8 +398,9 @@ class Satisficer:
         greedy = self.greedy_search = (GreedySearch(self.theory, self.problem) if self.greedy
                                        else None)
         while self.clock() < self._deadline and any(alive):
-            if greedy is not None and greedy.plan is None:
-                # the third member: its slice first in each round, until its first plan
+            if greedy is not None and greedy.plan is None and self.greedy_sound():
+                # the third member: its slice first in each round, until its first plan (and
+                # while no feedback given meanwhile rules plans out: greedy_sound)
                 began = self.clock()
                 end = min(self._deadline, began + length) if timed else self._deadline
                 greedy.run(math.inf if timed else length / GREEDY_UNIT_TICKS,
